@@ -1,0 +1,226 @@
+//! Fixed-volume bridges by the energy route ("rabinovich"): seed Eq. 4-1…4-21.
+//!
+//! The force is −dW/dH of the total surface energy of the wetted caps at constant volume, plus
+//! the vertical pull of the surface tension on the contact line. These are small-bridge (α ≪ 1)
+//! closed forms; they deviate from exact Young–Laplace solutions by tens of per cent at large
+//! V/R³, large θ and near rupture.
+
+use super::rupture::lian_rupture_distance_m;
+use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
+use crate::error::{ForceError, Result};
+use crate::geometry::Geometry;
+use core::f64::consts::{FRAC_PI_2, PI};
+
+/// Immersion height d = −H + √(H² + c) in the rationalised form c/(H + √(H² + c)).
+///
+/// Exact at H = 0 (d = √c), free of cancellation for c ≪ H², and 0 for c = 0.
+fn immersion_height_m(separation_m: f64, c: f64) -> f64 {
+    if c == 0.0 {
+        return 0.0;
+    }
+    c / (separation_m + separation_m.hypot(c.sqrt()))
+}
+
+/// Sphere–plane bridge of fixed volume, energy route.
+///
+/// # Formula
+/// F = 4πγR cosθ/(1 + H/d) + 2πγR sinα sin(θ + α),
+/// d = (V/(πR))/(H + √(H² + V/(πR))) (immersion height, the stable form of −H + √(H² + V/(πR))),
+/// α = √(2d/R). Short range (V/(πRH²) ≫ 1): F ≈ 4πγR cosθ/(1 + H√(πR/V)); long range:
+/// F ≈ 2γV cosθ/H², independent of R. At H = 0 and V → 0, F → 4πγR cosθ.
+/// Returns (force, α). Valid for α ≪ 1 (refused at α ≥ π/2); zero beyond rupture is the
+/// caller's business (see [`EnergyRoute`]).
+///
+/// # References
+/// Y. I. Rabinovich, M. S. Esayanur, B. M. Moudgil, Langmuir 21 (2005) 10992; J. N.
+/// Israelachvili, *Intermolecular and Surface Forces*; seed Eq. 4-1…4-6.
+///
+/// ```
+/// # use cohesion_forces::{ContactAngle, capillary::energy_route::sphere_plane_energy_route};
+/// let theta = ContactAngle::from_degrees(10.0).unwrap();
+/// let (f, alpha) = sphere_plane_energy_route(25e-6, 1e-21, theta, 0.03, 0.0).unwrap();
+/// let contact = 4.0 * std::f64::consts::PI * 0.03 * 25e-6 * theta.cos();
+/// assert!(alpha < 0.05 && (f / contact - 1.0).abs() < 0.02);
+/// ```
+pub fn sphere_plane_energy_route(
+    radius_m: f64,
+    volume_m3: f64,
+    contact_angle: crate::ContactAngle,
+    surface_tension_n_m: f64,
+    separation_m: f64,
+) -> Result<(f64, f64)> {
+    let bridge = Bridge::new(
+        Geometry::sphere_plane(radius_m)?,
+        volume_m3,
+        contact_angle,
+        surface_tension_n_m,
+    )?;
+    evaluate(&bridge, check_separation(separation_m)?)
+}
+
+/// Sphere–sphere bridge of fixed volume, energy route, unequal radii via the harmonic radius.
+///
+/// # Formula
+/// F = 2πR*γcosθ/(1 + H/(2d)) + 2πγR₁ sinα₁ sin(θ + α₁)   [4-19],
+/// d = (V/(πR*))/(H + √(H² + 2V/(πR*)))   [4-20],  α = √(2d/R*),  R* = 2R₁R₂/(R₁+R₂),
+/// from W = 2πR*²α²γcosθ and V = πR*²α²H + (π/2)R*³α⁴ [4-15, 4-16]. The contact-line term is
+/// taken on the smaller sphere R₁ with its own filling angle α₁ = α·R*/R₁ (the contact radius
+/// R*α is shared): for equal spheres this is the seed's 2πγR sinα sin(θ+α), and as R₂ → ∞ the
+/// whole force becomes the sphere–plane Eq. 4-1 exactly. At H = 0 and V → 0,
+/// F → 2πR*γcosθ = 4πγcosθ·R₁R₂/(R₁+R₂) (Derjaguin). Returns (force, α₁).
+///
+/// # References
+/// Y. I. Rabinovich, M. S. Esayanur, B. M. Moudgil, Langmuir 21 (2005) 10992; seed
+/// Eq. 4-15…4-21.
+///
+/// ```
+/// # use cohesion_forces::{ContactAngle, capillary::energy_route::*};
+/// let theta = ContactAngle::from_degrees(0.0).unwrap();
+/// let (ss, _) = sphere_sphere_energy_route(25e-6, 25e-6, 1e-24, theta, 0.03, 0.0).unwrap();
+/// let (sp, _) = sphere_plane_energy_route(25e-6, 1e-24, theta, 0.03, 0.0).unwrap();
+/// assert!((sp / ss - 2.0).abs() < 1e-2);
+/// ```
+pub fn sphere_sphere_energy_route(
+    r1_m: f64,
+    r2_m: f64,
+    volume_m3: f64,
+    contact_angle: crate::ContactAngle,
+    surface_tension_n_m: f64,
+    separation_m: f64,
+) -> Result<(f64, f64)> {
+    let bridge = Bridge::new(
+        Geometry::sphere_sphere(r1_m, r2_m)?,
+        volume_m3,
+        contact_angle,
+        surface_tension_n_m,
+    )?;
+    evaluate(&bridge, check_separation(separation_m)?)
+}
+
+/// The force of either geometry, ignoring rupture. Returns (force, α on the smaller sphere).
+fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
+    let theta = bridge.contact_angle();
+    let gamma = bridge.surface_tension_n_m();
+    let v = bridge.volume_m3();
+    let g = bridge.geometry();
+    let (laplace_n, contact_radius_m) = match g {
+        Geometry::SpherePlane { radius_m } => {
+            let d = immersion_height_m(h, v / (PI * radius_m));
+            let share = if d == 0.0 && h == 0.0 {
+                1.0
+            } else {
+                d / (d + h)
+            };
+            (
+                4.0 * PI * gamma * radius_m * theta.cos() * share,
+                (2.0 * d * radius_m).sqrt(),
+            )
+        }
+        Geometry::SphereSphere { .. } => {
+            let r_star = g.harmonic_radius_m();
+            let d = immersion_height_m(h, 2.0 * v / (PI * r_star)) * 0.5;
+            let share = if d == 0.0 && h == 0.0 {
+                1.0
+            } else {
+                2.0 * d / (2.0 * d + h)
+            };
+            (
+                2.0 * PI * r_star * gamma * theta.cos() * share,
+                (2.0 * d * r_star).sqrt(),
+            )
+        }
+    };
+    let r1 = g.smaller_radius_m();
+    let alpha = contact_radius_m / r1;
+    if !(alpha < FRAC_PI_2) {
+        return Err(ForceError::OutsideDomain {
+            model: "rabinovich",
+            reason: format!(
+                "half-filling angle {alpha:.3} rad is not small (bridge wider than the sphere); \
+                 the energy-route closed form does not apply"
+            ),
+        });
+    }
+    let contact_line_n = 2.0 * PI * gamma * r1 * alpha.sin() * theta.sin_plus(alpha);
+    let force = laplace_n + contact_line_n;
+    Ok((
+        crate::error::check::finite_result("rabinovich", force)?,
+        alpha,
+    ))
+}
+
+/// The energy-route model with Lian's rupture distance, as a [`CapillaryModel`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct EnergyRoute;
+
+impl CapillaryModel for EnergyRoute {
+    fn name(&self) -> &'static str {
+        "rabinovich"
+    }
+
+    fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        lian_rupture_distance_m(bridge.volume_m3(), bridge.contact_angle())
+    }
+
+    fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        let h = check_separation(separation_m)?;
+        if h > self.rupture_distance_m(bridge)? {
+            return Ok(CapillaryForce::RUPTURED);
+        }
+        let (force_n, alpha) = evaluate(bridge, h)?;
+        Ok(CapillaryForce {
+            force_n,
+            half_filling_angle_rad: alpha,
+            ruptured: false,
+        })
+    }
+}
+
+/// Total surface energy of a fixed-volume bridge at separation H (energy route).
+///
+/// # Formula
+/// Sphere–plane W = −2πγR²α²cosθ [4-7]; sphere–sphere W = −2πγR*²α²cosθ [4-15], with α from
+/// the immersion height as in the force laws (negative: the bridge binds). Valid for α ≪ 1.
+///
+/// # References
+/// Y. I. Rabinovich et al., Langmuir 21 (2005) 10992; seed Eq. 4-7, 4-15.
+///
+/// ```
+/// # use cohesion_forces::{Bridge, Geometry, ContactAngle, capillary::energy_route::bridge_surface_energy_j};
+/// let b = Bridge::new(Geometry::sphere_plane(25e-6).unwrap(), 1e-20,
+///     ContactAngle::from_degrees(0.0).unwrap(), 0.03).unwrap();
+/// assert!(bridge_surface_energy_j(&b, 0.0).unwrap() < 0.0);
+/// ```
+pub fn bridge_surface_energy_j(bridge: &Bridge, separation_m: f64) -> Result<f64> {
+    let h = check_separation(separation_m)?;
+    let g = bridge.geometry();
+    let v = bridge.volume_m3();
+    let (radius, d) = match g {
+        Geometry::SpherePlane { radius_m } => {
+            (radius_m, immersion_height_m(h, v / (PI * radius_m)))
+        }
+        Geometry::SphereSphere { .. } => {
+            let r = g.harmonic_radius_m();
+            (r, 0.5 * immersion_height_m(h, 2.0 * v / (PI * r)))
+        }
+    };
+    // R²α² = 2dR
+    let w =
+        -2.0 * PI * bridge.surface_tension_n_m() * 2.0 * d * radius * bridge.contact_angle().cos();
+    crate::error::check::finite_result("rabinovich energy", w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn immersion_height_is_exact_at_contact_and_stable_far_away() {
+        assert_eq!(immersion_height_m(0.0, 4.0), 2.0);
+        assert_eq!(immersion_height_m(0.0, 0.0), 0.0);
+        // c << H^2: d ≈ c/(2H); the naive form returns 0 here.
+        let d = immersion_height_m(1.0, 1e-20);
+        assert!((d / 5e-21 - 1.0).abs() < 1e-15);
+        assert_eq!(-1.0 + (1.0f64 + 1e-20).sqrt(), 0.0);
+    }
+}

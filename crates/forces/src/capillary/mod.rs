@@ -1,0 +1,121 @@
+//! Capillary (liquid-bridge) forces in the pendular regime.
+//!
+//! | model | module | boundary condition | geometries |
+//! |---|---|---|---|
+//! | Kelvin meniscus across a gap (Eq. 3-6) | [`kelvin_meniscus`] | constant Kelvin radius | sphere–plane, spheres |
+//! | pressure difference (Eq. 3-7…3-21) | [`pressure_difference`] | constant volume or constant radius | sphere–plane, equal spheres |
+//! | energy route, "rabinovich" (Eq. 4-1…4-21) | [`energy_route`] | constant volume | sphere–plane, unequal spheres |
+//!
+//! Every model is a value implementing [`CapillaryModel`] (force at a gap, rupture distance,
+//! name), so work of separation ([`work`]), profiles and the strength models treat them alike.
+//! Forces are positive when attractive and exactly 0 beyond rupture.
+
+pub mod droplet;
+pub mod energy_route;
+pub mod kelvin;
+pub mod kelvin_meniscus;
+pub mod pressure_difference;
+pub mod rupture;
+pub mod work;
+
+use crate::angle::ContactAngle;
+use crate::error::{Result, check};
+use crate::geometry::Geometry;
+
+/// A pendular liquid bridge: the solids, the liquid and how much of it there is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bridge {
+    geometry: Geometry,
+    volume_m3: f64,
+    contact_angle: ContactAngle,
+    surface_tension_n_m: f64,
+}
+
+impl Bridge {
+    /// A validated bridge: volume ≥ 0 and finite, surface tension > 0 and finite.
+    ///
+    /// The contact angle is the same on both solids. V = 0 is allowed: it is the limit of a
+    /// vanishing bridge (the Derjaguin limit at H = 0, no force at H > 0).
+    pub fn new(
+        geometry: Geometry,
+        volume_m3: f64,
+        contact_angle: ContactAngle,
+        surface_tension_n_m: f64,
+    ) -> Result<Self> {
+        let geometry = match geometry {
+            Geometry::SpherePlane { radius_m } => Geometry::sphere_plane(radius_m)?,
+            Geometry::SphereSphere { r1_m, r2_m } => Geometry::sphere_sphere(r1_m, r2_m)?,
+        };
+        Ok(Self {
+            geometry,
+            volume_m3: check::non_negative("volume_m3", volume_m3)?,
+            contact_angle,
+            surface_tension_n_m: check::positive("surface_tension_n_m", surface_tension_n_m)?,
+        })
+    }
+
+    /// The solids.
+    pub fn geometry(&self) -> Geometry {
+        self.geometry
+    }
+
+    /// Liquid volume (m³).
+    pub fn volume_m3(&self) -> f64 {
+        self.volume_m3
+    }
+
+    /// Contact angle on the solids.
+    pub fn contact_angle(&self) -> ContactAngle {
+        self.contact_angle
+    }
+
+    /// Surface tension γ (N/m).
+    pub fn surface_tension_n_m(&self) -> f64 {
+        self.surface_tension_n_m
+    }
+
+    /// The contact (H = 0, V → 0) force 2πγR*cosθ, R* the harmonic radius (2R on a plane).
+    pub fn derjaguin_contact_force_n(&self) -> f64 {
+        2.0 * core::f64::consts::PI
+            * self.surface_tension_n_m
+            * self.geometry.harmonic_radius_m()
+            * self.contact_angle.cos()
+    }
+}
+
+/// Force of a bridge at one separation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CapillaryForce {
+    /// Force (N), positive when attractive; exactly 0 beyond rupture.
+    pub force_n: f64,
+    /// Half-filling angle α on the (smaller) sphere (rad); 0 beyond rupture.
+    pub half_filling_angle_rad: f64,
+    /// True when the separation is beyond the model's rupture distance.
+    pub ruptured: bool,
+}
+
+impl CapillaryForce {
+    /// The state beyond rupture.
+    pub const RUPTURED: Self = Self {
+        force_n: 0.0,
+        half_filling_angle_rad: 0.0,
+        ruptured: true,
+    };
+}
+
+/// A capillary force law: what the accuracy report, work of separation and PERC call.
+pub trait CapillaryModel {
+    /// The model's name as used on the command line.
+    fn name(&self) -> &'static str;
+
+    /// Largest separation at which the bridge exists (m).
+    fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64>;
+
+    /// Force at `separation_m` ≥ 0; 0 (and `ruptured`) beyond the rupture distance.
+    fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce>;
+}
+
+/// Validates a separation for capillary laws: finite and ≥ 0 (H = 0 is contact).
+pub(crate) fn check_separation(separation_m: f64) -> Result<f64> {
+    check::non_negative("separation_m", separation_m)
+}

@@ -1,0 +1,126 @@
+//! The one error type of the crate.
+//!
+//! Every failure names the parameter (or the model) that caused it and, for out-of-range values,
+//! the range that would have been accepted, so a command-line front end can print it as is.
+
+/// Errors of the force laws and their parameter types.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ForceError {
+    /// A parameter is not finite or lies outside the domain of the law.
+    #[error("{parameter} = {value} is out of range: must be {valid}")]
+    OutOfRange {
+        /// Name of the parameter, with its unit (`radius_m`, `contact_angle_deg`, ...).
+        parameter: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The valid range, in words (`> 0 and finite`, `in [0, 180]`, ...).
+        valid: &'static str,
+    },
+    /// The inputs are individually valid but the model cannot represent the configuration.
+    #[error("{model}: {reason}")]
+    OutsideDomain {
+        /// The model that refused.
+        model: &'static str,
+        /// Why, in one line.
+        reason: String,
+    },
+    /// A bracketed root search was given an interval without a sign change.
+    #[error("no root of {what} in [{lower}, {upper}]")]
+    NoRoot {
+        /// What was being solved for.
+        what: &'static str,
+        /// Lower end of the bracket.
+        lower: f64,
+        /// Upper end of the bracket.
+        upper: f64,
+    },
+    /// An iterative method did not reach its tolerance.
+    #[error("{what} did not converge (estimated error {estimated_error:e})")]
+    NotConverged {
+        /// What was being computed.
+        what: &'static str,
+        /// Error estimate when the iteration stopped.
+        estimated_error: f64,
+    },
+}
+
+/// Result type of this crate.
+pub type Result<T> = core::result::Result<T, ForceError>;
+
+/// Validation helpers shared by the constructors of the crate.
+pub(crate) mod check {
+    use super::{ForceError, Result};
+
+    /// `value` finite and strictly positive.
+    pub fn positive(parameter: &'static str, value: f64) -> Result<f64> {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(ForceError::OutOfRange {
+                parameter,
+                value,
+                valid: "> 0 and finite",
+            })
+        }
+    }
+
+    /// `value` finite and non-negative (`-0.0` is accepted and returned as `+0.0`).
+    pub fn non_negative(parameter: &'static str, value: f64) -> Result<f64> {
+        if value.is_finite() && value >= 0.0 {
+            Ok(value + 0.0)
+        } else {
+            Err(ForceError::OutOfRange {
+                parameter,
+                value,
+                valid: ">= 0 and finite",
+            })
+        }
+    }
+
+    /// `value` finite (any sign).
+    pub fn finite(parameter: &'static str, value: f64) -> Result<f64> {
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(ForceError::OutOfRange {
+                parameter,
+                value,
+                valid: "finite",
+            })
+        }
+    }
+
+    /// `value` in the closed interval `[lo, hi]`.
+    pub fn closed(
+        parameter: &'static str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        valid: &'static str,
+    ) -> Result<f64> {
+        if value.is_finite() && value >= lo && value <= hi {
+            Ok(value + 0.0)
+        } else {
+            Err(ForceError::OutOfRange {
+                parameter,
+                value,
+                valid,
+            })
+        }
+    }
+
+    /// A computed result that must be finite; a non-finite value means the inputs overflowed.
+    pub fn finite_result(model: &'static str, value: f64) -> Result<f64> {
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(ForceError::OutsideDomain {
+                model,
+                reason: format!(
+                    "the result is not representable in f64 ({value}); rescale the inputs"
+                ),
+            })
+        }
+    }
+}

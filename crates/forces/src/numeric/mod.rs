@@ -1,0 +1,4 @@
+//! Numerical building blocks: bracketed root finding and adaptive quadrature.
+
+pub mod quadrature;
+pub mod root;
