@@ -1,1 +1,84 @@
-fn main() {}
+//! The `cohesion` command: interparticle forces and the strength of cohesive powders.
+//!
+//! Exit codes: 0 success, 2 invalid input (one line on stderr naming the parameter), 1 any other
+//! failure. Results go to stdout or `--output FILE` (written atomically).
+
+mod error;
+mod force;
+mod output;
+mod rows;
+
+use clap::{Parser, Subcommand};
+use error::CliError;
+
+/// Predicts how cohesive powders flow from the forces between their particles.
+#[derive(Debug, Parser)]
+#[command(name = "cohesion", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Force between two particles: capillary bridge, van der Waals or viscous.
+    #[command(subcommand)]
+    Force(force::ForceCommand),
+    /// Unconfined yield strength of a scene (not implemented yet: see the PERC issue).
+    Strength {
+        /// Scene file (TOML); the embedded default scene when absent.
+        scene: Option<std::path::PathBuf>,
+    },
+}
+
+fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Force(f) => force::run(f),
+        Command::Strength { .. } => Err(CliError::Failure(
+            "strength: the PERC strength model is not implemented yet; `cohesion force` works \
+             today (see README)"
+                .into(),
+        )),
+    }
+}
+
+fn main() {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            match e.kind() {
+                ErrorKind::DisplayHelp
+                | ErrorKind::DisplayVersion
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    let _ = e.print();
+                    std::process::exit(if e.kind() == ErrorKind::DisplayVersion
+                        || e.kind() == ErrorKind::DisplayHelp
+                    {
+                        0
+                    } else {
+                        2
+                    });
+                }
+                _ => {
+                    let text = e.render().to_string();
+                    let first = text
+                        .lines()
+                        .find(|l| !l.trim().is_empty())
+                        .unwrap_or("invalid arguments")
+                        .trim_start_matches("error: ");
+                    eprintln!("cohesion: {first} (see --help)");
+                    std::process::exit(2);
+                }
+            }
+        }
+    };
+    match run(cli) {
+        Ok(()) => {}
+        Err(CliError::BrokenPipe) => {}
+        Err(e) => {
+            eprintln!("cohesion: {e}");
+            std::process::exit(e.exit_code());
+        }
+    }
+}

@@ -14,6 +14,7 @@ pub mod droplet;
 pub mod energy_route;
 pub mod kelvin;
 pub mod kelvin_meniscus;
+pub mod model;
 pub mod pressure_difference;
 pub mod rupture;
 pub mod work;

@@ -155,7 +155,7 @@ pub fn evaluate_vdw(
         ) => Err(ForceError::OutsideDomain {
             model: "vdw full",
             reason: format!(
-                "no full Hamaker form is implemented for {} (only the Derjaguin form, H << R); use form derjaguin",
+                "no full Hamaker form is implemented for {} (only the Derjaguin form, H << R); use --form derjaguin",
                 g.name()
             ),
         }),

@@ -1,0 +1,54 @@
+//! Errors of the command line and their exit codes.
+
+use std::fmt;
+
+/// A failure of one command: invalid input (exit 2) or anything else (exit 1).
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad flag, bad value, bad file content: exit code 2.
+    Input(String),
+    /// I/O and other failures: exit code 1.
+    Failure(String),
+    /// The reader of stdout went away (e.g. `| head`): stop quietly with success.
+    BrokenPipe,
+}
+
+impl CliError {
+    /// The process exit code for this error.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Self::Input(_) => 2,
+            Self::Failure(_) => 1,
+            Self::BrokenPipe => 0,
+        }
+    }
+
+    /// An invalid-input error.
+    pub fn input(message: impl Into<String>) -> Self {
+        Self::Input(message.into())
+    }
+
+    /// An I/O error on `what`.
+    pub fn io(what: &str, e: std::io::Error) -> Self {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            Self::BrokenPipe
+        } else {
+            Self::Failure(format!("{what}: {e}"))
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Input(m) | Self::Failure(m) => f.write_str(m),
+            Self::BrokenPipe => f.write_str("broken pipe"),
+        }
+    }
+}
+
+impl From<cohesion_forces::ForceError> for CliError {
+    fn from(e: cohesion_forces::ForceError) -> Self {
+        Self::Input(e.to_string())
+    }
+}

@@ -1,0 +1,449 @@
+//! `cohesion force capillary|vdw|viscous`: one contact, from flags or a streamed CSV batch.
+
+use crate::error::CliError;
+use crate::output::{Format, RecordWriter, Sink, Value};
+use crate::rows::{Row, for_each_csv_row};
+use clap::{Args, Subcommand};
+use cohesion_forces::capillary::model::CapillaryModelKind;
+use cohesion_forces::vdw::roughness::{Roughness, rabinovich_rough_sphere_plane};
+use cohesion_forces::vdw::{VdwForm, VdwGeometry, evaluate_vdw};
+use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
+use std::path::PathBuf;
+
+/// The three force families.
+#[derive(Debug, Subcommand)]
+pub enum ForceCommand {
+    /// Liquid-bridge force (columns geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m).
+    Capillary(CapillaryArgs),
+    /// van der Waals force and energy (columns geometry,r1_m,r2_m,hamaker_j,separation_m).
+    Vdw(VdwArgs),
+    /// Viscous (Reynolds lubrication) force (columns geometry,r1_m,r2_m,viscosity_pa_s,speed_m_s,separation_m).
+    Viscous(ViscousArgs),
+}
+
+/// Options every force command shares.
+#[derive(Debug, Args)]
+pub struct Common {
+    /// Read many points from a CSV file ('-' for stdin) instead of the flags.
+    #[arg(long, value_name = "FILE|-")]
+    pub input: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+/// `cohesion force capillary`.
+#[derive(Debug, Args)]
+pub struct CapillaryArgs {
+    /// sphere-sphere or sphere-plane.
+    #[arg(long)]
+    pub geometry: Option<String>,
+    /// Radius of the (first) sphere (m).
+    #[arg(long = "r1-m")]
+    pub r1_m: Option<f64>,
+    /// Radius of the second sphere (m); ignored for sphere-plane.
+    #[arg(long = "r2-m")]
+    pub r2_m: Option<f64>,
+    /// Liquid bridge volume (m^3).
+    #[arg(long = "volume-m3")]
+    pub volume_m3: Option<f64>,
+    /// Contact angle on the solids (degrees, 0..180).
+    #[arg(long = "contact-angle-deg")]
+    pub contact_angle_deg: Option<f64>,
+    /// Surface tension of the liquid (N/m).
+    #[arg(long = "surface-tension-n-m")]
+    pub surface_tension_n_m: Option<f64>,
+    /// Surface-to-surface separation (m), 0 at contact.
+    #[arg(long = "separation-m")]
+    pub separation_m: Option<f64>,
+    /// auto, rabinovich, laplace-constant-volume or laplace-constant-radius.
+    #[arg(long, default_value = "auto")]
+    pub model: String,
+    /// Relative tolerance for --model auto (needs the exact-solver accuracy map).
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// `cohesion force vdw`.
+#[derive(Debug, Args)]
+pub struct VdwArgs {
+    /// plate-plate, sphere-plane, sphere-sphere, crossed-cylinders or parallel-cylinders.
+    #[arg(long)]
+    pub geometry: Option<String>,
+    /// First radius (m); ignored for plate-plate.
+    #[arg(long = "r1-m")]
+    pub r1_m: Option<f64>,
+    /// Second radius (m); ignored for plate-plate and sphere-plane.
+    #[arg(long = "r2-m")]
+    pub r2_m: Option<f64>,
+    /// Hamaker constant (J).
+    #[arg(long = "hamaker-j")]
+    pub hamaker_j: Option<f64>,
+    /// Surface-to-surface separation (m), > 0.
+    #[arg(long = "separation-m")]
+    pub separation_m: Option<f64>,
+    /// full (Hamaker integration) or derjaguin.
+    #[arg(long, value_enum, default_value_t = FormArg::Full)]
+    pub form: FormArg,
+    /// rms roughness of the plane (m): switches sphere-plane to the Rabinovich rough model.
+    #[arg(long = "roughness-rms-m")]
+    pub roughness_rms_m: Option<f64>,
+    /// Peak-to-peak asperity spacing of the plane (m), with --roughness-rms-m.
+    #[arg(long = "asperity-spacing-m")]
+    pub asperity_spacing_m: Option<f64>,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// `--form` of `force vdw`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FormArg {
+    /// Full Hamaker integration.
+    Full,
+    /// Derjaguin approximation.
+    Derjaguin,
+}
+
+/// `cohesion force viscous`.
+#[derive(Debug, Args)]
+pub struct ViscousArgs {
+    /// sphere-sphere or sphere-plane.
+    #[arg(long)]
+    pub geometry: Option<String>,
+    /// Radius of the (first) sphere (m).
+    #[arg(long = "r1-m")]
+    pub r1_m: Option<f64>,
+    /// Radius of the second sphere (m); ignored for sphere-plane.
+    #[arg(long = "r2-m")]
+    pub r2_m: Option<f64>,
+    /// Dynamic viscosity of the bridge liquid (Pa s).
+    #[arg(long = "viscosity-pa-s")]
+    pub viscosity_pa_s: Option<f64>,
+    /// Relative speed along the line of centres (m/s), > 0 separating.
+    #[arg(long = "speed-m-s", allow_hyphen_values = true)]
+    pub speed_m_s: Option<f64>,
+    /// Surface-to-surface separation (m), > 0.
+    #[arg(long = "separation-m")]
+    pub separation_m: Option<f64>,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// Runs one force command.
+pub fn run(command: ForceCommand) -> Result<(), CliError> {
+    match command {
+        ForceCommand::Capillary(a) => {
+            let model = CapillaryChoice::parse(&a.model, a.tolerance)?;
+            let flags = [
+                ("geometry", a.geometry.clone()),
+                ("r1_m", a.r1_m.map(|v| v.to_string())),
+                ("r2_m", a.r2_m.map(|v| v.to_string())),
+                ("volume_m3", a.volume_m3.map(|v| v.to_string())),
+                ("contact_angle_deg", a.contact_angle_deg.map(|v| v.to_string())),
+                ("surface_tension_n_m", a.surface_tension_n_m.map(|v| v.to_string())),
+                ("separation_m", a.separation_m.map(|v| v.to_string())),
+            ];
+            drive(&a.common, &flags, &CAPILLARY_OUT, |row| capillary_row(row, model))
+        }
+        ForceCommand::Vdw(a) => {
+            let form = match a.form {
+                FormArg::Full => VdwForm::Full,
+                FormArg::Derjaguin => VdwForm::Derjaguin,
+            };
+            let flags = [
+                ("geometry", a.geometry.clone()),
+                ("r1_m", a.r1_m.map(|v| v.to_string())),
+                ("r2_m", a.r2_m.map(|v| v.to_string())),
+                ("hamaker_j", a.hamaker_j.map(|v| v.to_string())),
+                ("separation_m", a.separation_m.map(|v| v.to_string())),
+            ];
+            let defaults = (a.roughness_rms_m, a.asperity_spacing_m);
+            drive(&a.common, &flags, &VDW_OUT, |row| vdw_row(row, form, defaults))
+        }
+        ForceCommand::Viscous(a) => {
+            let flags = [
+                ("geometry", a.geometry.clone()),
+                ("r1_m", a.r1_m.map(|v| v.to_string())),
+                ("r2_m", a.r2_m.map(|v| v.to_string())),
+                ("viscosity_pa_s", a.viscosity_pa_s.map(|v| v.to_string())),
+                ("speed_m_s", a.speed_m_s.map(|v| v.to_string())),
+                ("separation_m", a.separation_m.map(|v| v.to_string())),
+            ];
+            drive(&a.common, &flags, &VISCOUS_OUT, viscous_row)
+        }
+    }
+}
+
+const CAPILLARY_OUT: [&str; 11] = [
+    "geometry",
+    "r1_m",
+    "r2_m",
+    "volume_m3",
+    "contact_angle_deg",
+    "surface_tension_n_m",
+    "separation_m",
+    "force_n",
+    "half_filling_angle_rad",
+    "rupture_distance_m",
+    "model",
+];
+const VDW_OUT: [&str; 7] = [
+    "geometry",
+    "r1_m",
+    "r2_m",
+    "hamaker_j",
+    "separation_m",
+    "force_n",
+    "energy_j",
+];
+const VISCOUS_OUT: [&str; 7] = [
+    "geometry",
+    "r1_m",
+    "r2_m",
+    "viscosity_pa_s",
+    "speed_m_s",
+    "separation_m",
+    "force_n",
+];
+
+/// Evaluates the flag point or every CSV row and streams the records.
+fn drive(
+    common: &Common,
+    flags: &[(&'static str, Option<String>)],
+    columns: &[&'static str],
+    eval: impl Fn(&Row<'_>) -> Result<Vec<Value>, CliError>,
+) -> Result<(), CliError> {
+    let input_columns: Vec<&str> = flags.iter().map(|(n, _)| *n).collect();
+    if common.input.is_some() {
+        if let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some()) {
+            return Err(CliError::input(format!(
+                "--{} cannot be combined with --input (give it as a column instead)",
+                name.replace('_', "-")
+            )));
+        }
+    }
+    let mut sink = Sink::open(common.output.as_deref())?;
+    {
+        let single = common.input.is_none();
+        let mut out = RecordWriter::new(sink.writer(), common.format, columns.to_vec(), single)?;
+        match &common.input {
+            None => {
+                let header: Vec<String> = flags.iter().map(|(n, _)| (*n).to_owned()).collect();
+                let record: csv::StringRecord = flags
+                    .iter()
+                    .map(|(_, v)| v.clone().unwrap_or_default())
+                    .collect();
+                let row = Row::new(&header, &record, None);
+                out.write(&eval(&row)?)?;
+            }
+            Some(path) => {
+                let required: Vec<&str> = input_columns
+                    .iter()
+                    .copied()
+                    .filter(|c| *c != "r2_m" && *c != "r1_m")
+                    .collect();
+                for_each_csv_row(path, &required, |row| {
+                    let values = eval(row)?;
+                    out.write(&values)
+                })?;
+            }
+        }
+        out.finish()?;
+    }
+    sink.finish()
+}
+
+fn num(x: f64) -> Value {
+    Value::Num(x)
+}
+
+fn opt_num(x: Option<f64>) -> Value {
+    x.map_or(Value::Missing, Value::Num)
+}
+
+/// The capillary model a command asked for.
+#[derive(Debug, Clone, Copy)]
+enum CapillaryChoice {
+    Named(CapillaryModelKind),
+}
+
+impl CapillaryChoice {
+    fn parse(name: &str, tolerance: Option<f64>) -> Result<Self, CliError> {
+        if let Some(t) = tolerance {
+            if !(t.is_finite() && t > 0.0 && t < 1.0) {
+                return Err(CliError::input(format!(
+                    "--tolerance = {t} is out of range: must be in (0, 1)"
+                )));
+            }
+            return Err(CliError::input(format!(
+                "--tolerance {t}: tolerance-driven model choice needs the exact Young-Laplace \
+                 accuracy map, which is not built yet; choose --model rabinovich|laplace-constant-volume|laplace-constant-radius"
+            )));
+        }
+        match name {
+            // Until the exact solver and its measured error map exist, `auto` has one candidate
+            // per geometry: the seed's energy-route model (the output column says so).
+            "auto" => Ok(Self::Named(CapillaryModelKind::Rabinovich)),
+            "willett" | "toroidal" | "young-laplace" => Err(CliError::input(format!(
+                "--model {name} is not implemented yet; available: auto, {}",
+                CapillaryModelKind::ALL.map(CapillaryModelKind::name).join(", ")
+            ))),
+            other => CapillaryModelKind::from_name(other)
+                .map(Self::Named)
+                .map_err(|e| CliError::input(format!("--model: {e}"))),
+        }
+    }
+
+    fn model(self) -> CapillaryModelKind {
+        match self {
+            Self::Named(k) => k,
+        }
+    }
+}
+
+fn sphere_geometry(row: &Row<'_>) -> Result<(Geometry, &'static str, Option<f64>), CliError> {
+    let name = row.required_text("geometry")?;
+    let r1 = row.number("r1_m")?;
+    match name {
+        "sphere-plane" => Ok((
+            Geometry::sphere_plane(r1).map_err(|e| row.context(e))?,
+            "sphere-plane",
+            row.optional_number("r2_m")?,
+        )),
+        "sphere-sphere" => {
+            let r2 = row.number("r2_m")?;
+            Ok((
+                Geometry::sphere_sphere(r1, r2).map_err(|e| row.context(e))?,
+                "sphere-sphere",
+                Some(r2),
+            ))
+        }
+        other => Err(row.context(CliError::input(format!(
+            "geometry = '{other}' is not valid: must be sphere-sphere or sphere-plane"
+        )))),
+    }
+}
+
+fn capillary_row(row: &Row<'_>, choice: CapillaryChoice) -> Result<Vec<Value>, CliError> {
+    let (geometry, name, r2) = sphere_geometry(row)?;
+    let volume = row.number("volume_m3")?;
+    let theta_deg = row.number("contact_angle_deg")?;
+    let gamma = row.number("surface_tension_n_m")?;
+    let h = row.number("separation_m")?;
+    let ctx = |e: cohesion_forces::ForceError| row.context(e);
+    let theta = ContactAngle::from_degrees(theta_deg).map_err(ctx)?;
+    let bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
+    let model = choice.model();
+    let force = model.force(&bridge, h).map_err(ctx)?;
+    let rupture = model.rupture_distance_m(&bridge).map_err(ctx)?;
+    Ok(vec![
+        Value::Str(name.into()),
+        num(row.number("r1_m")?),
+        opt_num(r2),
+        num(volume),
+        num(theta_deg),
+        num(gamma),
+        num(h),
+        num(force.force_n),
+        num(force.half_filling_angle_rad),
+        num(rupture),
+        Value::Str(CapillaryModel::name(&model).into()),
+    ])
+}
+
+fn vdw_row(
+    row: &Row<'_>,
+    form: VdwForm,
+    (rms_default, spacing_default): (Option<f64>, Option<f64>),
+) -> Result<Vec<Value>, CliError> {
+    let name = row.required_text("geometry")?;
+    let a = row.number("hamaker_j")?;
+    let h = row.number("separation_m")?;
+    let r1 = row.optional_number("r1_m")?;
+    let r2 = row.optional_number("r2_m")?;
+    let need = |v: Option<f64>, n: &str| v.ok_or_else(|| row.context(CliError::input(format!("{n} is required for geometry {name}"))));
+    let geometry = match name {
+        "plate-plate" => VdwGeometry::PlatePlate,
+        "sphere-plane" => VdwGeometry::SpherePlane {
+            radius_m: need(r1, "r1_m")?,
+        },
+        "sphere-sphere" => VdwGeometry::SphereSphere {
+            r1_m: need(r1, "r1_m")?,
+            r2_m: need(r2, "r2_m")?,
+        },
+        "crossed-cylinders" => VdwGeometry::CrossedCylinders {
+            r1_m: need(r1, "r1_m")?,
+            r2_m: need(r2, "r2_m")?,
+        },
+        "parallel-cylinders" => VdwGeometry::ParallelCylinders {
+            r1_m: need(r1, "r1_m")?,
+            r2_m: need(r2, "r2_m")?,
+        },
+        other => {
+            return Err(row.context(CliError::input(format!(
+                "geometry = '{other}' is not valid: must be plate-plate, sphere-plane, \
+                 sphere-sphere, crossed-cylinders or parallel-cylinders"
+            ))));
+        }
+    };
+    let rms = row.optional_number("roughness_rms_m")?.or(rms_default);
+    let spacing = row.optional_number("asperity_spacing_m")?.or(spacing_default);
+    let ctx = |e: cohesion_forces::ForceError| row.context(e);
+    let interaction = match (rms, spacing) {
+        (None, None) => evaluate_vdw(geometry, form, a, h).map_err(ctx)?,
+        (Some(rms), Some(spacing)) => match geometry {
+            VdwGeometry::SpherePlane { radius_m } => {
+                let roughness = Roughness::new(rms, spacing).map_err(ctx)?;
+                rabinovich_rough_sphere_plane(a, radius_m, roughness, h).map_err(ctx)?
+            }
+            other => {
+                return Err(row.context(CliError::input(format!(
+                    "roughness_rms_m: the Rabinovich roughness model applies to sphere-plane, not {}",
+                    other.name()
+                ))));
+            }
+        },
+        (Some(_), None) => {
+            return Err(row.context(CliError::input(
+                "asperity_spacing_m is required with roughness_rms_m",
+            )));
+        }
+        (None, Some(_)) => {
+            return Err(row.context(CliError::input(
+                "roughness_rms_m is required with asperity_spacing_m",
+            )));
+        }
+    };
+    Ok(vec![
+        Value::Str(name.into()),
+        opt_num(r1),
+        opt_num(r2),
+        num(a),
+        num(h),
+        num(interaction.force_n),
+        num(interaction.energy_j),
+    ])
+}
+
+fn viscous_row(row: &Row<'_>) -> Result<Vec<Value>, CliError> {
+    let (geometry, name, r2) = sphere_geometry(row)?;
+    let eta = row.number("viscosity_pa_s")?;
+    let v = row.number("speed_m_s")?;
+    let h = row.number("separation_m")?;
+    let f = cohesion_forces::viscous::viscous_force_n(geometry, eta, v, h)
+        .map_err(|e| row.context(e))?;
+    Ok(vec![
+        Value::Str(name.into()),
+        num(row.number("r1_m")?),
+        opt_num(r2),
+        num(eta),
+        num(v),
+        num(h),
+        num(f),
+    ])
+}

@@ -1,0 +1,82 @@
+//! Choosing a capillary model by name.
+
+use super::energy_route::EnergyRoute;
+use super::pressure_difference::{Boundary, PressureDifference};
+use super::{Bridge, CapillaryForce, CapillaryModel};
+use crate::error::{ForceError, Result};
+
+/// The closed-form fixed-bridge models selectable by name (`--model` on the command line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CapillaryModelKind {
+    /// Energy route, constant volume (seed Eq. 4-1…4-21): `rabinovich`.
+    Rabinovich,
+    /// Pressure-difference formula, constant volume (seed Eq. 3-7…3-15).
+    LaplaceConstantVolume,
+    /// Pressure-difference formula, constant meniscus radius set by the volume at contact
+    /// (seed Eq. 3-16…3-21).
+    LaplaceConstantRadius,
+}
+
+impl CapillaryModelKind {
+    /// Every selectable model, in the order they are listed to users.
+    pub const ALL: [Self; 3] = [
+        Self::Rabinovich,
+        Self::LaplaceConstantVolume,
+        Self::LaplaceConstantRadius,
+    ];
+
+    /// The model's command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Rabinovich => "rabinovich",
+            Self::LaplaceConstantVolume => "laplace-constant-volume",
+            Self::LaplaceConstantRadius => "laplace-constant-radius",
+        }
+    }
+
+    /// Looks a model up by its command-line name.
+    pub fn from_name(name: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| ForceError::OutsideDomain {
+                model: "capillary model",
+                reason: format!(
+                    "unknown model '{name}'; expected one of: {}",
+                    Self::ALL.map(Self::name).join(", ")
+                ),
+            })
+    }
+}
+
+impl CapillaryModel for CapillaryModelKind {
+    fn name(&self) -> &'static str {
+        CapillaryModelKind::name(*self)
+    }
+
+    fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        match self {
+            Self::Rabinovich => EnergyRoute.rupture_distance_m(bridge),
+            Self::LaplaceConstantVolume => {
+                PressureDifference::new(Boundary::ConstantVolume)?.rupture_distance_m(bridge)
+            }
+            Self::LaplaceConstantRadius => {
+                PressureDifference::new(Boundary::ConstantRadiusFromContactVolume)?
+                    .rupture_distance_m(bridge)
+            }
+        }
+    }
+
+    fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        match self {
+            Self::Rabinovich => EnergyRoute.force(bridge, separation_m),
+            Self::LaplaceConstantVolume => {
+                PressureDifference::new(Boundary::ConstantVolume)?.force(bridge, separation_m)
+            }
+            Self::LaplaceConstantRadius => {
+                PressureDifference::new(Boundary::ConstantRadiusFromContactVolume)?
+                    .force(bridge, separation_m)
+            }
+        }
+    }
+}
