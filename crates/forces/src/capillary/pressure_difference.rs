@@ -59,6 +59,31 @@ pub fn sphere_plate_pressure_force_n(
     check::finite_result("pressure difference", gamma * r * (pressure - tension))
 }
 
+/// Contact-line radius over R of a constant-volume sphere–plate bridge (small-x̄ closed form).
+///
+/// # Formula
+/// From V ≈ πR³(x̄²H̄ + x̄⁴/4) [3-12…3-15]: x̄⁴ + 4H̄x̄² − 4v = 0 with v = V/(πR³), so
+/// x̄² = 2(−H̄ + √(H̄² + v)) = 2v/(H̄ + √(H̄² + v)), the second form free of cancellation when
+/// v ≪ H̄² and exact (x̄ = (4v)^{1/4}) at H̄ = 0. Valid for x̄ ≪ 1.
+///
+/// # References
+/// Seed Eq. 3-12…3-15.
+///
+/// ```
+/// # use cohesion_forces::capillary::pressure_difference::constant_volume_contact_radius_ratio;
+/// assert_eq!(constant_volume_contact_radius_ratio(0.25, 0.0).unwrap(), 1.0);
+/// let x = constant_volume_contact_radius_ratio(1e-30, 1.0).unwrap();
+/// assert!((x * x / 1e-30 - 1.0).abs() < 1e-15);
+/// ```
+pub fn constant_volume_contact_radius_ratio(reduced_volume: f64, separation_ratio: f64) -> Result<f64> {
+    let v = check::non_negative("reduced_volume", reduced_volume)?;
+    let h = check::non_negative("separation_ratio", separation_ratio)?;
+    if v == 0.0 {
+        return Ok(0.0);
+    }
+    Ok((2.0 * v / (h + h.hypot(v.sqrt()))).sqrt())
+}
+
 /// How the meniscus responds when the gap changes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Boundary {
@@ -192,13 +217,7 @@ impl CapillaryModel for PressureDifference {
                 if h > self.rupture_distance_m(bridge)? {
                     return Ok(CapillaryForce::RUPTURED);
                 }
-                let v = red.reduced_volume;
-                let x2 = if v == 0.0 {
-                    0.0
-                } else {
-                    2.0 * v / (hbar + hbar.hypot(v.sqrt()))
-                };
-                x2.sqrt()
+                constant_volume_contact_radius_ratio(red.reduced_volume, hbar)?
             }
             _ => {
                 let ratio = self.meniscus_ratio(bridge, &red)?;
