@@ -1,1 +1,147 @@
-fn main() {}
+//! Time per evaluation of every force law (single thread).
+//!
+//! `cargo bench --bench forces`; target: each closed-form law ≤ 30 ns per evaluation.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use cohesion::forces::capillary::energy_route::{
+    EnergyRoute, sphere_plane_energy_route, sphere_sphere_energy_route,
+};
+use cohesion::forces::capillary::kelvin_meniscus::kelvin_meniscus_force_n;
+use cohesion::forces::capillary::model::CapillaryModelKind;
+use cohesion::forces::capillary::work::work_of_separation;
+use cohesion::forces::vdw::cylinders::{crossed_cylinders, parallel_cylinders};
+use cohesion::forces::vdw::hamaker::{Dielectric, hamaker_tabor_winterton_j};
+use cohesion::forces::vdw::plates::plate_plate;
+use cohesion::forces::vdw::roughness::{Roughness, rabinovich_rough_sphere_plane};
+use cohesion::forces::vdw::sphere_plane::{sphere_plane_derjaguin, sphere_plane_full};
+use cohesion::forces::vdw::sphere_sphere::{sphere_sphere_derjaguin, sphere_sphere_full};
+use cohesion::forces::viscous::viscous_force_n;
+use cohesion::forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+/// Separations cycled through so that branches (series/closed form, rupture) are all taken.
+/// (Eight entries: the index wraps with a mask, not a division.)
+const GAPS: [f64; 8] = [0.0, 1e-10, 1e-9, 3e-9, 1e-8, 5e-8, 2e-7, 1e-6];
+
+fn vdw(c: &mut Criterion) {
+    let mut g = c.benchmark_group("vdw");
+    let mut i = 0usize;
+    let mut next = || {
+        i = (i + 1) & (GAPS.len() - 1);
+        GAPS[i].max(1e-10) * 10.0
+    };
+    g.bench_function("plate_plate", |b| {
+        b.iter(|| plate_plate(black_box(1e-19), next()))
+    });
+    g.bench_function("sphere_plane_derjaguin", |b| {
+        b.iter(|| sphere_plane_derjaguin(black_box(1e-19), black_box(5e-6), next()))
+    });
+    g.bench_function("sphere_plane_full", |b| {
+        b.iter(|| sphere_plane_full(black_box(1e-19), black_box(5e-6), next()))
+    });
+    g.bench_function("sphere_sphere_derjaguin", |b| {
+        b.iter(|| {
+            sphere_sphere_derjaguin(black_box(1e-19), black_box(5e-6), black_box(2e-6), next())
+        })
+    });
+    g.bench_function("sphere_sphere_full", |b| {
+        b.iter(|| sphere_sphere_full(black_box(1e-19), black_box(5e-6), black_box(2e-6), next()))
+    });
+    g.bench_function("sphere_sphere_full_far_field", |b| {
+        b.iter(|| {
+            sphere_sphere_full(
+                black_box(1e-19),
+                black_box(5e-6),
+                black_box(2e-6),
+                black_box(1e-4),
+            )
+        })
+    });
+    g.bench_function("crossed_cylinders", |b| {
+        b.iter(|| crossed_cylinders(black_box(1e-19), black_box(5e-6), black_box(2e-6), next()))
+    });
+    g.bench_function("parallel_cylinders", |b| {
+        b.iter(|| parallel_cylinders(black_box(1e-19), black_box(5e-6), black_box(2e-6), next()))
+    });
+    let rough = Roughness::new(0.5e-9, 100e-9).unwrap();
+    g.bench_function("rabinovich_rough", |b| {
+        b.iter(|| {
+            rabinovich_rough_sphere_plane(black_box(6.5e-20), black_box(25e-6), rough, next())
+        })
+    });
+    g.bench_function("tabor_winterton", |b| {
+        b.iter(|| {
+            hamaker_tabor_winterton_j(
+                black_box(Dielectric::FUSED_QUARTZ),
+                black_box(Dielectric::WATER),
+                black_box(Dielectric::FUSED_QUARTZ),
+                293.0,
+                3.2e15,
+            )
+        })
+    });
+    g.finish();
+}
+
+fn capillary(c: &mut Criterion) {
+    let mut g = c.benchmark_group("capillary");
+    let theta = ContactAngle::from_degrees(20.0).unwrap();
+    let mut i = 0usize;
+    let mut next = || {
+        i = (i + 1) & (GAPS.len() - 1);
+        GAPS[i] * 0.1
+    };
+    g.bench_function("energy_route_sphere_plane", |b| {
+        b.iter(|| {
+            sphere_plane_energy_route(black_box(25e-6), black_box(1e-18), theta, 0.03, next())
+        })
+    });
+    g.bench_function("energy_route_sphere_sphere", |b| {
+        b.iter(|| {
+            sphere_sphere_energy_route(
+                black_box(25e-6),
+                black_box(10e-6),
+                black_box(1e-18),
+                theta,
+                0.03,
+                next(),
+            )
+        })
+    });
+    let sp = Geometry::sphere_plane(25e-6).unwrap();
+    g.bench_function("kelvin_meniscus", |b| {
+        b.iter(|| kelvin_meniscus_force_n(black_box(sp), 0.0728, theta, black_box(1e-9), next()))
+    });
+    let bridge = Bridge::new(
+        Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
+        1e-18,
+        theta,
+        0.03,
+    )
+    .unwrap();
+    for m in CapillaryModelKind::ALL {
+        g.bench_function(format!("model_{}", m.name()), |b| {
+            b.iter(|| m.force(black_box(&bridge), next()))
+        });
+    }
+    g.bench_function("work_of_separation_rabinovich", |b| {
+        b.iter(|| work_of_separation(&EnergyRoute, black_box(&bridge)))
+    });
+    let pair = Geometry::sphere_sphere(25e-6, 25e-6).unwrap();
+    g.bench_function("viscous", |b| {
+        b.iter(|| {
+            viscous_force_n(
+                black_box(pair),
+                black_box(5e-3),
+                black_box(50e-6),
+                next().max(1e-10),
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, vdw, capillary);
+criterion_main!(benches);

@@ -3,17 +3,22 @@
 //! tolerance stated per case. Regenerate the data with
 //! `python3 tools/oracles/forces_hard_cases.py > tests/data/forces_hard_cases.csv`.
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
 use cohesion::forces::capillary::droplet::{contact_angle_from_jump_in, sessile_cap_volume_m3};
 use cohesion::forces::capillary::energy_route::{
     sphere_plane_energy_route, sphere_sphere_energy_route,
 };
+use cohesion::forces::capillary::kelvin::{Condensate, kelvin_radius_m};
 use cohesion::forces::capillary::kelvin_meniscus::kelvin_meniscus_force_n;
 use cohesion::forces::capillary::pressure_difference::{
     Boundary, PressureDifference, constant_volume_contact_radius_ratio,
     sphere_plate_pressure_force_n,
 };
+use cohesion::forces::vdw::hamaker::{Dielectric, hamaker_tabor_winterton_j};
+use cohesion::forces::vdw::roughness::{Roughness, roughness_factor};
 use cohesion::forces::vdw::sphere_plane::sphere_plane_full;
-use cohesion::forces::vdw::sphere_sphere::sphere_sphere_full;
+use cohesion::forces::vdw::sphere_sphere::{sphere_sphere_derjaguin, sphere_sphere_full};
 use cohesion::forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 
 const DATA: &str = include_str!("data/forces_hard_cases.csv");
@@ -24,9 +29,11 @@ fn angle(deg: f64) -> ContactAngle {
 
 fn evaluate(law: &str, a: &[f64]) -> f64 {
     match law {
-        "energy_route_sp" => sphere_plane_energy_route(a[0], a[1], angle(a[2]), a[3], a[4])
-            .unwrap()
-            .0,
+        "energy_route_sp" => {
+            sphere_plane_energy_route(a[0], a[1], angle(a[2]), a[3], a[4])
+                .unwrap()
+                .0
+        }
         "energy_route_ss" => {
             sphere_sphere_energy_route(a[0], a[1], a[2], angle(a[3]), a[4], a[5])
                 .unwrap()
@@ -48,19 +55,42 @@ fn evaluate(law: &str, a: &[f64]) -> f64 {
         "jump_in_deg" => contact_angle_from_jump_in(a[0], a[1]).unwrap().degrees(),
         "laplace_cv_sp" => {
             let (r, v, t, g, h) = (a[0], a[1], angle(a[2]), a[3], a[4]);
-            let x = constant_volume_contact_radius_ratio(v / (std::f64::consts::PI * r.powi(3)), h / r)
-                .unwrap();
+            let x =
+                constant_volume_contact_radius_ratio(v / (std::f64::consts::PI * r.powi(3)), h / r)
+                    .unwrap();
             sphere_plate_pressure_force_n(r, g, t, t.cos(), x, h / r).unwrap()
         }
         "laplace_cr_sp" => {
-            let bridge =
-                Bridge::new(Geometry::sphere_plane(a[0]).unwrap(), a[1], angle(a[2]), a[3])
-                    .unwrap();
+            let bridge = Bridge::new(
+                Geometry::sphere_plane(a[0]).unwrap(),
+                a[1],
+                angle(a[2]),
+                a[3],
+            )
+            .unwrap();
             PressureDifference::new(Boundary::ConstantRadiusFromContactVolume)
                 .unwrap()
                 .force(&bridge, a[4])
                 .unwrap()
                 .force_n
+        }
+        "vdw_ratio_equal" => {
+            sphere_sphere_full(a[0], a[1], a[1], a[2]).unwrap().force_n
+                / sphere_sphere_derjaguin(a[0], a[1], a[1], a[2])
+                    .unwrap()
+                    .force_n
+        }
+        "tabor_winterton" => hamaker_tabor_winterton_j(
+            Dielectric::new(a[0], a[1]).unwrap(),
+            Dielectric::new(a[2], a[3]).unwrap(),
+            Dielectric::new(a[4], a[5]).unwrap(),
+            a[6],
+            a[7],
+        )
+        .unwrap(),
+        "roughness_k" => roughness_factor(a[0], Roughness::new(a[1], a[2]).unwrap(), a[3]).unwrap(),
+        "kelvin_radius" => {
+            kelvin_radius_m(Condensate::new(a[0], a[1]).unwrap(), a[2], a[3]).unwrap()
         }
         other => panic!("unknown law {other} in the hard-case data"),
     }
@@ -93,8 +123,12 @@ fn every_hard_case_matches_its_high_precision_value() {
         }
         checked += 1;
     }
-    assert!(checked >= 40, "only {checked} hard cases read");
-    assert!(failures.is_empty(), "hard cases failed:\n{}", failures.join("\n"));
+    assert!(checked >= 55, "only {checked} hard cases read");
+    assert!(
+        failures.is_empty(),
+        "hard cases failed:\n{}",
+        failures.join("\n")
+    );
 }
 
 #[test]
@@ -118,8 +152,13 @@ fn textbook_forms_really_fail_on_these_cases() {
 #[test]
 fn beyond_rupture_is_exactly_zero_and_large_bridges_are_refused() {
     use cohesion::forces::capillary::energy_route::EnergyRoute;
-    let b = Bridge::new(Geometry::sphere_sphere(25e-6, 25e-6).unwrap(), 1e-18, angle(20.0), 0.03)
-        .unwrap();
+    let b = Bridge::new(
+        Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
+        1e-18,
+        angle(20.0),
+        0.03,
+    )
+    .unwrap();
     let rupture = EnergyRoute.rupture_distance_m(&b).unwrap();
     let at = EnergyRoute.force(&b, rupture).unwrap();
     assert!(at.force_n > 0.0 && !at.ruptured);
@@ -128,7 +167,13 @@ fn beyond_rupture_is_exactly_zero_and_large_bridges_are_refused() {
     let far = EnergyRoute.force(&b, 1e300).unwrap();
     assert_eq!(far.force_n, 0.0);
     // A bridge far wider than the sphere: alpha is not small; the model refuses, never guesses.
-    let huge = Bridge::new(Geometry::sphere_plane(1e-6).unwrap(), 1e-16, angle(0.0), 0.03).unwrap();
+    let huge = Bridge::new(
+        Geometry::sphere_plane(1e-6).unwrap(),
+        1e-16,
+        angle(0.0),
+        0.03,
+    )
+    .unwrap();
     assert!(EnergyRoute.force(&huge, 0.0).is_err());
     let huge_pd = PressureDifference::new(Boundary::ConstantVolume).unwrap();
     assert!(huge_pd.force(&huge, 0.0).is_err());

@@ -144,11 +144,19 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 ("r1_m", a.r1_m.map(|v| v.to_string())),
                 ("r2_m", a.r2_m.map(|v| v.to_string())),
                 ("volume_m3", a.volume_m3.map(|v| v.to_string())),
-                ("contact_angle_deg", a.contact_angle_deg.map(|v| v.to_string())),
-                ("surface_tension_n_m", a.surface_tension_n_m.map(|v| v.to_string())),
+                (
+                    "contact_angle_deg",
+                    a.contact_angle_deg.map(|v| v.to_string()),
+                ),
+                (
+                    "surface_tension_n_m",
+                    a.surface_tension_n_m.map(|v| v.to_string()),
+                ),
                 ("separation_m", a.separation_m.map(|v| v.to_string())),
             ];
-            drive(&a.common, &flags, &CAPILLARY_OUT, |row| capillary_row(row, model))
+            drive(&a.common, &flags, &CAPILLARY_OUT, |row| {
+                capillary_row(row, model)
+            })
         }
         ForceCommand::Vdw(a) => {
             let form = match a.form {
@@ -163,7 +171,9 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 ("separation_m", a.separation_m.map(|v| v.to_string())),
             ];
             let defaults = (a.roughness_rms_m, a.asperity_spacing_m);
-            drive(&a.common, &flags, &VDW_OUT, |row| vdw_row(row, form, defaults))
+            drive(&a.common, &flags, &VDW_OUT, |row| {
+                vdw_row(row, form, defaults)
+            })
         }
         ForceCommand::Viscous(a) => {
             let flags = [
@@ -219,13 +229,13 @@ fn drive(
     eval: impl Fn(&Row<'_>) -> Result<Vec<Value>, CliError>,
 ) -> Result<(), CliError> {
     let input_columns: Vec<&str> = flags.iter().map(|(n, _)| *n).collect();
-    if common.input.is_some() {
-        if let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some()) {
-            return Err(CliError::input(format!(
-                "--{} cannot be combined with --input (give it as a column instead)",
-                name.replace('_', "-")
-            )));
-        }
+    if common.input.is_some()
+        && let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some())
+    {
+        return Err(CliError::input(format!(
+            "--{} cannot be combined with --input (give it as a column instead)",
+            name.replace('_', "-")
+        )));
     }
     let mut sink = Sink::open(common.output.as_deref())?;
     {
@@ -291,7 +301,9 @@ impl CapillaryChoice {
             "auto" => Ok(Self::Named(CapillaryModelKind::Rabinovich)),
             "willett" | "toroidal" | "young-laplace" => Err(CliError::input(format!(
                 "--model {name} is not implemented yet; available: auto, {}",
-                CapillaryModelKind::ALL.map(CapillaryModelKind::name).join(", ")
+                CapillaryModelKind::ALL
+                    .map(CapillaryModelKind::name)
+                    .join(", ")
             ))),
             other => CapillaryModelKind::from_name(other)
                 .map(Self::Named)
@@ -366,7 +378,13 @@ fn vdw_row(
     let h = row.number("separation_m")?;
     let r1 = row.optional_number("r1_m")?;
     let r2 = row.optional_number("r2_m")?;
-    let need = |v: Option<f64>, n: &str| v.ok_or_else(|| row.context(CliError::input(format!("{n} is required for geometry {name}"))));
+    let need = |v: Option<f64>, n: &str| {
+        v.ok_or_else(|| {
+            row.context(CliError::input(format!(
+                "{n} is required for geometry {name}"
+            )))
+        })
+    };
     let geometry = match name {
         "plate-plate" => VdwGeometry::PlatePlate,
         "sphere-plane" => VdwGeometry::SpherePlane {
@@ -392,7 +410,9 @@ fn vdw_row(
         }
     };
     let rms = row.optional_number("roughness_rms_m")?.or(rms_default);
-    let spacing = row.optional_number("asperity_spacing_m")?.or(spacing_default);
+    let spacing = row
+        .optional_number("asperity_spacing_m")?
+        .or(spacing_default);
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
     let interaction = match (rms, spacing) {
         (None, None) => evaluate_vdw(geometry, form, a, h).map_err(ctx)?,

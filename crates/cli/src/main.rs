@@ -52,13 +52,15 @@ fn main() {
                 | ErrorKind::DisplayVersion
                 | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     let _ = e.print();
-                    std::process::exit(if e.kind() == ErrorKind::DisplayVersion
-                        || e.kind() == ErrorKind::DisplayHelp
-                    {
-                        0
-                    } else {
-                        2
-                    });
+                    std::process::exit(
+                        if e.kind() == ErrorKind::DisplayVersion
+                            || e.kind() == ErrorKind::DisplayHelp
+                        {
+                            0
+                        } else {
+                            2
+                        },
+                    );
                 }
                 _ => {
                     let text = e.render().to_string();

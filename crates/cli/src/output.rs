@@ -46,9 +46,9 @@ impl Sink {
                 target: None,
             }),
             Some(p) => {
-                let name = p
-                    .file_name()
-                    .ok_or_else(|| CliError::input(format!("--output {}: not a file name", p.display())))?;
+                let name = p.file_name().ok_or_else(|| {
+                    CliError::input(format!("--output {}: not a file name", p.display()))
+                })?;
                 let mut tmp_name = std::ffi::OsString::from(".");
                 tmp_name.push(name);
                 tmp_name.push(format!(".tmp-{}", std::process::id()));

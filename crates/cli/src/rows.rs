@@ -56,7 +56,8 @@ impl<'a> Row<'a> {
 
     /// A required number.
     pub fn number(&self, name: &str) -> Result<f64, CliError> {
-        self.optional_number(name)?.ok_or_else(|| self.missing(name))
+        self.optional_number(name)?
+            .ok_or_else(|| self.missing(name))
     }
 
     /// An optional number: None when absent or empty, an error when not a number.

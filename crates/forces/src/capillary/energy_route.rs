@@ -18,7 +18,13 @@ fn immersion_height_m(separation_m: f64, c: f64) -> f64 {
     if c == 0.0 {
         return 0.0;
     }
-    c / (separation_m + separation_m.hypot(c.sqrt()))
+    // H² may underflow harmlessly; only its overflow needs the (slower) hypot.
+    let root = if separation_m < 1e150 && c < 1e300 {
+        (separation_m * separation_m + c).sqrt()
+    } else {
+        separation_m.hypot(c.sqrt())
+    };
+    c / (separation_m + root)
 }
 
 /// Sphere–plane bridge of fixed volume, energy route.
@@ -98,40 +104,41 @@ pub fn sphere_sphere_energy_route(
 }
 
 /// The force of either geometry, ignoring rupture. Returns (force, α on the smaller sphere).
+///
+/// Both geometries share one form. With the reduced radius R_red = R (plane) or R*/2 (spheres),
+/// c = V/(πR_red) and q = H + √(H² + c): the immersion height is c/q (sphere–plane) or c/(2q)
+/// (spheres), the Laplace share 1/(1 + H/d) (resp. 1/(1 + H/(2d))) is c/(c + Hq) in both, so
+/// the first term is 4γV cosθ/(c + Hq), and the contact radius is √((2V/π)/q) in both.
+/// Four divisions and two square roots, no cancellation, exact at H = 0.
 fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
     let theta = bridge.contact_angle();
     let gamma = bridge.surface_tension_n_m();
     let v = bridge.volume_m3();
     let g = bridge.geometry();
-    let (laplace_n, contact_radius_m) = match g {
-        Geometry::SpherePlane { radius_m } => {
-            let d = immersion_height_m(h, v / (PI * radius_m));
-            let share = if d == 0.0 && h == 0.0 {
-                1.0
-            } else {
-                d / (d + h)
-            };
-            (
-                4.0 * PI * gamma * radius_m * theta.cos() * share,
-                (2.0 * d * radius_m).sqrt(),
-            )
-        }
-        Geometry::SphereSphere { .. } => {
-            let r_star = g.harmonic_radius_m();
-            let d = immersion_height_m(h, 2.0 * v / (PI * r_star)) * 0.5;
-            let share = if d == 0.0 && h == 0.0 {
-                1.0
-            } else {
-                2.0 * d / (2.0 * d + h)
-            };
-            (
-                2.0 * PI * r_star * gamma * theta.cos() * share,
-                (2.0 * d * r_star).sqrt(),
-            )
-        }
-    };
     let r1 = g.smaller_radius_m();
-    let alpha = contact_radius_m / r1;
+    if v == 0.0 {
+        // The vanishing bridge: its Derjaguin limit at contact, nothing at any gap.
+        let f = if h == 0.0 {
+            bridge.derjaguin_contact_force_n()
+        } else {
+            0.0
+        };
+        return Ok((crate::error::check::finite_result("rabinovich", f)?, 0.0));
+    }
+    let inverse_reduced_radius = match g {
+        Geometry::SpherePlane { radius_m } => 1.0 / radius_m,
+        Geometry::SphereSphere { r1_m, r2_m } => 1.0 / r1_m + 1.0 / r2_m,
+    };
+    let c = v / PI * inverse_reduced_radius;
+    // H² may underflow harmlessly; only its overflow needs the (slower) hypot.
+    let root = if h < 1e150 && c < 1e300 {
+        (h * h + c).sqrt()
+    } else {
+        h.hypot(c.sqrt())
+    };
+    let q = h + root;
+    let laplace_n = 4.0 * gamma * v * theta.cos() / (c + h * q);
+    let alpha = ((2.0 * v / PI) / (q * r1 * r1)).sqrt();
     if !(alpha < FRAC_PI_2) {
         return Err(ForceError::OutsideDomain {
             model: "rabinovich",
@@ -141,7 +148,9 @@ fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
             ),
         });
     }
-    let contact_line_n = 2.0 * PI * gamma * r1 * alpha.sin() * theta.sin_plus(alpha);
+    let (sin_a, cos_a) = alpha.sin_cos();
+    let sin_theta_plus_alpha = theta.sin() * cos_a + theta.cos() * sin_a;
+    let contact_line_n = 2.0 * PI * gamma * r1 * sin_a * sin_theta_plus_alpha;
     let force = laplace_n + contact_line_n;
     Ok((
         crate::error::check::finite_result("rabinovich", force)?,
@@ -164,7 +173,11 @@ impl CapillaryModel for EnergyRoute {
 
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
         let h = check_separation(separation_m)?;
-        if h > self.rupture_distance_m(bridge)? {
+        // H > (1 + θ/2)V^{1/3}, compared as cubes (no cube root on the hot path); the margin
+        // of 8ε keeps H = rupture_distance_m() itself on the bridge side despite rounding.
+        let k = 1.0 + 0.5 * bridge.contact_angle().radians();
+        let limit = k * k * k * bridge.volume_m3() * (1.0 + 8.0 * f64::EPSILON);
+        if h > 0.0 && (bridge.volume_m3() == 0.0 || h * h * h > limit) {
             return Ok(CapillaryForce::RUPTURED);
         }
         let (force_n, alpha) = evaluate(bridge, h)?;

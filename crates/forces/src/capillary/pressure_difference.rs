@@ -75,7 +75,10 @@ pub fn sphere_plate_pressure_force_n(
 /// let x = constant_volume_contact_radius_ratio(1e-30, 1.0).unwrap();
 /// assert!((x * x / 1e-30 - 1.0).abs() < 1e-15);
 /// ```
-pub fn constant_volume_contact_radius_ratio(reduced_volume: f64, separation_ratio: f64) -> Result<f64> {
+pub fn constant_volume_contact_radius_ratio(
+    reduced_volume: f64,
+    separation_ratio: f64,
+) -> Result<f64> {
     let v = check::non_negative("reduced_volume", reduced_volume)?;
     let h = check::non_negative("separation_ratio", separation_ratio)?;
     if v == 0.0 {
@@ -202,7 +205,7 @@ impl CapillaryModel for PressureDifference {
                 let red = Self::reduce(bridge)?;
                 let ratio = self.meniscus_ratio(bridge, &red)?;
                 let h = ratio * (red.plate_cos + bridge.contact_angle().cos());
-                Ok((h * red.radius_m * red.gap_factor).max(0.0))
+                check::finite_result("laplace", (h * red.radius_m * red.gap_factor).max(0.0))
             }
         }
     }

@@ -1,0 +1,279 @@
+//! `cohesion force ...` end to end: formats, batches, exit codes, atomic output.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn cohesion(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    if let Some(input) = stdin {
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(input.as_bytes())
+            .unwrap();
+    } else {
+        drop(child.stdin.take());
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+const POINT: &[&str] = &[
+    "force",
+    "capillary",
+    "--geometry",
+    "sphere-sphere",
+    "--r1-m",
+    "25e-6",
+    "--r2-m",
+    "25e-6",
+    "--volume-m3",
+    "1e-18",
+    "--contact-angle-deg",
+    "10",
+    "--surface-tension-n-m",
+    "0.03",
+    "--separation-m",
+    "0",
+];
+
+#[test]
+fn single_capillary_point_as_json_has_the_contract_fields() {
+    let mut args = POINT.to_vec();
+    args.extend(["--format", "json"]);
+    let o = cohesion(&args, None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for key in [
+        "geometry",
+        "r1_m",
+        "r2_m",
+        "volume_m3",
+        "contact_angle_deg",
+        "surface_tension_n_m",
+        "separation_m",
+        "force_n",
+        "half_filling_angle_rad",
+        "rupture_distance_m",
+        "model",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    let f = v["force_n"].as_f64().unwrap();
+    let derjaguin = 2.0 * std::f64::consts::PI * 25e-6 * 0.03 * 10f64.to_radians().cos();
+    assert!(f > derjaguin && f < 1.1 * derjaguin, "{f}");
+    assert_eq!(v["model"], "rabinovich");
+}
+
+#[test]
+fn batch_csv_keeps_row_order_and_gives_zero_beyond_rupture() {
+    let input = "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m\n\
+                 sphere-sphere,25e-6,25e-6,1e-18,10,0.03,0\n\
+                 sphere-plane,25e-6,,1e-18,10,0.03,1e-7\n\
+                 sphere-sphere,25e-6,5e-6,1e-18,10,0.03,1e-3\n";
+    let o = cohesion(
+        &["force", "capillary", "--input", "-", "--format", "csv"],
+        Some(input),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(
+        lines[0],
+        "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m,force_n,half_filling_angle_rad,rupture_distance_m,model"
+    );
+    assert_eq!(lines.len(), 4);
+    assert!(lines[1].starts_with("sphere-sphere,"));
+    assert!(lines[2].starts_with("sphere-plane,"));
+    let last: Vec<&str> = lines[3].split(',').collect();
+    assert_eq!(last[7].parse::<f64>().unwrap(), 0.0, "beyond rupture");
+}
+
+#[test]
+fn bad_row_exits_2_naming_line_and_parameter() {
+    let input = "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m\n\
+                 sphere-sphere,25e-6,25e-6,1e-18,10,0.03,0\n\
+                 sphere-sphere,25e-6,25e-6,1e-18,195,0.03,0\n";
+    let o = cohesion(
+        &["force", "capillary", "--input", "-", "--format", "csv"],
+        Some(input),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert!(
+        e.contains("line 3") && e.contains("contact_angle_deg") && e.contains("[0, 180]"),
+        "{e}"
+    );
+
+    let o = cohesion(
+        &["force", "capillary", "--input", "-"],
+        Some("geometry,r1_m\nsphere-plane,1e-6\n"),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("missing column"), "{}", stderr(&o));
+
+    let o = cohesion(
+        &[
+            "force",
+            "vdw",
+            "--geometry",
+            "sphere-plane",
+            "--r1-m",
+            "1e-6",
+            "--hamaker-j",
+            "1e-19",
+            "--separation-m",
+            "nan",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("separation_m"), "{}", stderr(&o));
+
+    let o = cohesion(&["force", "capillary", "--nonsense"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o).lines().count(), 1);
+}
+
+#[test]
+fn missing_input_file_is_an_io_failure() {
+    let o = cohesion(
+        &["force", "capillary", "--input", "/nonexistent/points.csv"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+}
+
+#[test]
+fn output_file_is_written_atomically() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("out.csv");
+    std::fs::write(&path, "old contents\n").unwrap();
+    // A failing run leaves the old file untouched and no temporary behind.
+    let bad = "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m\n\
+               sphere-sphere,25e-6,25e-6,1e-18,10,0.03,0\n\
+               sphere-sphere,-1,25e-6,1e-18,10,0.03,0\n";
+    let p = path.to_str().unwrap();
+    let o = cohesion(
+        &[
+            "force",
+            "capillary",
+            "--input",
+            "-",
+            "--format",
+            "csv",
+            "--output",
+            p,
+        ],
+        Some(bad),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "old contents\n");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    // A good run replaces it.
+    let mut args = POINT.to_vec();
+    args.extend(["--format", "csv", "--output", p]);
+    let o = cohesion(&args, None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read_to_string(&path)
+            .unwrap()
+            .starts_with("geometry,")
+    );
+    assert!(stdout(&o).is_empty());
+}
+
+#[test]
+fn vdw_and_viscous_points() {
+    let o = cohesion(
+        &[
+            "force",
+            "vdw",
+            "--geometry",
+            "sphere-sphere",
+            "--r1-m",
+            "5e-6",
+            "--r2-m",
+            "5e-6",
+            "--hamaker-j",
+            "1e-19",
+            "--separation-m",
+            "400e-9",
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let full: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let o = cohesion(
+        &[
+            "force",
+            "vdw",
+            "--geometry",
+            "sphere-sphere",
+            "--r1-m",
+            "5e-6",
+            "--r2-m",
+            "5e-6",
+            "--hamaker-j",
+            "1e-19",
+            "--separation-m",
+            "400e-9",
+            "--form",
+            "derjaguin",
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    let derj: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let ratio = full["force_n"].as_f64().unwrap() / derj["force_n"].as_f64().unwrap();
+    assert!((ratio - 0.854).abs() < 5e-4, "{ratio}");
+    assert!(full["energy_j"].as_f64().unwrap() < 0.0);
+
+    let input = "geometry,r1_m,r2_m,viscosity_pa_s,speed_m_s,separation_m\nsphere-plane,25e-6,,5e-3,50e-6,1e-9\nsphere-sphere,25e-6,25e-6,5e-3,-50e-6,1e-9\n";
+    let o = cohesion(
+        &["force", "viscous", "--input", "-", "--format", "json"],
+        Some(input),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    let sp = rows[0]["force_n"].as_f64().unwrap();
+    let ss = rows[1]["force_n"].as_f64().unwrap();
+    assert!(sp > 0.0 && ss < 0.0);
+    assert!((sp / -ss - 4.0).abs() < 1e-12, "R_eff^2 ratio");
+}
+
+#[test]
+fn unknown_and_unimplemented_models_are_input_errors() {
+    let mut args = POINT.to_vec();
+    args.extend(["--model", "bogus"]);
+    let o = cohesion(&args, None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("rabinovich"), "{}", stderr(&o));
+    let mut args = POINT.to_vec();
+    args.extend(["--model", "laplace-constant-volume", "--format", "csv"]);
+    let o = cohesion(&args, None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("laplace-constant-volume"));
+}
