@@ -55,13 +55,10 @@ pub fn sphere_plane_energy_route(
     surface_tension_n_m: f64,
     separation_m: f64,
 ) -> Result<(f64, f64)> {
-    let bridge = Bridge::new(
-        Geometry::sphere_plane(radius_m)?,
-        volume_m3,
-        contact_angle,
-        surface_tension_n_m,
-    )?;
-    evaluate(&bridge, check_separation(separation_m)?)
+    let geometry = Geometry::sphere_plane(radius_m)?;
+    let bridge = Bridge::new(geometry, volume_m3, contact_angle, surface_tension_n_m)?;
+    let h = check_separation(separation_m)?;
+    evaluate(&bridge, h)
 }
 
 /// Sphere–sphere bridge of fixed volume, energy route, unequal radii via the harmonic radius.
