@@ -240,7 +240,12 @@ fn drive(
     let mut sink = Sink::open(common.output.as_deref())?;
     {
         let single = common.input.is_none();
-        let mut out = RecordWriter::new(sink.writer(), common.format, columns.to_vec(), single)?;
+        let mut out = RecordWriter::new(
+            sink.writer(),
+            common.format,
+            columns.iter().copied(),
+            single,
+        )?;
         match &common.input {
             None => {
                 let header: Vec<String> = flags.iter().map(|(n, _)| (*n).to_owned()).collect();

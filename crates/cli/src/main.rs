@@ -6,7 +6,11 @@
 mod error;
 mod force;
 mod output;
+mod plot;
 mod rows;
+mod scene_file;
+mod strength;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -24,21 +28,20 @@ enum Command {
     /// Force between two particles: capillary bridge, van der Waals or viscous.
     #[command(subcommand)]
     Force(force::ForceCommand),
-    /// Unconfined yield strength of a scene (not implemented yet: see the PERC issue).
-    Strength {
-        /// Scene file (TOML); the embedded default scene when absent.
-        scene: Option<std::path::PathBuf>,
-    },
+    /// Unconfined yield strength f_c of a scene (default: 50 um glass beads, 1 wt% oil).
+    Strength(strength::StrengthArgs),
+    /// f_c over a cartesian grid of scene keys, in parallel.
+    Sweep(sweep::SweepArgs),
+    /// Join `sweep --shard` outputs back into grid order.
+    Merge(sweep::MergeArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Force(f) => force::run(f),
-        Command::Strength { .. } => Err(CliError::Failure(
-            "strength: the PERC strength model is not implemented yet; `cohesion force` works \
-             today (see README)"
-                .into(),
-        )),
+        Command::Strength(a) => strength::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Merge(a) => sweep::merge(a),
     }
 }
 

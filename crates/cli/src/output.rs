@@ -117,7 +117,7 @@ fn json(v: &Value) -> serde_json::Value {
 /// Streams records with fixed columns in one format.
 pub struct RecordWriter<'a> {
     format: Format,
-    columns: Vec<&'static str>,
+    columns: Vec<String>,
     rows: usize,
     single: bool,
     sink: &'a mut dyn Write,
@@ -128,12 +128,12 @@ impl<'a> RecordWriter<'a> {
     pub fn new(
         sink: &'a mut dyn Write,
         format: Format,
-        columns: Vec<&'static str>,
+        columns: impl IntoIterator<Item = impl Into<String>>,
         single: bool,
     ) -> Result<Self, CliError> {
         let mut w = Self {
             format,
-            columns,
+            columns: columns.into_iter().map(Into::into).collect(),
             rows: 0,
             single,
             sink,
@@ -204,7 +204,7 @@ impl<'a> RecordWriter<'a> {
             (Format::Json, single) => {
                 let mut map = serde_json::Map::new();
                 for (c, v) in self.columns.iter().zip(values) {
-                    map.insert((*c).to_owned(), json(v));
+                    map.insert(c.clone(), json(v));
                 }
                 let text = serde_json::Value::Object(map).to_string();
                 if single {

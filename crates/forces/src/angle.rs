@@ -15,6 +15,13 @@ pub struct ContactAngle {
 }
 
 impl ContactAngle {
+    /// θ = 0 (perfect wetting).
+    pub const ZERO: Self = Self {
+        radians: 0.0,
+        cos: 1.0,
+        sin: 0.0,
+    };
+
     /// From degrees, accurate near 0°, 90° and 180°.
     ///
     /// ```

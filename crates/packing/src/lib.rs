@@ -3,9 +3,11 @@
 //! Size distributions, coordination numbers and contact fractions of polydisperse sphere
 //! packings. This crate depends on no sibling crate.
 //!
-//! Status: the crate exists so that the workspace layering is in place; its models (size
-//! distributions, coordination correlations, the packing generator, contact analysis) are the
-//! subject of the packing issue and are not implemented yet. It exports only its error type.
+//! Status: monosize coordination correlations ([`coordination::monosize`]) exist; size
+//! distributions, mixture models, the packing generator and contact analysis are the subject of
+//! the packing issue and are not implemented yet.
+
+pub mod coordination;
 
 /// Errors of the packing crate.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

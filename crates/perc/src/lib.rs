@@ -1,24 +1,33 @@
 //! # cohesion-perc: bulk strength of a cohesive powder
 //!
-//! The PERC aggregator (unconfined yield strength from bridge energies, packing and shear-zone
-//! width), its extensions and the classic comparators. It builds on `cohesion-forces` (one
-//! contact) and `cohesion-packing` (many particles).
+//! The PERC model predicts the unconfined yield strength f_c of a powder from the energy its
+//! shear zone spends breaking interparticle bonds (physics.md §3):
 //!
-//! Status: the crate exists so that the workspace layering is in place; the strength models,
-//! scenes and planner are the subject of the PERC issue and are not implemented yet. It exports
-//! only its error type, which wraps the errors of the crates below it.
+//! - [`chain`]: the basic derivation chain, one function per step, and its closed form;
+//! - [`extended`]: wet and dry contacts, roughness-reduced van der Waals, friction, viscous work;
+//! - [`comparators`]: Rumpf, Schubert, Mohr–Coulomb, Jenike;
+//! - [`scene`]: the TOML scene schema and its validation;
+//! - [`plan`]: which terms a scene needs, and why; its evaluation into a [`plan::StrengthReport`];
+//! - [`sweep`]: cartesian parameter grids, sharding, deterministic parallel evaluation.
+//!
+//! It builds on `cohesion-forces` (one contact) and `cohesion-packing` (many particles).
+//!
+//! ```
+//! use cohesion_perc::{plan::evaluate_scene, scene::Scene};
+//! let report = evaluate_scene(&Scene::default_scene()?)?;
+//! assert!(report.fc_pa > 0.0);
+//! assert!(report.models_used.iter().any(|m| m.contains("perc-extended")));
+//! # Ok::<(), cohesion_perc::PercError>(())
+//! ```
+
+pub mod chain;
+pub mod comparators;
+pub mod error;
+pub mod extended;
+pub mod plan;
+pub mod scene;
+pub mod sweep;
 
 pub use cohesion_forces as forces;
 pub use cohesion_packing as packing;
-
-/// Errors of the strength models.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum PercError {
-    /// An error of a contact force law.
-    #[error(transparent)]
-    Force(#[from] cohesion_forces::ForceError),
-    /// An error of the packing models.
-    #[error(transparent)]
-    Packing(#[from] cohesion_packing::PackingError),
-}
+pub use error::{PercError, Result};

@@ -47,6 +47,43 @@ pub fn kelvin_meniscus_force_n(
     )
 }
 
+/// Work to pull a Kelvin meniscus from a starting gap H_a to its rupture at 2r·cosθ.
+///
+/// # Formula
+/// E = ∫_{H_a}^{2r cosθ} 2πγR*(cosθ − H/(2r)) dH = πγR*(2r cosθ − H_a)²/(2r) for
+/// H_a < 2r cosθ, else 0. H_a = 0 for smooth solids, or the asperity height 1.82·rms of a rough
+/// surface (the contact then starts at the asperity tops).
+///
+/// # References
+/// Seed Eq. 3-6 integrated; J. N. Israelachvili, *Intermolecular and Surface Forces*, §17.7.
+///
+/// ```
+/// # use cohesion_forces::{Geometry, ContactAngle};
+/// # use cohesion_forces::capillary::kelvin_meniscus::kelvin_meniscus_work_j;
+/// let g = Geometry::sphere_sphere(25e-6, 25e-6).unwrap();
+/// let e = kelvin_meniscus_work_j(g, 0.0728, ContactAngle::ZERO, 1e-9, 0.0).unwrap();
+/// assert!((e - 2.0 * std::f64::consts::PI * 0.0728 * 25e-6 * 1e-9).abs() < 1e-24);
+/// ```
+pub fn kelvin_meniscus_work_j(
+    geometry: Geometry,
+    surface_tension_n_m: f64,
+    contact_angle: ContactAngle,
+    kelvin_radius_abs_m: f64,
+    start_separation_m: f64,
+) -> Result<f64> {
+    let gamma = check::positive("surface_tension_n_m", surface_tension_n_m)?;
+    let r = check::positive("kelvin_radius_m", kelvin_radius_abs_m)?;
+    let ha = check_separation(start_separation_m)?;
+    let reach = 2.0 * r * contact_angle.cos() - ha;
+    if reach <= 0.0 {
+        return Ok(0.0);
+    }
+    check::finite_result(
+        "kelvin meniscus work",
+        PI * gamma * geometry.harmonic_radius_m() * (reach / r) * reach * 0.5,
+    )
+}
+
 /// The Kelvin-meniscus law as a [`CapillaryModel`]; the bridge volume is not used (the
 /// condensate exchanges liquid with the vapour and keeps its radius).
 #[derive(Debug, Clone, Copy, PartialEq)]

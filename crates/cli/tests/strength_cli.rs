@@ -1,0 +1,176 @@
+//! `cohesion strength`, `sweep` and `merge` end to end.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use std::process::{Command, Output};
+
+fn cohesion(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+        .output()
+        .unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).unwrap()
+}
+
+#[test]
+fn default_scene_json_has_the_contract_fields() {
+    let o = cohesion(&["strength", "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    assert!(v["fc_pa"].as_f64().unwrap() > 0.0);
+    for t in ["capillary_pa", "van_der_waals_pa", "friction_pa"] {
+        assert!(v["terms"][t].is_number(), "{t}");
+    }
+    assert!(v["models_used"].is_array() && v["skipped"].is_array() && v["warnings"].is_array());
+    assert!(v["skipped"][0]["term"].is_string() && v["skipped"][0]["why"].is_string());
+    assert!(v["ffc"].is_number());
+    assert!(v["flowability"].as_str().unwrap().contains("Jenike"));
+    let sum: f64 = [
+        "capillary_pa",
+        "van_der_waals_pa",
+        "friction_pa",
+        "viscous_pa",
+    ]
+    .iter()
+    .map(|t| v["terms"][t].as_f64().unwrap())
+    .sum();
+    assert!((sum / v["fc_pa"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn every_example_scene_evaluates() {
+    for f in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples")).unwrap() {
+        let path = f.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let o = cohesion(&["strength", path.to_str().unwrap(), "--format", "csv"]);
+            assert!(
+                o.status.success(),
+                "{}: {}",
+                path.display(),
+                text(&o.stderr)
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_scenes_exit_2_with_path_and_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("bad.toml");
+    let good = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/oiled_glass_beads.toml"
+    ))
+    .unwrap();
+    std::fs::write(&p, good.replace("[packing]", "[packing]\nwidth = 3")).unwrap();
+    let o = cohesion(&["strength", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = text(&o.stderr);
+    assert!(
+        e.contains("packing.width") && e.contains("line") && e.lines().count() == 1,
+        "{e}"
+    );
+    std::fs::write(&p, good.replace("shear_layers = 10", "shear_layers = -1")).unwrap();
+    let o = cohesion(&["strength", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("packing.shear_layers = -1"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = cohesion(&["strength", "/nonexistent.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+}
+
+#[test]
+fn sweep_rows_are_identical_for_any_thread_count_and_shards_merge_back() {
+    let args = |threads: &str| {
+        vec![
+            "sweep".to_owned(),
+            "--vary".into(),
+            "binder.mass_fraction=0.001:0.05:7:log".into(),
+            "--vary".into(),
+            "particles.diameter_m=10e-6:100e-6:5".into(),
+            "--threads".into(),
+            threads.into(),
+        ]
+    };
+    let run = |a: Vec<String>| {
+        let refs: Vec<&str> = a.iter().map(String::as_str).collect();
+        let o = cohesion(&refs);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        text(&o.stdout)
+    };
+    let one = run(args("1"));
+    let two = run(args("2"));
+    assert_eq!(one, two);
+    let lines: Vec<&str> = one.lines().collect();
+    assert_eq!(
+        lines[0],
+        "binder.mass_fraction,particles.diameter_m,fc_pa,capillary_pa,van_der_waals_pa,friction_pa,viscous_pa"
+    );
+    assert_eq!(lines.len(), 36);
+    assert!(lines[1].starts_with("0.001,1e-5,"));
+    assert!(lines[2].starts_with("0.001,3.25e-5,"), "{}", lines[2]);
+
+    let dir = tempfile::tempdir().unwrap();
+    let mut files = Vec::new();
+    for k in 1..=3 {
+        let f = dir.path().join(format!("part{k}.csv"));
+        let mut a = args("2");
+        a.extend([
+            "--shard".into(),
+            format!("{k}/3"),
+            "--output".into(),
+            f.to_str().unwrap().into(),
+        ]);
+        run(a);
+        files.push(f);
+    }
+    let mut merge = vec!["merge".to_owned()];
+    merge.extend(files.iter().rev().map(|f| f.to_str().unwrap().to_owned()));
+    assert_eq!(run(merge), one);
+    // A missing shard is an error.
+    let o = cohesion(&[
+        "merge",
+        files[0].to_str().unwrap(),
+        files[2].to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("missing"), "{}", text(&o.stderr));
+}
+
+#[test]
+fn sweep_plot_is_an_svg_and_bad_axes_are_input_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("fc.svg");
+    let o = cohesion(&[
+        "sweep",
+        "--vary",
+        "binder.mass_fraction=0.001:0.05:9",
+        "--plot",
+        svg.to_str().unwrap(),
+        "--output",
+        dir.path().join("fc.csv").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let s = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        s.starts_with("<svg") && s.contains("polyline"),
+        "{}",
+        &s[..100.min(s.len())]
+    );
+    for bad in [
+        "binder.nothing=0:1:3",
+        "binder.mass_fraction=0:1",
+        "binder.mass_fraction=-1:1:3",
+    ] {
+        let o = cohesion(&["sweep", "--vary", bad]);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {}", text(&o.stderr));
+        assert_eq!(text(&o.stderr).lines().count(), 1);
+    }
+}

@@ -1,0 +1,3 @@
+//! Coordination numbers of packings.
+
+pub mod monosize;

@@ -1,0 +1,794 @@
+//! Only what a scene needs: the planner decides which terms a scene includes, says why it
+//! included or skipped each, warns where the scene leaves a model's validity domain, and
+//! evaluates the strength.
+//!
+//! One code path serves both a full report ([`evaluate_scene`]) and the fast path of sweeps
+//! ([`evaluate_terms`]); the notes are only formatted when a report is being built.
+
+use crate::chain::{
+    bridge_energy_j, bridge_volume_m3, bridges_per_area_m2, elementary_step_m,
+    half_filling_angle_rad,
+};
+use crate::comparators::{jenike, mohr_coulomb, rumpf, schubert};
+use crate::error::{PercError, Result};
+use crate::extended::{
+    ContactLaw, StrengthTerms, dry_contact, viscous_bridge_energy_j, zone_strength,
+};
+use crate::scene::Scene;
+use cohesion_forces::capillary::kelvin::{Condensate, critical_relative_humidity, kelvin_radius_m};
+use cohesion_forces::capillary::kelvin_meniscus::kelvin_meniscus_work_j;
+use cohesion_forces::capillary::model::CapillaryModelKind;
+use cohesion_forces::capillary::rupture::lian_rupture_distance_m;
+use cohesion_forces::capillary::work::work_of_separation;
+use cohesion_forces::vdw::roughness::{ASPERITY_HEIGHT_PER_RMS, Roughness, roughness_factor};
+use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
+use cohesion_packing::coordination::monosize::MonosizeCoordination;
+use core::f64::consts::PI;
+use serde::Serialize;
+
+/// Packing fraction assumed when the scene gives none: random close packing of monosize spheres.
+pub const DEFAULT_PACKING_FRACTION: f64 = 0.64;
+/// Closest approach of dry contacts when the scene gives none (m).
+pub const DEFAULT_CLOSEST_APPROACH_M: f64 = 0.3e-9;
+/// Half-filling angle above which "α ≪ 1" is no longer a fair assumption (rad, 20°).
+pub const ALPHA_NOT_SMALL_RAD: f64 = 0.35;
+/// Half-filling angle at which neighbouring bridges touch in a Z ≈ 6 packing (rad, 30°).
+pub const BRIDGE_COALESCENCE_RAD: f64 = PI / 6.0;
+/// Saturation above which the pendular regime ends (funicular state).
+pub const FUNICULAR_SATURATION: f64 = 0.3;
+
+/// A term left out, and why.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Skipped {
+    /// The term (`capillary`, `van_der_waals`, `friction`, `viscous`).
+    pub term: String,
+    /// Why it was left out.
+    pub why: String,
+}
+
+/// Rumpf and Schubert with the same contacts, for comparison.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Comparators {
+    /// Rumpf tensile strength with the mean bond force of the scene (Pa).
+    pub rumpf_tensile_pa: f64,
+    /// Rumpf, turned into f_c by the Mohr–Coulomb identity (Pa).
+    pub rumpf_fc_pa: f64,
+    /// Schubert's capillary-state tensile strength (binder scenes only) (Pa).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub schubert_tensile_pa: Option<f64>,
+    /// Schubert, turned into f_c by the Mohr–Coulomb identity (Pa).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub schubert_fc_pa: Option<f64>,
+}
+
+/// Intermediate quantities a user may want to check.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Details {
+    /// Packing fraction used.
+    pub packing_fraction: f64,
+    /// Coordination number used.
+    pub coordination: f64,
+    /// Fraction of contacts bridged by liquid.
+    pub wet_fraction: f64,
+    /// Volume of one bridge (m³), 0 when dry.
+    pub bridge_volume_m3: f64,
+    /// Half-filling angle of a bridge at contact (rad), 0 when dry.
+    pub half_filling_angle_rad: f64,
+    /// Liquid saturation of the pores.
+    pub saturation: f64,
+    /// Roughness factor K of dry contacts (1 = smooth).
+    pub roughness_factor: f64,
+    /// Critical humidity of the surface for condensation, when humidity matters.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_relative_humidity: Option<f64>,
+    /// Bridges per unit area of a shear plane (1/m²).
+    pub bridges_per_area_m2: f64,
+    /// Elementary step of the zone (m).
+    pub elementary_step_m: f64,
+}
+
+/// One class of a polydisperse powder.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ClassStrength {
+    /// Diameter (m).
+    pub diameter_m: f64,
+    /// Mass fraction.
+    pub mass_fraction: f64,
+    /// f_c of a monosize powder of this class (Pa).
+    pub fc_pa: f64,
+}
+
+/// Everything `cohesion strength` reports.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StrengthReport {
+    /// Unconfined yield strength (Pa).
+    pub fc_pa: f64,
+    /// Its terms (Pa).
+    pub terms: TermsOut,
+    /// ffc = σ₁/f_c when the scene gives σ₁ and f_c > 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ffc: Option<f64>,
+    /// Jenike class, with the scheme named.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flowability: Option<String>,
+    /// The models and values the engine used, and why.
+    pub models_used: Vec<String>,
+    /// Terms left out, and why.
+    pub skipped: Vec<Skipped>,
+    /// Where the scene leaves a model's validity domain.
+    pub warnings: Vec<String>,
+    /// The assumptions behind the result.
+    pub assumptions: Vec<String>,
+    /// Intermediate values (of the first class for a mixture).
+    pub details: Details,
+    /// Classic comparators with the same contacts.
+    pub comparators: Comparators,
+    /// Per-class strengths of a polydisperse powder.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub classes: Vec<ClassStrength>,
+}
+
+/// The terms as they appear in the output.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TermsOut {
+    /// Capillary bond energy of wet contacts (Pa).
+    pub capillary_pa: f64,
+    /// van der Waals bond energy of dry contacts (Pa).
+    pub van_der_waals_pa: f64,
+    /// Friction work (Pa).
+    pub friction_pa: f64,
+    /// Viscous dissipation (Pa).
+    pub viscous_pa: f64,
+}
+
+impl From<StrengthTerms> for TermsOut {
+    fn from(t: StrengthTerms) -> Self {
+        Self {
+            capillary_pa: t.capillary_pa,
+            van_der_waals_pa: t.van_der_waals_pa,
+            friction_pa: t.friction_pa,
+            viscous_pa: t.viscous_pa,
+        }
+    }
+}
+
+/// The strength models a scene may ask for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StrengthModel {
+    /// The seed's Eq. 5-8 chain only (capillary bridges, no friction, no van der Waals).
+    Perc,
+    /// §3.1: wet and dry contacts, friction, viscous work.
+    PercExtended,
+    /// §3.2 seed form: mass-weighted f_c of the classes, each as a monosize powder.
+    PercWeighted,
+    /// Rumpf's force route with the same contact forces.
+    Rumpf,
+}
+
+impl StrengthModel {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Perc => "perc",
+            Self::PercExtended => "perc-extended",
+            Self::PercWeighted => "perc-weighted",
+            Self::Rumpf => "rumpf",
+        }
+    }
+}
+
+/// Collects notes only when a report is wanted.
+struct Notes {
+    enabled: bool,
+    used: Vec<String>,
+    skipped: Vec<Skipped>,
+    warnings: Vec<String>,
+}
+
+impl Notes {
+    fn new(enabled: bool) -> Self {
+        Self {
+            enabled,
+            used: Vec::new(),
+            skipped: Vec::new(),
+            warnings: Vec::new(),
+        }
+    }
+    fn used(&mut self, f: impl FnOnce() -> String) {
+        if self.enabled {
+            self.used.push(f());
+        }
+    }
+    fn skip(&mut self, term: &str, f: impl FnOnce() -> String) {
+        if self.enabled {
+            self.skipped.push(Skipped {
+                term: term.to_owned(),
+                why: f(),
+            });
+        }
+    }
+    fn warn(&mut self, f: impl FnOnce() -> String) {
+        if self.enabled {
+            self.warnings.push(f());
+        }
+    }
+}
+
+/// What one monosize evaluation produced.
+struct Mono {
+    terms: StrengthTerms,
+    details: Details,
+    wet_force_n: f64,
+    dry_force_n: f64,
+    surface_tension_n_m: Option<f64>,
+}
+
+fn choose_model(scene: &Scene) -> Result<StrengthModel> {
+    let classes = scene.particles.classes.as_ref().map_or(1, Vec::len);
+    match scene.model.strength.as_deref() {
+        None if classes > 1 => Ok(StrengthModel::PercWeighted),
+        None => Ok(StrengthModel::PercExtended),
+        Some("perc") => Ok(StrengthModel::Perc),
+        Some("perc-extended") => Ok(StrengthModel::PercExtended),
+        Some("perc-weighted") => Ok(StrengthModel::PercWeighted),
+        Some("rumpf") => Ok(StrengthModel::Rumpf),
+        Some("perc-contact-resolved") => Err(PercError::Unsupported {
+            model: "perc-contact-resolved",
+            reason: "the contact-resolved polydisperse model needs the packing crate's partial \
+                     coordination numbers, which are not built yet; use perc-weighted"
+                .into(),
+        }),
+        Some(other) => Err(PercError::Scene {
+            location: String::new(),
+            message: format!(
+                "model.strength = '{other}' is not valid: must be perc, perc-extended, perc-weighted or rumpf"
+            ),
+        }),
+    }
+}
+
+/// The liquid bridging the contacts.
+enum Liquid {
+    /// A deliberately added binder.
+    Binder,
+    /// Water condensed from humid air, meniscus of Kelvin radius.
+    Water {
+        kelvin_radius_m: f64,
+        start_gap_m: f64,
+        rh_c: f64,
+    },
+    /// No bridges.
+    Dry,
+}
+
+fn angle(path: &str, deg: f64) -> Result<ContactAngle> {
+    ContactAngle::from_degrees(deg)
+        .map_err(|_| crate::error::out_of_range(path, deg, "in [0, 180]"))
+}
+
+/// Evaluates one monosize powder of radius `radius_m` in `scene`.
+fn evaluate_monosize(
+    scene: &Scene,
+    radius_m: f64,
+    model: StrengthModel,
+    notes: &mut Notes,
+) -> Result<Mono> {
+    let p = &scene.particles;
+    let k = &scene.packing;
+    let phi = match k.packing_fraction {
+        Some(phi) => phi,
+        None => {
+            notes.used(|| {
+                format!("packing fraction {DEFAULT_PACKING_FRACTION}: random close packing of monosize spheres (no packing.packing_fraction given)")
+            });
+            DEFAULT_PACKING_FRACTION
+        }
+    };
+    let porosity = 1.0 - phi;
+    if k.packing_fraction.is_some() {
+        notes.used(|| format!("packing fraction {phi} (given)"));
+    }
+    let coordination = match k.coordination {
+        Some(z) => {
+            notes.used(|| format!("coordination {z} (given)"));
+            z
+        }
+        None => {
+            let corr = MonosizeCoordination::Rumpf;
+            let z = corr.coordination(phi)?;
+            notes.used(|| {
+                format!(
+                    "coordination {z:.3} from {} (no packing.coordination given)",
+                    corr.name()
+                )
+            });
+            z
+        }
+    };
+    let phi_rad = scene.stress.yield_locus_angle_deg.to_radians();
+    let pair = Geometry::sphere_sphere(radius_m, radius_m)?;
+    let r_star = pair.harmonic_radius_m();
+    let h0 = p.closest_approach_m.unwrap_or(DEFAULT_CLOSEST_APPROACH_M);
+    let basic_only = model == StrengthModel::Perc;
+
+    // --- which liquid, if any -------------------------------------------------------------
+    let liquid = match (&scene.binder, &scene.environment) {
+        (Some(b), _) if b.mass_fraction > 0.0 => Liquid::Binder,
+        (Some(_), _) => {
+            notes.skip("capillary", || {
+                "binder.mass_fraction = 0: no liquid to bridge the contacts".into()
+            });
+            Liquid::Dry
+        }
+        (None, Some(env)) if env.relative_humidity.is_some_and(|rh| rh > 0.0) => {
+            let rh = env.relative_humidity.unwrap_or(0.0);
+            let theta_w = angle(
+                "environment.water_contact_angle_deg",
+                env.water_contact_angle_deg,
+            )?;
+            let water = Condensate::WATER_20C;
+            let rh_c = match p.roughness_rms_m {
+                Some(rms) => critical_relative_humidity(water, env.temperature_k, theta_w, rms)?,
+                None => 0.0,
+            };
+            if rh <= rh_c {
+                notes.skip("capillary", || {
+                    format!(
+                        "relative humidity {rh} is below the critical humidity {rh_c:.3} at which water condenses across asperities of {:.3e} m rms",
+                        p.roughness_rms_m.unwrap_or(0.0)
+                    )
+                });
+                Liquid::Dry
+            } else {
+                let r_k = kelvin_radius_m(water, env.temperature_k, rh)?.abs();
+                let start = p
+                    .roughness_rms_m
+                    .map_or(0.0, |rms| ASPERITY_HEIGHT_PER_RMS * rms);
+                notes.used(|| {
+                    format!(
+                        "capillary: water condensed from air at RH {rh} (critical {rh_c:.3}), constant Kelvin radius |r_K| = {r_k:.3e} m (volatile), meniscus from the asperity tops at {start:.3e} m"
+                    )
+                });
+                Liquid::Water {
+                    kelvin_radius_m: r_k,
+                    start_gap_m: start,
+                    rh_c,
+                }
+            }
+        }
+        _ => {
+            notes.skip("capillary", || {
+                "no [binder] and no humid [environment]: no liquid bridges".into()
+            });
+            Liquid::Dry
+        }
+    };
+
+    // --- wet contacts ------------------------------------------------------------------------
+    let mut wet = ContactLaw::default();
+    let mut bridge_volume = 0.0;
+    let mut alpha = 0.0;
+    let mut saturation = 0.0;
+    let mut critical_rh = None;
+    let mut surface_tension = None;
+    let wet_fraction = match liquid {
+        Liquid::Dry => 0.0,
+        Liquid::Binder => {
+            let b = scene
+                .binder
+                .as_ref()
+                .ok_or_else(|| PercError::Unsupported {
+                    model: "planner",
+                    reason: "binder vanished".into(),
+                })?;
+            let theta = angle("binder.contact_angle_deg", b.contact_angle_deg)?;
+            surface_tension = Some(b.surface_tension_n_m);
+            bridge_volume = bridge_volume_m3(
+                radius_m,
+                b.mass_fraction,
+                p.density_kg_m3,
+                b.density_kg_m3,
+                coordination,
+            );
+            alpha = half_filling_angle_rad(bridge_volume, radius_m);
+            saturation =
+                schubert::saturation(b.mass_fraction, porosity, p.density_kg_m3, b.density_kg_m3);
+            let energy_route = scene.model.bridge_energy.as_deref().unwrap_or("surface");
+            let bridge = Bridge::new(pair, bridge_volume, theta, b.surface_tension_n_m)?;
+            let boundary = if b.volatile {
+                "constant radius (volatile binder)"
+            } else {
+                "constant volume (non-volatile binder)"
+            };
+            match energy_route {
+                "surface" => {
+                    wet.bond_energy_j =
+                        bridge_energy_j(b.surface_tension_n_m, radius_m, alpha, theta);
+                    wet.pull_off_force_n = bridge.derjaguin_contact_force_n();
+                    notes.used(|| {
+                        format!(
+                            "capillary: seed surface energy E1 = 2 pi gamma R^2 alpha^2 cos(theta) = {:.4e} J per bridge, V1 = {bridge_volume:.4e} m3 from the binder shared by n/2 bridges, {boundary}",
+                            wet.bond_energy_j
+                        )
+                    });
+                }
+                "work-of-separation" => {
+                    let kind = match scene.model.capillary.as_deref().unwrap_or("auto") {
+                        "auto" if b.volatile => CapillaryModelKind::LaplaceConstantRadius,
+                        "auto" => CapillaryModelKind::Rabinovich,
+                        name => CapillaryModelKind::from_name(name)?,
+                    };
+                    let work = work_of_separation(&kind, &bridge)?;
+                    wet.bond_energy_j = work.work_j;
+                    wet.pull_off_force_n = kind.force(&bridge, 0.0)?.force_n;
+                    notes.used(|| {
+                        format!(
+                            "capillary: work of separation to rupture ({:.3e} m) with the {} model = {:.4e} J per bridge, {boundary}",
+                            work.rupture_distance_m,
+                            kind.name(),
+                            work.work_j
+                        )
+                    });
+                }
+                other => {
+                    return Err(PercError::Scene {
+                        location: String::new(),
+                        message: format!(
+                            "model.bridge_energy = '{other}' is not valid: must be surface or work-of-separation"
+                        ),
+                    });
+                }
+            }
+            if !basic_only {
+                match b.friction_wet {
+                    Some(mu) => {
+                        wet.friction = mu;
+                        notes.used(|| {
+                            format!("friction of wet contacts: mu = {mu} x pull-off force {:.4e} N x step l", wet.pull_off_force_n)
+                        });
+                    }
+                    None => notes.skip("friction", || {
+                        "wet contacts: no binder.friction_wet given".into()
+                    }),
+                }
+                match (b.viscosity_pa_s, scene.stress.shear_rate_1_s) {
+                    (Some(eta), Some(rate)) if eta > 0.0 && rate > 0.0 => {
+                        let rupture = lian_rupture_distance_m(bridge_volume, theta)?;
+                        let speed = rate * 2.0 * radius_m;
+                        wet.viscous_energy_j = viscous_bridge_energy_j(
+                            eta,
+                            pair.reduced_radius_m(),
+                            speed,
+                            h0,
+                            rupture,
+                        );
+                        notes.used(|| {
+                            format!("viscous: Reynolds dissipation to rupture at {speed:.3e} m/s (shear rate x diameter) = {:.4e} J per bridge", wet.viscous_energy_j)
+                        });
+                    }
+                    _ => notes.skip("viscous", || {
+                        "needs binder.viscosity_pa_s and stress.shear_rate_1_s".into()
+                    }),
+                }
+            }
+            1.0
+        }
+        Liquid::Water {
+            kelvin_radius_m: r_k,
+            start_gap_m,
+            rh_c,
+        } => {
+            let env = scene.environment.as_ref();
+            let theta_w = angle(
+                "environment.water_contact_angle_deg",
+                env.map_or(0.0, |e| e.water_contact_angle_deg),
+            )?;
+            let gamma = Condensate::WATER_20C.surface_tension_n_m;
+            surface_tension = Some(gamma);
+            critical_rh = Some(rh_c);
+            wet.bond_energy_j = kelvin_meniscus_work_j(pair, gamma, theta_w, r_k, start_gap_m)?;
+            wet.pull_off_force_n =
+                cohesion_forces::capillary::kelvin_meniscus::kelvin_meniscus_force_n(
+                    pair,
+                    gamma,
+                    theta_w,
+                    r_k,
+                    start_gap_m,
+                )?;
+            notes.used(|| format!("capillary: Kelvin meniscus work from the asperity tops to rupture = {:.4e} J per bridge (Eq. 3-6 integrated)", wet.bond_energy_j));
+            if !basic_only {
+                match p.friction_dry {
+                    Some(mu) => {
+                        wet.friction = mu;
+                        notes.used(|| {
+                            format!(
+                                "friction of water-bridged contacts: particles.friction_dry = {mu}"
+                            )
+                        });
+                    }
+                    None => notes.skip("friction", || "no particles.friction_dry given".into()),
+                }
+                notes.skip("viscous", || {
+                    "water films: viscous dissipation negligible (not modelled)".into()
+                });
+            }
+            1.0
+        }
+    };
+    if matches!(liquid, Liquid::Dry) && !basic_only {
+        notes.skip("viscous", || "no liquid bridges".into());
+    }
+
+    // --- dry contacts ------------------------------------------------------------------------
+    let mut dry = ContactLaw::default();
+    let mut k_factor = 1.0;
+    if basic_only {
+        notes.skip("van_der_waals", || {
+            "model.strength = perc: the seed's Eq. 5-8 chain has capillary bridges only".into()
+        });
+        notes.skip("friction", || {
+            "model.strength = perc: friction ignored in the basic model".into()
+        });
+        notes.skip("viscous", || "model.strength = perc".into());
+    } else if wet_fraction >= 1.0 {
+        notes.skip("van_der_waals", || {
+            "all contacts are wet: the dry Hamaker term never applies inside a liquid bridge (glass across oil A ~ 0.04-0.15e-20 J)".into()
+        });
+    } else if let Some(a) = p.hamaker_j {
+        k_factor = match (p.roughness_rms_m, p.asperity_spacing_m) {
+            (Some(rms), Some(spacing)) => {
+                let kf = roughness_factor(radius_m, Roughness::new(rms, spacing)?, h0)?;
+                notes.used(|| format!("van der Waals: roughness factor K = {kf:.3} (Rabinovich, rms {rms:e} m, spacing {spacing:e} m, H0 {h0:e} m)"));
+                kf
+            }
+            (Some(rms), None) => {
+                let kf = (1.0 + ASPERITY_HEIGHT_PER_RMS * rms / h0).powi(2);
+                notes.used(|| format!("van der Waals: roughness factor K = {kf:.3} = (1 + 1.82 rms/H0)^2 (Rabinovich mean-plane term; no particles.asperity_spacing_m given)"));
+                kf
+            }
+            _ => {
+                notes.used(|| format!("van der Waals: smooth spheres (K = 1, no particles.roughness_rms_m), H0 = {h0:e} m"));
+                1.0
+            }
+        };
+        let mu = p.friction_dry.unwrap_or(0.0);
+        dry = dry_contact(a, r_star, h0, k_factor, mu);
+        match p.friction_dry {
+            None => notes.skip("friction", || {
+                "dry contacts: no particles.friction_dry given".into()
+            }),
+            Some(mu) => notes.used(|| {
+                format!(
+                    "friction of dry contacts: mu = {mu} x pull-off force {:.4e} N x step l",
+                    dry.pull_off_force_n
+                )
+            }),
+        }
+        notes.used(|| {
+            format!(
+                "van der Waals: dry contacts A R*/(12 H0 K) = {:.4e} J, Hamaker {a:e} J",
+                dry.bond_energy_j
+            )
+        });
+    } else {
+        notes.skip("van_der_waals", || "no particles.hamaker_j given".into());
+    }
+
+    // --- the zone ----------------------------------------------------------------------------
+    let n_per_area = bridges_per_area_m2(phi, coordination, radius_m);
+    let step = elementary_step_m(radius_m, phi);
+    let terms = zone_strength(
+        n_per_area,
+        step,
+        k.shear_layers,
+        k.rupture_probability,
+        phi_rad,
+        wet_fraction,
+        &wet,
+        &dry,
+    );
+
+    // --- validity ----------------------------------------------------------------------------
+    if alpha > BRIDGE_COALESCENCE_RAD {
+        notes.warn(|| format!("half-filling angle {alpha:.3} rad exceeds {BRIDGE_COALESCENCE_RAD:.3}: neighbouring bridges merge (funicular regime); the pendular model does not apply"));
+    } else if alpha > ALPHA_NOT_SMALL_RAD {
+        notes.warn(|| format!("half-filling angle {alpha:.3} rad is not small: the alpha << 1 closed forms lose accuracy"));
+    }
+    let total = terms.total_pa();
+    if total > 0.0 && terms.friction_pa > 0.5 * total {
+        notes.warn(|| {
+            format!(
+                "friction is {:.0} % of f_c: the mu F_adh l term lets every broken contact slide a full step l = {step:.3e} m under its pull-off force, which dominates nanometre-range bonds (dry van der Waals, Kelvin menisci) and is likely an overestimate there",
+                100.0 * terms.friction_pa / total
+            )
+        });
+    }
+    if saturation > FUNICULAR_SATURATION {
+        notes.warn(|| format!("liquid saturation {saturation:.3} is above the funicular limit {FUNICULAR_SATURATION}: bridges are no longer separate"));
+    }
+    Ok(Mono {
+        terms,
+        details: Details {
+            packing_fraction: phi,
+            coordination,
+            wet_fraction,
+            bridge_volume_m3: bridge_volume,
+            half_filling_angle_rad: alpha,
+            saturation,
+            roughness_factor: k_factor,
+            critical_relative_humidity: critical_rh,
+            bridges_per_area_m2: n_per_area,
+            elementary_step_m: step,
+        },
+        wet_force_n: wet.pull_off_force_n,
+        dry_force_n: dry.pull_off_force_n,
+        surface_tension_n_m: surface_tension,
+    })
+}
+
+fn radii(scene: &Scene) -> Vec<(f64, f64)> {
+    match (&scene.particles.classes, scene.particles.diameter_m) {
+        (Some(classes), _) => classes
+            .iter()
+            .map(|c| (0.5 * c.diameter_m, c.mass_fraction))
+            .collect(),
+        (None, Some(d)) => vec![(0.5 * d, 1.0)],
+        (None, None) => Vec::new(),
+    }
+}
+
+fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<StrengthReport>)> {
+    let model = choose_model(scene)?;
+    let mut notes = Notes::new(report);
+    let classes = radii(scene);
+    if classes.is_empty() {
+        return Err(PercError::Scene {
+            location: String::new(),
+            message: "particles: missing diameter_m (or a [[particles.classes]] list)".into(),
+        });
+    }
+    if classes.len() > 1 && matches!(model, StrengthModel::Perc | StrengthModel::PercExtended) {
+        return Err(PercError::Unsupported {
+            model: model.name(),
+            reason: format!(
+                "is a monosize model and the scene has {} size classes; use perc-weighted",
+                classes.len()
+            ),
+        });
+    }
+    let inner = if model == StrengthModel::Perc {
+        StrengthModel::Perc
+    } else {
+        StrengthModel::PercExtended
+    };
+    let mut total = StrengthTerms::default();
+    let mut first: Option<Mono> = None;
+    let mut per_class = Vec::new();
+    let mut rumpf_fc = 0.0;
+    let mut rumpf_t = 0.0;
+    let mut schubert_t: Option<f64> = None;
+    let phi_rad = scene.stress.yield_locus_angle_deg.to_radians();
+    for (i, &(radius, fraction)) in classes.iter().enumerate() {
+        let mut class_notes = Notes::new(report && i == 0);
+        let mono = evaluate_monosize(scene, radius, inner, &mut class_notes)?;
+        if i == 0 {
+            notes.used.append(&mut class_notes.used);
+            notes.skipped.append(&mut class_notes.skipped);
+            notes.warnings.append(&mut class_notes.warnings);
+        }
+        let d = &mono.details;
+        let porosity = 1.0 - d.packing_fraction;
+        let mean_force =
+            d.wet_fraction * mono.wet_force_n + (1.0 - d.wet_fraction) * mono.dry_force_n;
+        let t =
+            rumpf::rumpf_tensile_strength_pa(porosity, d.coordination, mean_force, 2.0 * radius);
+        rumpf_t += fraction * t;
+        rumpf_fc += fraction * mohr_coulomb::fc_from_tensile_pa(t, phi_rad);
+        if let (Some(gamma), true) = (mono.surface_tension_n_m, scene.binder.is_some()) {
+            let s =
+                schubert::schubert_tensile_strength_pa(d.saturation, porosity, gamma, 2.0 * radius);
+            *schubert_t.get_or_insert(0.0) += fraction * s;
+        }
+        let class_terms = if model == StrengthModel::Rumpf {
+            let fc = mohr_coulomb::fc_from_tensile_pa(t, phi_rad);
+            let wet_share = if mean_force > 0.0 {
+                d.wet_fraction * mono.wet_force_n / mean_force
+            } else {
+                0.0
+            };
+            StrengthTerms {
+                capillary_pa: fc * wet_share,
+                van_der_waals_pa: fc * (1.0 - wet_share),
+                ..Default::default()
+            }
+        } else {
+            mono.terms
+        };
+        total.add_scaled(&class_terms, fraction);
+        if classes.len() > 1 {
+            per_class.push(ClassStrength {
+                diameter_m: 2.0 * radius,
+                mass_fraction: fraction,
+                fc_pa: class_terms.total_pa(),
+            });
+        }
+        if first.is_none() {
+            first = Some(mono);
+        }
+    }
+    let Some(first) = first.filter(|_| report) else {
+        return Ok((total, None));
+    };
+    match model {
+        StrengthModel::Perc => notes.used.insert(0, "perc: the seed's Eq. 5-8 chain (physics.md §3)".into()),
+        StrengthModel::PercExtended => notes.used.insert(0, "perc-extended: energy balance with wet/dry contacts, friction and viscous work (physics.md §3.1)".into()),
+        StrengthModel::PercWeighted => {
+            notes.used.insert(0, format!("perc-weighted: f_c = sum of mass fraction x f_c(monosize) over {} classes, each by perc-extended (seed's first-order form, physics.md §3.2)", classes.len()));
+            notes.warnings.push("perc-weighted ignores contacts between classes: the seed found it misses the measured f_c maximum at 60-80 % fines of 45 + 130 um glass beads".into());
+        }
+        StrengthModel::Rumpf => notes.used.insert(0, "rumpf: tensile strength from the mean bond force, f_c by the Mohr-Coulomb identity (physics.md §4)".into()),
+    }
+    let fc = total.total_pa();
+    let ffc = scene
+        .stress
+        .major_principal_stress_pa
+        .and_then(|s1| jenike::flow_factor(s1, fc));
+    let flowability = scene
+        .stress
+        .major_principal_stress_pa
+        .map(|_| format!("{} ({})", jenike::flowability(ffc), jenike::SCHEME));
+    let mut assumptions = vec![
+        "pendular bridges (separate, small: alpha << 1), no free liquid film".to_owned(),
+        "every contact of a wet powder is bridged; the binder of a particle is shared by its n/2 bridges".to_owned(),
+        "n_l shear layers and rupture probability p as given (calibrate them with `cohesion fit perc`)".to_owned(),
+    ];
+    if classes.len() == 1 {
+        assumptions.push("monosize particles".into());
+    }
+    if model == StrengthModel::Perc {
+        assumptions.push("friction and van der Waals ignored (basic model)".into());
+    }
+    let comparators = Comparators {
+        rumpf_tensile_pa: rumpf_t,
+        rumpf_fc_pa: rumpf_fc,
+        schubert_tensile_pa: schubert_t,
+        schubert_fc_pa: schubert_t.map(|t| mohr_coulomb::fc_from_tensile_pa(t, phi_rad)),
+    };
+    let report = StrengthReport {
+        fc_pa: fc,
+        terms: total.into(),
+        ffc,
+        flowability,
+        models_used: notes.used,
+        skipped: notes.skipped,
+        warnings: notes.warnings,
+        assumptions,
+        details: first.details,
+        comparators,
+        classes: per_class,
+    };
+    Ok((total, Some(report)))
+}
+
+/// Plans and evaluates a scene into a full report (models used, skipped terms, warnings).
+///
+/// ```
+/// # use cohesion_perc::{plan::evaluate_scene, scene::Scene};
+/// let r = evaluate_scene(&Scene::default_scene().unwrap()).unwrap();
+/// // 1 wt% oil: every contact is wet, so the dry Hamaker term is skipped, and says why.
+/// assert_eq!(r.terms.van_der_waals_pa, 0.0);
+/// assert!(r.skipped.iter().any(|s| s.term == "van_der_waals" && s.why.contains("liquid bridge")));
+/// // With mu_wet = 0.05 friction is about 40 % of f_c for 50 um beads (physics.md §3.1).
+/// assert!((r.terms.friction_pa / r.fc_pa - 0.40).abs() < 0.02);
+/// ```
+pub fn evaluate_scene(scene: &Scene) -> Result<StrengthReport> {
+    let (_, report) = evaluate(scene, true)?;
+    report.ok_or_else(|| PercError::Unsupported {
+        model: "planner",
+        reason: "no report was produced".into(),
+    })
+}
+
+/// The strength terms only, without notes: the fast path of sweeps.
+pub fn evaluate_terms(scene: &Scene) -> Result<StrengthTerms> {
+    Ok(evaluate(scene, false)?.0)
+}

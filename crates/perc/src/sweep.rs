@@ -1,0 +1,279 @@
+//! Parameter sweeps: cartesian grids over numeric scene keys, interleaved shards, and
+//! deterministic parallel evaluation (rayon; the same rows, in grid order, for any thread count).
+
+use crate::error::{PercError, Result};
+use crate::extended::StrengthTerms;
+use crate::plan::evaluate_terms;
+use crate::scene::Scene;
+use rayon::prelude::*;
+
+/// One varied key: `KEY=START:STOP:N[:log]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Dotted scene key.
+    pub key: String,
+    /// The values, in order.
+    pub values: Vec<f64>,
+}
+
+impl Axis {
+    /// Parses `KEY=START:STOP:N` (linear) or `KEY=START:STOP:N:log` (geometric).
+    ///
+    /// ```
+    /// # use cohesion_perc::sweep::Axis;
+    /// let a = Axis::parse("binder.mass_fraction=0.001:0.1:3:log").unwrap();
+    /// assert_eq!(a.values, vec![0.001, 0.01, 0.1]);
+    /// let b = Axis::parse("particles.diameter_m=10e-6:50e-6:5").unwrap();
+    /// assert_eq!(b.values[1], 20e-6);
+    /// ```
+    pub fn parse(spec: &str) -> Result<Self> {
+        let bad = |why: &str| PercError::Scene {
+            location: String::new(),
+            message: format!("--vary {spec}: {why} (expected KEY=START:STOP:N[:log])"),
+        };
+        let (key, range) = spec.split_once('=').ok_or_else(|| bad("missing '='"))?;
+        let parts: Vec<&str> = range.split(':').collect();
+        if !(parts.len() == 3 || parts.len() == 4) {
+            return Err(bad("wrong number of ':' fields"));
+        }
+        let num = |s: &str, what: &str| -> Result<f64> {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(&format!("{what} '{s}' is not a finite number")))
+        };
+        let start = num(parts[0], "START")?;
+        let stop = num(parts[1], "STOP")?;
+        let n: usize = parts[2]
+            .trim()
+            .parse()
+            .ok()
+            .filter(|n| (1..=100_000_000).contains(n))
+            .ok_or_else(|| bad(&format!("N '{}' must be an integer in [1, 1e8]", parts[2])))?;
+        let log = match parts.get(3).map(|s| s.trim()) {
+            None | Some("lin") => false,
+            Some("log") => true,
+            Some(other) => return Err(bad(&format!("step '{other}' must be 'log' or 'lin'"))),
+        };
+        if log && !(start > 0.0 && stop > 0.0) {
+            return Err(bad("log steps need START > 0 and STOP > 0"));
+        }
+        let key = key.trim().to_owned();
+        if !(Scene::NUMERIC_KEYS.contains(&key.as_str()) || key == "particles.fines_mass_fraction")
+        {
+            return Err(bad(&format!(
+                "'{key}' is not a numeric scene key; expected one of {} or particles.fines_mass_fraction",
+                Scene::NUMERIC_KEYS.join(", ")
+            )));
+        }
+        let values = (0..n)
+            .map(|i| {
+                if n == 1 || i == 0 {
+                    start
+                } else if i == n - 1 {
+                    stop
+                } else {
+                    let t = i as f64 / (n - 1) as f64;
+                    let v = if log {
+                        start * (stop / start).powf(t)
+                    } else {
+                        (start * (n - 1 - i) as f64 + stop * i as f64) / (n - 1) as f64
+                    };
+                    snap_to_15_digits(v)
+                }
+            })
+            .collect();
+        Ok(Self { key, values })
+    }
+}
+
+/// Rounds to 15 significant digits, so that 10e-6:100e-6:5 steps by 3.25e-5 and not by
+/// 3.2500000000000004e-5: the value evaluated is the value printed.
+fn snap_to_15_digits(v: f64) -> f64 {
+    format!("{v:.14e}").parse().unwrap_or(v)
+}
+
+/// A cartesian grid; the last axis varies fastest.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// The axes in the order given.
+    pub axes: Vec<Axis>,
+}
+
+impl Grid {
+    /// A grid of the given axes (at least one, at most 10⁹ points).
+    pub fn new(axes: Vec<Axis>) -> Result<Self> {
+        if axes.is_empty() {
+            return Err(PercError::Scene {
+                location: String::new(),
+                message: "sweep: give at least one --vary KEY=START:STOP:N[:log]".into(),
+            });
+        }
+        let mut total: usize = 1;
+        for a in &axes {
+            total = total
+                .checked_mul(a.values.len())
+                .filter(|&t| t <= 1_000_000_000)
+                .ok_or_else(|| PercError::Scene {
+                    location: String::new(),
+                    message: "sweep: the grid has more than 1e9 points".into(),
+                })?;
+        }
+        for (i, a) in axes.iter().enumerate() {
+            if axes[..i].iter().any(|b| b.key == a.key) {
+                return Err(PercError::Scene {
+                    location: String::new(),
+                    message: format!("sweep: {} is varied twice", a.key),
+                });
+            }
+        }
+        Ok(Self { axes })
+    }
+
+    /// Number of grid points.
+    pub fn len(&self) -> usize {
+        self.axes.iter().map(|a| a.values.len()).product()
+    }
+
+    /// True for an empty grid (never, by construction).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The values of point `index` (grid order, last axis fastest).
+    pub fn point(&self, mut index: usize) -> Vec<f64> {
+        let mut out = vec![0.0; self.axes.len()];
+        for (slot, axis) in out.iter_mut().zip(&self.axes).rev() {
+            let n = axis.values.len();
+            *slot = axis.values[index % n];
+            index /= n;
+        }
+        out
+    }
+}
+
+/// `--shard K/N`: the K-th (1-based) of N interleaved parts: indices K−1, K−1+N, …
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// 1-based shard number.
+    pub k: usize,
+    /// Number of shards.
+    pub n: usize,
+}
+
+impl Shard {
+    /// Parses `K/N` with 1 ≤ K ≤ N.
+    pub fn parse(spec: &str) -> Result<Self> {
+        let bad = || PercError::Scene {
+            location: String::new(),
+            message: format!("--shard {spec}: expected K/N with 1 <= K <= N"),
+        };
+        let (k, n) = spec.split_once('/').ok_or_else(bad)?;
+        let k: usize = k.trim().parse().map_err(|_| bad())?;
+        let n: usize = n.trim().parse().map_err(|_| bad())?;
+        if k == 0 || n == 0 || k > n {
+            return Err(bad());
+        }
+        Ok(Self { k, n })
+    }
+
+    /// The grid indices of this shard.
+    pub fn indices(self, total: usize) -> impl Iterator<Item = usize> {
+        (self.k - 1..total).step_by(self.n)
+    }
+}
+
+/// One evaluated grid point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepRow {
+    /// Grid index.
+    pub index: usize,
+    /// The varied values, in axis order.
+    pub values: Vec<f64>,
+    /// The strength terms (f_c is their sum).
+    pub terms: StrengthTerms,
+}
+
+/// Evaluates the given grid indices in parallel, returning rows in the order of `indices`.
+///
+/// A point whose scene is invalid (a value out of range) stops the sweep with an error naming
+/// the point. Results do not depend on the number of threads.
+pub fn evaluate_points(base: &Scene, grid: &Grid, indices: &[usize]) -> Result<Vec<SweepRow>> {
+    indices
+        .par_iter()
+        .map(|&index| {
+            let values = grid.point(index);
+            let mut scene = base.clone();
+            for (axis, &v) in grid.axes.iter().zip(&values) {
+                scene.set_number(&axis.key, v)?;
+            }
+            let at = |e: PercError| {
+                let point: Vec<String> = grid
+                    .axes
+                    .iter()
+                    .zip(&values)
+                    .map(|(a, v)| format!("{}={v:?}", a.key))
+                    .collect();
+                PercError::Scene {
+                    location: format!("grid point {index} ({}): ", point.join(", ")),
+                    message: e.to_string(),
+                }
+            };
+            scene.validate().map_err(at)?;
+            let terms = evaluate_terms(&scene).map_err(at)?;
+            Ok(SweepRow {
+                index,
+                values,
+                terms,
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_order_has_the_last_axis_fastest() {
+        let g = Grid::new(vec![
+            Axis::parse("packing.shear_layers=1:2:2").unwrap(),
+            Axis::parse("binder.mass_fraction=0.01:0.03:3").unwrap(),
+        ])
+        .unwrap();
+        assert_eq!(g.len(), 6);
+        assert_eq!(g.point(0), vec![1.0, 0.01]);
+        assert_eq!(g.point(2), vec![1.0, 0.03]);
+        assert_eq!(g.point(3), vec![2.0, 0.01]);
+    }
+
+    #[test]
+    fn shards_partition_the_grid() {
+        let total = 10;
+        let mut seen: Vec<usize> = (1..=3)
+            .flat_map(|k| {
+                Shard::parse(&format!("{k}/3"))
+                    .unwrap()
+                    .indices(total)
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..total).collect::<Vec<_>>());
+        assert!(Shard::parse("0/3").is_err() && Shard::parse("4/3").is_err());
+    }
+
+    #[test]
+    fn bad_specs_are_errors() {
+        for spec in [
+            "x=1:2:3",
+            "binder.mass_fraction=1:2",
+            "binder.mass_fraction=0:1:3:log",
+            "binder.mass_fraction=a:1:3",
+            "binder.mass_fraction=0:1:0",
+        ] {
+            assert!(Axis::parse(spec).is_err(), "{spec}");
+        }
+    }
+}

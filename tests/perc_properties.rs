@@ -1,0 +1,240 @@
+//! PERC invariants and planner decisions (physics.md §3).
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use cohesion::perc::chain::{BasicPerc, closed_form_fc_pa};
+use cohesion::perc::plan::{evaluate_scene, evaluate_terms};
+use cohesion::perc::scene::{DEFAULT_SCENE_TOML, Scene};
+use proptest::prelude::*;
+
+fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    (lo.log10()..hi.log10()).prop_map(|e| 10f64.powf(e))
+}
+
+fn scene(text: &str) -> Scene {
+    Scene::from_toml_str(text).unwrap()
+}
+
+/// A wet monosize scene with the given parameters and strength model.
+#[allow(clippy::too_many_arguments)]
+fn wet_scene(
+    model: &str,
+    d: f64,
+    c: f64,
+    theta: f64,
+    z: f64,
+    phi: f64,
+    layers: f64,
+    angle: f64,
+    friction: bool,
+) -> Scene {
+    let friction_line = if friction { "friction_wet = 0.05" } else { "" };
+    scene(&format!(
+        r#"
+[particles]
+density_kg_m3 = 2500
+diameter_m = {d:e}
+hamaker_j = 6.5e-20
+[binder]
+mass_fraction = {c:e}
+density_kg_m3 = 950
+surface_tension_n_m = 0.03
+contact_angle_deg = {theta}
+{friction_line}
+[packing]
+packing_fraction = {phi}
+coordination = {z}
+shear_layers = {layers}
+[stress]
+yield_locus_angle_deg = {angle}
+[model]
+strength = "{model}"
+"#
+    ))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// Basic PERC: f_c ∝ C^{1/2} and ∝ 1/D exactly, and the scene path equals the chain.
+    #[test]
+    fn basic_model_scales_with_root_c_and_inverse_d(
+        d in log_uniform(1e-6, 1e-3), c in log_uniform(1e-5, 1e-2), k in log_uniform(1.01, 100.0),
+        theta in 0.0..80.0f64, z in 3.0..12.0f64, phi in 0.4..0.7f64, layers in 1.0..30.0f64,
+        angle in 10.0..60.0f64,
+    ) {
+        let f = |d: f64, c: f64| evaluate_terms(&wet_scene("perc", d, c, theta, z, phi, layers, angle, true)).unwrap().total_pa();
+        let base = f(d, c);
+        prop_assert!(base > 0.0);
+        prop_assert!((f(d, c * k) / base / k.sqrt() - 1.0).abs() < 1e-9);
+        prop_assert!((f(d * k, c) * k / base - 1.0).abs() < 1e-9);
+        let chain = BasicPerc {
+            radius_m: d / 2.0, binder_mass_fraction: c, solid_density_kg_m3: 2500.0,
+            liquid_density_kg_m3: 950.0, surface_tension_n_m: 0.03,
+            contact_angle: cohesion::forces::ContactAngle::from_degrees(theta).unwrap(),
+            coordination: z, packing_fraction: phi, shear_layers: layers, rupture_probability: 1.0,
+            yield_locus_angle_rad: angle.to_radians(),
+        };
+        prop_assert!((base / closed_form_fc_pa(&chain) - 1.0).abs() < 1e-12);
+    }
+
+    /// Extended, wet, with friction: still ∝ 1/D exactly (both parts), and between C⁰ and
+    /// C^{1/2} in C (the friction part does not depend on C).
+    #[test]
+    fn extended_wet_model_scalings_hold_within_bounds(
+        d in log_uniform(1e-6, 1e-3), c in log_uniform(1e-5, 1e-2), k in log_uniform(1.01, 100.0),
+        theta in 0.0..80.0f64, angle in 10.0..60.0f64,
+    ) {
+        let f = |d: f64, c: f64| evaluate_terms(&wet_scene("perc-extended", d, c, theta, 6.0, 0.64, 10.0, angle, true)).unwrap();
+        let base = f(d, c);
+        prop_assert!(base.friction_pa > 0.0 && base.van_der_waals_pa == 0.0);
+        let more_c = f(d, c * k).total_pa() / base.total_pa();
+        prop_assert!(more_c > 1.0 && more_c < k.sqrt(), "{} not in (1, {})", more_c, k.sqrt());
+        prop_assert!((f(d * k, c).total_pa() * k / base.total_pa() - 1.0).abs() < 1e-9);
+        prop_assert!((f(d, c * k).friction_pa / base.friction_pa - 1.0).abs() < 1e-12);
+    }
+
+    /// Dry powders: van der Waals energy ∝ 1/D², friction ∝ 1/D, so f_c(D/k)/f_c(D) ∈ [k, k²].
+    #[test]
+    fn dry_model_scales_between_inverse_d_and_inverse_d_squared(
+        d in log_uniform(1e-6, 1e-3), k in log_uniform(1.01, 100.0), mu in 0.0..0.5f64,
+    ) {
+        let text = |d: f64| format!("[particles]\ndensity_kg_m3 = 2500\ndiameter_m = {d:e}\nhamaker_j = 6.5e-20\nfriction_dry = {mu}\n[packing]\npacking_fraction = 0.6\ncoordination = 6\nshear_layers = 10\n[stress]\nyield_locus_angle_deg = 30\n");
+        let f = |d: f64| evaluate_terms(&scene(&text(d))).unwrap();
+        let (a, b) = (f(d), f(d / k));
+        prop_assert!(a.capillary_pa == 0.0 && a.van_der_waals_pa > 0.0);
+        let r = b.total_pa() / a.total_pa();
+        prop_assert!(r >= k * (1.0 - 1e-12) && r <= k * k * (1.0 + 1e-12), "{} not in [{}, {}]", r, k, k * k);
+        prop_assert!((b.van_der_waals_pa / a.van_der_waals_pa / (k * k) - 1.0).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn dry_limit_leaves_only_the_dry_terms() {
+    let text = DEFAULT_SCENE_TOML.replace("mass_fraction = 0.01", "mass_fraction = 0.0");
+    let r = evaluate_scene(&scene(&text)).unwrap();
+    assert_eq!(r.terms.capillary_pa, 0.0);
+    assert!(r.terms.van_der_waals_pa > 0.0 && r.terms.friction_pa > 0.0);
+    assert!(
+        r.skipped
+            .iter()
+            .any(|s| s.term == "capillary" && s.why.contains("mass_fraction = 0"))
+    );
+}
+
+#[test]
+fn planner_decisions_for_each_kind_of_scene() {
+    // Oil: constant volume, no dry vdW inside bridges, no viscous term without a rate.
+    let oil = evaluate_scene(&scene(DEFAULT_SCENE_TOML)).unwrap();
+    assert!(
+        oil.models_used
+            .iter()
+            .any(|m| m.contains("constant volume"))
+    );
+    assert!(oil.skipped.iter().any(|s| s.term == "van_der_waals"));
+    assert!(oil.skipped.iter().any(|s| s.term == "viscous"));
+    assert!(oil.ffc.is_some() && oil.flowability.as_deref().unwrap().contains("Jenike"));
+
+    // A volatile binder: constant radius.
+    let volatile = DEFAULT_SCENE_TOML.replace("volatile = false", "volatile = true");
+    let r = evaluate_scene(&scene(&volatile)).unwrap();
+    assert!(r.models_used.iter().any(|m| m.contains("constant radius")));
+
+    // Viscosity and a shear rate switch the viscous term on.
+    let viscous = DEFAULT_SCENE_TOML
+        .replace(
+            "friction_wet = 0.05",
+            "friction_wet = 0.05\nviscosity_pa_s = 5.0",
+        )
+        .replace(
+            "major_principal_stress_pa = 2000",
+            "major_principal_stress_pa = 2000\nshear_rate_1_s = 100.0",
+        );
+    let r = evaluate_scene(&scene(&viscous)).unwrap();
+    assert!(r.terms.viscous_pa > 0.0 && !r.skipped.iter().any(|s| s.term == "viscous"));
+
+    // Dry glass: capillary skipped, vdW with roughness.
+    let dry = std::fs::read_to_string("examples/dry_glass_beads.toml").unwrap();
+    let r = evaluate_scene(&scene(&dry)).unwrap();
+    assert!(r.skipped.iter().any(|s| s.term == "capillary"));
+    assert!(
+        r.models_used
+            .iter()
+            .any(|m| m.contains("roughness factor K"))
+    );
+    assert!(r.details.roughness_factor > 1.0);
+
+    // Humid quartz: water bridges above the critical humidity, none below.
+    let humid = std::fs::read_to_string("examples/humid_quartz.toml").unwrap();
+    let r = evaluate_scene(&scene(&humid)).unwrap();
+    assert!(r.terms.capillary_pa > 0.0 && r.models_used.iter().any(|m| m.contains("Kelvin")));
+    assert!((r.details.critical_relative_humidity.unwrap() - 0.31).abs() < 0.01);
+    let dry_air = humid.replace("relative_humidity = 0.6", "relative_humidity = 0.2");
+    let r = evaluate_scene(&scene(&dry_air)).unwrap();
+    assert_eq!(r.terms.capillary_pa, 0.0);
+    assert!(
+        r.skipped
+            .iter()
+            .any(|s| s.term == "capillary" && s.why.contains("critical humidity"))
+    );
+    assert!(r.terms.van_der_waals_pa > 0.0);
+
+    // Several classes: the weighted polydisperse form, with its known limitation stated.
+    let bimodal = std::fs::read_to_string("examples/bimodal_glass_beads.toml").unwrap();
+    let r = evaluate_scene(&scene(&bimodal)).unwrap();
+    assert!(r.models_used[0].starts_with("perc-weighted"));
+    assert_eq!(r.classes.len(), 2);
+    assert!(r.warnings.iter().any(|w| w.contains("60-80 % fines")));
+
+    // Large bridges: the pendular model's limits are reported.
+    let wet = DEFAULT_SCENE_TOML.replace("mass_fraction = 0.01", "mass_fraction = 0.2");
+    let r = evaluate_scene(&scene(&wet)).unwrap();
+    assert!(
+        r.warnings.iter().any(|w| w.contains("funicular")),
+        "{:?}",
+        r.warnings
+    );
+}
+
+#[test]
+fn splitting_a_monosize_powder_into_identical_classes_changes_nothing() {
+    let mono = evaluate_scene(&scene(DEFAULT_SCENE_TOML)).unwrap();
+    let particles = "[particles]\ndensity_kg_m3 = 2500\ndiameter_m = 50e-6\nhamaker_j = 6.5e-20\nroughness_rms_m = 0.5e-9\nfriction_dry = 0.2\n";
+    assert!(DEFAULT_SCENE_TOML.contains(particles));
+    let split = DEFAULT_SCENE_TOML.replace(
+        particles,
+        "[particles]\ndensity_kg_m3 = 2500\nhamaker_j = 6.5e-20\nroughness_rms_m = 0.5e-9\nfriction_dry = 0.2\n\
+         [[particles.classes]]\ndiameter_m = 50e-6\nmass_fraction = 0.3\n\
+         [[particles.classes]]\ndiameter_m = 50e-6\nmass_fraction = 0.7\n",
+    );
+    let r = evaluate_scene(&scene(&split)).unwrap();
+    assert_eq!(r.classes.len(), 2);
+    assert!((r.fc_pa / mono.fc_pa - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn scene_errors_name_the_path_and_line() {
+    let e = Scene::from_toml_str(&DEFAULT_SCENE_TOML.replace("[stress]", "[stress]\nfoo = 1"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("stress.foo") && e.contains("line"), "{e}");
+    let e = Scene::from_toml_str(
+        &DEFAULT_SCENE_TOML.replace("contact_angle_deg = 10", "contact_angle_deg = 200"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("binder.contact_angle_deg") && e.contains("[0, 180]"),
+        "{e}"
+    );
+    let e = Scene::from_toml_str(&DEFAULT_SCENE_TOML.replace("shear_layers = 10", ""))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("shear_layers"), "{e}");
+    let e = Scene::from_toml_str(
+        &DEFAULT_SCENE_TOML.replace("diameter_m = 50e-6", "diameter_m = \"big\""),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("particles.diameter_m"), "{e}");
+}
