@@ -625,21 +625,28 @@ fn evaluate_monosize(
     })
 }
 
-fn radii(scene: &Scene) -> Vec<(f64, f64)> {
+/// (radius, mass fraction) of every class; no allocation for a monosize powder (sweeps).
+fn radii(scene: &Scene, mono: &mut [(f64, f64); 1], many: &mut Vec<(f64, f64)>) -> usize {
     match (&scene.particles.classes, scene.particles.diameter_m) {
-        (Some(classes), _) => classes
-            .iter()
-            .map(|c| (0.5 * c.diameter_m, c.mass_fraction))
-            .collect(),
-        (None, Some(d)) => vec![(0.5 * d, 1.0)],
-        (None, None) => Vec::new(),
+        (Some(classes), _) => {
+            many.extend(classes.iter().map(|c| (0.5 * c.diameter_m, c.mass_fraction)));
+            many.len()
+        }
+        (None, Some(d)) => {
+            mono[0] = (0.5 * d, 1.0);
+            1
+        }
+        (None, None) => 0,
     }
 }
 
 fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<StrengthReport>)> {
     let model = choose_model(scene)?;
     let mut notes = Notes::new(report);
-    let classes = radii(scene);
+    let mut mono_class = [(0.0, 0.0)];
+    let mut many_classes = Vec::new();
+    let count = radii(scene, &mut mono_class, &mut many_classes);
+    let classes: &[(f64, f64)] = if scene.particles.classes.is_some() { &many_classes } else { &mono_class[..count] };
     if classes.is_empty() {
         return Err(PercError::Scene {
             location: String::new(),

@@ -202,32 +202,35 @@ pub struct SweepRow {
 pub fn evaluate_points(base: &Scene, grid: &Grid, indices: &[usize]) -> Result<Vec<SweepRow>> {
     indices
         .par_iter()
-        .map(|&index| {
-            let values = grid.point(index);
-            let mut scene = base.clone();
-            for (axis, &v) in grid.axes.iter().zip(&values) {
-                scene.set_number(&axis.key, v)?;
-            }
-            let at = |e: PercError| {
-                let point: Vec<String> = grid
-                    .axes
-                    .iter()
-                    .zip(&values)
-                    .map(|(a, v)| format!("{}={v:?}", a.key))
-                    .collect();
-                PercError::Scene {
-                    location: format!("grid point {index} ({}): ", point.join(", ")),
-                    message: e.to_string(),
+        // One scene per worker task, reused: every point overwrites all varied keys.
+        .map_init(
+            || base.clone(),
+            |scene, &index| {
+                let values = grid.point(index);
+                for (axis, &v) in grid.axes.iter().zip(&values) {
+                    scene.set_number(&axis.key, v)?;
                 }
-            };
-            scene.validate().map_err(at)?;
-            let terms = evaluate_terms(&scene).map_err(at)?;
-            Ok(SweepRow {
-                index,
-                values,
-                terms,
-            })
-        })
+                let at = |e: PercError| {
+                    let point: Vec<String> = grid
+                        .axes
+                        .iter()
+                        .zip(&values)
+                        .map(|(a, v)| format!("{}={v:?}", a.key))
+                        .collect();
+                    PercError::Scene {
+                        location: format!("grid point {index} ({}): ", point.join(", ")),
+                        message: e.to_string(),
+                    }
+                };
+                scene.validate().map_err(at)?;
+                let terms = evaluate_terms(&scene).map_err(at)?;
+                Ok(SweepRow {
+                    index,
+                    values,
+                    terms,
+                })
+            },
+        )
         .collect()
 }
 
