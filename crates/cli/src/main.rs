@@ -4,6 +4,7 @@
 //! failure. Results go to stdout or `--output FILE` (written atomically).
 
 mod error;
+mod fit;
 mod force;
 mod output;
 mod plot;
@@ -34,6 +35,9 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join `sweep --shard` outputs back into grid order.
     Merge(sweep::MergeArgs),
+    /// Calibrate model parameters against measurements.
+    #[command(subcommand)]
+    Fit(fit::FitCommand),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -42,6 +46,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Strength(a) => strength::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Merge(a) => sweep::merge(a),
+        Command::Fit(f) => fit::run(f),
     }
 }
 

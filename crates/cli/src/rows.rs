@@ -24,6 +24,11 @@ impl<'a> Row<'a> {
         }
     }
 
+    /// The column names.
+    pub fn header(&self) -> &'a [String] {
+        self.header
+    }
+
     /// Wraps an error with the line number of a file row.
     pub fn context(&self, e: impl Into<CliError>) -> CliError {
         match (e.into(), self.line) {

@@ -20,6 +20,7 @@
 //! # Ok::<(), cohesion_perc::PercError>(())
 //! ```
 
+pub mod calibrate;
 pub mod chain;
 pub mod comparators;
 pub mod error;

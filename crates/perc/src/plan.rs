@@ -629,7 +629,11 @@ fn evaluate_monosize(
 fn radii(scene: &Scene, mono: &mut [(f64, f64); 1], many: &mut Vec<(f64, f64)>) -> usize {
     match (&scene.particles.classes, scene.particles.diameter_m) {
         (Some(classes), _) => {
-            many.extend(classes.iter().map(|c| (0.5 * c.diameter_m, c.mass_fraction)));
+            many.extend(
+                classes
+                    .iter()
+                    .map(|c| (0.5 * c.diameter_m, c.mass_fraction)),
+            );
             many.len()
         }
         (None, Some(d)) => {
@@ -646,7 +650,11 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     let mut mono_class = [(0.0, 0.0)];
     let mut many_classes = Vec::new();
     let count = radii(scene, &mut mono_class, &mut many_classes);
-    let classes: &[(f64, f64)] = if scene.particles.classes.is_some() { &many_classes } else { &mono_class[..count] };
+    let classes: &[(f64, f64)] = if scene.particles.classes.is_some() {
+        &many_classes
+    } else {
+        &mono_class[..count]
+    };
     if classes.is_empty() {
         return Err(PercError::Scene {
             location: String::new(),

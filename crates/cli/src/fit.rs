@@ -1,0 +1,152 @@
+//! `cohesion fit perc`: calibrate n_l against measured strengths.
+
+use crate::error::CliError;
+use crate::output::{Format, Sink};
+use crate::rows::for_each_csv_row;
+use crate::scene_file::{load_scene, scene_error};
+use clap::{Args, Subcommand};
+use cohesion_perc::calibrate::{Weighting, fit_shear_layers};
+use cohesion_perc::scene::Scene;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// What to fit.
+#[derive(Debug, Subcommand)]
+pub enum FitCommand {
+    /// Fit the shear-layer count n_l to measured (scene keys, fc_pa) points.
+    Perc(FitPercArgs),
+}
+
+/// `cohesion fit perc DATA.csv [SCENE.toml]`.
+#[derive(Debug, Args)]
+pub struct FitPercArgs {
+    /// Measured points: columns named by numeric scene keys (e.g. binder.mass_fraction), plus fc_pa.
+    pub data: PathBuf,
+    /// Scene giving everything the data does not vary (default: the embedded default scene).
+    pub scene: Option<PathBuf>,
+    /// Residual weighting.
+    #[arg(long, value_enum, default_value_t = WeightingArg::Relative)]
+    pub weighting: WeightingArg,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+/// `--weighting`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum WeightingArg {
+    /// Relative residuals.
+    Relative,
+    /// Absolute residuals (Pa).
+    Absolute,
+}
+
+/// Runs `fit`.
+pub fn run(command: FitCommand) -> Result<(), CliError> {
+    let FitCommand::Perc(a) = command;
+    let scene = load_scene(a.scene.as_deref())?;
+    let mut points: Vec<(Vec<(String, f64)>, f64)> = Vec::new();
+    let mut header_checked = false;
+    for_each_csv_row(&a.data, &["fc_pa"], |row| {
+        let keys: Vec<String> = row
+            .header()
+            .iter()
+            .filter(|h| h.as_str() != "fc_pa")
+            .cloned()
+            .collect();
+        if !header_checked {
+            for k in &keys {
+                if !(Scene::NUMERIC_KEYS.contains(&k.as_str())
+                    || k == "particles.fines_mass_fraction")
+                {
+                    return Err(CliError::input(format!(
+                        "{}: line 1: column '{k}' is not a numeric scene key (or fc_pa)",
+                        a.data.display()
+                    )));
+                }
+            }
+            header_checked = true;
+        }
+        let mut values = Vec::with_capacity(keys.len());
+        for k in keys {
+            let v = row.number(&k)?;
+            values.push((k, v));
+        }
+        points.push((values, row.number("fc_pa")?));
+        Ok(())
+    })?;
+    let weighting = match a.weighting {
+        WeightingArg::Relative => Weighting::Relative,
+        WeightingArg::Absolute => Weighting::Absolute,
+    };
+    let fit = fit_shear_layers(&scene, &points, weighting)
+        .map_err(|e| scene_error(&a.data.display().to_string(), e))?;
+    let mut sink = Sink::open(a.output.as_deref())?;
+    let w = sink.writer();
+    let io = |e| CliError::io("output", e);
+    match a.format {
+        Format::Json => {
+            let text =
+                serde_json::to_string_pretty(&fit).map_err(|e| CliError::Failure(e.to_string()))?;
+            writeln!(w, "{text}").map_err(io)?;
+        }
+        Format::Csv => {
+            writeln!(w, "shear_layers,standard_error,ci_low,ci_high,confidence,rupture_probability,points,r_squared").map_err(io)?;
+            writeln!(
+                w,
+                "{:?},{:?},{:?},{:?},{:?},{:?},{},{:?}",
+                fit.shear_layers,
+                fit.standard_error,
+                fit.ci_low,
+                fit.ci_high,
+                fit.confidence,
+                fit.rupture_probability,
+                fit.points,
+                fit.r_squared
+            )
+            .map_err(io)?;
+        }
+        Format::Text => {
+            writeln!(
+                w,
+                "Shear-layer count n_l = {:.4} ± {:.4} (standard error)",
+                fit.shear_layers, fit.standard_error
+            )
+            .map_err(io)?;
+            writeln!(
+                w,
+                "  {:.0} % confidence interval [{:.4}, {:.4}], {} points, R² = {:.4}",
+                100.0 * fit.confidence,
+                fit.ci_low,
+                fit.ci_high,
+                fit.points,
+                fit.r_squared
+            )
+            .map_err(io)?;
+            writeln!(
+                w,
+                "  at rupture probability p = {} (only n_l·p is identifiable from strengths)",
+                fit.rupture_probability
+            )
+            .map_err(io)?;
+            for (i, (p, r)) in fit
+                .predicted_pa
+                .iter()
+                .zip(&fit.relative_residuals)
+                .enumerate()
+            {
+                writeln!(
+                    w,
+                    "  point {:>3}: predicted {p:.4e} Pa, residual {:+.2} %",
+                    i + 1,
+                    100.0 * r
+                )
+                .map_err(io)?;
+            }
+        }
+    }
+    sink.finish()
+}
