@@ -7,7 +7,6 @@ use crate::scene_file::{load_scene, scene_error};
 use clap::{Args, Subcommand};
 use cohesion_perc::calibrate::{Weighting, fit_shear_layers};
 use cohesion_perc::scene::Scene;
-use std::io::Write;
 use std::path::PathBuf;
 
 /// What to fit.
