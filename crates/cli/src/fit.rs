@@ -9,6 +9,12 @@ use cohesion_perc::calibrate::{Weighting, fit_shear_layers};
 use cohesion_perc::scene::Scene;
 use std::path::PathBuf;
 
+/// Columns of `cohesion shear-test --format csv` that set scene keys.
+const SHEAR_TEST_KEYS: [(&str, &str); 2] = [
+    ("yield_locus_angle_deg", "stress.yield_locus_angle_deg"),
+    ("sigma1_pa", "stress.major_principal_stress_pa"),
+];
+
 /// What to fit.
 #[derive(Debug, Subcommand)]
 pub enum FitCommand {
@@ -19,7 +25,8 @@ pub enum FitCommand {
 /// `cohesion fit perc DATA.csv [SCENE.toml]`.
 #[derive(Debug, Args)]
 pub struct FitPercArgs {
-    /// Measured points: columns named by numeric scene keys (e.g. binder.mass_fraction), plus fc_pa.
+    /// Measured points: columns named by numeric scene keys (e.g. binder.mass_fraction), plus
+    /// fc_pa; or the CSV output of `cohesion shear-test`.
     pub data: PathBuf,
     /// Scene giving everything the data does not vary (default: the embedded default scene).
     pub scene: Option<PathBuf>,
@@ -50,13 +57,17 @@ pub fn run(command: FitCommand) -> Result<(), CliError> {
     let mut points: Vec<(Vec<(String, f64)>, f64)> = Vec::new();
     let mut header_checked = false;
     for_each_csv_row(&a.data, &["fc_pa"], |row| {
+        // `cohesion shear-test --format csv` output: each consolidation is a point whose yield
+        // locus angle and σ₁ set the scene's stress state.
+        let shear_test = row.header().iter().any(|h| h == "consolidation_id");
         let keys: Vec<String> = row
             .header()
             .iter()
             .filter(|h| h.as_str() != "fc_pa")
+            .filter(|h| !shear_test || SHEAR_TEST_KEYS.iter().any(|(col, _)| col == h))
             .cloned()
             .collect();
-        if !header_checked {
+        if !header_checked && !shear_test {
             for k in &keys {
                 if !(Scene::NUMERIC_KEYS.contains(&k.as_str())
                     || k == "particles.fines_mass_fraction")
@@ -72,7 +83,12 @@ pub fn run(command: FitCommand) -> Result<(), CliError> {
         let mut values = Vec::with_capacity(keys.len());
         for k in keys {
             let v = row.number(&k)?;
-            values.push((k, v));
+            let key = SHEAR_TEST_KEYS
+                .iter()
+                .find(|(col, _)| *col == k)
+                .filter(|_| shear_test)
+                .map_or(k.clone(), |(_, key)| (*key).to_owned());
+            values.push((key, v));
         }
         points.push((values, row.number("fc_pa")?));
         Ok(())

@@ -10,6 +10,7 @@ mod output;
 mod plot;
 mod rows;
 mod scene_file;
+mod shear_test;
 mod strength;
 mod sweep;
 
@@ -35,6 +36,8 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join `sweep --shard` outputs back into grid order.
     Merge(sweep::MergeArgs),
+    /// Shear-cell analysis: yield loci to f_c, σ₁, ffc and the flow function.
+    ShearTest(shear_test::ShearTestArgs),
     /// Calibrate model parameters against measurements.
     #[command(subcommand)]
     Fit(fit::FitCommand),
@@ -47,6 +50,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep(a) => sweep::run(a),
         Command::Merge(a) => sweep::merge(a),
         Command::Fit(f) => fit::run(f),
+        Command::ShearTest(a) => shear_test::run(a),
     }
 }
 

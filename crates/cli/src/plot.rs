@@ -10,6 +10,28 @@ pub struct Series {
     pub name: String,
     /// Points (x, y), in drawing order.
     pub points: Vec<(f64, f64)>,
+    /// Draw markers only (measured points), no connecting line.
+    pub markers_only: bool,
+}
+
+impl Series {
+    /// A line series.
+    pub fn line(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            name: name.into(),
+            points,
+            markers_only: false,
+        }
+    }
+
+    /// A scatter series.
+    pub fn markers(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            name: name.into(),
+            points,
+            markers_only: true,
+        }
+    }
 }
 
 /// Axis description.
@@ -20,7 +42,7 @@ pub struct AxisSpec {
     pub log: bool,
 }
 
-const COLOURS: [RGBColor; 8] = [
+const COLOURS: [RGBColor; 12] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -29,6 +51,10 @@ const COLOURS: [RGBColor; 8] = [
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
     RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(0, 0, 0),
+    RGBColor(255, 187, 120),
 ];
 
 fn range(values: impl Iterator<Item = f64>, log: bool) -> Option<(f64, f64)> {
@@ -103,6 +129,14 @@ pub fn line_plot(
                         .copied()
                         .filter(|p| (!x.log || p.0 > 0.0) && (!y.log || p.1 > 0.0))
                         .collect();
+                    if s.markers_only {
+                        chart
+                            .draw_series(pts.iter().map(|&p| Circle::new(p, 5, colour.filled())))
+                            .map_err(|e| fail(e.to_string()))?
+                            .label(s.name.as_str())
+                            .legend(move |(px, py)| Circle::new((px + 10, py), 5, colour.filled()));
+                        continue;
+                    }
                     chart
                         .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
                         .map_err(|e| fail(e.to_string()))?

@@ -24,6 +24,11 @@ impl<'a> Row<'a> {
         }
     }
 
+    /// The file line of this row (None for flags).
+    pub fn line(&self) -> Option<u64> {
+        self.line
+    }
+
     /// The column names.
     pub fn header(&self) -> &'a [String] {
         self.header

@@ -169,16 +169,16 @@ fn plot_sweep(
     };
     let series = if grid.axes.len() == 1 {
         let labels = ["capillary", "van der Waals", "friction", "viscous"];
-        let mut s = vec![Series {
-            name: "f_c".into(),
-            points: points.iter().map(|p| (p.0[0], p.1)).collect(),
-        }];
+        let mut s = vec![Series::line(
+            "f_c",
+            points.iter().map(|p| (p.0[0], p.1)).collect(),
+        )];
         for (j, label) in labels.iter().enumerate() {
             if points.iter().any(|p| p.2[j] != 0.0) {
-                s.push(Series {
-                    name: (*label).into(),
-                    points: points.iter().map(|p| (p.0[0], p.2[j])).collect(),
-                });
+                s.push(Series::line(
+                    *label,
+                    points.iter().map(|p| (p.0[0], p.2[j])).collect(),
+                ));
             }
         }
         s
@@ -190,13 +190,15 @@ fn plot_sweep(
             .iter()
             .enumerate()
             .filter(|(i, _)| i % step == 0)
-            .map(|(_, &v)| Series {
-                name: format!("{} = {v:.4e}", outer.key),
-                points: points
-                    .iter()
-                    .filter(|p| p.0[0] == v)
-                    .map(|p| (p.0[1], p.1))
-                    .collect(),
+            .map(|(_, &v)| {
+                Series::line(
+                    format!("{} = {v:.4e}", outer.key),
+                    points
+                        .iter()
+                        .filter(|p| p.0[0] == v)
+                        .map(|p| (p.0[1], p.1))
+                        .collect(),
+                )
             })
             .collect()
     };

@@ -174,3 +174,113 @@ fn sweep_plot_is_an_svg_and_bad_axes_are_input_errors() {
         assert_eq!(text(&o.stderr).lines().count(), 1);
     }
 }
+
+#[test]
+fn shear_test_reports_consolidations_and_feeds_fit_perc() {
+    let o = cohesion(&[
+        "shear-test",
+        "examples/shear_test_glass_beads.csv",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let c = &v["consolidations"];
+    assert_eq!(c.as_array().unwrap().len(), 3);
+    for key in [
+        "id",
+        "yield_locus_angle_deg",
+        "cohesion_pa",
+        "tensile_strength_pa",
+        "fc_pa",
+        "sigma1_pa",
+        "effective_angle_deg",
+        "ffc",
+        "flowability",
+    ] {
+        assert!(!c[0][key].is_null(), "{key}");
+    }
+    assert!(
+        v["flow_function"]["slope"].is_number() && v["flow_function"]["intercept_pa"].is_number()
+    );
+    // kPa input is converted: f_c is of order kPa.
+    let fc = c[0]["fc_pa"].as_f64().unwrap();
+    assert!(fc > 1000.0 && fc < 3000.0, "{fc}");
+
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("st.csv");
+    let o = cohesion(&[
+        "shear-test",
+        "examples/shear_test_glass_beads.csv",
+        "--format",
+        "csv",
+        "--output",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let o = cohesion(&["fit", "perc", csv.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let fit: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    assert_eq!(fit["points"], 3);
+    assert!(fit["ci_low"].as_f64().unwrap() < fit["shear_layers"].as_f64().unwrap());
+
+    // Mixed units and unknown kinds are input errors naming the place.
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(
+        &bad,
+        "consolidation_id,normal_stress_kpa,shear_stress_pa,kind\n1,2,1000,preshear\n",
+    )
+    .unwrap();
+    let o = cohesion(&["shear-test", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("mixed units"),
+        "{}",
+        text(&o.stderr)
+    );
+    std::fs::write(
+        &bad,
+        "consolidation_id,normal_stress,shear_stress_pa,kind\n1,2,1000,preshear\n",
+    )
+    .unwrap();
+    let o = cohesion(&["shear-test", bad.to_str().unwrap()]);
+    assert!(text(&o.stderr).contains("no unit"), "{}", text(&o.stderr));
+    std::fs::write(&bad, "consolidation_id,normal_stress_pa,shear_stress_pa,kind\n1,2000,1000,preshear\n1,500,400,fail\n").unwrap();
+    let o = cohesion(&["shear-test", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("line 3") && text(&o.stderr).contains("kind"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn fit_perc_recovers_the_layer_count_of_model_data() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("m.csv");
+    let o = cohesion(&[
+        "sweep",
+        "--vary",
+        "binder.mass_fraction=0.002:0.04:6:log",
+        "--vary",
+        "packing.shear_layers=7:7:1",
+    ]);
+    let rows: Vec<String> = text(&o.stdout)
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            format!("{},{}", f[0], f[2])
+        })
+        .collect();
+    std::fs::write(
+        &data,
+        format!("binder.mass_fraction,fc_pa\n{}\n", rows.join("\n")),
+    )
+    .unwrap();
+    let o = cohesion(&["fit", "perc", data.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let fit: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    assert!((fit["shear_layers"].as_f64().unwrap() - 7.0).abs() < 1e-9);
+}

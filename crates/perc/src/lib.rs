@@ -27,6 +27,7 @@ pub mod error;
 pub mod extended;
 pub mod plan;
 pub mod scene;
+pub mod shear_cell;
 pub mod sweep;
 
 pub use cohesion_forces as forces;
