@@ -32,7 +32,7 @@ pub struct ShearTestArgs {
 fn stress_column(header: &[String], base: &str, file: &Path) -> Result<(String, f64), CliError> {
     for (suffix, factor) in [("_pa", 1.0), ("_kpa", 1000.0)] {
         let name = format!("{base}{suffix}");
-        if header.iter().any(|h| *h == name) {
+        if header.contains(&name) {
             return Ok((name, factor));
         }
     }
