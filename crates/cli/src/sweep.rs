@@ -32,6 +32,9 @@ pub struct SweepArgs {
     /// Draw f_c and its terms against the varied key(s) (one or two keys) into an SVG file.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
+    /// Logarithmic strength axis on the plot (the x axis is logarithmic for `:log` steps).
+    #[arg(long)]
+    pub plot_log_y: bool,
 }
 
 const TERM_COLUMNS: [&str; 5] = [
@@ -150,7 +153,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         bar.finish_and_clear();
     }
     if let Some(path) = &a.plot {
-        plot_sweep(path, &name, &grid, &a.vary, &plot_points)?;
+        plot_sweep(path, &name, &grid, &a.vary, a.plot_log_y, &plot_points)?;
     }
     sink.finish()
 }
@@ -160,12 +163,13 @@ fn plot_sweep(
     name: &str,
     grid: &Grid,
     specs: &[String],
+    log_y: bool,
     points: &[(Vec<f64>, f64, [f64; 4])],
 ) -> Result<(), CliError> {
     let is_log = |i: usize| specs.get(i).is_some_and(|s| s.ends_with(":log"));
     let y = AxisSpec {
         label: "unconfined yield strength (Pa)".into(),
-        log: false,
+        log: log_y,
     };
     let series = if grid.axes.len() == 1 {
         let labels = ["capillary", "van der Waals", "friction", "viscous"];
