@@ -7,6 +7,7 @@ mod error;
 mod fit;
 mod force;
 mod output;
+mod packing_cmd;
 mod plot;
 mod rows;
 mod scene_file;
@@ -36,6 +37,10 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join `sweep --shard` outputs back into grid order.
     Merge(sweep::MergeArgs),
+    /// Contact statistics of a packing file or LAMMPS/LIGGGHTS dump.
+    Contacts(packing_cmd::ContactsArgs),
+    /// Predicted contact statistics of a size distribution (no simulation).
+    Mixture(packing_cmd::MixtureArgs),
     /// Shear-cell analysis: yield loci to f_c, σ₁, ffc and the flow function.
     ShearTest(shear_test::ShearTestArgs),
     /// Calibrate model parameters against measurements.
@@ -51,6 +56,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Merge(a) => sweep::merge(a),
         Command::Fit(f) => fit::run(f),
         Command::ShearTest(a) => shear_test::run(a),
+        Command::Contacts(a) => packing_cmd::contacts(a),
+        Command::Mixture(a) => packing_cmd::mixture(a),
     }
 }
 

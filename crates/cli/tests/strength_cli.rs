@@ -284,3 +284,64 @@ fn fit_perc_recovers_the_layer_count_of_model_data() {
     let fit: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
     assert!((fit["shear_layers"].as_f64().unwrap() - 7.0).abs() < 1e-9);
 }
+
+#[test]
+fn contacts_and_mixture_commands() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("sc.txt");
+    let mut body = String::from("# box 0 4e-5 0 4e-5 0 4e-5 periodic\n");
+    for i in 0..4 {
+        for j in 0..4 {
+            for k in 0..4 {
+                body += &format!(
+                    "{:e} {:e} {:e} 5e-6\n",
+                    (i as f64 + 0.5) * 1e-5,
+                    (j as f64 + 0.5) * 1e-5,
+                    (k as f64 + 0.5) * 1e-5
+                );
+            }
+        }
+    }
+    std::fs::write(&f, body).unwrap();
+    let o = cohesion(&["contacts", f.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    assert_eq!(v["mean_coordination"], 6.0);
+    assert_eq!(v["contact_fractions"]["0-0"], 1.0);
+    for key in [
+        "particles",
+        "packing_fraction",
+        "mechanical_coordination",
+        "rattler_fraction",
+        "classes",
+        "partial_coordination",
+        "coordination_histogram",
+    ] {
+        assert!(!v[key].is_null(), "{key}");
+    }
+    std::fs::write(&f, "# box 0 1 0 1 0 1 periodic\n0.5 0.5 nan 0.1\n").unwrap();
+    let o = cohesion(&["contacts", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("line 2"), "{}", text(&o.stderr));
+
+    let o = cohesion(&[
+        "mixture",
+        "--class",
+        "45e-6:0.6",
+        "--class",
+        "130e-6:0.4",
+        "--coordination",
+        "6",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let f: f64 = ["0-0", "0-1", "1-1"]
+        .iter()
+        .map(|k| v["contact_fractions"][k].as_f64().unwrap())
+        .sum();
+    assert!((f - 1.0).abs() < 1e-12);
+    let o = cohesion(&["mixture", "--class", "45e-6"]);
+    assert_eq!(o.status.code(), Some(2));
+}

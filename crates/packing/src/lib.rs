@@ -3,11 +3,19 @@
 //! Size distributions, coordination numbers and contact fractions of polydisperse sphere
 //! packings. This crate depends on no sibling crate.
 //!
-//! Status: monosize coordination correlations ([`coordination::monosize`]) exist; size
-//! distributions, mixture models, the packing generator and contact analysis are the subject of
-//! the packing issue and are not implemented yet.
+//! - [`psd`]: size distributions (number/mass/surface fractions, bimodal, log-normal,
+//!   Rosin–Rammler, moments);
+//! - [`coordination::monosize`]: coordination against packing fraction;
+//! - [`mixture`]: partial coordination numbers and contact fractions of mixtures (analytic);
+//! - [`io`]: packing files and LAMMPS/LIGGGHTS dumps; [`contacts`]: contact statistics.
+//!
+//! Not built yet: the jammed-packing generator and further mixture models.
 
+pub mod contacts;
 pub mod coordination;
+pub mod io;
+pub mod mixture;
+pub mod psd;
 
 /// Errors of the packing crate.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -22,5 +30,21 @@ pub enum PackingError {
         value: f64,
         /// The valid range, in words.
         valid: &'static str,
+    },
+    /// A value or combination of values that cannot be used, and why.
+    #[error("{parameter}: {reason}")]
+    Invalid {
+        /// The parameter or input.
+        parameter: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// A packing file or dump that cannot be read; `line` is 1-based.
+    #[error("line {line}: {reason}")]
+    Parse {
+        /// Line of the file.
+        line: usize,
+        /// What is wrong.
+        reason: String,
     },
 }

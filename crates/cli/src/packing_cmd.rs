@@ -1,0 +1,284 @@
+//! `cohesion contacts FILE` and `cohesion mixture`.
+
+use crate::error::CliError;
+use crate::output::{Format, Sink};
+use clap::Args;
+use cohesion_packing::contacts::{ContactOptions, ContactStats, contact_statistics};
+use cohesion_packing::coordination::monosize::MonosizeCoordination;
+use cohesion_packing::io::{read_lammps_dump, read_packing};
+use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
+use cohesion_packing::psd::SizeDistribution;
+use serde_json::{Map, Value, json};
+use std::io::Write;
+use std::path::PathBuf;
+
+/// `--format-in`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum InputFormat {
+    /// `x y z r` lines with a `# box ...` header.
+    Packing,
+    /// LAMMPS/LIGGGHTS text dump (last frame).
+    LammpsDump,
+}
+
+/// `cohesion contacts`.
+#[derive(Debug, Args)]
+pub struct ContactsArgs {
+    /// Packing file or dump ('-' for stdin).
+    pub file: PathBuf,
+    /// Input format.
+    #[arg(long, value_enum, default_value_t = InputFormat::Packing)]
+    pub format_in: InputFormat,
+    /// A gap below REL × the smaller diameter of a pair is a contact.
+    #[arg(long, default_value_t = 1e-3)]
+    pub gap_tolerance: f64,
+    /// Class edges as comma-separated diameters (m), for continuous distributions.
+    #[arg(long, value_delimiter = ',')]
+    pub classes: Option<Vec<f64>>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+fn fractions_json(f: &[(String, f64)]) -> Value {
+    Value::Object(
+        f.iter()
+            .map(|(k, v)| (k.clone(), json!(v)))
+            .collect::<Map<String, Value>>(),
+    )
+}
+
+fn stats_json(s: &ContactStats) -> Value {
+    json!({
+        "particles": s.particles,
+        "particles_total": s.particles_total,
+        "packing_fraction": s.packing_fraction,
+        "mean_coordination": s.mean_coordination,
+        "mechanical_coordination": s.mechanical_coordination,
+        "rattler_fraction": s.rattler_fraction,
+        "contacts": s.contacts,
+        "classes": s.classes,
+        "partial_coordination": s.partial_coordination,
+        "contact_fractions": fractions_json(&s.contact_fractions),
+        "coordination_histogram": s.coordination_histogram,
+    })
+}
+
+fn write_value(
+    sink: &mut Sink,
+    format: Format,
+    v: &Value,
+    text: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    let w = sink.writer();
+    match format {
+        Format::Json => writeln!(
+            w,
+            "{}",
+            serde_json::to_string_pretty(v).map_err(|e| CliError::Failure(e.to_string()))?
+        ),
+        Format::Csv => {
+            // Scalars as one CSV row; nested values as JSON strings.
+            let obj = v.as_object().cloned().unwrap_or_default();
+            let header: Vec<&str> = obj.keys().map(String::as_str).collect();
+            let row: Vec<String> = obj
+                .values()
+                .map(|x| match x {
+                    Value::Number(n) => n.to_string(),
+                    Value::String(s) => s.clone(),
+                    other => format!("\"{}\"", other.to_string().replace('"', "\"\"")),
+                })
+                .collect();
+            writeln!(w, "{}", header.join(",")).and_then(|_| writeln!(w, "{}", row.join(",")))
+        }
+        Format::Text => text(w),
+    }
+    .map_err(|e| CliError::io("output", e))
+}
+
+/// Runs `contacts`.
+pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
+    let name = a.file.display().to_string();
+    let reader: Box<dyn std::io::BufRead> = if a.file.as_os_str() == "-" {
+        Box::new(std::io::BufReader::new(std::io::stdin().lock()))
+    } else {
+        Box::new(std::io::BufReader::with_capacity(
+            1 << 16,
+            std::fs::File::open(&a.file).map_err(|e| CliError::io(&name, e))?,
+        ))
+    };
+    let packing = match a.format_in {
+        InputFormat::Packing => read_packing(reader),
+        InputFormat::LammpsDump => read_lammps_dump(reader),
+    }
+    .map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    if !(a.gap_tolerance.is_finite() && a.gap_tolerance >= 0.0) {
+        return Err(CliError::input(format!(
+            "--gap-tolerance = {} is out of range: must be >= 0",
+            a.gap_tolerance
+        )));
+    }
+    let opts = ContactOptions {
+        gap_tolerance: a.gap_tolerance,
+        class_edges_m: a.classes.clone(),
+        ..Default::default()
+    };
+    let s =
+        contact_statistics(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    let v = stats_json(&s);
+    let mut sink = Sink::open(a.output.as_deref())?;
+    write_value(&mut sink, a.format, &v, |w| {
+        writeln!(
+            w,
+            "Contacts of {name}: {} particles counted of {}, {} contacts",
+            s.particles, s.particles_total, s.contacts
+        )?;
+        writeln!(w, "  packing fraction        {:.5}", s.packing_fraction)?;
+        writeln!(
+            w,
+            "  mean coordination       {:.4} (rattlers included)",
+            s.mean_coordination
+        )?;
+        writeln!(
+            w,
+            "  mechanical coordination {:.4} (rattler fraction {:.4})",
+            s.mechanical_coordination, s.rattler_fraction
+        )?;
+        for (i, c) in s.classes.iter().enumerate() {
+            writeln!(
+                w,
+                "  class {i}: radius {:.4e} m, {} particles, Z_i{} = {:?}",
+                c.radius_m, c.count, i, s.partial_coordination[i]
+            )?;
+        }
+        for (k, f) in &s.contact_fractions {
+            writeln!(w, "  f_{k} = {f:.5}")?;
+        }
+        writeln!(w, "  histogram {:?}", s.coordination_histogram)
+    })?;
+    sink.finish()
+}
+
+/// `cohesion mixture`.
+#[derive(Debug, Args)]
+pub struct MixtureArgs {
+    /// A size class D:MASS_FRACTION (repeatable), D in m.
+    #[arg(long = "class", value_name = "D:MASS_FRACTION", required = true)]
+    pub classes: Vec<String>,
+    /// Mixture model: surface-area or number.
+    #[arg(long, default_value = "surface-area")]
+    pub model: String,
+    /// Packing fraction (default 0.64, random close packing).
+    #[arg(long)]
+    pub packing_fraction: Option<f64>,
+    /// Mean coordination (default: Rumpf Zε = π at the packing fraction).
+    #[arg(long)]
+    pub coordination: Option<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+/// Parses `D:MASS_FRACTION`.
+pub fn parse_class(spec: &str) -> Result<(f64, f64), CliError> {
+    let bad = || {
+        CliError::input(format!(
+            "--class {spec}: expected D:MASS_FRACTION with D > 0 (m) and a fraction >= 0"
+        ))
+    };
+    let (d, x) = spec.split_once(':').ok_or_else(bad)?;
+    let d: f64 = d.trim().parse().map_err(|_| bad())?;
+    let x: f64 = x.trim().parse().map_err(|_| bad())?;
+    if !(d.is_finite() && d > 0.0 && x.is_finite() && x >= 0.0) {
+        return Err(bad());
+    }
+    Ok((d, x))
+}
+
+/// Runs `mixture`.
+pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
+    let classes = a
+        .classes
+        .iter()
+        .map(|s| parse_class(s))
+        .collect::<Result<Vec<_>, _>>()?;
+    let psd = SizeDistribution::from_mass_fractions(&classes)
+        .map_err(|e| CliError::input(e.to_string()))?;
+    let model =
+        MixtureModel::from_name(&a.model).map_err(|e| CliError::input(format!("--model: {e}")))?;
+    let mut models = vec![format!("partial coordination: {}", model.name())];
+    let phi = match a.packing_fraction {
+        Some(p) => {
+            if !(p.is_finite() && p > 0.0 && p < 0.7405) {
+                return Err(CliError::input(format!(
+                    "--packing-fraction = {p} is out of range: must be in (0, 0.7405)"
+                )));
+            }
+            models.push("packing fraction: given".into());
+            p
+        }
+        None => {
+            models.push("packing fraction: 0.64 (random close packing; mixture packing models not built yet)".into());
+            0.64
+        }
+    };
+    let z = match a.coordination {
+        Some(z) => {
+            models.push("mean coordination: given".into());
+            z
+        }
+        None => {
+            let c = MonosizeCoordination::Rumpf;
+            models.push(format!("mean coordination: {}", c.name()));
+            c.coordination(phi)
+                .map_err(|e| CliError::input(e.to_string()))?
+        }
+    };
+    let m = predict_mixture_contacts(&psd, model, z).map_err(|e| CliError::input(e.to_string()))?;
+    let fractions: Vec<(String, f64)> = m
+        .contact_fractions
+        .iter()
+        .map(|((i, j), f)| (format!("{i}-{j}"), *f))
+        .collect();
+    let v = json!({
+        "packing_fraction": phi,
+        "mean_coordination": m.mean_coordination,
+        "class_coordination": m.class_coordination,
+        "partial_coordination": m.partial_coordination,
+        "contact_fractions": fractions_json(&fractions),
+        "number_fractions": psd.number_fractions(),
+        "models": models,
+    });
+    let mut sink = Sink::open(a.output.as_deref())?;
+    write_value(&mut sink, a.format, &v, |w| {
+        writeln!(
+            w,
+            "Mixture of {} classes: packing fraction {phi}, mean coordination {:.4}",
+            classes.len(),
+            m.mean_coordination
+        )?;
+        for (i, (d, x)) in classes.iter().enumerate() {
+            writeln!(
+                w,
+                "  class {i}: d = {d:e} m, mass {x}, number {:.5}, Z_i = {:.4}, Z_ij = {:?}",
+                psd.number_fractions()[i],
+                m.class_coordination[i],
+                m.partial_coordination[i]
+            )?;
+        }
+        for (k, f) in &fractions {
+            writeln!(w, "  f_{k} = {f:.5}")?;
+        }
+        for s in &models {
+            writeln!(w, "  - {s}")?;
+        }
+        Ok(())
+    })?;
+    sink.finish()
+}

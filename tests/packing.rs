@@ -1,0 +1,218 @@
+//! Packing: lattices, mixture-model invariants, dump parsing.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use cohesion::packing::contacts::{ContactOptions, contact_statistics};
+use cohesion::packing::io::{Packing, read_lammps_dump, read_packing};
+use cohesion::packing::mixture::{MixtureModel, predict_mixture_contacts};
+use cohesion::packing::psd::SizeDistribution;
+use proptest::prelude::*;
+
+/// A lattice of `cells`³ unit cells with the given basis (fractions of the cell edge `a`).
+fn lattice(basis: &[[f64; 3]], cells: usize, a: f64, radius: f64) -> Packing {
+    let mut centres = Vec::new();
+    for i in 0..cells {
+        for j in 0..cells {
+            for k in 0..cells {
+                for b in basis {
+                    centres.push([
+                        (i as f64 + b[0]) * a,
+                        (j as f64 + b[1]) * a,
+                        (k as f64 + b[2]) * a,
+                    ]);
+                }
+            }
+        }
+    }
+    let n = centres.len();
+    let l = cells as f64 * a;
+    Packing {
+        box_min: [0.0; 3],
+        box_max: [l; 3],
+        periodic: [true; 3],
+        radii: vec![radius; n],
+        lines: (1..=n).collect(),
+        centres,
+    }
+}
+
+#[test]
+fn exact_lattices_have_their_coordination_numbers() {
+    let sc = lattice(&[[0.0, 0.0, 0.0]], 5, 1.0, 0.5);
+    let bcc = lattice(
+        &[[0.0, 0.0, 0.0], [0.5, 0.5, 0.5]],
+        5,
+        1.0,
+        3f64.sqrt() / 4.0,
+    );
+    let fcc = lattice(
+        &[
+            [0.0, 0.0, 0.0],
+            [0.5, 0.5, 0.0],
+            [0.5, 0.0, 0.5],
+            [0.0, 0.5, 0.5],
+        ],
+        5,
+        1.0,
+        2f64.sqrt() / 4.0,
+    );
+    for (p, z, phi) in [
+        (sc, 6.0, std::f64::consts::PI / 6.0),
+        (bcc, 8.0, std::f64::consts::PI * 3f64.sqrt() / 8.0),
+        (fcc, 12.0, std::f64::consts::PI / (3.0 * 2f64.sqrt())),
+    ] {
+        let s = contact_statistics(&p, &ContactOptions::default()).unwrap();
+        assert_eq!(s.mean_coordination, z);
+        assert_eq!(s.mechanical_coordination, z);
+        assert_eq!(s.rattler_fraction, 0.0);
+        assert!((s.packing_fraction / phi - 1.0).abs() < 1e-12);
+        assert_eq!(s.classes.len(), 1);
+        assert_eq!(s.contact_fractions, vec![("0-0".to_owned(), 1.0)]);
+        assert_eq!(s.coordination_histogram[z as usize], s.particles);
+    }
+    // HCP: orthohexagonal cell of 4 spheres (a, √3a, c = √(8/3)a), periodic.
+    let a = 1.0;
+    let (b, c) = (3f64.sqrt() * a, (8.0f64 / 3.0).sqrt() * a);
+    let basis = [
+        [0.0, 0.0, 0.0],
+        [0.5, 0.5, 0.0],
+        [0.5, 1.0 / 6.0, 0.5],
+        [0.0, 2.0 / 3.0, 0.5],
+    ];
+    let mut centres = Vec::new();
+    let m = 4;
+    for i in 0..m {
+        for j in 0..m {
+            for k in 0..m {
+                for q in &basis {
+                    centres.push([
+                        (i as f64 + q[0]) * a,
+                        (j as f64 + q[1]) * b,
+                        (k as f64 + q[2]) * c,
+                    ]);
+                }
+            }
+        }
+    }
+    let n = centres.len();
+    let hcp = Packing {
+        box_min: [0.0; 3],
+        box_max: [m as f64 * a, m as f64 * b, m as f64 * c],
+        periodic: [true; 3],
+        radii: vec![0.5; n],
+        lines: (1..=n).collect(),
+        centres,
+    };
+    let s = contact_statistics(&hcp, &ContactOptions::default()).unwrap();
+    assert_eq!(s.mean_coordination, 12.0);
+}
+
+#[test]
+fn walls_exclude_the_boundary_layer_and_overlaps_are_errors() {
+    let mut p = lattice(&[[0.25, 0.25, 0.25]], 8, 1.0, 0.5);
+    p.periodic = [false; 3];
+    let s = contact_statistics(&p, &ContactOptions::default()).unwrap();
+    // Interior particles of a cubic lattice in a walled box still have 6 contacts.
+    assert_eq!(s.mean_coordination, 6.0);
+    assert!(s.particles < s.particles_total);
+    let mut q = p.clone();
+    q.centres[1] = q.centres[0];
+    let e = contact_statistics(&q, &ContactOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("duplicate"), "{e}");
+    let mut q = p.clone();
+    q.centres[1][2] = q.centres[0][2] + 0.8;
+    let e = contact_statistics(&q, &ContactOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("overlap"), "{e}");
+    // A small overlap, as DEM leaves, is a contact.
+    let mut q = p.clone();
+    q.centres[1][2] -= 0.005;
+    assert!(contact_statistics(&q, &ContactOptions::default()).is_ok());
+}
+
+#[test]
+fn hand_written_lammps_dump_is_parsed() {
+    let dump = "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n\
+                ITEM: ATOMS id type x y z radius\n1 1 0.1 0.1 0.1 0.1\n2 1 0.9 0.9 0.9 0.1\n\
+                ITEM: TIMESTEP\n200\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n0 4\n\
+                ITEM: ATOMS id type xs ys zs diameter vx\n1 1 0.125 0.5 0.5 1.0 0\n2 2 0.375 0.5 0.5 1.0 0\n3 2 0.625 0.5 0.5 1.0 0\n";
+    let p = read_lammps_dump(dump.as_bytes()).unwrap();
+    assert_eq!(p.radii, vec![0.5; 3]);
+    assert_eq!(p.centres[1], [1.5, 2.0, 2.0]);
+    let s = contact_statistics(&p, &ContactOptions::default()).unwrap();
+    assert_eq!(s.contacts, 2);
+    let bad = dump.replace("radius", "mass");
+    assert!(
+        read_lammps_dump(bad.as_bytes())
+            .unwrap_err()
+            .to_string()
+            .contains("radius")
+    );
+    let short = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ATOMS id x y z radius\n1 0.5 0.5 0.5 0.1\n";
+    assert!(
+        read_lammps_dump(short.as_bytes())
+            .unwrap_err()
+            .to_string()
+            .contains("ends before")
+    );
+    let text = "# box 0 1 0 1 0 1 walls\n0.5 0.5 0.5 0.7\n";
+    assert!(
+        read_packing(text.as_bytes())
+            .unwrap_err()
+            .to_string()
+            .contains("larger than the box")
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn mixture_models_honour_pair_symmetry_and_sum_to_one(
+        classes in proptest::collection::vec((1e-6..1e-3f64, 0.01..1.0f64), 1..6), z in 3.0..12.0f64,
+    ) {
+        let d = SizeDistribution::from_mass_fractions(&classes).unwrap();
+        for model in [MixtureModel::SurfaceArea, MixtureModel::Number] {
+            let m = predict_mixture_contacts(&d, model, z).unwrap();
+            let n = d.number_fractions();
+            for i in 0..n.len() {
+                for j in 0..n.len() {
+                    let (a, b) = (n[i] * m.partial_coordination[i][j], n[j] * m.partial_coordination[j][i]);
+                    prop_assert!((a - b).abs() <= 1e-12 * a.max(b).max(1e-300));
+                }
+            }
+            prop_assert!((m.contact_fractions.iter().map(|c| c.1).sum::<f64>() - 1.0).abs() < 1e-12);
+            prop_assert!((m.mean_coordination / z - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn splitting_a_monosize_mixture_changes_nothing(d in 1e-6..1e-3f64, x in 0.01..0.99f64, z in 3.0..12.0f64) {
+        let one = SizeDistribution::from_mass_fractions(&[(d, 1.0)]).unwrap();
+        let two = SizeDistribution::from_mass_fractions(&[(d, x), (d, 1.0 - x)]).unwrap();
+        for model in [MixtureModel::SurfaceArea, MixtureModel::Number] {
+            let a = predict_mixture_contacts(&one, model, z).unwrap();
+            let b = predict_mixture_contacts(&two, model, z).unwrap();
+            let zb = &b.partial_coordination;
+            prop_assert!((zb[0][0] + zb[0][1] - a.partial_coordination[0][0]).abs() < 1e-12 * z);
+            prop_assert!((b.class_coordination[1] - a.class_coordination[0]).abs() < 1e-12 * z);
+        }
+    }
+
+    #[test]
+    fn size_fractions_convert_exactly(classes in proptest::collection::vec((1e-6..1e-3f64, 0.01..1.0f64), 1..8)) {
+        let d = SizeDistribution::from_mass_fractions(&classes).unwrap();
+        let total: f64 = classes.iter().map(|c| c.1).sum();
+        for (m, c) in d.mass_fractions().iter().zip(&classes) {
+            prop_assert!((m - c.1 / total).abs() < 1e-12);
+        }
+        let s = SizeDistribution::from_surface_fractions(&classes).unwrap();
+        for (m, c) in s.surface_fractions().iter().zip(&classes) {
+            prop_assert!((m - c.1 / total).abs() < 1e-12);
+        }
+        prop_assert!(d.sauter_mean_diameter_m() >= d.number_mean_diameter_m() * (1.0 - 1e-12));
+    }
+}
