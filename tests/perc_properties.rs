@@ -109,6 +109,31 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// The contact-resolved model reduces exactly to the monosize model when every class is the
+    /// same powder, wet or dry, with friction and van der Waals on.
+    #[test]
+    fn contact_resolved_reduces_to_monosize(
+        d in log_uniform(1e-6, 1e-3), x in 0.05..0.95f64, c in prop_oneof![Just(0.0), log_uniform(1e-4, 2e-2)],
+        z in 4.0..10.0f64, phi in 0.45..0.7f64, mu in 0.0..0.3f64,
+    ) {
+        let common = format!("hamaker_j = 6.5e-20\nroughness_rms_m = 0.5e-9\nfriction_dry = {mu}\n");
+        let binder = if c > 0.0 { format!("[binder]\nmass_fraction = {c:e}\ndensity_kg_m3 = 950\nsurface_tension_n_m = 0.03\ncontact_angle_deg = 20\nfriction_wet = {mu}\n") } else { String::new() };
+        let rest = format!("[packing]\npacking_fraction = {phi}\ncoordination = {z}\nshear_layers = 10\n[stress]\nyield_locus_angle_deg = 30\n");
+        let mono = scene(&format!("[particles]\ndensity_kg_m3 = 2500\ndiameter_m = {d:e}\n{common}{binder}{rest}"));
+        let split = scene(&format!(
+            "[particles]\ndensity_kg_m3 = 2500\n{common}[[particles.classes]]\ndiameter_m = {d:e}\nmass_fraction = {x}\n[[particles.classes]]\ndiameter_m = {d:e}\nmass_fraction = {}\n{binder}{rest}",
+            1.0 - x
+        ));
+        let a = evaluate_terms(&mono).unwrap();
+        let b = evaluate_terms(&split).unwrap();
+        prop_assert!((b.total_pa() / a.total_pa() - 1.0).abs() < 1e-12, "{} vs {}", b.total_pa(), a.total_pa());
+        prop_assert!((b.friction_pa - a.friction_pa).abs() <= 1e-12 * a.total_pa());
+    }
+}
+
 #[test]
 fn dry_limit_leaves_only_the_dry_terms() {
     let text = DEFAULT_SCENE_TOML.replace("mass_fraction = 0.01", "mass_fraction = 0.0");
@@ -179,11 +204,24 @@ fn planner_decisions_for_each_kind_of_scene() {
     );
     assert!(r.terms.van_der_waals_pa > 0.0);
 
-    // Several classes: the weighted polydisperse form, with its known limitation stated.
+    // Several classes: the contact-resolved model by default; the seed's weighted form on request,
+    // with its known limitation stated.
     let bimodal = std::fs::read_to_string("examples/bimodal_glass_beads.toml").unwrap();
     let r = evaluate_scene(&scene(&bimodal)).unwrap();
-    assert!(r.models_used[0].starts_with("perc-weighted"));
+    assert!(
+        r.models_used[0].starts_with("perc-contact-resolved"),
+        "{:?}",
+        r.models_used
+    );
+    assert!(
+        r.models_used
+            .iter()
+            .any(|m| m.contains("surface-area mixture model"))
+    );
     assert_eq!(r.classes.len(), 2);
+    let weighted = format!("{bimodal}\n[model]\nstrength = \"perc-weighted\"\n");
+    let r = evaluate_scene(&scene(&weighted)).unwrap();
+    assert!(r.models_used[0].starts_with("perc-weighted"));
     assert!(r.warnings.iter().any(|w| w.contains("60-80 % fines")));
 
     // Large bridges: the pendular model's limits are reported.

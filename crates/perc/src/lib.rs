@@ -23,6 +23,7 @@
 pub mod calibrate;
 pub mod chain;
 pub mod comparators;
+mod contact_resolved;
 pub mod error;
 pub mod extended;
 pub mod plan;

@@ -161,6 +161,8 @@ pub enum StrengthModel {
     PercExtended,
     /// §3.2 seed form: mass-weighted f_c of the classes, each as a monosize powder.
     PercWeighted,
+    /// §3.2 extension: partial coordination numbers drive the bridges per pair type.
+    PercContactResolved,
     /// Rumpf's force route with the same contact forces.
     Rumpf,
 }
@@ -171,21 +173,22 @@ impl StrengthModel {
             Self::Perc => "perc",
             Self::PercExtended => "perc-extended",
             Self::PercWeighted => "perc-weighted",
+            Self::PercContactResolved => "perc-contact-resolved",
             Self::Rumpf => "rumpf",
         }
     }
 }
 
 /// Collects notes only when a report is wanted.
-struct Notes {
-    enabled: bool,
-    used: Vec<String>,
-    skipped: Vec<Skipped>,
-    warnings: Vec<String>,
+pub(crate) struct Notes {
+    pub(crate) enabled: bool,
+    pub(crate) used: Vec<String>,
+    pub(crate) skipped: Vec<Skipped>,
+    pub(crate) warnings: Vec<String>,
 }
 
 impl Notes {
-    fn new(enabled: bool) -> Self {
+    pub(crate) fn new(enabled: bool) -> Self {
         Self {
             enabled,
             used: Vec::new(),
@@ -193,12 +196,12 @@ impl Notes {
             warnings: Vec::new(),
         }
     }
-    fn used(&mut self, f: impl FnOnce() -> String) {
+    pub(crate) fn used(&mut self, f: impl FnOnce() -> String) {
         if self.enabled {
             self.used.push(f());
         }
     }
-    fn skip(&mut self, term: &str, f: impl FnOnce() -> String) {
+    pub(crate) fn skip(&mut self, term: &str, f: impl FnOnce() -> String) {
         if self.enabled {
             self.skipped.push(Skipped {
                 term: term.to_owned(),
@@ -206,7 +209,7 @@ impl Notes {
             });
         }
     }
-    fn warn(&mut self, f: impl FnOnce() -> String) {
+    pub(crate) fn warn(&mut self, f: impl FnOnce() -> String) {
         if self.enabled {
             self.warnings.push(f());
         }
@@ -225,29 +228,24 @@ struct Mono {
 fn choose_model(scene: &Scene) -> Result<StrengthModel> {
     let classes = scene.particles.classes.as_ref().map_or(1, Vec::len);
     match scene.model.strength.as_deref() {
-        None if classes > 1 => Ok(StrengthModel::PercWeighted),
+        None if classes > 1 => Ok(StrengthModel::PercContactResolved),
         None => Ok(StrengthModel::PercExtended),
         Some("perc") => Ok(StrengthModel::Perc),
         Some("perc-extended") => Ok(StrengthModel::PercExtended),
         Some("perc-weighted") => Ok(StrengthModel::PercWeighted),
+        Some("perc-contact-resolved") => Ok(StrengthModel::PercContactResolved),
         Some("rumpf") => Ok(StrengthModel::Rumpf),
-        Some("perc-contact-resolved") => Err(PercError::Unsupported {
-            model: "perc-contact-resolved",
-            reason: "the contact-resolved polydisperse model needs the packing crate's partial \
-                     coordination numbers, which are not built yet; use perc-weighted"
-                .into(),
-        }),
         Some(other) => Err(PercError::Scene {
             location: String::new(),
             message: format!(
-                "model.strength = '{other}' is not valid: must be perc, perc-extended, perc-weighted or rumpf"
+                "model.strength = '{other}' is not valid: must be perc, perc-extended, perc-weighted, perc-contact-resolved or rumpf"
             ),
         }),
     }
 }
 
 /// The liquid bridging the contacts.
-enum Liquid {
+pub(crate) enum Liquid {
     /// A deliberately added binder.
     Binder,
     /// Water condensed from humid air, meniscus of Kelvin radius.
@@ -265,104 +263,36 @@ fn angle(path: &str, deg: f64) -> Result<ContactAngle> {
         .map_err(|_| crate::error::out_of_range(path, deg, "in [0, 180]"))
 }
 
-/// Evaluates one monosize powder of radius `radius_m` in `scene`.
-fn evaluate_monosize(
+/// The wet and dry contact laws of one pair of spheres (R₁, R₂) in a scene.
+pub(crate) struct Laws {
+    pub(crate) wet: ContactLaw,
+    pub(crate) dry: ContactLaw,
+    pub(crate) wet_fraction: f64,
+    pub(crate) bridge_volume: f64,
+    pub(crate) alpha: f64,
+    pub(crate) saturation: f64,
+    pub(crate) critical_rh: Option<f64>,
+    pub(crate) surface_tension: Option<f64>,
+    pub(crate) k_factor: f64,
+}
+
+/// Contact laws of a pair: bridge volume from the chain (monosize) or given (mixtures).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn contact_laws(
     scene: &Scene,
-    radius_m: f64,
-    model: StrengthModel,
+    liquid: &Liquid,
+    r1: f64,
+    r2: f64,
+    bridge_volume_override: Option<f64>,
+    coordination: f64,
+    porosity: f64,
+    basic_only: bool,
     notes: &mut Notes,
-) -> Result<Mono> {
+) -> Result<Laws> {
     let p = &scene.particles;
-    let k = &scene.packing;
-    let phi = match k.packing_fraction {
-        Some(phi) => phi,
-        None => {
-            notes.used(|| {
-                format!("packing fraction {DEFAULT_PACKING_FRACTION}: random close packing of monosize spheres (no packing.packing_fraction given)")
-            });
-            DEFAULT_PACKING_FRACTION
-        }
-    };
-    let porosity = 1.0 - phi;
-    if k.packing_fraction.is_some() {
-        notes.used(|| format!("packing fraction {phi} (given)"));
-    }
-    let coordination = match k.coordination {
-        Some(z) => {
-            notes.used(|| format!("coordination {z} (given)"));
-            z
-        }
-        None => {
-            let corr = MonosizeCoordination::Rumpf;
-            let z = corr.coordination(phi)?;
-            notes.used(|| {
-                format!(
-                    "coordination {z:.3} from {} (no packing.coordination given)",
-                    corr.name()
-                )
-            });
-            z
-        }
-    };
-    let phi_rad = scene.stress.yield_locus_angle_deg.to_radians();
-    let pair = Geometry::sphere_sphere(radius_m, radius_m)?;
+    let pair = Geometry::sphere_sphere(r1, r2)?;
     let r_star = pair.harmonic_radius_m();
     let h0 = p.closest_approach_m.unwrap_or(DEFAULT_CLOSEST_APPROACH_M);
-    let basic_only = model == StrengthModel::Perc;
-
-    // --- which liquid, if any -------------------------------------------------------------
-    let liquid = match (&scene.binder, &scene.environment) {
-        (Some(b), _) if b.mass_fraction > 0.0 => Liquid::Binder,
-        (Some(_), _) => {
-            notes.skip("capillary", || {
-                "binder.mass_fraction = 0: no liquid to bridge the contacts".into()
-            });
-            Liquid::Dry
-        }
-        (None, Some(env)) if env.relative_humidity.is_some_and(|rh| rh > 0.0) => {
-            let rh = env.relative_humidity.unwrap_or(0.0);
-            let theta_w = angle(
-                "environment.water_contact_angle_deg",
-                env.water_contact_angle_deg,
-            )?;
-            let water = Condensate::WATER_20C;
-            let rh_c = match p.roughness_rms_m {
-                Some(rms) => critical_relative_humidity(water, env.temperature_k, theta_w, rms)?,
-                None => 0.0,
-            };
-            if rh <= rh_c {
-                notes.skip("capillary", || {
-                    format!(
-                        "relative humidity {rh} is below the critical humidity {rh_c:.3} at which water condenses across asperities of {:.3e} m rms",
-                        p.roughness_rms_m.unwrap_or(0.0)
-                    )
-                });
-                Liquid::Dry
-            } else {
-                let r_k = kelvin_radius_m(water, env.temperature_k, rh)?.abs();
-                let start = p
-                    .roughness_rms_m
-                    .map_or(0.0, |rms| ASPERITY_HEIGHT_PER_RMS * rms);
-                notes.used(|| {
-                    format!(
-                        "capillary: water condensed from air at RH {rh} (critical {rh_c:.3}), constant Kelvin radius |r_K| = {r_k:.3e} m (volatile), meniscus from the asperity tops at {start:.3e} m"
-                    )
-                });
-                Liquid::Water {
-                    kelvin_radius_m: r_k,
-                    start_gap_m: start,
-                    rh_c,
-                }
-            }
-        }
-        _ => {
-            notes.skip("capillary", || {
-                "no [binder] and no humid [environment]: no liquid bridges".into()
-            });
-            Liquid::Dry
-        }
-    };
-
     // --- wet contacts ------------------------------------------------------------------------
     let mut wet = ContactLaw::default();
     let mut bridge_volume = 0.0;
@@ -370,7 +300,7 @@ fn evaluate_monosize(
     let mut saturation = 0.0;
     let mut critical_rh = None;
     let mut surface_tension = None;
-    let wet_fraction = match liquid {
+    let wet_fraction = match *liquid {
         Liquid::Dry => 0.0,
         Liquid::Binder => {
             let b = scene
@@ -382,14 +312,17 @@ fn evaluate_monosize(
                 })?;
             let theta = angle("binder.contact_angle_deg", b.contact_angle_deg)?;
             surface_tension = Some(b.surface_tension_n_m);
-            bridge_volume = bridge_volume_m3(
-                radius_m,
-                b.mass_fraction,
-                p.density_kg_m3,
-                b.density_kg_m3,
-                coordination,
-            );
-            alpha = half_filling_angle_rad(bridge_volume, radius_m);
+            bridge_volume = match bridge_volume_override {
+                Some(v) => v,
+                None => bridge_volume_m3(
+                    pair.smaller_radius_m(),
+                    b.mass_fraction,
+                    p.density_kg_m3,
+                    b.density_kg_m3,
+                    coordination,
+                ),
+            };
+            alpha = half_filling_angle_rad(bridge_volume, r_star);
             saturation =
                 schubert::saturation(b.mass_fraction, porosity, p.density_kg_m3, b.density_kg_m3);
             let energy_route = scene.model.bridge_energy.as_deref().unwrap_or("surface");
@@ -402,7 +335,7 @@ fn evaluate_monosize(
             match energy_route {
                 "surface" => {
                     wet.bond_energy_j =
-                        bridge_energy_j(b.surface_tension_n_m, radius_m, alpha, theta);
+                        bridge_energy_j(b.surface_tension_n_m, r_star, alpha, theta);
                     wet.pull_off_force_n = bridge.derjaguin_contact_force_n();
                     notes.used(|| {
                         format!(
@@ -453,7 +386,7 @@ fn evaluate_monosize(
                 match (b.viscosity_pa_s, scene.stress.shear_rate_1_s) {
                     (Some(eta), Some(rate)) if eta > 0.0 && rate > 0.0 => {
                         let rupture = lian_rupture_distance_m(bridge_volume, theta)?;
-                        let speed = rate * 2.0 * radius_m;
+                        let speed = rate * (r1 + r2);
                         wet.viscous_energy_j = viscous_bridge_energy_j(
                             eta,
                             pair.reduced_radius_m(),
@@ -536,7 +469,7 @@ fn evaluate_monosize(
     } else if let Some(a) = p.hamaker_j {
         k_factor = match (p.roughness_rms_m, p.asperity_spacing_m) {
             (Some(rms), Some(spacing)) => {
-                let kf = roughness_factor(radius_m, Roughness::new(rms, spacing)?, h0)?;
+                let kf = roughness_factor(r_star, Roughness::new(rms, spacing)?, h0)?;
                 notes.used(|| format!("van der Waals: roughness factor K = {kf:.3} (Rabinovich, rms {rms:e} m, spacing {spacing:e} m, H0 {h0:e} m)"));
                 kf
             }
@@ -572,6 +505,148 @@ fn evaluate_monosize(
     } else {
         notes.skip("van_der_waals", || "no particles.hamaker_j given".into());
     }
+
+    Ok(Laws {
+        wet,
+        dry,
+        wet_fraction,
+        bridge_volume,
+        alpha,
+        saturation,
+        critical_rh,
+        surface_tension,
+        k_factor,
+    })
+}
+
+/// Packing fraction and mean coordination of the scene (given, or from the packing models).
+pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f64)> {
+    let k = &scene.packing;
+    let phi = match k.packing_fraction {
+        Some(phi) => phi,
+        None => {
+            notes.used(|| {
+                format!("packing fraction {DEFAULT_PACKING_FRACTION}: random close packing of monosize spheres (no packing.packing_fraction given)")
+            });
+            DEFAULT_PACKING_FRACTION
+        }
+    };
+    if k.packing_fraction.is_some() {
+        notes.used(|| format!("packing fraction {phi} (given)"));
+    }
+    let coordination = match k.coordination {
+        Some(z) => {
+            notes.used(|| format!("coordination {z} (given)"));
+            z
+        }
+        None => {
+            let corr = MonosizeCoordination::Rumpf;
+            let z = corr.coordination(phi)?;
+            notes.used(|| {
+                format!(
+                    "coordination {z:.3} from {} (no packing.coordination given)",
+                    corr.name()
+                )
+            });
+            z
+        }
+    };
+    Ok((phi, coordination))
+}
+
+/// Which liquid bridges the contacts, if any.
+pub(crate) fn decide_liquid(scene: &Scene, notes: &mut Notes) -> Result<Liquid> {
+    let p = &scene.particles;
+    // --- which liquid, if any -------------------------------------------------------------
+    let liquid = match (&scene.binder, &scene.environment) {
+        (Some(b), _) if b.mass_fraction > 0.0 => Liquid::Binder,
+        (Some(_), _) => {
+            notes.skip("capillary", || {
+                "binder.mass_fraction = 0: no liquid to bridge the contacts".into()
+            });
+            Liquid::Dry
+        }
+        (None, Some(env)) if env.relative_humidity.is_some_and(|rh| rh > 0.0) => {
+            let rh = env.relative_humidity.unwrap_or(0.0);
+            let theta_w = angle(
+                "environment.water_contact_angle_deg",
+                env.water_contact_angle_deg,
+            )?;
+            let water = Condensate::WATER_20C;
+            let rh_c = match p.roughness_rms_m {
+                Some(rms) => critical_relative_humidity(water, env.temperature_k, theta_w, rms)?,
+                None => 0.0,
+            };
+            if rh <= rh_c {
+                notes.skip("capillary", || {
+                    format!(
+                        "relative humidity {rh} is below the critical humidity {rh_c:.3} at which water condenses across asperities of {:.3e} m rms",
+                        p.roughness_rms_m.unwrap_or(0.0)
+                    )
+                });
+                Liquid::Dry
+            } else {
+                let r_k = kelvin_radius_m(water, env.temperature_k, rh)?.abs();
+                let start = p
+                    .roughness_rms_m
+                    .map_or(0.0, |rms| ASPERITY_HEIGHT_PER_RMS * rms);
+                notes.used(|| {
+                    format!(
+                        "capillary: water condensed from air at RH {rh} (critical {rh_c:.3}), constant Kelvin radius |r_K| = {r_k:.3e} m (volatile), meniscus from the asperity tops at {start:.3e} m"
+                    )
+                });
+                Liquid::Water {
+                    kelvin_radius_m: r_k,
+                    start_gap_m: start,
+                    rh_c,
+                }
+            }
+        }
+        _ => {
+            notes.skip("capillary", || {
+                "no [binder] and no humid [environment]: no liquid bridges".into()
+            });
+            Liquid::Dry
+        }
+    };
+
+    Ok(liquid)
+}
+
+/// Evaluates one monosize powder of radius `radius_m` in `scene`.
+fn evaluate_monosize(
+    scene: &Scene,
+    radius_m: f64,
+    model: StrengthModel,
+    notes: &mut Notes,
+) -> Result<Mono> {
+    let k = &scene.packing;
+    let (phi, coordination) = packing_state(scene, notes)?;
+    let porosity = 1.0 - phi;
+    let phi_rad = scene.stress.yield_locus_angle_deg.to_radians();
+    let basic_only = model == StrengthModel::Perc;
+    let liquid = decide_liquid(scene, notes)?;
+    let Laws {
+        wet,
+        dry,
+        wet_fraction,
+        bridge_volume,
+        alpha,
+        saturation,
+        critical_rh,
+        surface_tension,
+        k_factor,
+    } = contact_laws(
+        scene,
+        &liquid,
+        radius_m,
+        radius_m,
+        None,
+        coordination,
+        porosity,
+        basic_only,
+        notes,
+    )?;
 
     // --- the zone ----------------------------------------------------------------------------
     let n_per_area = bridges_per_area_m2(phi, coordination, radius_m);
@@ -665,7 +740,7 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         return Err(PercError::Unsupported {
             model: model.name(),
             reason: format!(
-                "is a monosize model and the scene has {} size classes; use perc-weighted",
+                "is a monosize model and the scene has {} size classes; use perc-contact-resolved or perc-weighted",
                 classes.len()
             ),
         });
@@ -683,7 +758,8 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     let mut schubert_t: Option<f64> = None;
     let phi_rad = scene.stress.yield_locus_angle_deg.to_radians();
     for (i, &(radius, fraction)) in classes.iter().enumerate() {
-        let mut class_notes = Notes::new(report && i == 0);
+        let mut class_notes =
+            Notes::new(report && i == 0 && model != StrengthModel::PercContactResolved);
         let mono = evaluate_monosize(scene, radius, inner, &mut class_notes)?;
         if i == 0 {
             notes.used.append(&mut class_notes.used);
@@ -730,9 +806,19 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
             first = Some(mono);
         }
     }
-    let Some(first) = first.filter(|_| report) else {
+    let mut resolved_zone = None;
+    if model == StrengthModel::PercContactResolved {
+        let cr = crate::contact_resolved::evaluate_contact_resolved(scene, &mut notes)?;
+        total = cr.terms;
+        resolved_zone = Some((cr.bridges_per_area_m2, cr.elementary_step_m));
+    }
+    let Some(mut first) = first.filter(|_| report) else {
         return Ok((total, None));
     };
+    if let Some((bonds, step)) = resolved_zone {
+        first.details.bridges_per_area_m2 = bonds;
+        first.details.elementary_step_m = step;
+    }
     match model {
         StrengthModel::Perc => notes.used.insert(0, "perc: the seed's Eq. 5-8 chain (physics.md §3)".into()),
         StrengthModel::PercExtended => notes.used.insert(0, "perc-extended: energy balance with wet/dry contacts, friction and viscous work (physics.md §3.1)".into()),
@@ -740,6 +826,7 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
             notes.used.insert(0, format!("perc-weighted: f_c = sum of mass fraction x f_c(monosize) over {} classes, each by perc-extended (seed's first-order form, physics.md §3.2)", classes.len()));
             notes.warnings.push("perc-weighted ignores contacts between classes: the seed found it misses the measured f_c maximum at 60-80 % fines of 45 + 130 um glass beads".into());
         }
+        StrengthModel::PercContactResolved => notes.used.insert(0, format!("perc-contact-resolved: bridges per pair type from partial coordination numbers over {} classes (physics.md §3.2)", classes.len())),
         StrengthModel::Rumpf => notes.used.insert(0, "rumpf: tensile strength from the mean bond force, f_c by the Mohr-Coulomb identity (physics.md §4)".into()),
     }
     let fc = total.total_pa();
