@@ -35,18 +35,40 @@ pub struct Common {
     pub output: Option<PathBuf>,
 }
 
+/// The two bodies, shared by every force command.
+#[derive(Debug, Args)]
+pub struct PairArgs {
+    /// sphere-sphere or sphere-plane (vdw also: plate-plate, crossed-cylinders, parallel-cylinders).
+    #[arg(long)]
+    pub geometry: Option<String>,
+    /// Radius of the first body (m); ignored for plate-plate.
+    #[arg(long = "r1-m")]
+    pub r1_m: Option<f64>,
+    /// Radius of the second body (m); ignored for sphere-plane and plate-plate.
+    #[arg(long = "r2-m")]
+    pub r2_m: Option<f64>,
+}
+
+impl PairArgs {
+    /// The flag values as named input fields.
+    fn fields(&self) -> [(&'static str, Option<String>); 3] {
+        [
+            ("geometry", self.geometry.clone()),
+            ("r1_m", self.r1_m.map(|v| v.to_string())),
+            ("r2_m", self.r2_m.map(|v| v.to_string())),
+        ]
+    }
+}
+
+fn number_field(name: &'static str, v: Option<f64>) -> (&'static str, Option<String>) {
+    (name, v.map(|v| v.to_string()))
+}
+
 /// `cohesion force capillary`.
 #[derive(Debug, Args)]
 pub struct CapillaryArgs {
-    /// sphere-sphere or sphere-plane.
-    #[arg(long)]
-    pub geometry: Option<String>,
-    /// Radius of the (first) sphere (m).
-    #[arg(long = "r1-m")]
-    pub r1_m: Option<f64>,
-    /// Radius of the second sphere (m); ignored for sphere-plane.
-    #[arg(long = "r2-m")]
-    pub r2_m: Option<f64>,
+    #[command(flatten)]
+    pub pair: PairArgs,
     /// Liquid bridge volume (m^3).
     #[arg(long = "volume-m3")]
     pub volume_m3: Option<f64>,
@@ -72,15 +94,8 @@ pub struct CapillaryArgs {
 /// `cohesion force vdw`.
 #[derive(Debug, Args)]
 pub struct VdwArgs {
-    /// plate-plate, sphere-plane, sphere-sphere, crossed-cylinders or parallel-cylinders.
-    #[arg(long)]
-    pub geometry: Option<String>,
-    /// First radius (m); ignored for plate-plate.
-    #[arg(long = "r1-m")]
-    pub r1_m: Option<f64>,
-    /// Second radius (m); ignored for plate-plate and sphere-plane.
-    #[arg(long = "r2-m")]
-    pub r2_m: Option<f64>,
+    #[command(flatten)]
+    pub pair: PairArgs,
     /// Hamaker constant (J).
     #[arg(long = "hamaker-j")]
     pub hamaker_j: Option<f64>,
@@ -112,15 +127,8 @@ pub enum FormArg {
 /// `cohesion force viscous`.
 #[derive(Debug, Args)]
 pub struct ViscousArgs {
-    /// sphere-sphere or sphere-plane.
-    #[arg(long)]
-    pub geometry: Option<String>,
-    /// Radius of the (first) sphere (m).
-    #[arg(long = "r1-m")]
-    pub r1_m: Option<f64>,
-    /// Radius of the second sphere (m); ignored for sphere-plane.
-    #[arg(long = "r2-m")]
-    pub r2_m: Option<f64>,
+    #[command(flatten)]
+    pub pair: PairArgs,
     /// Dynamic viscosity of the bridge liquid (Pa s).
     #[arg(long = "viscosity-pa-s")]
     pub viscosity_pa_s: Option<f64>,
@@ -139,21 +147,13 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
     match command {
         ForceCommand::Capillary(a) => {
             let model = CapillaryChoice::parse(&a.model, a.tolerance)?;
-            let flags = [
-                ("geometry", a.geometry.clone()),
-                ("r1_m", a.r1_m.map(|v| v.to_string())),
-                ("r2_m", a.r2_m.map(|v| v.to_string())),
-                ("volume_m3", a.volume_m3.map(|v| v.to_string())),
-                (
-                    "contact_angle_deg",
-                    a.contact_angle_deg.map(|v| v.to_string()),
-                ),
-                (
-                    "surface_tension_n_m",
-                    a.surface_tension_n_m.map(|v| v.to_string()),
-                ),
-                ("separation_m", a.separation_m.map(|v| v.to_string())),
-            ];
+            let mut flags = a.pair.fields().to_vec();
+            flags.extend([
+                number_field("volume_m3", a.volume_m3),
+                number_field("contact_angle_deg", a.contact_angle_deg),
+                number_field("surface_tension_n_m", a.surface_tension_n_m),
+                number_field("separation_m", a.separation_m),
+            ]);
             drive(&a.common, &flags, &CAPILLARY_OUT, |row| {
                 capillary_row(row, model)
             })
@@ -163,27 +163,23 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 FormArg::Full => VdwForm::Full,
                 FormArg::Derjaguin => VdwForm::Derjaguin,
             };
-            let flags = [
-                ("geometry", a.geometry.clone()),
-                ("r1_m", a.r1_m.map(|v| v.to_string())),
-                ("r2_m", a.r2_m.map(|v| v.to_string())),
-                ("hamaker_j", a.hamaker_j.map(|v| v.to_string())),
-                ("separation_m", a.separation_m.map(|v| v.to_string())),
-            ];
+            let mut flags = a.pair.fields().to_vec();
+            flags.extend([
+                number_field("hamaker_j", a.hamaker_j),
+                number_field("separation_m", a.separation_m),
+            ]);
             let defaults = (a.roughness_rms_m, a.asperity_spacing_m);
             drive(&a.common, &flags, &VDW_OUT, |row| {
                 vdw_row(row, form, defaults)
             })
         }
         ForceCommand::Viscous(a) => {
-            let flags = [
-                ("geometry", a.geometry.clone()),
-                ("r1_m", a.r1_m.map(|v| v.to_string())),
-                ("r2_m", a.r2_m.map(|v| v.to_string())),
-                ("viscosity_pa_s", a.viscosity_pa_s.map(|v| v.to_string())),
-                ("speed_m_s", a.speed_m_s.map(|v| v.to_string())),
-                ("separation_m", a.separation_m.map(|v| v.to_string())),
-            ];
+            let mut flags = a.pair.fields().to_vec();
+            flags.extend([
+                number_field("viscosity_pa_s", a.viscosity_pa_s),
+                number_field("speed_m_s", a.speed_m_s),
+                number_field("separation_m", a.separation_m),
+            ]);
             drive(&a.common, &flags, &VISCOUS_OUT, viscous_row)
         }
     }

@@ -23,7 +23,7 @@ pub struct ContactLaw {
 }
 
 /// The strength terms (Pa).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct StrengthTerms {
     /// Bond energy of wet contacts (capillary bridges).
     pub capillary_pa: f64,

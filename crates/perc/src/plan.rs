@@ -104,7 +104,7 @@ pub struct StrengthReport {
     /// Unconfined yield strength (Pa).
     pub fc_pa: f64,
     /// Its terms (Pa).
-    pub terms: TermsOut,
+    pub terms: StrengthTerms,
     /// ffc = σ₁/f_c when the scene gives σ₁ and f_c > 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ffc: Option<f64>,
@@ -126,30 +126,6 @@ pub struct StrengthReport {
     /// Per-class strengths of a polydisperse powder.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub classes: Vec<ClassStrength>,
-}
-
-/// The terms as they appear in the output.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct TermsOut {
-    /// Capillary bond energy of wet contacts (Pa).
-    pub capillary_pa: f64,
-    /// van der Waals bond energy of dry contacts (Pa).
-    pub van_der_waals_pa: f64,
-    /// Friction work (Pa).
-    pub friction_pa: f64,
-    /// Viscous dissipation (Pa).
-    pub viscous_pa: f64,
-}
-
-impl From<StrengthTerms> for TermsOut {
-    fn from(t: StrengthTerms) -> Self {
-        Self {
-            capillary_pa: t.capillary_pa,
-            van_der_waals_pa: t.van_der_waals_pa,
-            friction_pa: t.friction_pa,
-            viscous_pa: t.viscous_pa,
-        }
-    }
 }
 
 /// The strength models a scene may ask for.
@@ -857,7 +833,7 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     };
     let report = StrengthReport {
         fc_pa: fc,
-        terms: total.into(),
+        terms: total,
         ffc,
         flowability,
         models_used: notes.used,
