@@ -15,7 +15,7 @@ mod shear_test;
 mod strength;
 mod sweep;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use error::CliError;
 
 /// Predicts how cohesive powders flow from the forces between their particles.
@@ -61,8 +61,27 @@ fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
+/// The command line with negative numbers accepted as values everywhere (`--speed-m-s -1e-4`,
+/// and `--r1-m -1` reaching the range check that names the parameter).
+fn command() -> clap::Command {
+    fn walk(c: clap::Command) -> clap::Command {
+        c.mut_args(|a| {
+            if a.get_action().takes_values() {
+                a.allow_negative_numbers(true)
+            } else {
+                a
+            }
+        })
+        .mut_subcommands(walk)
+    }
+    walk(Cli::command())
+}
+
 fn main() {
-    let cli = match Cli::try_parse() {
+    let parsed = command()
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) => {
             use clap::error::ErrorKind;

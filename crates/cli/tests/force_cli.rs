@@ -147,6 +147,16 @@ fn bad_row_exits_2_naming_line_and_parameter() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("separation_m"), "{}", stderr(&o));
 
+    let mut negative = POINT.to_vec();
+    negative[5] = "-1";
+    let o = cohesion(&negative, None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("r1_m = -1 is out of range"),
+        "{}",
+        stderr(&o)
+    );
+
     let o = cohesion(&["force", "capillary", "--nonsense"], None);
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stderr(&o).lines().count(), 1);
