@@ -12,8 +12,11 @@ use std::path::{Path, PathBuf};
 /// `cohesion shear-test`.
 #[derive(Debug, Args)]
 pub struct ShearTestArgs {
-    /// Shear-cell points: consolidation_id,normal_stress_pa,shear_stress_pa,kind (kind = preshear|shear); kPa columns (normal_stress_kpa, ...) are accepted too.
-    pub data: PathBuf,
+    /// Shear-cell points: consolidation_id,normal_stress_pa,shear_stress_pa,kind (kind =
+    /// preshear|shear); kPa columns (normal_stress_kpa, ...) are accepted too. Or one file per
+    /// consolidation: without a consolidation_id column the file name is the id.
+    #[arg(required = true)]
+    pub data: Vec<PathBuf>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -47,18 +50,21 @@ fn stress_column(header: &[String], base: &str, file: &Path) -> Result<(String, 
     )))
 }
 
-/// Runs `shear-test`.
-pub fn run(a: ShearTestArgs) -> Result<(), CliError> {
-    let mut points: Vec<(String, ShearPoint)> = Vec::new();
+/// Reads one shear-test file into `points` (ids from the file name when it has no id column).
+fn read_points(file: &Path, points: &mut Vec<(String, ShearPoint)>) -> Result<(), CliError> {
     let mut columns: Option<((String, f64), (String, f64))> = None;
-    for_each_csv_row(&a.data, &["consolidation_id", "kind"], |row| {
+    let stem = file.file_stem().map_or_else(
+        || file.display().to_string(),
+        |s| s.to_string_lossy().into_owned(),
+    );
+    for_each_csv_row(file, &["kind"], |row| {
         if columns.is_none() {
-            let n = stress_column(row.header(), "normal_stress", &a.data)?;
-            let s = stress_column(row.header(), "shear_stress", &a.data)?;
+            let n = stress_column(row.header(), "normal_stress", file)?;
+            let s = stress_column(row.header(), "shear_stress", file)?;
             if n.1 != s.1 {
                 return Err(CliError::input(format!(
                     "{}: line 1: mixed units ({} and {}): give both stresses in Pa or both in kPa",
-                    a.data.display(),
+                    file.display(),
                     n.0,
                     s.0
                 )));
@@ -68,7 +74,11 @@ pub fn run(a: ShearTestArgs) -> Result<(), CliError> {
         let Some(((n_col, factor), (s_col, _))) = &columns else {
             return Err(CliError::Failure("columns not resolved".into()));
         };
-        let id = row.required_text("consolidation_id")?.to_owned();
+        let id = if row.header().iter().any(|h| h == "consolidation_id") {
+            row.required_text("consolidation_id")?.to_owned()
+        } else {
+            stem.clone()
+        };
         let preshear = match row.required_text("kind")? {
             "preshear" => true,
             "shear" => false,
@@ -91,9 +101,18 @@ pub fn run(a: ShearTestArgs) -> Result<(), CliError> {
             },
         ));
         Ok(())
-    })?;
+    })
+}
+
+/// Runs `shear-test`.
+pub fn run(a: ShearTestArgs) -> Result<(), CliError> {
+    let mut points: Vec<(String, ShearPoint)> = Vec::new();
+    for file in &a.data {
+        read_points(file, &mut points)?;
+    }
+    let names: Vec<String> = a.data.iter().map(|p| p.display().to_string()).collect();
     let result =
-        analyse(&points).map_err(|e| CliError::input(format!("{}: {e}", a.data.display())))?;
+        analyse(&points).map_err(|e| CliError::input(format!("{}: {e}", names.join(", "))))?;
     let mut sink = Sink::open(a.output.as_deref())?;
     match a.format {
         Format::Json => {

@@ -224,6 +224,45 @@ fn shear_test_reports_consolidations_and_feeds_fit_perc() {
     assert_eq!(fit["points"], 3);
     assert!(fit["ci_low"].as_f64().unwrap() < fit["shear_layers"].as_f64().unwrap());
 
+    // One file per consolidation gives the same results, ids from the file names.
+    let single = text(
+        &cohesion(&[
+            "shear-test",
+            "examples/shear_test_glass_beads.csv",
+            "--format",
+            "csv",
+        ])
+        .stdout,
+    );
+    let all = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/shear_test_glass_beads.csv"
+    ))
+    .unwrap();
+    let mut files = Vec::new();
+    for k in 1..=3 {
+        let f = dir.path().join(format!("{k}.csv"));
+        let rows: Vec<&str> = all
+            .lines()
+            .filter(|l| l.starts_with(&format!("{k},")))
+            .map(|l| &l[2..])
+            .collect();
+        std::fs::write(
+            &f,
+            format!(
+                "normal_stress_kpa,shear_stress_kpa,kind\n{}\n",
+                rows.join("\n")
+            ),
+        )
+        .unwrap();
+        files.push(f.to_str().unwrap().to_owned());
+    }
+    let mut args = vec!["shear-test"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend(["--format", "csv"]);
+    let split = text(&cohesion(&args).stdout);
+    assert_eq!(split, single);
+
     // Mixed units and unknown kinds are input errors naming the place.
     let bad = dir.path().join("bad.csv");
     std::fs::write(
