@@ -18,6 +18,7 @@ pub mod model;
 pub mod pressure_difference;
 pub mod rupture;
 pub mod work;
+pub mod young_laplace;
 
 use crate::angle::ContactAngle;
 use crate::error::{Result, check};

@@ -2,6 +2,7 @@
 
 use super::energy_route::EnergyRoute;
 use super::pressure_difference::{Boundary, PressureDifference};
+use super::young_laplace::YoungLaplace;
 use super::{Bridge, CapillaryForce, CapillaryModel};
 use crate::error::{ForceError, Result};
 
@@ -15,14 +16,17 @@ pub enum CapillaryModelKind {
     /// Pressure-difference formula, constant meniscus radius set by the volume at contact
     /// (seed Eq. 3-16…3-21).
     LaplaceConstantRadius,
+    /// The exact axisymmetric Young–Laplace bridge of fixed volume.
+    YoungLaplace,
 }
 
 impl CapillaryModelKind {
     /// Every selectable model, in the order they are listed to users.
-    pub const ALL: [Self; 3] = [
+    pub const ALL: [Self; 4] = [
         Self::Rabinovich,
         Self::LaplaceConstantVolume,
         Self::LaplaceConstantRadius,
+        Self::YoungLaplace,
     ];
 
     /// The model's command-line name.
@@ -31,6 +35,7 @@ impl CapillaryModelKind {
             Self::Rabinovich => "rabinovich",
             Self::LaplaceConstantVolume => "laplace-constant-volume",
             Self::LaplaceConstantRadius => "laplace-constant-radius",
+            Self::YoungLaplace => "young-laplace",
         }
     }
 
@@ -64,6 +69,7 @@ impl CapillaryModel for CapillaryModelKind {
                 PressureDifference::new(Boundary::ConstantRadiusFromContactVolume)?
                     .rupture_distance_m(bridge)
             }
+            Self::YoungLaplace => YoungLaplace.rupture_distance_m(bridge),
         }
     }
 
@@ -77,6 +83,7 @@ impl CapillaryModel for CapillaryModelKind {
                 PressureDifference::new(Boundary::ConstantRadiusFromContactVolume)?
                     .force(bridge, separation_m)
             }
+            Self::YoungLaplace => YoungLaplace.force(bridge, separation_m),
         }
     }
 }

@@ -1,0 +1,782 @@
+//! The exact axisymmetric Young–Laplace bridge of fixed volume (no gravity): the accuracy
+//! reference for every closed form.
+//!
+//! # Formula
+//! Lengths in units of R₁ (the smaller sphere), meridian r(s), z(s), tangent angle φ from the
+//! axis direction: dr/ds = sinφ, dz/ds = cosφ, dφ/ds = cosφ/r − P, P = (p_l − p_g)R₁/γ. The first
+//! integral C = r cosφ − Pr²/2 is constant along the meridian and F = 2πγR₁C (attractive positive)
+//! at the neck and at every contact line. So cosφ = (C + Pr²/2)/r, and the height and volume of
+//! a meridian piece are the quadratures ∫ cosφ/|sinφ| dr and π∫ r² cosφ/|sinφ| dr; the square-root
+//! singularity where sinφ = 0 (neck or bulge) is removed by r = r_e + (r_end − r_e)u², and
+//! 1 − cosφ is written as −(P/2)(r − r₊)(r − r₋)/r with the roots r± of Pr²/2 − r + C = 0, so it is
+//! exact near r_e. Gauss–Legendre quadrature of order 64 in u.
+//!
+//! Boundary data: on sphere 1 at filling angle β₁, r₁ = sinβ₁, φ₁ = θ + β₁ − π/2; on sphere 2
+//! (radius ρ = R₂/R₁) at β₂, r₂ = ρ sinβ₂, φ₂ = π/2 − θ − β₂; on a plane, φ₂ = π/2 − θ. For a given
+//! β₁ the two unknowns (β₂ or r₂, P) solve C₂ = C₁ and the volume
+//! V = π∫r²dz − caps (cap of height R(1 − cosβ) = 2R sin²(β/2)); the gap follows as
+//! H = Δz − R₁(1 − cosβ₁) − R₂(1 − cosβ₂). The fixed-volume family H(β₁) rises from H = 0 at
+//! contact to a fold at the rupture distance (the largest H with a solution) and comes back on
+//! the thin-neck (unstable) branch; forces are taken on the thick-neck branch between the fold and
+//! contact.
+//!
+//! Domain: meridians with cosφ > 0 throughout (no overhang). Not detected yet: the
+//! symmetry-breaking instability of equal spheres at θ ≳ 30–40°, which ruptures the bridge
+//! before the symmetric fold (physics.md §2.7): above θ = 30° the rupture distance reported for
+//! equal spheres is the symmetric fold, an upper bound.
+//!
+//! # References
+//! Physics.md §2.7; F. M. Orr, L. E. Scriven, A. P. Rivas, J. Fluid Mech. 67 (1975) 723;
+//! G. Lian, C. Thornton, M. J. Adams, J. Colloid Interface Sci. 161 (1993) 138;
+//! C. D. Willett et al., Langmuir 16 (2000) 9396.
+
+use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
+use crate::angle::ContactAngle;
+use crate::error::{ForceError, Result};
+use crate::geometry::Geometry;
+use crate::numeric::gauss_legendre::GaussLegendre;
+use core::f64::consts::PI;
+
+/// The dimensionless problem: R₁ = 1.
+#[derive(Debug, Clone, Copy)]
+struct Problem {
+    /// R₂/R₁ (∞ for a plane).
+    rho: f64,
+    theta: ContactAngle,
+    /// V/R₁³.
+    volume: f64,
+    /// R₁ (m), to restore units.
+    r1_m: f64,
+}
+
+/// One solution of the family at filling angle β₁.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct YoungLaplaceState {
+    /// Filling angle on sphere 1 (rad).
+    pub beta1_rad: f64,
+    /// Filling angle on sphere 2 (rad); for a plane the contact radius over R₁ instead.
+    pub second: f64,
+    /// Dimensionless Laplace pressure P = Δp R₁/γ.
+    pub pressure: f64,
+    /// First integral C = F/(2πγR₁).
+    pub first_integral: f64,
+    /// Gap H/R₁.
+    pub gap: f64,
+    /// Neck (or bulge) radius over R₁ (the extremum of r; a contact radius if none).
+    pub neck_radius: f64,
+    /// Volume residual (V_computed − V)/V.
+    pub volume_residual: f64,
+}
+
+fn cap_volume(radius: f64, beta: f64) -> f64 {
+    let h = 2.0 * radius * (0.5 * beta).sin().powi(2);
+    PI * h * h * (3.0 * radius - h) / 3.0
+}
+
+fn cap_height(radius: f64, beta: f64) -> f64 {
+    2.0 * radius * (0.5 * beta).sin().powi(2)
+}
+
+/// Real roots of P r²/2 − r + C = 0, ascending (stable forms).
+fn roots(c: f64, p: f64) -> Vec<f64> {
+    if p == 0.0 {
+        return vec![c];
+    }
+    let d = 1.0 - 2.0 * p * c;
+    if d < 0.0 {
+        return Vec::new();
+    }
+    let sq = d.sqrt();
+    let a = 2.0 * c / (1.0 + sq);
+    let b = (1.0 + sq) / p;
+    let mut v = vec![a, b];
+    v.sort_by(f64::total_cmp);
+    v
+}
+
+/// ∫ over r between `anchor` and `other` of (cosφ/|sinφ|, r² cosφ/|sinφ|), cosφ = g = (C + Pr²/2)/r.
+///
+/// With the roots e (nearer to the interval) and o of Pr²/2 − r + C = 0,
+/// 1 − g = −(P/2)(r − e)(r − o)/r, and the substitution r = e ± |e − o| sinh²t (o on the other
+/// side of e) or r = e + (o − e) sin²t (o beyond the interval) turns dr/√|(r − e)(r − o)| into
+/// 2dt: the integrand is smooth even where the roots nearly coincide (near-cylindrical necks).
+fn piece(
+    c: f64,
+    p: f64,
+    anchor: f64,
+    other: f64,
+    rs: &[f64],
+    gl: &GaussLegendre,
+) -> Result<(f64, f64)> {
+    let (lo, hi) = if anchor <= other {
+        (anchor, other)
+    } else {
+        (other, anchor)
+    };
+    let (mut dz, mut vol) = (0.0, 0.0);
+    if rs.len() == 2 && p != 0.0 {
+        // Root nearest to the interval, and the other one.
+        let dist = |x: f64| {
+            if x < lo {
+                lo - x
+            } else if x > hi {
+                x - hi
+            } else {
+                0.0
+            }
+        };
+        let (e, o) = if dist(rs[0]) <= dist(rs[1]) {
+            (rs[0], rs[1])
+        } else {
+            (rs[1], rs[0])
+        };
+        let side = if lo >= e { 1.0 } else { -1.0 }; // interval above or below e
+        let o_beyond = (o - e) * side > 0.0;
+        let span = (e - o).abs();
+        let map = |t: f64| -> (f64, f64) {
+            // (r, dr/dt / √|(r − e)(r − o)|) = (r, 2)
+            if o_beyond {
+                (e + side * span * t.sin().powi(2), 2.0)
+            } else {
+                (e + side * span * t.sinh().powi(2), 2.0)
+            }
+        };
+        let t_of = |r: f64| {
+            let q = ((r - e).abs() / span).max(0.0);
+            if o_beyond {
+                q.sqrt().min(1.0).asin()
+            } else {
+                q.sqrt().asinh()
+            }
+        };
+        let (ta, tb) = (t_of(lo), t_of(hi));
+        let (t0, t1) = if ta <= tb { (ta, tb) } else { (tb, ta) };
+        let width = t1 - t0;
+        for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
+            let t = t0 + width * u;
+            let (r, jac) = map(t);
+            let g = (c + 0.5 * p * r * r) / r;
+            if !(g > -1e-9) {
+                return Err(outside(
+                    "the meridian turns back on itself (cos(phi) <= 0: overhang)",
+                ));
+            }
+            let g = g.max(0.0);
+            let denom = 0.5 * p.abs() * (1.0 + g) / r;
+            if !(denom > 0.0) {
+                return Err(outside(
+                    "no meridian joins the contact lines (|cos(phi)| > 1)",
+                ));
+            }
+            let f = width * jac * g / denom.sqrt();
+            dz += w * f;
+            vol += w * f * r * r;
+        }
+        return Ok((dz, PI * vol));
+    }
+    // P = 0 (or no real roots): r = anchor + (other − anchor)u².
+    let span = other - anchor;
+    for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
+        let du2 = span * u * u;
+        let r = anchor + du2;
+        let g = (c + 0.5 * p * r * r) / r;
+        if !(g > -1e-9) {
+            return Err(outside(
+                "the meridian turns back on itself (cos(phi) <= 0: overhang)",
+            ));
+        }
+        let g = g.max(0.0);
+        let one_minus_g = if rs.len() == 1 && rs[0] == anchor {
+            du2 / r
+        } else {
+            1.0 - g
+        };
+        let s2 = one_minus_g * (1.0 + g);
+        if !(s2 > 0.0) {
+            return Err(outside(
+                "no meridian joins the contact lines (|cos(phi)| > 1)",
+            ));
+        }
+        let f = g / s2.sqrt() * 2.0 * span.abs() * u;
+        dz += w * f;
+        vol += w * f * r * r;
+    }
+    Ok((dz, PI * vol))
+}
+
+fn outside(reason: &str) -> ForceError {
+    ForceError::OutsideDomain {
+        model: "young-laplace",
+        reason: reason.into(),
+    }
+}
+
+/// Height Δz, volume π∫r²dz and extremum radius of the meridian from (r₁, sinφ₁) to (r₂, sinφ₂).
+fn meridian(
+    c: f64,
+    p: f64,
+    r1: f64,
+    s1: f64,
+    r2: f64,
+    s2: f64,
+    gl: &GaussLegendre,
+) -> Result<(f64, f64, f64)> {
+    let rs = roots(c, p);
+    if s1 < 0.0 && s2 > 0.0 {
+        // Neck: r falls to the largest root below both contact radii, then rises.
+        let e = rs
+            .iter()
+            .copied()
+            .filter(|&e| e > 0.0 && e <= r1.min(r2) * (1.0 + 1e-12))
+            .fold(f64::NAN, f64::max);
+        if !e.is_finite() {
+            return Err(outside("no neck between the contact lines"));
+        }
+        let e = e.min(r1.min(r2));
+        let (z1, v1) = piece(c, p, e, r1, &rs, gl)?;
+        let (z2, v2) = piece(c, p, e, r2, &rs, gl)?;
+        Ok((z1 + z2, v1 + v2, e))
+    } else if s1 > 0.0 && s2 < 0.0 {
+        // Bulge: r rises to the smallest root above both contact radii, then falls.
+        let e = rs
+            .iter()
+            .copied()
+            .filter(|&e| e >= r1.max(r2) * (1.0 - 1e-12))
+            .fold(f64::NAN, f64::min);
+        if !e.is_finite() {
+            return Err(outside("no bulge between the contact lines"));
+        }
+        let e = e.max(r1.max(r2));
+        let (z1, v1) = piece(c, p, e, r1, &rs, gl)?;
+        let (z2, v2) = piece(c, p, e, r2, &rs, gl)?;
+        Ok((z1 + z2, v1 + v2, e))
+    } else {
+        // Monotone meridian: anchor the substitution at the end nearer to sinφ = 0.
+        let increasing = s1 >= 0.0 && s2 >= 0.0;
+        if (increasing && r2 < r1) || (!increasing && r1 < r2) {
+            return Err(outside(
+                "the contact lines cannot be joined by a monotone meridian",
+            ));
+        }
+        let (anchor, other) = if s1.abs() <= s2.abs() {
+            (r1, r2)
+        } else {
+            (r2, r1)
+        };
+        let (z, v) = piece(c, p, anchor, other, &rs, gl)?;
+        Ok((z, v, if s1.abs() <= s2.abs() { r1 } else { r2 }))
+    }
+}
+
+impl Problem {
+    fn new(bridge: &Bridge) -> Result<Self> {
+        let (r1, rho) = match bridge.geometry() {
+            Geometry::SpherePlane { radius_m } => (radius_m, f64::INFINITY),
+            Geometry::SphereSphere { r1_m, r2_m } => {
+                let (a, b) = if r1_m <= r2_m {
+                    (r1_m, r2_m)
+                } else {
+                    (r2_m, r1_m)
+                };
+                (a, b / a)
+            }
+        };
+        let volume = bridge.volume_m3() / r1.powi(3);
+        if !(volume > 0.0) {
+            return Err(outside("the bridge has no volume"));
+        }
+        if !(bridge.contact_angle().cos() > 0.0) {
+            return Err(outside(
+                "contact angle >= 90 degrees is not supported by the solver yet",
+            ));
+        }
+        Ok(Self {
+            rho,
+            theta: bridge.contact_angle(),
+            volume,
+            r1_m: r1,
+        })
+    }
+
+    fn plane(&self) -> bool {
+        self.rho.is_infinite()
+    }
+
+    /// Residuals (scaled) of (t₂, P) at β₁, plus (gap, C, extremum, volume residual).
+    fn residuals(
+        &self,
+        beta1: f64,
+        t2: f64,
+        p: f64,
+        gl: &GaussLegendre,
+    ) -> Result<([f64; 2], f64, f64, f64, f64)> {
+        let th = self.theta;
+        let r1 = beta1.sin();
+        let (cos1, sin1) = (th.sin_plus(beta1), -th.cos_plus(beta1));
+        let c = r1 * cos1 - 0.5 * p * r1 * r1;
+        let (r2, cos2, sin2, h2, cap2) = if self.plane() {
+            (t2, th.sin(), th.cos(), 0.0, 0.0)
+        } else {
+            (
+                self.rho * t2.sin(),
+                th.sin_plus(t2),
+                th.cos_plus(t2),
+                cap_height(self.rho, t2),
+                cap_volume(self.rho, t2),
+            )
+        };
+        if !(r2 > 0.0) || !(t2 < PI) {
+            return Err(outside("second contact line out of range"));
+        }
+        let c2 = r2 * cos2 - 0.5 * p * r2 * r2;
+        let (dz, vol, extremum) = meridian(c, p, r1, sin1, r2, sin2, gl)?;
+        let v = vol - cap_volume(1.0, beta1) - cap2;
+        let gap = dz - cap_height(1.0, beta1) - h2;
+        let scale = r1.max(1e-300);
+        Ok((
+            [(c2 - c) / scale, (v - self.volume) / self.volume],
+            gap,
+            c,
+            extremum,
+            (v - self.volume) / self.volume,
+        ))
+    }
+
+    /// Everything at x = (β₁, t₂, P): residuals (C₂ − C₁, volume) and the gap.
+    fn eval(&self, x: [f64; 3], gl: &GaussLegendre) -> Result<Eval> {
+        let (f, gap, c, extremum, volres) = self.residuals(x[0], x[1], x[2], gl)?;
+        Ok(Eval {
+            f,
+            gap,
+            c,
+            extremum,
+            volres,
+        })
+    }
+
+    /// Small-bridge estimate of the contact (H = 0) solution.
+    fn contact_guess(&self) -> [f64; 3] {
+        let r_star = if self.plane() {
+            2.0
+        } else {
+            2.0 * self.rho / (1.0 + self.rho)
+        };
+        let alpha = (2.0 * self.volume / (PI * r_star.powi(3))).sqrt().sqrt() * r_star;
+        let beta1 = alpha.min(1.2);
+        let x = beta1.sin();
+        let t2 = if self.plane() {
+            x
+        } else {
+            (x / self.rho).min(1.0).asin()
+        };
+        let h2 = if self.plane() {
+            0.0
+        } else {
+            cap_height(self.rho, t2)
+        };
+        let gc = cap_height(1.0, beta1) + h2;
+        let sum_cos = self.theta.cos_plus(beta1)
+            + if self.plane() {
+                self.theta.cos()
+            } else {
+                self.theta.cos_plus(t2)
+            };
+        let rho_m = gc / sum_cos.max(1e-3);
+        let neck = (x - rho_m * (1.0 - self.theta.sin_plus(beta1))).max(0.3 * x);
+        [beta1, t2, 1.0 / neck - 1.0 / rho_m]
+    }
+}
+
+/// Values at one point of the (β₁, t₂, P) space.
+#[derive(Debug, Clone, Copy)]
+struct Eval {
+    f: [f64; 2],
+    gap: f64,
+    c: f64,
+    extremum: f64,
+    volres: f64,
+}
+
+/// Solves a 3×3 system by Gaussian elimination with partial pivoting.
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let mut m = [
+        [a[0][0], a[0][1], a[0][2], b[0]],
+        [a[1][0], a[1][1], a[1][2], b[1]],
+        [a[2][0], a[2][1], a[2][2], b[2]],
+    ];
+    for col in 0..3 {
+        let piv = (col..3).max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))?;
+        if !(m[piv][col].abs() > 0.0) {
+            return None;
+        }
+        m.swap(col, piv);
+        for row in col + 1..3 {
+            let f = m[row][col] / m[col][col];
+            for k in col..4 {
+                m[row][k] -= f * m[col][k];
+            }
+        }
+    }
+    let mut x = [0.0; 3];
+    for row in (0..3).rev() {
+        let mut s = m[row][3];
+        for k in row + 1..3 {
+            s -= m[row][k] * x[k];
+        }
+        x[row] = s / m[row][row];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The extra equation of a corrector: value and gradient at y.
+type Extra<'a> = dyn Fn([f64; 3], &Eval, &[[f64; 3]; 3]) -> (f64, [f64; 3]) + 'a;
+
+/// Pseudo-arclength machinery in scaled variables y = x/scale.
+struct Tracer<'a> {
+    problem: &'a Problem,
+    gl: &'a GaussLegendre,
+    scale: [f64; 3],
+}
+
+impl Tracer<'_> {
+    fn x(&self, y: [f64; 3]) -> [f64; 3] {
+        [
+            y[0] * self.scale[0],
+            y[1] * self.scale[1],
+            y[2] * self.scale[2],
+        ]
+    }
+
+    fn eval(&self, y: [f64; 3]) -> Result<Eval> {
+        self.problem.eval(self.x(y), self.gl)
+    }
+
+    /// Rows of ∂(f₁, f₂, gap)/∂y by central differences.
+    fn jacobian(&self, y: [f64; 3]) -> Result<[[f64; 3]; 3]> {
+        let mut j = [[0.0; 3]; 3];
+        for k in 0..3 {
+            let h = 1e-6 * y[k].abs().max(1e-3);
+            let (mut yp, mut ym) = (y, y);
+            yp[k] += h;
+            ym[k] -= h;
+            let (ep, em) = (self.eval(yp)?, self.eval(ym)?);
+            j[0][k] = (ep.f[0] - em.f[0]) / (2.0 * h);
+            j[1][k] = (ep.f[1] - em.f[1]) / (2.0 * h);
+            j[2][k] = (ep.gap - em.gap) / (2.0 * h);
+        }
+        Ok(j)
+    }
+
+    /// Newton on [f = 0, extra(y) = 0] with backtracking.
+    fn correct(&self, mut y: [f64; 3], extra: &Extra<'_>) -> Result<([f64; 3], Eval)> {
+        let mut e = self.eval(y)?;
+        let mut last = f64::INFINITY;
+        for _ in 0..40 {
+            let j = self.jacobian(y)?;
+            let (g, dg) = extra(y, &e, &j);
+            let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
+            if norm < 1e-14 || (norm < 1e-11 && norm >= 0.5 * last) {
+                return Ok((y, e));
+            }
+            last = norm;
+            let step =
+                solve3([j[0], j[1], dg], [e.f[0], e.f[1], g]).ok_or(ForceError::NotConverged {
+                    what: "young-laplace corrector (singular system)",
+                    estimated_error: norm,
+                })?;
+            let mut t = 1.0;
+            let mut moved = false;
+            for _ in 0..30 {
+                let trial = [y[0] - t * step[0], y[1] - t * step[1], y[2] - t * step[2]];
+                if let Ok(et) = self.eval(trial) {
+                    let (gt, _) = extra(trial, &et, &j);
+                    if et.f[0].abs() + et.f[1].abs() + gt.abs() < norm {
+                        y = trial;
+                        e = et;
+                        moved = true;
+                        break;
+                    }
+                }
+                t *= 0.5;
+            }
+            if !moved {
+                return if norm < 1e-11 {
+                    Ok((y, e))
+                } else {
+                    Err(ForceError::NotConverged {
+                        what: "young-laplace corrector",
+                        estimated_error: norm,
+                    })
+                };
+            }
+        }
+        Err(ForceError::NotConverged {
+            what: "young-laplace corrector",
+            estimated_error: last,
+        })
+    }
+}
+
+/// Unit tangent of the curve f = 0 (cross product of the two gradient rows).
+fn tangent(j: &[[f64; 3]; 3]) -> [f64; 3] {
+    let (a, b) = (j[0], j[1]);
+    let t = [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ];
+    let n = dot(t, t).sqrt();
+    [t[0] / n, t[1] / n, t[2] / n]
+}
+
+fn state(x: [f64; 3], e: &Eval) -> YoungLaplaceState {
+    YoungLaplaceState {
+        beta1_rad: x[0],
+        second: x[1],
+        pressure: x[2],
+        first_integral: e.c,
+        gap: e.gap,
+        neck_radius: e.extremum,
+        volume_residual: e.volres,
+    }
+}
+
+/// The exact solver as a [`CapillaryModel`] (`young-laplace`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct YoungLaplace;
+
+/// The fixed-volume family of a bridge: contact solution, fold (rupture) and branch search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Family {
+    /// Solution at contact (H = 0).
+    pub contact: YoungLaplaceState,
+    /// Solution at the fold: the rupture distance is `fold.gap × R₁`.
+    pub fold: YoungLaplaceState,
+    /// R₁ (m).
+    pub r1_m: f64,
+}
+
+/// Maps the fixed-volume family: the contact solution and the fold (rupture), by pseudo-arclength
+/// continuation from contact along the thick-neck branch.
+///
+/// ```
+/// # use cohesion_forces::{Bridge, ContactAngle, Geometry, capillary::young_laplace::solve_family};
+/// let b = Bridge::new(Geometry::sphere_sphere(1.0, 1.0)?, 1e-3, ContactAngle::from_degrees(0.0)?, 1.0)?;
+/// let f = solve_family(&b)?;
+/// // A small perfectly wetting bridge ruptures within 1 % of Lian's V^(1/3) = 0.1 R ...
+/// assert!((f.fold.gap / 0.1 - 1.0).abs() < 0.01);
+/// // ... and pulls at contact a little less than the Derjaguin 2πγR (F = 2πγR₁C).
+/// assert!(f.contact.first_integral > 0.9 && f.contact.first_integral < 1.0);
+/// # Ok::<(), cohesion_forces::ForceError>(())
+/// ```
+pub fn solve_family(bridge: &Bridge) -> Result<Family> {
+    Ok(trace(bridge, GaussLegendre::order_64())?.0)
+}
+
+/// [`solve_family`] with a Gauss–Legendre rule of `order` points (refinement checks).
+pub fn solve_family_with_order(bridge: &Bridge, order: usize) -> Result<Family> {
+    Ok(trace(bridge, &GaussLegendre::new(order))?.0)
+}
+
+/// A traced branch: the family, points (scaled y, gap) from contact to the fold, and the scale.
+type Traced = (Family, Vec<([f64; 3], f64)>, [f64; 3]);
+
+fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
+    let problem = Problem::new(bridge)?;
+    let guess = problem.contact_guess();
+    // Signed scales: y = (1, 1, 1) is the guess.
+    let p_scale = if guess[2].abs() > 1e-6 {
+        guess[2]
+    } else {
+        1e-6
+    };
+    let scale = [guess[0].max(1e-12), guess[1].max(1e-12), p_scale];
+    let tr = Tracer {
+        problem: &problem,
+        gl,
+        scale,
+    };
+    let gap_scale = scale[0] * scale[0];
+    // Contact: f = 0 and gap = 0.
+    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
+        (
+            e.gap / gap_scale,
+            [
+                j[2][0] / gap_scale,
+                j[2][1] / gap_scale,
+                j[2][2] / gap_scale,
+            ],
+        )
+    };
+    let (y0, e0) = tr.correct([1.0, 1.0, 1.0], &gap_zero)?;
+    let contact = state(tr.x(y0), &e0);
+    let mut points = vec![(y0, e0.gap)];
+    let (mut y, mut e) = (y0, e0);
+    let mut j = tr.jacobian(y)?;
+    let mut t = tangent(&j);
+    if dot(t, j[2]) < 0.0 {
+        t = [-t[0], -t[1], -t[2]];
+    }
+    let mut ds = 0.02;
+    let mut fold: Option<([f64; 3], Eval)> = None;
+    for _ in 0..4000 {
+        let pred = [y[0] + ds * t[0], y[1] + ds * t[1], y[2] + ds * t[2]];
+        let t_now = t;
+        let arclength = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
+            (
+                dot(t_now, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
+                t_now,
+            )
+        };
+        let Ok((yn, en)) = tr.correct(pred, &arclength) else {
+            ds *= 0.5;
+            if ds < 1e-10 {
+                break;
+            }
+            continue;
+        };
+        let jn = tr.jacobian(yn)?;
+        let mut tn = tangent(&jn);
+        if dot(tn, t) < 0.0 {
+            tn = [-tn[0], -tn[1], -tn[2]];
+        }
+        if dot(tn, jn[2]) <= 0.0 {
+            // H has passed its maximum between y and yn: bisect on the arclength step from y
+            // (same predictor–corrector as the trace) on the sign of dH/ds.
+            let (mut lo_h, mut hi_h) = (0.0, ds);
+            let mut a = (y, e, t);
+            let mut b = (yn, en, tn);
+            for _ in 0..80 {
+                let h = 0.5 * (lo_h + hi_h);
+                let pred = [y[0] + h * t[0], y[1] + h * t[1], y[2] + h * t[2]];
+                let t0 = t;
+                let arc = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
+                    (
+                        dot(t0, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
+                        t0,
+                    )
+                };
+                let Ok((ym, em)) = tr.correct(pred, &arc) else {
+                    break;
+                };
+                let jm = tr.jacobian(ym)?;
+                let mut tm = tangent(&jm);
+                if dot(tm, t) < 0.0 {
+                    tm = [-tm[0], -tm[1], -tm[2]];
+                }
+                if dot(tm, jm[2]) > 0.0 {
+                    lo_h = h;
+                    a = (ym, em, tm);
+                } else {
+                    hi_h = h;
+                    b = (ym, em, tm);
+                }
+                if hi_h - lo_h < 1e-13 {
+                    break;
+                }
+            }
+            let best = if a.1.gap >= b.1.gap {
+                (a.0, a.1)
+            } else {
+                (b.0, b.1)
+            };
+            fold = Some(best);
+            points.push((best.0, best.1.gap));
+            break;
+        }
+        y = yn;
+        e = en;
+        j = jn;
+        t = tn;
+        points.push((y, e.gap));
+        ds = (ds * 1.4).min(0.25);
+    }
+    let (yf, ef) = fold.ok_or(ForceError::NotConverged {
+        what: "young-laplace continuation to the rupture fold",
+        estimated_error: ds,
+    })?;
+    let family = Family {
+        contact,
+        fold: state(tr.x(yf), &ef),
+        r1_m: problem.r1_m,
+    };
+    let _ = j;
+    Ok((family, points, scale))
+}
+
+/// The thick-neck (stable) solution at gap H, or `None` beyond rupture.
+pub fn solve_at_gap(
+    bridge: &Bridge,
+    separation_m: f64,
+) -> Result<(Family, Option<YoungLaplaceState>)> {
+    let (family, points, scale) = trace(bridge, GaussLegendre::order_64())?;
+    let problem = Problem::new(bridge)?;
+    let gl = GaussLegendre::order_64();
+    let tr = Tracer {
+        problem: &problem,
+        gl,
+        scale,
+    };
+    let target = separation_m / family.r1_m;
+    if target > family.fold.gap {
+        return Ok((family, None));
+    }
+    if target == 0.0 {
+        return Ok((family, Some(family.contact)));
+    }
+    let k = points
+        .iter()
+        .position(|p| p.1 >= target)
+        .unwrap_or(points.len() - 1)
+        .max(1);
+    let (ya, ha) = points[k - 1];
+    let (yb, hb) = points[k];
+    // Start on the curve, at the traced point nearer in gap (an interpolated start may lie off
+    // the curve where no meridian joins the contact lines).
+    let start = if (target - ha).abs() <= (hb - target).abs() {
+        ya
+    } else {
+        yb
+    };
+    let gap_scale = scale[0] * scale[0];
+    let at_gap = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
+        (
+            (e.gap - target) / gap_scale,
+            [
+                j[2][0] / gap_scale,
+                j[2][1] / gap_scale,
+                j[2][2] / gap_scale,
+            ],
+        )
+    };
+    let (y, e) = tr.correct(start, &at_gap)?;
+    Ok((family, Some(state(tr.x(y), &e))))
+}
+
+impl CapillaryModel for YoungLaplace {
+    fn name(&self) -> &'static str {
+        "young-laplace"
+    }
+
+    fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        let f = solve_family(bridge)?;
+        Ok(f.fold.gap * f.r1_m)
+    }
+
+    fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        let h = check_separation(separation_m)?;
+        let (family, solution) = solve_at_gap(bridge, h)?;
+        match solution {
+            None => Ok(CapillaryForce::RUPTURED),
+            Some(s) => Ok(CapillaryForce {
+                force_n: 2.0 * PI * bridge.surface_tension_n_m() * family.r1_m * s.first_integral,
+                half_filling_angle_rad: s.beta1_rad,
+                ruptured: false,
+            }),
+        }
+    }
+}
