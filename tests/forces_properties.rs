@@ -216,13 +216,15 @@ proptest! {
 fn every_model_gives_zero_force_beyond_its_rupture_distance() {
     let bridge = Bridge::new(
         Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
-        1e-19,
+        1e-18, // V/R³ = 6.4e-5: inside every model's domain (Willett starts at 1e-5)
         angle(15.0),
         0.03,
     )
     .unwrap();
     for m in CapillaryModelKind::ALL {
-        let s = m.rupture_distance_m(&bridge).unwrap();
+        let s = m
+            .rupture_distance_m(&bridge)
+            .unwrap_or_else(|e| panic!("{}: {e}", m.name()));
         assert!(s > 0.0);
         let f = m.force(&bridge, s * 1.001).unwrap();
         assert_eq!((f.force_n, f.ruptured), (0.0, true), "{}", m.name());

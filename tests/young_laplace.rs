@@ -195,3 +195,25 @@ fn rupture_is_close_to_lian_for_small_angles_and_the_force_falls_to_it() {
         assert_eq!(m.force(&b, s * 1.0001).unwrap().force_n, 0.0);
     }
 }
+
+#[test]
+fn willett_fit_agrees_with_the_exact_solution_inside_its_fitted_range() {
+    // Willett et al. fitted their closed form to numerical Young–Laplace bridges and report a few
+    // per cent; an independent check of this solver.
+    let m = CapillaryModelKind::Willett;
+    for v in [1e-4, 1e-3, 1e-2] {
+        for deg in [0.0, 20.0, 40.0] {
+            let b = bridge(1.0, v, deg);
+            let family = cohesion::forces::capillary::young_laplace::TracedFamily::new(&b).unwrap();
+            for frac in [0.0, 0.25, 0.5] {
+                let h = frac * family.rupture_distance_m();
+                let exact = family.force_n(1.0, h).unwrap();
+                let fit = m.force(&b, h).unwrap().force_n;
+                assert!(
+                    (fit / exact - 1.0).abs() < 0.05,
+                    "V {v} θ {deg} H/Hr {frac}: Willett {fit} vs exact {exact}"
+                );
+            }
+        }
+    }
+}

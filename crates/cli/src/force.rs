@@ -81,7 +81,7 @@ pub struct CapillaryArgs {
     /// Surface-to-surface separation (m), 0 at contact.
     #[arg(long = "separation-m")]
     pub separation_m: Option<f64>,
-    /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius or young-laplace (exact).
+    /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius, willett, willett-simple or young-laplace (exact).
     #[arg(long, default_value = "auto")]
     pub model: String,
     /// Relative tolerance for --model auto (needs the exact-solver accuracy map).
@@ -300,7 +300,7 @@ impl CapillaryChoice {
             // Until the exact solver and its measured error map exist, `auto` has one candidate
             // per geometry: the seed's energy-route model (the output column says so).
             "auto" => Ok(Self::Named(CapillaryModelKind::Rabinovich)),
-            "willett" | "toroidal" => Err(CliError::input(format!(
+            "toroidal" => Err(CliError::input(format!(
                 "--model {name} is not implemented yet; available: auto, {}",
                 CapillaryModelKind::ALL
                     .map(CapillaryModelKind::name)

@@ -3,6 +3,7 @@
 //! Exit codes: 0 success, 2 invalid input (one line on stderr naming the parameter), 1 any other
 //! failure. Results go to stdout or `--output FILE` (written atomically).
 
+mod accuracy;
 mod error;
 mod fit;
 mod force;
@@ -37,6 +38,8 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join `sweep --shard` outputs back into grid order.
     Merge(sweep::MergeArgs),
+    /// Speed against error of the capillary models, measured against the exact Young-Laplace solver.
+    Accuracy(accuracy::AccuracyArgs),
     /// Contact statistics of a packing file or LAMMPS/LIGGGHTS dump.
     Contacts(packing_cmd::ContactsArgs),
     /// Predicted contact statistics of a size distribution (no simulation).
@@ -57,6 +60,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Fit(f) => fit::run(f),
         Command::ShearTest(a) => shear_test::run(a),
         Command::Contacts(a) => packing_cmd::contacts(a),
+        Command::Accuracy(a) => accuracy::run(a),
         Command::Mixture(a) => packing_cmd::mixture(a),
     }
 }

@@ -287,3 +287,30 @@ fn unknown_and_unimplemented_models_are_input_errors() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("laplace-constant-volume"));
 }
+
+#[test]
+fn accuracy_report_and_exact_model() {
+    let o = cohesion(&["accuracy", "--format", "json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["grid"]["families"], 144);
+    assert!(v["grid"]["exact_failures"].as_u64().unwrap() < 15);
+    let rows = v["rows"].as_array().unwrap();
+    let willett_mid = rows
+        .iter()
+        .find(|r| r["model"] == "willett" && r["regime"] == "mid-range")
+        .unwrap();
+    assert!(willett_mid["median_relative_error"].as_f64().unwrap() < 0.05);
+    let mut args = POINT.to_vec();
+    args.extend(["--model", "young-laplace", "--format", "json"]);
+    let o = cohesion(&args, None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["model"], "young-laplace");
+    let mut args = POINT.to_vec();
+    args.extend(["--model", "willett"]);
+    args[9] = "1e-25"; // V/R*^3 = 6.4e-11: outside Willett's fit, refused with a reason
+    let o = cohesion(&args, None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("fitted only"), "{}", stderr(&o));
+}

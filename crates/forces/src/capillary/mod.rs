@@ -10,6 +10,7 @@
 //! name), so work of separation ([`work`]), profiles and the strength models treat them alike.
 //! Forces are positive when attractive and exactly 0 beyond rupture.
 
+pub mod accuracy;
 pub mod droplet;
 pub mod energy_route;
 pub mod kelvin;
@@ -17,6 +18,7 @@ pub mod kelvin_meniscus;
 pub mod model;
 pub mod pressure_difference;
 pub mod rupture;
+pub mod willett;
 pub mod work;
 pub mod young_laplace;
 

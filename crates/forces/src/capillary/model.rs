@@ -2,6 +2,7 @@
 
 use super::energy_route::EnergyRoute;
 use super::pressure_difference::{Boundary, PressureDifference};
+use super::willett::{Willett, WillettForm};
 use super::young_laplace::YoungLaplace;
 use super::{Bridge, CapillaryForce, CapillaryModel};
 use crate::error::{ForceError, Result};
@@ -16,16 +17,22 @@ pub enum CapillaryModelKind {
     /// Pressure-difference formula, constant meniscus radius set by the volume at contact
     /// (seed Eq. 3-16…3-21).
     LaplaceConstantRadius,
+    /// Willett et al. (2000) full fit, refused outside its fitted range.
+    Willett,
+    /// Willett et al. (2000) simple form.
+    WillettSimple,
     /// The exact axisymmetric Young–Laplace bridge of fixed volume.
     YoungLaplace,
 }
 
 impl CapillaryModelKind {
     /// Every selectable model, in the order they are listed to users.
-    pub const ALL: [Self; 4] = [
+    pub const ALL: [Self; 6] = [
         Self::Rabinovich,
         Self::LaplaceConstantVolume,
         Self::LaplaceConstantRadius,
+        Self::Willett,
+        Self::WillettSimple,
         Self::YoungLaplace,
     ];
 
@@ -35,6 +42,8 @@ impl CapillaryModelKind {
             Self::Rabinovich => "rabinovich",
             Self::LaplaceConstantVolume => "laplace-constant-volume",
             Self::LaplaceConstantRadius => "laplace-constant-radius",
+            Self::Willett => "willett",
+            Self::WillettSimple => "willett-simple",
             Self::YoungLaplace => "young-laplace",
         }
     }
@@ -69,6 +78,8 @@ impl CapillaryModel for CapillaryModelKind {
                 PressureDifference::new(Boundary::ConstantRadiusFromContactVolume)?
                     .rupture_distance_m(bridge)
             }
+            Self::Willett => Willett::new(WillettForm::Full).rupture_distance_m(bridge),
+            Self::WillettSimple => Willett::new(WillettForm::Simple).rupture_distance_m(bridge),
             Self::YoungLaplace => YoungLaplace.rupture_distance_m(bridge),
         }
     }
@@ -83,6 +94,8 @@ impl CapillaryModel for CapillaryModelKind {
                 PressureDifference::new(Boundary::ConstantRadiusFromContactVolume)?
                     .force(bridge, separation_m)
             }
+            Self::Willett => Willett::new(WillettForm::Full).force(bridge, separation_m),
+            Self::WillettSimple => Willett::new(WillettForm::Simple).force(bridge, separation_m),
             Self::YoungLaplace => YoungLaplace.force(bridge, separation_m),
         }
     }

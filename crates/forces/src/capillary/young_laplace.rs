@@ -560,6 +560,53 @@ pub struct Family {
     pub r1_m: f64,
 }
 
+/// The contact solution by continuation in the contact angle from θ = 0, where the small-bridge
+/// estimate is good, to the target angle (for large angles the estimate is too far off).
+fn contact_by_homotopy(
+    problem: &Problem,
+    gl: &GaussLegendre,
+    scale: [f64; 3],
+) -> Result<([f64; 3], Eval)> {
+    let target = problem.theta.radians();
+    let steps = (target.to_degrees() / 2.5).ceil().max(1.0) as usize;
+    let gap_scale = scale[0] * scale[0];
+    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
+        (
+            e.gap / gap_scale,
+            [
+                j[2][0] / gap_scale,
+                j[2][1] / gap_scale,
+                j[2][2] / gap_scale,
+            ],
+        )
+    };
+    let mut y: Option<[f64; 3]> = None;
+    let mut last = None;
+    for k in 0..=steps {
+        let theta = ContactAngle::from_radians(target * k as f64 / steps as f64)?;
+        let p = Problem { theta, ..*problem };
+        let tr = Tracer {
+            problem: &p,
+            gl,
+            scale,
+        };
+        let start = match y {
+            Some(v) => v,
+            None => {
+                let g = p.contact_guess();
+                [g[0] / scale[0], g[1] / scale[1], g[2] / scale[2]]
+            }
+        };
+        let (yk, ek) = tr.correct(start, &gap_zero)?;
+        y = Some(yk);
+        last = Some((yk, ek));
+    }
+    last.ok_or(ForceError::NotConverged {
+        what: "young-laplace contact homotopy",
+        estimated_error: 1.0,
+    })
+}
+
 /// Maps the fixed-volume family: the contact solution and the fold (rupture), by pseudo-arclength
 /// continuation from contact along the thick-neck branch.
 ///
@@ -583,7 +630,34 @@ pub fn solve_family_with_order(bridge: &Bridge, order: usize) -> Result<Family> 
 }
 
 /// A traced branch: the family, points (scaled y, gap) from contact to the fold, and the scale.
-type Traced = (Family, Vec<([f64; 3], f64)>, [f64; 3]);
+type Traced = (Family, Vec<TracePoint>, [f64; 3]);
+
+/// A point of the traced branch: scaled unknowns, gap, unit tangent, and the arclength step of
+/// the predictor that leads to the next point.
+#[derive(Debug, Clone, Copy)]
+struct TracePoint {
+    y: [f64; 3],
+    gap: f64,
+    tangent: [f64; 3],
+    step_to_next: f64,
+}
+
+/// The point on the curve at arclength step h from `from` along its tangent (predictor–corrector).
+fn along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([f64; 3], Eval)> {
+    let t = from.tangent;
+    let pred = [
+        from.y[0] + h * t[0],
+        from.y[1] + h * t[1],
+        from.y[2] + h * t[2],
+    ];
+    let arc = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
+        (
+            dot(t, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
+            t,
+        )
+    };
+    tr.correct(pred, &arc)
+}
 
 fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
     let problem = Problem::new(bridge)?;
@@ -612,15 +686,23 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
             ],
         )
     };
-    let (y0, e0) = tr.correct([1.0, 1.0, 1.0], &gap_zero)?;
+    let (y0, e0) = match tr.correct([1.0, 1.0, 1.0], &gap_zero) {
+        Ok(v) => v,
+        Err(_) => contact_by_homotopy(&problem, gl, scale)?,
+    };
     let contact = state(tr.x(y0), &e0);
-    let mut points = vec![(y0, e0.gap)];
     let (mut y, mut e) = (y0, e0);
     let mut j = tr.jacobian(y)?;
     let mut t = tangent(&j);
     if dot(t, j[2]) < 0.0 {
         t = [-t[0], -t[1], -t[2]];
     }
+    let mut points = vec![TracePoint {
+        y: y0,
+        gap: e0.gap,
+        tangent: t,
+        step_to_next: 0.0,
+    }];
     let mut ds = 0.02;
     let mut fold: Option<([f64; 3], Eval)> = None;
     for _ in 0..4000 {
@@ -679,20 +761,36 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
                     break;
                 }
             }
-            let best = if a.1.gap >= b.1.gap {
-                (a.0, a.1)
+            let (best, h_best) = if a.1.gap >= b.1.gap {
+                ((a.0, a.1), lo_h)
             } else {
-                (b.0, b.1)
+                ((b.0, b.1), hi_h)
             };
             fold = Some(best);
-            points.push((best.0, best.1.gap));
+            if let Some(last) = points.last_mut() {
+                last.step_to_next = h_best;
+            }
+            points.push(TracePoint {
+                y: best.0,
+                gap: best.1.gap,
+                tangent: t,
+                step_to_next: 0.0,
+            });
             break;
+        }
+        if let Some(last) = points.last_mut() {
+            last.step_to_next = ds;
         }
         y = yn;
         e = en;
         j = jn;
         t = tn;
-        points.push((y, e.gap));
+        points.push(TracePoint {
+            y,
+            gap: e.gap,
+            tangent: t,
+            step_to_next: 0.0,
+        });
         ds = (ds * 1.4).min(0.25);
     }
     let (yf, ef) = fold.ok_or(ForceError::NotConverged {
@@ -708,53 +806,116 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
     Ok((family, points, scale))
 }
 
+/// A traced fixed-volume family, reusable for many gaps (profiles, accuracy maps).
+pub struct TracedFamily {
+    problem: Problem,
+    family: Family,
+    points: Vec<TracePoint>,
+    scale: [f64; 3],
+}
+
+impl TracedFamily {
+    /// Traces the family of `bridge` from contact to the rupture fold.
+    pub fn new(bridge: &Bridge) -> Result<Self> {
+        let problem = Problem::new(bridge)?;
+        let (family, points, scale) = trace(bridge, GaussLegendre::order_64())?;
+        Ok(Self {
+            problem,
+            family,
+            points,
+            scale,
+        })
+    }
+
+    /// The contact solution and the fold.
+    pub fn family(&self) -> &Family {
+        &self.family
+    }
+
+    /// Rupture distance (m).
+    pub fn rupture_distance_m(&self) -> f64 {
+        self.family.fold.gap * self.family.r1_m
+    }
+
+    /// The thick-neck (stable) solution at a gap (m), or `None` beyond rupture.
+    pub fn at_gap(&self, separation_m: f64) -> Result<Option<YoungLaplaceState>> {
+        let target = separation_m / self.family.r1_m;
+        if target > self.family.fold.gap {
+            return Ok(None);
+        }
+        if target == 0.0 {
+            return Ok(Some(self.family.contact));
+        }
+        let tr = Tracer {
+            problem: &self.problem,
+            gl: GaussLegendre::order_64(),
+            scale: self.scale,
+        };
+        // The traced step that brackets the target, then regula falsi (Illinois) on the
+        // arclength from its start: robust up to the fold, where dH/ds → 0.
+        let points = &self.points;
+        let k = points
+            .iter()
+            .position(|p| p.gap >= target)
+            .unwrap_or(points.len() - 1)
+            .max(1)
+            - 1;
+        let from = points[k];
+        let (mut a, mut b) = (0.0, from.step_to_next);
+        let (mut ga, mut gb) = (from.gap - target, points[k + 1].gap - target);
+        let mut best = (from.y, None::<Eval>);
+        let mut side = 0i32;
+        for _ in 0..100 {
+            let h = if gb != ga {
+                (a * gb - b * ga) / (gb - ga)
+            } else {
+                0.5 * (a + b)
+            };
+            let h = if h > a && h < b { h } else { 0.5 * (a + b) };
+            let (y, e) = along(&tr, &from, h)?;
+            let g = e.gap - target;
+            best = (y, Some(e));
+            if g.abs() <= 1e-15 * target.max(1e-300) || (b - a) < 1e-15 {
+                break;
+            }
+            if g < 0.0 {
+                a = h;
+                ga = g;
+                if side == -1 {
+                    gb *= 0.5;
+                }
+                side = -1;
+            } else {
+                b = h;
+                gb = g;
+                if side == 1 {
+                    ga *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        match best {
+            (y, Some(e)) => Ok(Some(state(tr.x(y), &e))),
+            _ => Ok(Some(state(tr.x(from.y), &tr.eval(from.y)?))),
+        }
+    }
+
+    /// The force (N) at a gap for surface tension γ, 0 beyond rupture.
+    pub fn force_n(&self, surface_tension_n_m: f64, separation_m: f64) -> Result<f64> {
+        Ok(self.at_gap(separation_m)?.map_or(0.0, |s| {
+            2.0 * PI * surface_tension_n_m * self.family.r1_m * s.first_integral
+        }))
+    }
+}
+
 /// The thick-neck (stable) solution at gap H, or `None` beyond rupture.
 pub fn solve_at_gap(
     bridge: &Bridge,
     separation_m: f64,
 ) -> Result<(Family, Option<YoungLaplaceState>)> {
-    let (family, points, scale) = trace(bridge, GaussLegendre::order_64())?;
-    let problem = Problem::new(bridge)?;
-    let gl = GaussLegendre::order_64();
-    let tr = Tracer {
-        problem: &problem,
-        gl,
-        scale,
-    };
-    let target = separation_m / family.r1_m;
-    if target > family.fold.gap {
-        return Ok((family, None));
-    }
-    if target == 0.0 {
-        return Ok((family, Some(family.contact)));
-    }
-    let k = points
-        .iter()
-        .position(|p| p.1 >= target)
-        .unwrap_or(points.len() - 1)
-        .max(1);
-    let (ya, ha) = points[k - 1];
-    let (yb, hb) = points[k];
-    // Start on the curve, at the traced point nearer in gap (an interpolated start may lie off
-    // the curve where no meridian joins the contact lines).
-    let start = if (target - ha).abs() <= (hb - target).abs() {
-        ya
-    } else {
-        yb
-    };
-    let gap_scale = scale[0] * scale[0];
-    let at_gap = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
-        (
-            (e.gap - target) / gap_scale,
-            [
-                j[2][0] / gap_scale,
-                j[2][1] / gap_scale,
-                j[2][2] / gap_scale,
-            ],
-        )
-    };
-    let (y, e) = tr.correct(start, &at_gap)?;
-    Ok((family, Some(state(tr.x(y), &e))))
+    let traced = TracedFamily::new(bridge)?;
+    let s = traced.at_gap(separation_m)?;
+    Ok((traced.family, s))
 }
 
 impl CapillaryModel for YoungLaplace {

@@ -1,0 +1,259 @@
+//! `cohesion accuracy`: the speed-against-error report of the capillary models.
+
+use crate::error::CliError;
+use crate::output::{Format, Sink};
+use crate::plot::{AxisSpec, Series, line_plot};
+use clap::Args;
+use cohesion_forces::CapillaryModel;
+use cohesion_forces::capillary::accuracy::{
+    COMPARED, FamilySpec, PointError, Regime, accuracy_grid, compare_family,
+};
+use cohesion_forces::capillary::model::CapillaryModelKind;
+use rayon::prelude::*;
+use serde_json::json;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// `cohesion accuracy`.
+#[derive(Debug, Args)]
+pub struct AccuracyArgs {
+    /// Draw median error against time per evaluation (a Pareto chart) into an SVG file.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// Output format (text is a Markdown table).
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the report to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Worker threads for the exact solutions (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+struct Row {
+    model: &'static str,
+    regime: &'static str,
+    answered: usize,
+    refused: usize,
+    median: f64,
+    max: f64,
+}
+
+fn summarise(points: &[&PointError]) -> (usize, usize, f64, f64) {
+    let mut errs: Vec<f64> = points.iter().filter_map(|p| p.relative_error).collect();
+    let refused = points.len() - errs.len();
+    errs.sort_by(f64::total_cmp);
+    let median = if errs.is_empty() {
+        f64::NAN
+    } else if errs.len() % 2 == 1 {
+        errs[errs.len() / 2]
+    } else {
+        0.5 * (errs[errs.len() / 2 - 1] + errs[errs.len() / 2])
+    };
+    (
+        errs.len(),
+        refused,
+        median,
+        errs.last().copied().unwrap_or(f64::NAN),
+    )
+}
+
+/// Median time per force evaluation (ns) of `model` over the given points.
+fn time_per_evaluation_ns(
+    model: CapillaryModelKind,
+    points: &[(FamilySpec, f64)],
+    repeats: usize,
+) -> f64 {
+    let bridges: Vec<_> = points
+        .iter()
+        .filter_map(|(s, h)| s.bridge().ok().map(|b| (b, *h)))
+        .collect();
+    let mut best = f64::INFINITY;
+    for _ in 0..repeats {
+        let start = Instant::now();
+        let mut sink = 0.0;
+        for (b, h) in &bridges {
+            if let Ok(f) = model.force(b, *h) {
+                sink += f.force_n;
+            }
+        }
+        let ns = start.elapsed().as_nanos() as f64 / bridges.len().max(1) as f64;
+        std::hint::black_box(sink);
+        best = best.min(ns);
+    }
+    best
+}
+
+/// Runs `accuracy`.
+pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(t) = a.threads {
+        if t == 0 {
+            return Err(CliError::input(
+                "--threads = 0 is out of range: must be >= 1",
+            ));
+        }
+        builder = builder.num_threads(t);
+    }
+    let pool = builder
+        .build()
+        .map_err(|e| CliError::Failure(format!("thread pool: {e}")))?;
+    let grid = accuracy_grid();
+    let results: Vec<Result<Vec<PointError>, String>> = pool.install(|| {
+        grid.par_iter()
+            .map(|spec| compare_family(*spec, &COMPARED).map_err(|e| e.to_string()))
+            .collect()
+    });
+    let mut points: Vec<PointError> = Vec::new();
+    let mut failed: Vec<(FamilySpec, String)> = Vec::new();
+    for (spec, r) in grid.iter().zip(results) {
+        match r {
+            Ok(p) => points.extend(p),
+            Err(e) => failed.push((*spec, e)),
+        }
+    }
+    // Timing on the grid points (single thread).
+    let timing_points: Vec<(FamilySpec, f64)> = points
+        .iter()
+        .filter(|p| p.model == COMPARED[0])
+        .map(|p| (p.spec, p.separation_m))
+        .collect();
+    let exact_subset: Vec<(FamilySpec, f64)> = timing_points.iter().step_by(23).copied().collect();
+    let mut rows = Vec::new();
+    let mut times = Vec::new();
+    for model in COMPARED {
+        let mine: Vec<&PointError> = points.iter().filter(|p| p.model == model).collect();
+        for regime in [Regime::Contact, Regime::MidRange, Regime::NearRupture] {
+            let sel: Vec<&PointError> = mine
+                .iter()
+                .copied()
+                .filter(|p| Regime::of(p.gap_fraction) == regime)
+                .collect();
+            let (answered, refused, median, max) = summarise(&sel);
+            rows.push(Row {
+                model: model.name(),
+                regime: regime.name(),
+                answered,
+                refused,
+                median,
+                max,
+            });
+        }
+        let (answered, refused, median, max) = summarise(&mine);
+        rows.push(Row {
+            model: model.name(),
+            regime: "all",
+            answered,
+            refused,
+            median,
+            max,
+        });
+        times.push((
+            model,
+            time_per_evaluation_ns(model, &timing_points, 5),
+            median,
+        ));
+    }
+    let exact_ns = time_per_evaluation_ns(CapillaryModelKind::YoungLaplace, &exact_subset, 1);
+    let mut sink = Sink::open(a.output.as_deref())?;
+    let w = sink.writer();
+    let io = |e| CliError::io("output", e);
+    match a.format {
+        Format::Json => {
+            let v = json!({
+                "grid": {"families": grid.len(), "exact_failures": failed.len(), "points_per_family": cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len()},
+                "rows": rows.iter().map(|r| json!({"model": r.model, "regime": r.regime, "points": r.answered, "refused": r.refused, "median_relative_error": r.median, "max_relative_error": r.max})).collect::<Vec<_>>(),
+                "time_per_evaluation_ns": times.iter().map(|(m, t, _)| json!({"model": m.name(), "ns": t})).chain(std::iter::once(json!({"model": "young-laplace", "ns": exact_ns}))).collect::<Vec<_>>(),
+                "exact_failures": failed.iter().map(|(s, e)| json!({"geometry": s.geometry, "volume_ratio": s.volume_ratio, "theta_deg": s.theta_deg, "error": e})).collect::<Vec<_>>(),
+            });
+            writeln!(
+                w,
+                "{}",
+                serde_json::to_string_pretty(&v).map_err(|e| CliError::Failure(e.to_string()))?
+            )
+            .map_err(io)?;
+        }
+        Format::Csv => {
+            writeln!(
+                w,
+                "model,regime,points,refused,median_relative_error,max_relative_error"
+            )
+            .map_err(io)?;
+            for r in &rows {
+                writeln!(
+                    w,
+                    "{},{},{},{},{:?},{:?}",
+                    r.model, r.regime, r.answered, r.refused, r.median, r.max
+                )
+                .map_err(io)?;
+            }
+        }
+        Format::Text => {
+            writeln!(w, "Grid: {} families (geometry x V/R*^3 x theta) x {} gaps; exact solution failed for {} families (left out).\n", grid.len(), cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len(), failed.len()).map_err(io)?;
+            writeln!(
+                w,
+                "| model | regime | points | refused | median rel. error | max rel. error |"
+            )
+            .map_err(io)?;
+            writeln!(w, "|---|---|---:|---:|---:|---:|").map_err(io)?;
+            for r in &rows {
+                writeln!(
+                    w,
+                    "| {} | {} | {} | {} | {:.2e} | {:.2e} |",
+                    r.model, r.regime, r.answered, r.refused, r.median, r.max
+                )
+                .map_err(io)?;
+            }
+            writeln!(w, "\n| model | time per evaluation |").map_err(io)?;
+            writeln!(w, "|---|---:|").map_err(io)?;
+            for (m, t, _) in &times {
+                writeln!(w, "| {} | {:.0} ns |", m.name(), t).map_err(io)?;
+            }
+            writeln!(
+                w,
+                "| young-laplace (exact, family traced per call) | {:.0} µs |",
+                exact_ns / 1000.0
+            )
+            .map_err(io)?;
+            if !failed.is_empty() {
+                writeln!(w, "\nExact-solver failures:").map_err(io)?;
+                for (s, e) in &failed {
+                    writeln!(
+                        w,
+                        "- {} V/R*^3 = {:e}, theta = {}°: {e}",
+                        s.geometry, s.volume_ratio, s.theta_deg
+                    )
+                    .map_err(io)?;
+                }
+            }
+        }
+    }
+    if let Some(path) = &a.plot {
+        let mut series: Vec<Series> = times
+            .iter()
+            .filter(|(_, t, m)| t.is_finite() && m.is_finite() && *m > 0.0)
+            .map(|(model, t, median)| Series::markers(model.name(), vec![(*t, *median)]))
+            .collect();
+        series.push(Series::markers(
+            "young-laplace (reference; quadrature refinement agrees to 1e-11)",
+            vec![(exact_ns, 1e-11)],
+        ));
+        let x = AxisSpec {
+            label: "time per evaluation (ns)".into(),
+            log: true,
+        };
+        let y = AxisSpec {
+            label: "median relative error against Young-Laplace".into(),
+            log: true,
+        };
+        line_plot(
+            path,
+            "Capillary models: error against cost",
+            &x,
+            &y,
+            &series,
+        )?;
+    }
+    sink.finish()
+}

@@ -1,0 +1,162 @@
+//! The accuracy map of the closed-form capillary models against the exact Young–Laplace solver.
+//!
+//! A fixed, documented grid: geometry (equal spheres, spheres with R₂/R₁ = 4, sphere–plane) ×
+//! V/R*³ ∈ {1e-6 … 1e-1} × θ ∈ {0°, 10°, …, 70°} × H/H_rup ∈ {0, 0.1, 0.25, 0.5, 0.75, 0.9, 0.99,
+//! 0.999}, H_rup the exact rupture distance. Errors are |F_model − F_exact|/|F_exact|; a model that
+//! has already ruptured (F = 0) where the exact bridge still holds has error 1. Regimes: contact
+//! (H = 0), mid-range (0 < H/H_rup ≤ 0.75), near rupture (H/H_rup > 0.75).
+
+use super::model::CapillaryModelKind;
+use super::young_laplace::TracedFamily;
+use super::{Bridge, CapillaryModel};
+use crate::angle::ContactAngle;
+use crate::error::Result;
+use crate::geometry::Geometry;
+
+/// Volumes V/R*³ of the grid.
+pub const VOLUMES: [f64; 6] = [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1];
+/// Contact angles of the grid (degrees).
+pub const ANGLES_DEG: [f64; 8] = [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0];
+/// Gaps of the grid as fractions of the exact rupture distance.
+pub const GAP_FRACTIONS: [f64; 8] = [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 0.99, 0.999];
+/// Geometries of the grid: (name, R₂/R₁; ∞ for a plane).
+pub const GEOMETRIES: [(&str, f64); 3] = [
+    ("equal spheres", 1.0),
+    ("spheres 1:4", 4.0),
+    ("sphere-plane", f64::INFINITY),
+];
+
+/// One family of the grid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FamilySpec {
+    /// Geometry name.
+    pub geometry: &'static str,
+    /// R₂/R₁ (∞: plane).
+    pub radius_ratio: f64,
+    /// V/R*³.
+    pub volume_ratio: f64,
+    /// Contact angle (degrees).
+    pub theta_deg: f64,
+}
+
+impl FamilySpec {
+    /// The bridge (R₁ = 1 m, γ = 1 N/m; forces scale out).
+    pub fn bridge(&self) -> Result<Bridge> {
+        let (geometry, r_star) = if self.radius_ratio.is_infinite() {
+            (Geometry::sphere_plane(1.0)?, 2.0)
+        } else {
+            let g = Geometry::sphere_sphere(1.0, self.radius_ratio)?;
+            (g, g.harmonic_radius_m())
+        };
+        Bridge::new(
+            geometry,
+            self.volume_ratio * r_star.powi(3),
+            ContactAngle::from_degrees(self.theta_deg)?,
+            1.0,
+        )
+    }
+}
+
+/// Every family of the grid, in a fixed order.
+pub fn accuracy_grid() -> Vec<FamilySpec> {
+    let mut out = Vec::new();
+    for (geometry, radius_ratio) in GEOMETRIES {
+        for volume_ratio in VOLUMES {
+            for theta_deg in ANGLES_DEG {
+                out.push(FamilySpec {
+                    geometry,
+                    radius_ratio,
+                    volume_ratio,
+                    theta_deg,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Where on the force–distance curve a point lies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Regime {
+    /// H = 0.
+    Contact,
+    /// 0 < H/H_rup ≤ 0.75.
+    MidRange,
+    /// H/H_rup > 0.75.
+    NearRupture,
+}
+
+impl Regime {
+    /// Regime of a gap fraction.
+    pub fn of(gap_fraction: f64) -> Self {
+        if gap_fraction == 0.0 {
+            Self::Contact
+        } else if gap_fraction <= 0.75 {
+            Self::MidRange
+        } else {
+            Self::NearRupture
+        }
+    }
+
+    /// Display name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Contact => "contact",
+            Self::MidRange => "mid-range",
+            Self::NearRupture => "near rupture",
+        }
+    }
+}
+
+/// One compared point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointError {
+    /// The family.
+    pub spec: FamilySpec,
+    /// H/H_rup.
+    pub gap_fraction: f64,
+    /// Gap (m; R₁ = 1 m).
+    pub separation_m: f64,
+    /// The model.
+    pub model: CapillaryModelKind,
+    /// Exact force (N).
+    pub exact_n: f64,
+    /// Relative error, or None when the model refused the configuration (outside its domain).
+    pub relative_error: Option<f64>,
+}
+
+/// Compares `models` with the exact solution over one family; `Err` if the exact solver fails.
+pub fn compare_family(spec: FamilySpec, models: &[CapillaryModelKind]) -> Result<Vec<PointError>> {
+    let bridge = spec.bridge()?;
+    let exact = TracedFamily::new(&bridge)?;
+    let rupture = exact.rupture_distance_m();
+    let mut out = Vec::with_capacity(GAP_FRACTIONS.len() * models.len());
+    for frac in GAP_FRACTIONS {
+        let h = frac * rupture;
+        let f_exact = exact.force_n(1.0, h)?;
+        for &model in models {
+            let relative_error = model
+                .force(&bridge, h)
+                .ok()
+                .map(|f| ((f.force_n - f_exact) / f_exact).abs());
+            out.push(PointError {
+                spec,
+                gap_fraction: frac,
+                separation_m: h,
+                model,
+                exact_n: f_exact,
+                relative_error,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The closed-form models the report compares (fixed volume; the constant-radius model answers
+/// a different boundary condition and is left out).
+pub const COMPARED: [CapillaryModelKind; 4] = [
+    CapillaryModelKind::Rabinovich,
+    CapillaryModelKind::LaplaceConstantVolume,
+    CapillaryModelKind::Willett,
+    CapillaryModelKind::WillettSimple,
+];
