@@ -216,3 +216,17 @@ proptest! {
         prop_assert!(d.sauter_mean_diameter_m() >= d.number_mean_diameter_m() * (1.0 - 1e-12));
     }
 }
+
+#[test]
+fn sparse_packings_in_huge_boxes_use_bounded_memory() {
+    let p = Packing {
+        box_min: [0.0; 3],
+        box_max: [1e6; 3],
+        periodic: [true; 3],
+        centres: vec![[1.0, 1.0, 1.0], [2.0, 1.0, 1.0], [5e5, 5e5, 5e5]],
+        radii: vec![0.5; 3],
+        lines: vec![1, 2, 3],
+    };
+    let s = contact_statistics(&p, &ContactOptions::default()).unwrap();
+    assert_eq!(s.contacts, 1);
+}
