@@ -147,8 +147,14 @@ pub fn find_contacts(
             });
         }
     }
-    let cells: [usize; 3] =
+    let mut cells: [usize; 3] =
         [0, 1, 2].map(|a| ((len[a] / reach).floor() as usize).clamp(1, 1 << 10));
+    // A sparse packing in a huge box: coarser cells keep memory O(N) (cells only grow).
+    while cells.iter().product::<usize>() > 8 * n + 64 {
+        for c in &mut cells {
+            *c = c.div_ceil(2);
+        }
+    }
     let wrap = |a: usize, v: f64| -> f64 {
         if p.periodic[a] {
             let t = (v - p.box_min[a]).rem_euclid(len[a]);
