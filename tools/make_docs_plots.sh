@@ -32,4 +32,12 @@ $c shear-test examples/shear_test_glass_beads.csv --plot docs/img/shear_test_loc
   $c accuracy --plot docs/img/accuracy_pareto.svg
   echo
   echo "![error against cost](img/accuracy_pareto.svg)"
+  echo
+  echo "## Tolerance-driven choice"
+  echo
+  echo "\`--model auto --tolerance REL\` uses, per point, the cheapest closed form (rabinovich, laplace-constant-volume, willett-simple, willett) whose largest measured error in the point's region, times a safety factor 2, is within REL, else the exact solver. Regions: geometry × decade of V/R*³ × 10° band of θ × band of H/S_c (Lian). The map is measured by \`cohesion accuracy --region-map crates/forces/data/auto_region_map.csv\` at each region's edges and centre (unequal spheres at R₂/R₁ = 2, 4, 10) and committed; \`tests/auto_tolerance.rs\` checks random points at 1e-2, 1e-3 and 1e-4."
+  echo
+  echo "What the measured map says: at 1e-3 no closed form qualifies anywhere, at 1e-2 only the constant-volume pressure-difference form does, near contact in some regions; at 5e-2 closed forms cover 129 of 2100 region–model entries. The closed forms are not accurate to a per cent over whole regions, so tight tolerances cost the exact solver's milliseconds."
 } > docs/accuracy.md
+# The measured region map behind `--model auto --tolerance` (about 20 s).
+$c accuracy --region-map crates/forces/data/auto_region_map.csv

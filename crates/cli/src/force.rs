@@ -84,7 +84,8 @@ pub struct CapillaryArgs {
     /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius, willett, willett-simple or young-laplace (exact).
     #[arg(long, default_value = "auto")]
     pub model: String,
-    /// Relative tolerance for --model auto (needs the exact-solver accuracy map).
+    /// Relative tolerance for --model auto: per point, the cheapest model whose measured error in
+    /// that region (×2 safety) is within it, else the exact solver.
     #[arg(long)]
     pub tolerance: Option<f64>,
     #[command(flatten)]
@@ -281,6 +282,8 @@ fn opt_num(x: Option<f64>) -> Value {
 #[derive(Debug, Clone, Copy)]
 enum CapillaryChoice {
     Named(CapillaryModelKind),
+    /// The cheapest model whose measured error in the point's region is within the tolerance.
+    Tolerance(f64),
 }
 
 impl CapillaryChoice {
@@ -291,14 +294,16 @@ impl CapillaryChoice {
                     "--tolerance = {t} is out of range: must be in (0, 1)"
                 )));
             }
-            return Err(CliError::input(format!(
-                "--tolerance {t}: tolerance-driven model choice needs the exact Young-Laplace \
-                 accuracy map, which is not built yet; choose --model rabinovich|laplace-constant-volume|laplace-constant-radius"
-            )));
+            if name != "auto" {
+                return Err(CliError::input(format!(
+                    "--tolerance applies to --model auto, not --model {name}"
+                )));
+            }
+            return Ok(Self::Tolerance(t));
         }
         match name {
-            // Until the exact solver and its measured error map exist, `auto` has one candidate
-            // per geometry: the seed's energy-route model (the output column says so).
+            // Without a tolerance, `auto` is the seed's energy-route model (the fastest); the
+            // output column says so.
             "auto" => Ok(Self::Named(CapillaryModelKind::Rabinovich)),
             "toroidal" => Err(CliError::input(format!(
                 "--model {name} is not implemented yet; available: auto, {}",
@@ -312,9 +317,12 @@ impl CapillaryChoice {
         }
     }
 
-    fn model(self) -> CapillaryModelKind {
+    fn model(self, bridge: &Bridge, separation_m: f64) -> CapillaryModelKind {
         match self {
             Self::Named(k) => k,
+            Self::Tolerance(t) => {
+                cohesion_forces::capillary::auto::choose_model(bridge, separation_m, t)
+            }
         }
     }
 }
@@ -351,7 +359,7 @@ fn capillary_row(row: &Row<'_>, choice: CapillaryChoice) -> Result<Vec<Value>, C
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
     let theta = ContactAngle::from_degrees(theta_deg).map_err(ctx)?;
     let bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
-    let model = choice.model();
+    let model = choice.model(&bridge, h);
     let force = model.force(&bridge, h).map_err(ctx)?;
     let rupture = model.rupture_distance_m(&bridge).map_err(ctx)?;
     Ok(vec![

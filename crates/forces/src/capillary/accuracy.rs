@@ -160,3 +160,60 @@ pub const COMPARED: [CapillaryModelKind; 4] = [
     CapillaryModelKind::Willett,
     CapillaryModelKind::WillettSimple,
 ];
+
+/// Sample points of every region of the `auto` map: for each geometry (unequal spheres sampled at
+/// R₂/R₁ = 2, 4 and 10), each volume decade and angle band at their two edges and centre, and
+/// gaps at the edges and centre of each gap band (fractions of Lian's S_c). Returns
+/// (region, family, gap fractions of S_c).
+pub fn sample_regions() -> Vec<(super::auto::Region, FamilySpec, Vec<f64>)> {
+    use super::auto::{GAP_BANDS, Region};
+    let mut out = Vec::new();
+    let geometries: [(u8, &str, &[f64]); 3] = [
+        (0, "equal spheres", &[1.0]),
+        (1, "unequal spheres", &[2.0, 4.0, 10.0]),
+        (2, "sphere-plane", &[f64::INFINITY]),
+    ];
+    for (g, name, ratios) in geometries {
+        for k in 0..5u8 {
+            for j in 0..7u8 {
+                let lv = -6.0 + k as f64;
+                for &ratio in ratios {
+                    for v in [
+                        10f64.powf(lv),
+                        10f64.powf(lv + 0.5),
+                        10f64.powf(lv + 1.0) * 0.999,
+                    ] {
+                        for theta in [
+                            10.0 * j as f64,
+                            10.0 * j as f64 + 5.0,
+                            10.0 * j as f64 + 9.99,
+                        ] {
+                            let spec = FamilySpec {
+                                geometry: name,
+                                radius_ratio: ratio,
+                                volume_ratio: v,
+                                theta_deg: theta,
+                            };
+                            for (b, &hi) in GAP_BANDS.iter().enumerate() {
+                                let lo = if b == 0 { 0.0 } else { GAP_BANDS[b - 1] };
+                                let gaps = if b == 0 {
+                                    vec![0.0]
+                                } else {
+                                    vec![lo + 1e-6, 0.5 * (lo + hi), hi]
+                                };
+                                let region = Region {
+                                    geometry: g,
+                                    volume_decade: k,
+                                    angle_band: j,
+                                    gap_band: b as u8,
+                                };
+                                out.push((region, spec, gaps));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out
+}

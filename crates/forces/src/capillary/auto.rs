@@ -1,0 +1,217 @@
+//! Tolerance-driven model choice: the cheapest closed form whose measured error in the region of
+//! a point is within the requested tolerance (with a safety factor), else the exact solver.
+//!
+//! The region map is data, not judgement: `cohesion accuracy --region-map FILE` measures, for
+//! every region and closed-form model, the largest relative error against the exact
+//! Young–Laplace solution over sample points at the region's corners and interior; the committed
+//! map is `crates/forces/data/auto_region_map.csv`.
+//!
+//! Regions: geometry (equal spheres, unequal spheres, sphere–plane) × decade of V/R*³ in
+//! [1e-6, 1e-1] × 10° band of θ in [0°, 70°] × band of H/S_c (S_c Lian's rupture distance, a
+//! cheap model-free estimate): {0}, (0, 0.25], (0.25, 0.5], (0.5, 0.75], (0.75, 0.9]. Points
+//! outside every region go to the exact solver.
+
+use super::model::CapillaryModelKind;
+use super::rupture::lian_rupture_distance_m;
+use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
+use crate::error::{ForceError, Result};
+use crate::geometry::Geometry;
+use std::sync::OnceLock;
+
+/// Errors in the map are multiplied by this before comparing with the tolerance.
+pub const SAFETY_FACTOR: f64 = 2.0;
+/// Gap bands (upper edges, as fractions of Lian's rupture distance); 0 is its own band.
+pub const GAP_BANDS: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 0.9];
+/// Closed-form candidates from the cheapest up (by measured time per evaluation).
+pub const CANDIDATES: [CapillaryModelKind; 4] = [
+    CapillaryModelKind::Rabinovich,
+    CapillaryModelKind::LaplaceConstantVolume,
+    CapillaryModelKind::WillettSimple,
+    CapillaryModelKind::Willett,
+];
+
+/// One region of the map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Region {
+    /// 0 equal spheres, 1 unequal spheres, 2 sphere–plane.
+    pub geometry: u8,
+    /// Decade index: V/R*³ in [10^(k−6), 10^(k−5)), k = 0..5.
+    pub volume_decade: u8,
+    /// θ band index: [10j°, 10(j+1)°), j = 0..7 (70° included in the last).
+    pub angle_band: u8,
+    /// Gap band index into [`GAP_BANDS`].
+    pub gap_band: u8,
+}
+
+/// The geometry class of a bridge.
+pub fn geometry_class(geometry: Geometry) -> u8 {
+    match geometry {
+        Geometry::SpherePlane { .. } => 2,
+        Geometry::SphereSphere { r2_m, .. } if r2_m.is_infinite() => 2,
+        Geometry::SphereSphere { r1_m, r2_m } if (r1_m / r2_m - 1.0).abs() < 1e-9 => 0,
+        Geometry::SphereSphere { .. } => 1,
+    }
+}
+
+/// The region of a point, or None outside the mapped domain.
+pub fn region_of(bridge: &Bridge, separation_m: f64) -> Option<Region> {
+    let g = bridge.geometry();
+    let r_star = g.harmonic_radius_m();
+    let v = bridge.volume_m3() / r_star.powi(3);
+    let lv = v.log10();
+    if !(-6.0..=-1.0).contains(&lv) {
+        return None;
+    }
+    let volume_decade = ((lv + 6.0).floor() as u8).min(4);
+    let deg = bridge.contact_angle().degrees();
+    if !(0.0..=70.0).contains(&deg) {
+        return None;
+    }
+    let angle_band = ((deg / 10.0).floor() as u8).min(6);
+    let s_c = lian_rupture_distance_m(bridge.volume_m3(), bridge.contact_angle()).ok()?;
+    let f = separation_m / s_c;
+    let gap_band = if f == 0.0 {
+        0
+    } else {
+        GAP_BANDS.iter().position(|&e| e > 0.0 && f <= e)? as u8
+    };
+    Some(Region {
+        geometry: geometry_class(g),
+        volume_decade,
+        angle_band,
+        gap_band,
+    })
+}
+
+/// Maximum measured relative error per (region, model).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegionMap {
+    entries: std::collections::BTreeMap<(Region, &'static str), f64>,
+}
+
+impl RegionMap {
+    /// Parses the CSV written by `cohesion accuracy --region-map`.
+    pub fn parse(text: &str) -> Result<Self> {
+        let mut entries = std::collections::BTreeMap::new();
+        for (i, line) in text.lines().enumerate() {
+            if line.starts_with('#') || line.starts_with("geometry") || line.trim().is_empty() {
+                continue;
+            }
+            let f: Vec<&str> = line.split(',').collect();
+            let bad = || ForceError::OutsideDomain {
+                model: "auto",
+                reason: format!("region map line {}: malformed", i + 1),
+            };
+            if f.len() != 6 {
+                return Err(bad());
+            }
+            let num = |s: &str| s.parse::<u8>().map_err(|_| bad());
+            let region = Region {
+                geometry: num(f[0])?,
+                volume_decade: num(f[1])?,
+                angle_band: num(f[2])?,
+                gap_band: num(f[3])?,
+            };
+            let model = CapillaryModelKind::from_name(f[4]).map_err(|_| bad())?;
+            let err: f64 = f[5].parse().map_err(|_| bad())?;
+            entries.insert((region, model.name()), err);
+        }
+        Ok(Self { entries })
+    }
+
+    /// The committed map.
+    pub fn committed() -> &'static Self {
+        static MAP: OnceLock<RegionMap> = OnceLock::new();
+        MAP.get_or_init(|| {
+            RegionMap::parse(include_str!("../../data/auto_region_map.csv")).unwrap_or(RegionMap {
+                entries: Default::default(),
+            })
+        })
+    }
+
+    /// The measured maximum error of `model` in `region`, if mapped.
+    pub fn max_error(&self, region: Region, model: CapillaryModelKind) -> Option<f64> {
+        self.entries.get(&(region, model.name())).copied()
+    }
+
+    /// Number of (region, model) entries.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// True when the map is empty.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+}
+
+/// The model `auto` uses at a point for a relative tolerance.
+///
+/// # Formula
+/// The first of [`CANDIDATES`] with SAFETY_FACTOR × max_error(region) ≤ tolerance, else
+/// `young-laplace`.
+///
+/// # References
+/// The measured map (`docs/accuracy.md`); physics.md §2.7.
+///
+/// ```
+/// # use cohesion_forces::{Bridge, ContactAngle, Geometry, capillary::auto::choose_model};
+/// let b = Bridge::new(Geometry::sphere_sphere(1.0, 1.0)?, 1e-3, ContactAngle::from_degrees(10.0)?, 1.0)?;
+/// assert_eq!(choose_model(&b, 0.0, 1e-12).name(), "young-laplace");
+/// assert_ne!(choose_model(&b, 0.0, 0.5).name(), "young-laplace");
+/// # Ok::<(), cohesion_forces::ForceError>(())
+/// ```
+pub fn choose_model(bridge: &Bridge, separation_m: f64, tolerance: f64) -> CapillaryModelKind {
+    let map = RegionMap::committed();
+    if let Some(region) = region_of(bridge, separation_m) {
+        for model in CANDIDATES {
+            if map
+                .max_error(region, model)
+                .is_some_and(|e| SAFETY_FACTOR * e <= tolerance)
+            {
+                return model;
+            }
+        }
+    }
+    CapillaryModelKind::YoungLaplace
+}
+
+/// `auto` as a model: the chosen model's force; the rupture distance of the exact solver.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Auto {
+    tolerance: f64,
+}
+
+impl Auto {
+    /// `auto` with a relative tolerance in (0, 1).
+    pub fn new(tolerance: f64) -> Result<Self> {
+        if !(tolerance.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
+            return Err(ForceError::OutOfRange {
+                parameter: "tolerance",
+                value: tolerance,
+                valid: "in (0, 1)",
+            });
+        }
+        Ok(Self { tolerance })
+    }
+
+    /// The model used at a point.
+    pub fn model_at(&self, bridge: &Bridge, separation_m: f64) -> CapillaryModelKind {
+        choose_model(bridge, separation_m, self.tolerance)
+    }
+}
+
+impl CapillaryModel for Auto {
+    fn name(&self) -> &'static str {
+        "auto"
+    }
+
+    fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        CapillaryModelKind::YoungLaplace.rupture_distance_m(bridge)
+    }
+
+    fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        let h = check_separation(separation_m)?;
+        self.model_at(bridge, h).force(bridge, h)
+    }
+}
