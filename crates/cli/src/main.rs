@@ -10,6 +10,7 @@ mod force;
 mod output;
 mod packing_cmd;
 mod plot;
+mod profile;
 mod rows;
 mod scene_file;
 mod shear_test;
@@ -38,6 +39,9 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join `sweep --shard` outputs back into grid order.
     Merge(sweep::MergeArgs),
+    /// Force against separation for one configuration (several models, optional SVG plot).
+    #[command(subcommand)]
+    Profile(profile::ProfileCommand),
     /// Speed against error of the capillary models, measured against the exact Young-Laplace solver.
     Accuracy(accuracy::AccuracyArgs),
     /// Contact statistics of a packing file or LAMMPS/LIGGGHTS dump.
@@ -61,6 +65,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::ShearTest(a) => shear_test::run(a),
         Command::Contacts(a) => packing_cmd::contacts(a),
         Command::Accuracy(a) => accuracy::run(a),
+        Command::Profile(p) => profile::run(p),
         Command::Mixture(a) => packing_cmd::mixture(a),
     }
 }

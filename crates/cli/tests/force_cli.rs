@@ -314,3 +314,76 @@ fn accuracy_report_and_exact_model() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("fitted only"), "{}", stderr(&o));
 }
+
+#[test]
+fn profiles_of_capillary_and_vdw_forces() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("p.svg");
+    let o = cohesion(
+        &[
+            "profile",
+            "capillary",
+            "--geometry",
+            "sphere-plane",
+            "--r1-m",
+            "10e-6",
+            "--volume-m3",
+            "1e-19",
+            "--contact-angle-deg",
+            "20",
+            "--surface-tension-n-m",
+            "0.072",
+            "--model",
+            "rabinovich,young-laplace",
+            "--points",
+            "21",
+            "--plot",
+            svg.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 22);
+    assert!(lines[0].starts_with(
+        "separation_m,force_n_rabinovich,force_per_radius_mn_m_rabinovich,force_n_young-laplace"
+    ));
+    let last: Vec<f64> = lines[21].split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(
+        last[3], 0.0,
+        "beyond the exact rupture (the range ends at 1.05 x the largest)"
+    );
+    let first: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
+    // force / R* at contact is close to 2πγ cosθ = 425 mN/m for a small bridge
+    assert!(
+        (first[4] / (2.0 * std::f64::consts::PI * 72.0 * 20f64.to_radians().cos()) - 1.0).abs()
+            < 0.1,
+        "{}",
+        first[4]
+    );
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let o = cohesion(
+        &[
+            "profile",
+            "vdw",
+            "--geometry",
+            "sphere-sphere",
+            "--r1-m",
+            "5e-6",
+            "--r2-m",
+            "5e-6",
+            "--hamaker-j",
+            "1e-19",
+            "--points",
+            "5",
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v.as_array().unwrap().len(), 5);
+    assert!(v[0]["force_n_full"].as_f64().unwrap() < v[0]["force_n_derjaguin"].as_f64().unwrap());
+}
