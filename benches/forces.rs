@@ -126,6 +126,25 @@ fn capillary(c: &mut Criterion) {
             b.iter(|| m.force(black_box(&bridge), next()))
         });
     }
+    let exact = CapillaryModelKind::YoungLaplace;
+    g.bench_function("young_laplace_point_cold", |b| {
+        let mut v = 1e-18;
+        b.iter(|| {
+            // A new bridge each time: the whole family is traced.
+            v *= 1.000001;
+            let fresh = Bridge::new(
+                Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
+                v,
+                theta,
+                0.03,
+            )
+            .unwrap();
+            exact.force(black_box(&fresh), 1e-8)
+        })
+    });
+    g.bench_function("young_laplace_point_along_profile", |b| {
+        b.iter(|| exact.force(black_box(&bridge), next()))
+    });
     g.bench_function("work_of_separation_rabinovich", |b| {
         b.iter(|| work_of_separation(&EnergyRoute, black_box(&bridge)))
     });

@@ -918,26 +918,53 @@ pub fn solve_at_gap(
     Ok((traced.family, s))
 }
 
+/// Runs `f` on the traced family of `bridge`, reusing the last one traced on this thread: a
+/// profile, a work-of-separation integral or a batch of rows on one bridge traces it once.
+/// (The forces crate has no threads of its own; this is one slot per caller thread.)
+fn with_family<T>(bridge: &Bridge, f: impl FnOnce(&TracedFamily) -> Result<T>) -> Result<T> {
+    thread_local! {
+        static LAST: std::cell::RefCell<Option<(Bridge, std::rc::Rc<TracedFamily>)>> =
+            const { std::cell::RefCell::new(None) };
+    }
+    let cached = LAST.with(|c| {
+        c.borrow()
+            .as_ref()
+            .filter(|(b, _)| b == bridge)
+            .map(|(_, t)| t.clone())
+    });
+    let traced = match cached {
+        Some(t) => t,
+        None => {
+            let t = std::rc::Rc::new(TracedFamily::new(bridge)?);
+            LAST.with(|c| *c.borrow_mut() = Some((*bridge, t.clone())));
+            t
+        }
+    };
+    f(&traced)
+}
+
 impl CapillaryModel for YoungLaplace {
     fn name(&self) -> &'static str {
         "young-laplace"
     }
 
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
-        let f = solve_family(bridge)?;
-        Ok(f.fold.gap * f.r1_m)
+        with_family(bridge, |t| Ok(t.rupture_distance_m()))
     }
 
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
         let h = check_separation(separation_m)?;
-        let (family, solution) = solve_at_gap(bridge, h)?;
-        match solution {
+        with_family(bridge, |t| match t.at_gap(h)? {
             None => Ok(CapillaryForce::RUPTURED),
             Some(s) => Ok(CapillaryForce {
-                force_n: 2.0 * PI * bridge.surface_tension_n_m() * family.r1_m * s.first_integral,
+                force_n: 2.0
+                    * PI
+                    * bridge.surface_tension_n_m()
+                    * t.family().r1_m
+                    * s.first_integral,
                 half_filling_angle_rad: s.beta1_rad,
                 ruptured: false,
             }),
-        }
+        })
     }
 }
