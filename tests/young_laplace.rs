@@ -217,3 +217,27 @@ fn willett_fit_agrees_with_the_exact_solution_inside_its_fitted_range() {
         }
     }
 }
+
+#[test]
+fn toroidal_gorge_force_is_within_ten_per_cent_of_the_exact_solution_away_from_rupture() {
+    let m = CapillaryModelKind::Toroidal;
+    for (r2, v, deg) in [
+        (1.0, 1e-5, 0.0),
+        (1.0, 1e-3, 20.0),
+        (1.0, 1e-2, 40.0),
+        (f64::INFINITY, 1e-3, 10.0),
+        (4.0, 1e-4, 30.0),
+    ] {
+        let b = bridge(r2, v, deg);
+        let family = cohesion::forces::capillary::young_laplace::TracedFamily::new(&b).unwrap();
+        for frac in [0.0, 0.25, 0.5, 0.75] {
+            let h = frac * family.rupture_distance_m();
+            let exact = family.force_n(1.0, h).unwrap();
+            let t = m.force(&b, h).unwrap().force_n;
+            assert!(
+                (t / exact - 1.0).abs() < 0.10,
+                "R2 {r2} V {v} θ {deg} H/Hr {frac}: toroidal {t} vs exact {exact}"
+            );
+        }
+    }
+}

@@ -22,6 +22,8 @@ trap 'rm -f "$basic" "$weighted"' EXIT
 $c sweep "$weighted" --vary particles.fines_mass_fraction=0:1:21 --plot docs/img/fc_vs_fines_weighted.svg --output docs/data/fc_vs_fines_weighted.csv
 # Shear-cell analysis of the example data.
 $c shear-test examples/shear_test_glass_beads.csv --plot docs/img/shear_test_loci.svg --plot-flow-function docs/img/shear_test_flow_function.svg > docs/data/shear_test.txt
+# The measured region map behind `--model auto --tolerance` (about 20 s).
+$c accuracy --region-map crates/forces/data/auto_region_map.csv
 # The speed-against-error report of the capillary models (docs/accuracy.md).
 {
   echo "# Capillary models against the exact Young–Laplace solution"
@@ -35,9 +37,13 @@ $c shear-test examples/shear_test_glass_beads.csv --plot docs/img/shear_test_loc
   echo
   echo "## Tolerance-driven choice"
   echo
-  echo "\`--model auto --tolerance REL\` uses, per point, the cheapest closed form (rabinovich, laplace-constant-volume, willett-simple, willett) whose largest measured error in the point's region, times a safety factor 2, is within REL, else the exact solver. Regions: geometry × decade of V/R*³ × 10° band of θ × band of H/S_c (Lian). The map is measured by \`cohesion accuracy --region-map crates/forces/data/auto_region_map.csv\` at each region's edges and centre (unequal spheres at R₂/R₁ = 2, 4, 10) and committed; \`tests/auto_tolerance.rs\` checks random points at 1e-2, 1e-3 and 1e-4."
+  echo "\`--model auto --tolerance REL\` uses, per point, the cheapest closed form (rabinovich, laplace-constant-volume, willett-simple, willett, toroidal-boundary, toroidal, in order of cost) whose largest measured error in the point's region, times a safety factor 2, is within REL, else the exact solver. Regions: geometry × decade of V/R*³ × 10° band of θ × band of H/S_c (Lian). The map is measured by \`cohesion accuracy --region-map crates/forces/data/auto_region_map.csv\` at each region's edges and centre (unequal spheres at R₂/R₁ = 2, 4, 10) and committed; \`tests/auto_tolerance.rs\` checks random points at 1e-2, 1e-3 and 1e-4."
   echo
-  echo "What the measured map says: at 1e-3 no closed form qualifies anywhere, at 1e-2 only the constant-volume pressure-difference form does, near contact in some regions; at 5e-2 closed forms cover 129 of 2100 region–model entries. The closed forms are not accurate to a per cent over whole regions, so tight tolerances cost the exact solver's milliseconds."
+  echo "What the measured map says (counted from the committed map: region–model entries whose error ×2 is within the tolerance):"
+  echo
+  for t in 0.001 0.01 0.05; do
+    n=$(awk -F, -v t=$t 'NR>2 && $6!="inf" && 2*$6 <= t' crates/forces/data/auto_region_map.csv | wc -l)
+    models=$(awk -F, -v t=$t 'NR>2 && $6!="inf" && 2*$6 <= t {print $5}' crates/forces/data/auto_region_map.csv | sort | uniq -c | awk '{printf "%s %s, ", $2, $1}')
+    echo "- tolerance $t: $n of $(($(wc -l < crates/forces/data/auto_region_map.csv) - 2)) entries (${models%, })"
+  done
 } > docs/accuracy.md
-# The measured region map behind `--model auto --tolerance` (about 20 s).
-$c accuracy --region-map crates/forces/data/auto_region_map.csv

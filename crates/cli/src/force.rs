@@ -81,7 +81,7 @@ pub struct CapillaryArgs {
     /// Surface-to-surface separation (m), 0 at contact.
     #[arg(long = "separation-m")]
     pub separation_m: Option<f64>,
-    /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius, willett, willett-simple or young-laplace (exact).
+    /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius, willett, willett-simple, toroidal, toroidal-boundary or young-laplace (exact).
     #[arg(long, default_value = "auto")]
     pub model: String,
     /// Relative tolerance for --model auto: per point, the cheapest model whose measured error in
@@ -305,12 +305,6 @@ impl CapillaryChoice {
             // Without a tolerance, `auto` is the seed's energy-route model (the fastest); the
             // output column says so.
             "auto" => Ok(Self::Named(CapillaryModelKind::Rabinovich)),
-            "toroidal" => Err(CliError::input(format!(
-                "--model {name} is not implemented yet; available: auto, {}",
-                CapillaryModelKind::ALL
-                    .map(CapillaryModelKind::name)
-                    .join(", ")
-            ))),
             other => CapillaryModelKind::from_name(other)
                 .map(Self::Named)
                 .map_err(|e| CliError::input(format!("--model: {e}"))),

@@ -154,11 +154,13 @@ pub fn compare_family(spec: FamilySpec, models: &[CapillaryModelKind]) -> Result
 
 /// The closed-form models the report compares (fixed volume; the constant-radius model answers
 /// a different boundary condition and is left out).
-pub const COMPARED: [CapillaryModelKind; 4] = [
+pub const COMPARED: [CapillaryModelKind; 6] = [
     CapillaryModelKind::Rabinovich,
     CapillaryModelKind::LaplaceConstantVolume,
     CapillaryModelKind::Willett,
     CapillaryModelKind::WillettSimple,
+    CapillaryModelKind::Toroidal,
+    CapillaryModelKind::ToroidalBoundary,
 ];
 
 /// Sample points of every region of the `auto` map: for each geometry (unequal spheres sampled at

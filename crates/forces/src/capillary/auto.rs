@@ -23,11 +23,13 @@ pub const SAFETY_FACTOR: f64 = 2.0;
 /// Gap bands (upper edges, as fractions of Lian's rupture distance); 0 is its own band.
 pub const GAP_BANDS: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 0.9];
 /// Closed-form candidates from the cheapest up (by measured time per evaluation).
-pub const CANDIDATES: [CapillaryModelKind; 4] = [
+pub const CANDIDATES: [CapillaryModelKind; 6] = [
     CapillaryModelKind::Rabinovich,
     CapillaryModelKind::LaplaceConstantVolume,
     CapillaryModelKind::WillettSimple,
     CapillaryModelKind::Willett,
+    CapillaryModelKind::ToroidalBoundary,
+    CapillaryModelKind::Toroidal,
 ];
 
 /// One region of the map.

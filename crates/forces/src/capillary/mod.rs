@@ -19,6 +19,7 @@ pub mod kelvin_meniscus;
 pub mod model;
 pub mod pressure_difference;
 pub mod rupture;
+pub mod toroidal;
 pub mod willett;
 pub mod work;
 pub mod young_laplace;

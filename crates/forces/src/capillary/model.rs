@@ -2,6 +2,7 @@
 
 use super::energy_route::EnergyRoute;
 use super::pressure_difference::{Boundary, PressureDifference};
+use super::toroidal::{Toroidal, ToroidalForce};
 use super::willett::{Willett, WillettForm};
 use super::young_laplace::YoungLaplace;
 use super::{Bridge, CapillaryForce, CapillaryModel};
@@ -21,18 +22,24 @@ pub enum CapillaryModelKind {
     Willett,
     /// Willett et al. (2000) simple form.
     WillettSimple,
+    /// Toroidal approximation, force at the gorge (neck).
+    Toroidal,
+    /// Toroidal approximation, force at the contact line.
+    ToroidalBoundary,
     /// The exact axisymmetric Young–Laplace bridge of fixed volume.
     YoungLaplace,
 }
 
 impl CapillaryModelKind {
     /// Every selectable model, in the order they are listed to users.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 8] = [
         Self::Rabinovich,
         Self::LaplaceConstantVolume,
         Self::LaplaceConstantRadius,
         Self::Willett,
         Self::WillettSimple,
+        Self::Toroidal,
+        Self::ToroidalBoundary,
         Self::YoungLaplace,
     ];
 
@@ -44,6 +51,8 @@ impl CapillaryModelKind {
             Self::LaplaceConstantRadius => "laplace-constant-radius",
             Self::Willett => "willett",
             Self::WillettSimple => "willett-simple",
+            Self::Toroidal => "toroidal",
+            Self::ToroidalBoundary => "toroidal-boundary",
             Self::YoungLaplace => "young-laplace",
         }
     }
@@ -80,6 +89,10 @@ impl CapillaryModel for CapillaryModelKind {
             }
             Self::Willett => Willett::new(WillettForm::Full).rupture_distance_m(bridge),
             Self::WillettSimple => Willett::new(WillettForm::Simple).rupture_distance_m(bridge),
+            Self::Toroidal => Toroidal::new(ToroidalForce::Gorge).rupture_distance_m(bridge),
+            Self::ToroidalBoundary => {
+                Toroidal::new(ToroidalForce::Boundary).rupture_distance_m(bridge)
+            }
             Self::YoungLaplace => YoungLaplace.rupture_distance_m(bridge),
         }
     }
@@ -96,6 +109,10 @@ impl CapillaryModel for CapillaryModelKind {
             }
             Self::Willett => Willett::new(WillettForm::Full).force(bridge, separation_m),
             Self::WillettSimple => Willett::new(WillettForm::Simple).force(bridge, separation_m),
+            Self::Toroidal => Toroidal::new(ToroidalForce::Gorge).force(bridge, separation_m),
+            Self::ToroidalBoundary => {
+                Toroidal::new(ToroidalForce::Boundary).force(bridge, separation_m)
+            }
             Self::YoungLaplace => YoungLaplace.force(bridge, separation_m),
         }
     }
