@@ -35,6 +35,8 @@ pub enum Value {
 pub struct Sink {
     writer: BufWriter<Box<dyn Write>>,
     target: Option<(PathBuf, PathBuf)>,
+    /// A resumable partial file is kept when the command stops early.
+    keep_partial: bool,
 }
 
 impl Sink {
@@ -44,6 +46,7 @@ impl Sink {
             None => Ok(Self {
                 writer: BufWriter::with_capacity(1 << 16, Box::new(io::stdout().lock())),
                 target: None,
+                keep_partial: false,
             }),
             Some(p) => {
                 let name = p.file_name().ok_or_else(|| {
@@ -58,9 +61,66 @@ impl Sink {
                 Ok(Self {
                     writer: BufWriter::with_capacity(1 << 16, Box::new(file)),
                     target: Some((tmp, p.to_path_buf())),
+                    keep_partial: false,
                 })
             }
         }
+    }
+
+    /// A resumable CSV output: rows go to `FILE.partial`, which survives an interrupted run and
+    /// is renamed to FILE at the end. With `resume`, an existing partial file whose header is
+    /// `header` is continued after its last complete line; returns the sink and the number of
+    /// complete rows already there (0 for a new file, whose header the caller writes).
+    pub fn open_resumable(
+        path: &Path,
+        header: &str,
+        resume: bool,
+    ) -> Result<(Self, usize), CliError> {
+        let mut name = path.as_os_str().to_owned();
+        name.push(".partial");
+        let partial = PathBuf::from(name);
+        let what = format!("--output {}", path.display());
+        let existing = if resume && partial.exists() {
+            let text = std::fs::read_to_string(&partial).map_err(|e| CliError::io(&what, e))?;
+            // Only complete lines count; an interrupted last line is dropped.
+            let complete = text.rfind('\n').map_or(0, |i| i + 1);
+            (complete > 0).then(|| (text[..complete].to_owned(), complete))
+        } else {
+            None
+        };
+        let (file, done) = match existing {
+            Some((text, complete)) => {
+                let mut lines = text.lines();
+                if lines.next() != Some(header) {
+                    return Err(CliError::input(format!(
+                        "--resume: {} was written for a different sweep (its header differs); remove it or drop --resume",
+                        partial.display()
+                    )));
+                }
+                let done = lines.count();
+                let mut f = std::fs::OpenOptions::new()
+                    .write(true)
+                    .open(&partial)
+                    .map_err(|e| CliError::io(&what, e))?;
+                f.set_len(complete as u64)
+                    .map_err(|e| CliError::io(&what, e))?;
+                use std::io::Seek;
+                f.seek(std::io::SeekFrom::End(0))
+                    .map_err(|e| CliError::io(&what, e))?;
+                (f, done)
+            }
+            None => {
+                let mut f = File::create(&partial).map_err(|e| CliError::io(&what, e))?;
+                writeln!(f, "{header}").map_err(|e| CliError::io(&what, e))?;
+                (f, 0)
+            }
+        };
+        let sink = Self {
+            writer: BufWriter::with_capacity(1 << 16, Box::new(file)),
+            target: Some((partial, path.to_path_buf())),
+            keep_partial: true,
+        };
+        Ok((sink, done))
     }
 
     /// The underlying writer.
@@ -81,9 +141,14 @@ impl Sink {
 
 impl Drop for Sink {
     fn drop(&mut self) {
-        // Not finished: remove the temporary file so no partial output is left behind.
+        // Not finished: remove the temporary file so no partial output is left behind (a
+        // resumable partial file is kept for `--resume`, under its own name).
         if let Some((tmp, _)) = self.target.take() {
-            let _ = std::fs::remove_file(tmp);
+            if self.keep_partial {
+                let _ = self.writer.flush();
+            } else {
+                let _ = std::fs::remove_file(tmp);
+            }
         }
     }
 }
@@ -218,6 +283,25 @@ impl<'a> RecordWriter<'a> {
         }
         self.rows += 1;
         Ok(())
+    }
+
+    /// A CSV table continuing an existing file: no header is written.
+    pub fn continuing(
+        sink: &'a mut dyn Write,
+        columns: impl IntoIterator<Item = impl Into<String>>,
+    ) -> Self {
+        Self {
+            format: Format::Csv,
+            columns: columns.into_iter().map(Into::into).collect(),
+            rows: 0,
+            single: false,
+            sink,
+        }
+    }
+
+    /// Flushes the underlying writer.
+    pub fn flush(&mut self) -> Result<(), CliError> {
+        self.sink.flush().map_err(|e| CliError::io("output", e))
     }
 
     /// Closes the table (the JSON array).

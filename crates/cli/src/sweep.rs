@@ -35,6 +35,10 @@ pub struct SweepArgs {
     /// Logarithmic strength axis on the plot (the x axis is logarithmic for `:log` steps).
     #[arg(long)]
     pub plot_log_y: bool,
+    /// Continue an interrupted CSV sweep from `OUTPUT.partial` without recomputing its rows
+    /// (rows are checkpointed there; the output appears, complete, only at the end).
+    #[arg(long)]
+    pub resume: bool,
 }
 
 const TERM_COLUMNS: [&str; 5] = [
@@ -105,10 +109,32 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         bar
     });
     let mut plot_points: Vec<(Vec<f64>, f64, [f64; 4])> = Vec::new();
-    let mut sink = Sink::open(a.output.as_deref())?;
+    if a.resume && (a.output.is_none() || a.format != Format::Csv || a.plot.is_some()) {
+        return Err(CliError::input(
+            "--resume needs --output FILE with --format csv (and no --plot)",
+        ));
+    }
+    let (mut sink, done) = match (&a.output, a.format) {
+        (Some(path), Format::Csv) => Sink::open_resumable(path, &columns.join(","), a.resume)?,
+        _ => (Sink::open(a.output.as_deref())?, 0),
+    };
+    if done > indices.len() {
+        return Err(CliError::input(
+            "--resume: the partial file has more rows than this sweep",
+        ));
+    }
+    let remaining = &indices[done..];
+    if let Some(bar) = &progress {
+        bar.inc(done as u64);
+    }
+    let resumable = a.output.is_some() && a.format == Format::Csv;
     {
-        let mut out = RecordWriter::new(sink.writer(), a.format, columns, false)?;
-        for chunk in indices.chunks(CHUNK) {
+        let mut out = if resumable {
+            RecordWriter::continuing(sink.writer(), columns)
+        } else {
+            RecordWriter::new(sink.writer(), a.format, columns, false)?
+        };
+        for chunk in remaining.chunks(CHUNK) {
             let rows = pool
                 .install(|| evaluate_points(&scene, &grid, chunk))
                 .map_err(|e| scene_error(&name, e))?;
@@ -146,6 +172,8 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             if let Some(bar) = &progress {
                 bar.inc(chunk.len() as u64);
             }
+            // Checkpoint: what is flushed survives an interruption for --resume.
+            out.flush()?;
         }
         out.finish()?;
     }

@@ -384,3 +384,39 @@ fn contacts_and_mixture_commands() {
     let o = cohesion(&["mixture", "--class", "45e-6"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn interrupted_sweeps_resume_without_recomputing_and_give_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let full = dir.path().join("full.csv");
+    let out = dir.path().join("out.csv");
+    let vary = [
+        "--vary",
+        "binder.mass_fraction=0.001:0.05:40:log",
+        "--vary",
+        "particles.diameter_m=10e-6:100e-6:30",
+    ];
+    let mut args = vec!["sweep"];
+    args.extend(vary);
+    args.extend(["--output", full.to_str().unwrap()]);
+    assert!(cohesion(&args).status.success());
+    let text = std::fs::read_to_string(&full).unwrap();
+    // An interrupted run: a partial file cut in the middle of a row, no output file.
+    let cut = text.len() / 3 + 7;
+    std::fs::write(dir.path().join("out.csv.partial"), &text[..cut]).unwrap();
+    let mut args = vec!["sweep"];
+    args.extend(vary);
+    args.extend(["--output", out.to_str().unwrap(), "--resume"]);
+    let o = cohesion(&args);
+    assert!(o.status.success(), "{}", text_of(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), text);
+    assert!(!dir.path().join("out.csv.partial").exists());
+    // A partial file of another sweep is refused.
+    std::fs::write(dir.path().join("out.csv.partial"), "a,b\n1,2\n").unwrap();
+    let o = cohesion(&args);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+fn text_of(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
