@@ -20,6 +20,139 @@ const SHEAR_TEST_KEYS: [(&str, &str); 2] = [
 pub enum FitCommand {
     /// Fit the shear-layer count n_l to measured (scene keys, fc_pa) points.
     Perc(FitPercArgs),
+    /// Fit bridge volume (and surface tension) to a retracting AFM force curve.
+    Afm(FitAfmArgs),
+}
+
+/// `cohesion fit afm CURVE.csv`.
+#[derive(Debug, Args)]
+pub struct FitAfmArgs {
+    /// Force curve: columns separation_m,force_n (attractive positive).
+    pub curve: PathBuf,
+    /// sphere-plane (colloid probe on a flat) or sphere-sphere.
+    #[arg(long, default_value = "sphere-plane")]
+    pub geometry: String,
+    /// Probe (sphere) radius (m).
+    #[arg(long = "radius-m", visible_alias = "radius")]
+    pub radius_m: f64,
+    /// Second sphere radius (m), for sphere-sphere.
+    #[arg(long = "r2-m")]
+    pub r2_m: Option<f64>,
+    /// Contact angle (degrees).
+    #[arg(long = "contact-angle-deg")]
+    pub contact_angle_deg: f64,
+    /// Surface tension (N/m); fitted when absent.
+    #[arg(long = "surface-tension-n-m")]
+    pub surface_tension_n_m: Option<f64>,
+    /// Capillary model of the fit.
+    #[arg(long, default_value = "rabinovich")]
+    pub model: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+fn fit_afm(a: FitAfmArgs) -> Result<(), CliError> {
+    use cohesion_forces::capillary::model::CapillaryModelKind;
+    use cohesion_forces::{ContactAngle, Geometry};
+    let geometry = match a.geometry.as_str() {
+        "sphere-plane" => Geometry::sphere_plane(a.radius_m)?,
+        "sphere-sphere" => Geometry::sphere_sphere(
+            a.radius_m,
+            a.r2_m
+                .ok_or_else(|| CliError::input("--r2-m is required for sphere-sphere"))?,
+        )?,
+        other => {
+            return Err(CliError::input(format!(
+                "--geometry = '{other}' is not valid: must be sphere-plane or sphere-sphere"
+            )));
+        }
+    };
+    let theta = ContactAngle::from_degrees(a.contact_angle_deg)?;
+    if let Some(g) = a.surface_tension_n_m
+        && !(g.is_finite() && g > 0.0)
+    {
+        return Err(CliError::input(format!(
+            "--surface-tension-n-m = {g} is out of range: must be > 0"
+        )));
+    }
+    let model = CapillaryModelKind::from_name(&a.model)
+        .map_err(|e| CliError::input(format!("--model: {e}")))?;
+    let mut points = Vec::new();
+    for_each_csv_row(&a.curve, &["separation_m", "force_n"], |row| {
+        points.push((row.number("separation_m")?, row.number("force_n")?));
+        Ok(())
+    })?;
+    let fit = cohesion_perc::afm_fit::fit_afm_curve(
+        geometry,
+        theta,
+        model,
+        a.surface_tension_n_m,
+        &points,
+    )
+    .map_err(|e| scene_error(&a.curve.display().to_string(), e))?;
+    let mut sink = Sink::open(a.output.as_deref())?;
+    let w = sink.writer();
+    let io = |e| CliError::io("output", e);
+    match a.format {
+        Format::Json => {
+            let text =
+                serde_json::to_string_pretty(&fit).map_err(|e| CliError::Failure(e.to_string()))?;
+            writeln!(w, "{text}").map_err(io)?;
+        }
+        Format::Csv => {
+            writeln!(w, "model,volume_m3,volume_ci_low_m3,volume_ci_high_m3,surface_tension_n_m,surface_tension_ci_low_n_m,surface_tension_ci_high_n_m,rms_residual_n,points").map_err(io)?;
+            writeln!(
+                w,
+                "{},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{}",
+                fit.model,
+                fit.volume_m3,
+                fit.volume_ci_m3[0],
+                fit.volume_ci_m3[1],
+                fit.surface_tension_n_m,
+                fit.surface_tension_ci_n_m[0],
+                fit.surface_tension_ci_n_m[1],
+                fit.rms_residual_n,
+                fit.points
+            )
+            .map_err(io)?;
+        }
+        Format::Text => {
+            writeln!(
+                w,
+                "Bridge volume  {:.4e} m3 (95 % CI {:.4e} … {:.4e}), model {}",
+                fit.volume_m3, fit.volume_ci_m3[0], fit.volume_ci_m3[1], fit.model
+            )
+            .map_err(io)?;
+            if fit.surface_tension_fitted {
+                writeln!(
+                    w,
+                    "Surface tension {:.5} N/m (95 % CI {:.5} … {:.5})",
+                    fit.surface_tension_n_m,
+                    fit.surface_tension_ci_n_m[0],
+                    fit.surface_tension_ci_n_m[1]
+                )
+                .map_err(io)?;
+            } else {
+                writeln!(
+                    w,
+                    "Surface tension {:.5} N/m (given)",
+                    fit.surface_tension_n_m
+                )
+                .map_err(io)?;
+            }
+            writeln!(
+                w,
+                "rms residual   {:.3e} N over {} points",
+                fit.rms_residual_n, fit.points
+            )
+            .map_err(io)?;
+        }
+    }
+    sink.finish()
 }
 
 /// `cohesion fit perc DATA.csv [SCENE.toml]`.
@@ -52,7 +185,10 @@ pub enum WeightingArg {
 
 /// Runs `fit`.
 pub fn run(command: FitCommand) -> Result<(), CliError> {
-    let FitCommand::Perc(a) = command;
+    let a = match command {
+        FitCommand::Perc(a) => a,
+        FitCommand::Afm(a) => return fit_afm(a),
+    };
     let scene = load_scene(a.scene.as_deref())?;
     let mut points: Vec<(Vec<(String, f64)>, f64)> = Vec::new();
     let mut header_checked = false;

@@ -420,3 +420,59 @@ fn interrupted_sweeps_resume_without_recomputing_and_give_the_same_bytes() {
 fn text_of(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }
+
+#[test]
+fn fit_afm_recovers_the_bridge_of_a_model_curve() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = cohesion(&[
+        "profile",
+        "capillary",
+        "--geometry",
+        "sphere-plane",
+        "--r1-m",
+        "10e-6",
+        "--volume-m3",
+        "2e-19",
+        "--contact-angle-deg",
+        "10",
+        "--surface-tension-n-m",
+        "0.03",
+        "--model",
+        "rabinovich",
+        "--points",
+        "25",
+    ]);
+    assert!(o.status.success());
+    let rows: Vec<String> = text(&o.stdout)
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            format!("{},{}", f[0], f[1])
+        })
+        .collect();
+    let curve = dir.path().join("curve.csv");
+    std::fs::write(
+        &curve,
+        format!("separation_m,force_n\n{}\n", rows.join("\n")),
+    )
+    .unwrap();
+    let o = cohesion(&[
+        "fit",
+        "afm",
+        curve.to_str().unwrap(),
+        "--radius",
+        "10e-6",
+        "--contact-angle-deg",
+        "10",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    assert!(
+        (v["volume_m3"].as_f64().unwrap() / 2e-19 - 1.0).abs() < 1e-4,
+        "{v}"
+    );
+    assert!((v["surface_tension_n_m"].as_f64().unwrap() / 0.03 - 1.0).abs() < 1e-4);
+}

@@ -20,6 +20,7 @@
 //! # Ok::<(), cohesion_perc::PercError>(())
 //! ```
 
+pub mod afm_fit;
 pub mod calibrate;
 pub mod chain;
 pub mod comparators;
