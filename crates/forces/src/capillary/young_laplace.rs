@@ -644,12 +644,12 @@ struct TracePoint {
 
 /// The point on the curve at arclength step h from `from` along its tangent (predictor–corrector).
 fn along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([f64; 3], Eval)> {
-    let t = from.tangent;
-    let pred = [
-        from.y[0] + h * t[0],
-        from.y[1] + h * t[1],
-        from.y[2] + h * t[2],
-    ];
+    step_along(tr, from.y, from.tangent, h)
+}
+
+/// Predictor y + h·t, corrected back onto the curve in the plane normal to t.
+fn step_along(tr: &Tracer<'_>, y: [f64; 3], t: [f64; 3], h: f64) -> Result<([f64; 3], Eval)> {
+    let pred = [y[0] + h * t[0], y[1] + h * t[1], y[2] + h * t[2]];
     let arc = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
         (
             dot(t, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
@@ -706,15 +706,7 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
     let mut ds = 0.02;
     let mut fold: Option<([f64; 3], Eval)> = None;
     for _ in 0..4000 {
-        let pred = [y[0] + ds * t[0], y[1] + ds * t[1], y[2] + ds * t[2]];
-        let t_now = t;
-        let arclength = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
-            (
-                dot(t_now, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
-                t_now,
-            )
-        };
-        let Ok((yn, en)) = tr.correct(pred, &arclength) else {
+        let Ok((yn, en)) = step_along(&tr, y, t, ds) else {
             ds *= 0.5;
             if ds < 1e-10 {
                 break;
@@ -734,15 +726,7 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
             let mut b = (yn, en, tn);
             for _ in 0..80 {
                 let h = 0.5 * (lo_h + hi_h);
-                let pred = [y[0] + h * t[0], y[1] + h * t[1], y[2] + h * t[2]];
-                let t0 = t;
-                let arc = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
-                    (
-                        dot(t0, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
-                        t0,
-                    )
-                };
-                let Ok((ym, em)) = tr.correct(pred, &arc) else {
+                let Ok((ym, em)) = step_along(&tr, y, t, h) else {
                     break;
                 };
                 let jm = tr.jacobian(ym)?;
