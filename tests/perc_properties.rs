@@ -178,6 +178,29 @@ fn planner_decisions_for_each_kind_of_scene() {
     let r = evaluate_scene(&scene(&viscous)).unwrap();
     assert!(r.terms.viscous_pa > 0.0 && !r.skipped.iter().any(|s| s.term == "viscous"));
 
+    // Bond energy as the work of separation, with the capillary model chosen by tolerance.
+    let wos = format!(
+        "{DEFAULT_SCENE_TOML}\n[model]\nbridge_energy = \"work-of-separation\"\ncapillary = \"auto\"\ntolerance = 0.05\n"
+    );
+    let r = evaluate_scene(&scene(&wos)).unwrap();
+    assert!(
+        r.models_used
+            .iter()
+            .any(|m| m.contains("work of separation") && m.contains("auto (tolerance 0.05")),
+        "{:?}",
+        r.models_used
+    );
+    assert!(r.terms.capillary_pa > 0.0);
+    let named = format!(
+        "{DEFAULT_SCENE_TOML}\n[model]\nbridge_energy = \"work-of-separation\"\ncapillary = \"toroidal\"\n"
+    );
+    let r = evaluate_scene(&scene(&named)).unwrap();
+    assert!(
+        r.models_used.iter().any(|m| m.contains("toroidal model")),
+        "{:?}",
+        r.models_used
+    );
+
     // Dry glass: capillary skipped, vdW with roughness.
     let dry = std::fs::read_to_string("examples/dry_glass_beads.toml").unwrap();
     let r = evaluate_scene(&scene(&dry)).unwrap();

@@ -321,19 +321,43 @@ pub(crate) fn contact_laws(
                     });
                 }
                 "work-of-separation" => {
-                    let kind = match scene.model.capillary.as_deref().unwrap_or("auto") {
-                        "auto" if b.volatile => CapillaryModelKind::LaplaceConstantRadius,
-                        "auto" => CapillaryModelKind::Rabinovich,
-                        name => CapillaryModelKind::from_name(name)?,
+                    // auto: with model.tolerance, per gap the cheapest model whose measured error
+                    // is within it (the exact solver otherwise); without, constant radius for a
+                    // volatile binder and the seed's energy route for a non-volatile one.
+                    let auto_model;
+                    let kind: &dyn CapillaryModel = match (
+                        scene.model.capillary.as_deref().unwrap_or("auto"),
+                        scene.model.tolerance,
+                    ) {
+                        ("auto", Some(tol)) if !b.volatile => {
+                            auto_model = cohesion_forces::capillary::auto::Auto::new(tol)?;
+                            &auto_model
+                        }
+                        ("auto", _) if b.volatile => &CapillaryModelKind::LaplaceConstantRadius,
+                        ("auto", _) => &CapillaryModelKind::Rabinovich,
+                        (name, _) => {
+                            match CapillaryModelKind::ALL.iter().find(|k| k.name() == name) {
+                                Some(k) => k,
+                                None => {
+                                    CapillaryModelKind::from_name(name)?;
+                                    &CapillaryModelKind::Rabinovich
+                                }
+                            }
+                        }
                     };
-                    let work = work_of_separation(&kind, &bridge)?;
+                    let work = work_of_separation(kind, &bridge)?;
                     wet.bond_energy_j = work.work_j;
                     wet.pull_off_force_n = kind.force(&bridge, 0.0)?.force_n;
+                    let name = match (kind.name(), scene.model.tolerance) {
+                        ("auto", Some(t)) => format!(
+                            "auto (tolerance {t}: the cheapest model within it at each gap, measured map)"
+                        ),
+                        (n, _) => n.to_owned(),
+                    };
                     notes.used(|| {
                         format!(
-                            "capillary: work of separation to rupture ({:.3e} m) with the {} model = {:.4e} J per bridge, {boundary}",
+                            "capillary: work of separation to rupture ({:.3e} m) with the {name} model = {:.4e} J per bridge, {boundary}",
                             work.rupture_distance_m,
-                            kind.name(),
                             work.work_j
                         )
                     });
