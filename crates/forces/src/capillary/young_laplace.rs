@@ -94,6 +94,18 @@ fn roots(c: f64, p: f64) -> Vec<f64> {
     v
 }
 
+/// cosφ = (C + Pr²/2)/r, with a clearly negative value (an overhang) refused. cosφ = 0 exactly
+/// where a perfectly wetting meniscus meets a plane tangentially, so rounding below 0 is clamped.
+fn cos_phi(c: f64, p: f64, r: f64) -> Result<f64> {
+    let g = (c + 0.5 * p * r * r) / r;
+    if !(g > -1e-9) {
+        return Err(outside(
+            "the meridian turns back on itself (cos(phi) <= 0: overhang)",
+        ));
+    }
+    Ok(g.max(0.0))
+}
+
 /// ∫ over r between `anchor` and `other` of (cosφ/|sinφ|, r² cosφ/|sinφ|), cosφ = g = (C + Pr²/2)/r.
 ///
 /// With the roots e (nearer to the interval) and o of Pr²/2 − r + C = 0,
@@ -155,13 +167,7 @@ fn piece(
         for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
             let t = t0 + width * u;
             let (r, jac) = map(t);
-            let g = (c + 0.5 * p * r * r) / r;
-            if !(g > -1e-9) {
-                return Err(outside(
-                    "the meridian turns back on itself (cos(phi) <= 0: overhang)",
-                ));
-            }
-            let g = g.max(0.0);
+            let g = cos_phi(c, p, r)?;
             let denom = 0.5 * p.abs() * (1.0 + g) / r;
             if !(denom > 0.0) {
                 return Err(outside(
@@ -179,13 +185,7 @@ fn piece(
     for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
         let du2 = span * u * u;
         let r = anchor + du2;
-        let g = (c + 0.5 * p * r * r) / r;
-        if !(g > -1e-9) {
-            return Err(outside(
-                "the meridian turns back on itself (cos(phi) <= 0: overhang)",
-            ));
-        }
-        let g = g.max(0.0);
+        let g = cos_phi(c, p, r)?;
         let one_minus_g = if rs.len() == 1 && rs[0] == anchor {
             du2 / r
         } else {
@@ -222,6 +222,12 @@ fn meridian(
     gl: &GaussLegendre,
 ) -> Result<(f64, f64, f64)> {
     let rs = roots(c, p);
+    // Both halves of a meridian through an extremum (neck or bulge) at radius e.
+    let through = |e: f64| -> Result<(f64, f64, f64)> {
+        let (z1, v1) = piece(c, p, e, r1, &rs, gl)?;
+        let (z2, v2) = piece(c, p, e, r2, &rs, gl)?;
+        Ok((z1 + z2, v1 + v2, e))
+    };
     if s1 < 0.0 && s2 > 0.0 {
         // Neck: r falls to the largest root below both contact radii, then rises.
         let e = rs
@@ -232,10 +238,7 @@ fn meridian(
         if !e.is_finite() {
             return Err(outside("no neck between the contact lines"));
         }
-        let e = e.min(r1.min(r2));
-        let (z1, v1) = piece(c, p, e, r1, &rs, gl)?;
-        let (z2, v2) = piece(c, p, e, r2, &rs, gl)?;
-        Ok((z1 + z2, v1 + v2, e))
+        through(e.min(r1.min(r2)))
     } else if s1 > 0.0 && s2 < 0.0 {
         // Bulge: r rises to the smallest root above both contact radii, then falls.
         let e = rs
@@ -246,10 +249,7 @@ fn meridian(
         if !e.is_finite() {
             return Err(outside("no bulge between the contact lines"));
         }
-        let e = e.max(r1.max(r2));
-        let (z1, v1) = piece(c, p, e, r1, &rs, gl)?;
-        let (z2, v2) = piece(c, p, e, r2, &rs, gl)?;
-        Ok((z1 + z2, v1 + v2, e))
+        through(e.max(r1.max(r2)))
     } else {
         // Monotone meridian: anchor the substitution at the end nearer to sinφ = 0.
         let increasing = s1 >= 0.0 && s2 >= 0.0;
