@@ -14,7 +14,7 @@ use std::path::PathBuf;
 pub struct SweepArgs {
     /// Scene file (TOML); the embedded default scene when absent.
     pub scene: Option<PathBuf>,
-    /// A varied key: KEY=START:STOP:N[:log] (repeatable; the last varies fastest).
+    /// A varied key: `KEY=START:STOP:N[:log]` (repeatable; the last varies fastest).
     #[arg(long = "vary", value_name = "KEY=START:STOP:N[:log]", required = true)]
     pub vary: Vec<String>,
     /// Worker threads (default: all cores). Results are identical for any count.
