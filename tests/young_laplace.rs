@@ -241,3 +241,32 @@ fn toroidal_gorge_force_is_within_ten_per_cent_of_the_exact_solution_away_from_r
         }
     }
 }
+
+#[test]
+fn hard_cases_extreme_ratio_tiny_volume_and_the_edge_of_rupture() {
+    let m = CapillaryModelKind::YoungLaplace;
+    // R1/R2 = 1e-3: a fine on a coarse particle tends to the sphere-plane bridge.
+    let fine = solve_family(&bridge(1000.0, 1e-4, 20.0)).unwrap();
+    let plane = solve_family(&bridge(f64::INFINITY, 1e-4, 20.0)).unwrap();
+    assert!((fine.contact.first_integral / plane.contact.first_integral - 1.0).abs() < 2e-3);
+    // V/R³ = 1e-9: the Derjaguin limit within 0.3 %.
+    let tiny = solve_family(&bridge(1.0, 1e-9, 10.0)).unwrap();
+    assert!((tiny.contact.first_integral / 10f64.to_radians().cos() - 1.0).abs() < 3e-3);
+    // H = 0.9999 of rupture: a finite force, and exactly 0 just beyond.
+    for b in [
+        bridge(1.0, 1e-3, 10.0),
+        bridge(f64::INFINITY, 1e-3, 30.0),
+        bridge(4.0, 1e-2, 20.0),
+    ] {
+        let s = m.rupture_distance_m(&b).unwrap();
+        let near = m.force(&b, 0.9999 * s).unwrap();
+        assert!(near.force_n > 0.0 && near.force_n.is_finite() && !near.ruptured);
+        let fold = solve_family(&b).unwrap().fold.first_integral * 2.0 * std::f64::consts::PI;
+        assert!(
+            (near.force_n / fold - 1.0).abs() < 0.05,
+            "F(0.9999 H_rup) {} vs F(fold) {fold}",
+            near.force_n
+        );
+        assert_eq!(m.force(&b, 1.0001 * s).unwrap().force_n, 0.0);
+    }
+}
