@@ -230,3 +230,35 @@ fn sparse_packings_in_huge_boxes_use_bounded_memory() {
     let s = contact_statistics(&p, &ContactOptions::default()).unwrap();
     assert_eq!(s.contacts, 1);
 }
+
+mod packing_fraction_models {
+    use cohesion::packing::packing_fraction::cpm::cpm_packing_fraction;
+    use cohesion::packing::packing_fraction::furnas::furnas_binary_limit;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        #[test]
+        fn cpm_reduces_to_monosize_and_stays_below_the_furnas_limit(
+            d in 1e-6..1e-3f64, ratio in 1.0..50.0f64, x in 0.0..1.0f64, phi in 0.5..0.66f64, k in 4.0..12.0f64,
+        ) {
+            let mono = cpm_packing_fraction(&[(d, 1.0)], phi, k).unwrap();
+            prop_assert!((mono - phi).abs() < 1e-12);
+            let split = cpm_packing_fraction(&[(d, x), (d, 1.0 - x)], phi, k).unwrap();
+            prop_assert!((split - phi).abs() < 1e-12);
+            let bin = cpm_packing_fraction(&[(d * ratio, 1.0 - x), (d, x)], phi, k).unwrap();
+            prop_assert!(bin >= phi - 1e-12, "a binary mixture packs at least as densely as its classes: {} < {}", bin, phi);
+            prop_assert!(bin <= furnas_binary_limit(phi, phi, x).unwrap() + 1e-12);
+        }
+    }
+
+    #[test]
+    fn furnas_limit_is_monosize_at_the_ends_and_peaks_in_between() {
+        assert!((furnas_binary_limit(0.64, 0.6, 1.0).unwrap() - 0.6).abs() < 1e-15);
+        let peak = (1..100)
+            .map(|i| furnas_binary_limit(0.64, 0.64, i as f64 / 100.0).unwrap())
+            .fold(0.0, f64::max);
+        assert!((peak - (0.64 + 0.36 * 0.64)).abs() < 5e-3);
+    }
+}

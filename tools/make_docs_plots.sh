@@ -20,6 +20,11 @@ weighted=$(mktemp --suffix=.toml)
 trap 'rm -f "$basic" "$weighted"' EXIT
 { cat examples/bimodal_glass_beads.toml; printf '\n[model]\nstrength = "perc-weighted"\n'; } > "$weighted"
 $c sweep "$weighted" --vary particles.fines_mass_fraction=0:1:21 --plot docs/img/fc_vs_fines_weighted.svg --output docs/data/fc_vs_fines_weighted.csv
+# ... and with the packing following the composition (CPM packing fraction, Rumpf coordination).
+free=$(mktemp --suffix=.toml)
+trap 'rm -f "$basic" "$weighted" "$free"' EXIT
+grep -v '^packing_fraction = \|^coordination = ' examples/bimodal_glass_beads.toml > "$free"
+$c sweep "$free" --vary particles.fines_mass_fraction=0:1:21 --plot docs/img/fc_vs_fines_cpm.svg --output docs/data/fc_vs_fines_cpm.csv
 # Shear-cell analysis of the example data.
 $c shear-test examples/shear_test_glass_beads.csv --plot docs/img/shear_test_loci.svg --plot-flow-function docs/img/shear_test_flow_function.svg > docs/data/shear_test.txt
 # The measured region map behind `--model auto --tolerance` (about 20 s).

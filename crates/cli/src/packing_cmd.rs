@@ -171,7 +171,7 @@ pub struct MixtureArgs {
     /// Mixture model: surface-area or number.
     #[arg(long, default_value = "surface-area")]
     pub model: String,
-    /// Packing fraction (default 0.64, random close packing).
+    /// Packing fraction (default: de Larrard's compressible packing model, monosize 0.64, K = 9).
     #[arg(long)]
     pub packing_fraction: Option<f64>,
     /// Mean coordination (default: Rumpf Zε = π at the packing fraction).
@@ -224,8 +224,17 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
             p
         }
         None => {
-            models.push("packing fraction: 0.64 (random close packing; mixture packing models not built yet)".into());
-            0.64
+            let phi = cohesion_packing::packing_fraction::cpm::cpm_packing_fraction(
+                &classes,
+                0.64,
+                cohesion_packing::packing_fraction::cpm::COMPACTION_VIBRATED_COMPRESSED,
+            )
+            .map_err(|e| CliError::input(e.to_string()))?;
+            models.push(
+                "packing fraction: de Larrard's compressible packing model (monosize 0.64, K = 9)"
+                    .into(),
+            );
+            phi
         }
     };
     let z = match a.coordination {

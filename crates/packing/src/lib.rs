@@ -15,6 +15,7 @@ pub mod contacts;
 pub mod coordination;
 pub mod io;
 pub mod mixture;
+pub mod packing_fraction;
 pub mod psd;
 
 /// Errors of the packing crate.

@@ -522,8 +522,24 @@ pub(crate) fn contact_laws(
 /// Packing fraction and mean coordination of the scene (given, or from the packing models).
 pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f64)> {
     let k = &scene.packing;
+    let classes = scene.particles.classes.as_deref().unwrap_or(&[]);
     let phi = match k.packing_fraction {
         Some(phi) => phi,
+        None if classes.len() > 1 => {
+            let c: Vec<(f64, f64)> = classes
+                .iter()
+                .map(|c| (c.diameter_m, c.mass_fraction))
+                .collect();
+            let phi = cohesion_packing::packing_fraction::cpm::cpm_packing_fraction(
+                &c,
+                DEFAULT_PACKING_FRACTION,
+                cohesion_packing::packing_fraction::cpm::COMPACTION_VIBRATED_COMPRESSED,
+            )?;
+            notes.used(|| {
+                format!("packing fraction {phi:.4} of the mixture by de Larrard's compressible packing model (monosize {DEFAULT_PACKING_FRACTION}, K = 9; no packing.packing_fraction given)")
+            });
+            phi
+        }
         None => {
             notes.used(|| {
                 format!("packing fraction {DEFAULT_PACKING_FRACTION}: random close packing of monosize spheres (no packing.packing_fraction given)")

@@ -1,0 +1,4 @@
+//! Packing fraction of mixtures.
+
+pub mod cpm;
+pub mod furnas;
