@@ -1,7 +1,7 @@
 //! `cohesion accuracy`: the speed-against-error report of the capillary models.
 
 use crate::error::CliError;
-use crate::output::{Format, Sink};
+use crate::output::{Format, Sink, write_json_pretty};
 use crate::plot::{AxisSpec, Series, line_plot};
 use clap::Args;
 use cohesion_forces::CapillaryModel;
@@ -174,12 +174,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
                 "time_per_evaluation_ns": times.iter().map(|(m, t, _)| json!({"model": m.name(), "ns": t})).chain(std::iter::once(json!({"model": "young-laplace", "ns": exact_ns}))).collect::<Vec<_>>(),
                 "exact_failures": failed.iter().map(|(s, e)| json!({"geometry": s.geometry, "volume_ratio": s.volume_ratio, "theta_deg": s.theta_deg, "error": e})).collect::<Vec<_>>(),
             });
-            writeln!(
-                w,
-                "{}",
-                serde_json::to_string_pretty(&v).map_err(|e| CliError::Failure(e.to_string()))?
-            )
-            .map_err(io)?;
+            write_json_pretty(w, &v)?;
         }
         Format::Csv => {
             writeln!(

@@ -1,7 +1,7 @@
 //! `cohesion fit perc`: calibrate n_l against measured strengths.
 
 use crate::error::CliError;
-use crate::output::{Format, Sink};
+use crate::output::{Format, Sink, write_json_pretty};
 use crate::rows::for_each_csv_row;
 use crate::scene_file::{load_scene, scene_error};
 use clap::{Args, Subcommand};
@@ -98,11 +98,7 @@ fn fit_afm(a: FitAfmArgs) -> Result<(), CliError> {
     let w = sink.writer();
     let io = |e| CliError::io("output", e);
     match a.format {
-        Format::Json => {
-            let text =
-                serde_json::to_string_pretty(&fit).map_err(|e| CliError::Failure(e.to_string()))?;
-            writeln!(w, "{text}").map_err(io)?;
-        }
+        Format::Json => write_json_pretty(w, &fit)?,
         Format::Csv => {
             writeln!(w, "model,volume_m3,volume_ci_low_m3,volume_ci_high_m3,surface_tension_n_m,surface_tension_ci_low_n_m,surface_tension_ci_high_n_m,rms_residual_n,points").map_err(io)?;
             writeln!(
@@ -239,11 +235,7 @@ pub fn run(command: FitCommand) -> Result<(), CliError> {
     let w = sink.writer();
     let io = |e| CliError::io("output", e);
     match a.format {
-        Format::Json => {
-            let text =
-                serde_json::to_string_pretty(&fit).map_err(|e| CliError::Failure(e.to_string()))?;
-            writeln!(w, "{text}").map_err(io)?;
-        }
+        Format::Json => write_json_pretty(w, &fit)?,
         Format::Csv => {
             writeln!(w, "shear_layers,standard_error,ci_low,ci_high,confidence,rupture_probability,points,r_squared").map_err(io)?;
             writeln!(

@@ -153,6 +153,16 @@ impl Drop for Sink {
     }
 }
 
+/// Writes `value` as pretty-printed JSON followed by a newline.
+pub fn write_json_pretty<T: serde::Serialize + ?Sized>(
+    w: &mut dyn Write,
+    value: &T,
+) -> Result<(), CliError> {
+    let text =
+        serde_json::to_string_pretty(value).map_err(|e| CliError::Failure(format!("json: {e}")))?;
+    writeln!(w, "{text}").map_err(|e| CliError::io("output", e))
+}
+
 fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", s.replace('"', "\"\""))

@@ -1,7 +1,7 @@
 //! `cohesion contacts FILE` and `cohesion mixture`.
 
 use crate::error::CliError;
-use crate::output::{Format, Sink};
+use crate::output::{Format, Sink, write_json_pretty};
 use clap::Args;
 use cohesion_packing::contacts::{ContactOptions, ContactStats, contact_statistics};
 use cohesion_packing::coordination::monosize::MonosizeCoordination;
@@ -75,11 +75,7 @@ fn write_value(
 ) -> Result<(), CliError> {
     let w = sink.writer();
     match format {
-        Format::Json => writeln!(
-            w,
-            "{}",
-            serde_json::to_string_pretty(v).map_err(|e| CliError::Failure(e.to_string()))?
-        ),
+        Format::Json => return write_json_pretty(w, v),
         Format::Csv => {
             // Scalars as one CSV row; nested values as JSON strings.
             let obj = v.as_object().cloned().unwrap_or_default();

@@ -1,7 +1,7 @@
 //! `cohesion shear-test DATA.csv`: yield loci, Mohr circles, f_c, σ₁, ffc and the flow function.
 
 use crate::error::CliError;
-use crate::output::{Format, RecordWriter, Sink, Value};
+use crate::output::{Format, RecordWriter, Sink, Value, write_json_pretty};
 use crate::plot::{AxisSpec, Series, line_plot};
 use crate::rows::for_each_csv_row;
 use clap::Args;
@@ -115,11 +115,7 @@ pub fn run(a: ShearTestArgs) -> Result<(), CliError> {
         analyse(&points).map_err(|e| CliError::input(format!("{}: {e}", names.join(", "))))?;
     let mut sink = Sink::open(a.output.as_deref())?;
     match a.format {
-        Format::Json => {
-            let text = serde_json::to_string_pretty(&result)
-                .map_err(|e| CliError::Failure(e.to_string()))?;
-            writeln!(sink.writer(), "{text}").map_err(|e| CliError::io("output", e))?;
-        }
+        Format::Json => write_json_pretty(sink.writer(), &result)?,
         Format::Csv => write_csv(sink.writer(), &result)?,
         Format::Text => {
             write_text(sink.writer(), &result).map_err(|e| CliError::io("output", e))?

@@ -1,7 +1,7 @@
 //! `cohesion strength [SCENE]`.
 
 use crate::error::CliError;
-use crate::output::{Format, RecordWriter, Sink, Value};
+use crate::output::{Format, RecordWriter, Sink, Value, write_json_pretty};
 use crate::scene_file::{load_scene, scene_error};
 use clap::Args;
 use cohesion_perc::plan::{StrengthReport, evaluate_scene};
@@ -31,11 +31,7 @@ pub fn run(a: StrengthArgs) -> Result<(), CliError> {
     let report = evaluate_scene(&scene).map_err(|e| scene_error(&name, e))?;
     let mut sink = Sink::open(a.output.as_deref())?;
     match a.format {
-        Format::Json => {
-            let text = serde_json::to_string_pretty(&report)
-                .map_err(|e| CliError::Failure(format!("json: {e}")))?;
-            writeln!(sink.writer(), "{text}").map_err(|e| CliError::io("output", e))?;
-        }
+        Format::Json => write_json_pretty(sink.writer(), &report)?,
         Format::Csv => {
             let columns = vec![
                 "fc_pa",
@@ -78,30 +74,15 @@ fn write_text(w: &mut dyn Write, name: &str, r: &StrengthReport) -> std::io::Res
     };
     writeln!(w, "Unconfined yield strength of {name}")?;
     writeln!(w, "  f_c              {:.4e} Pa", r.fc_pa)?;
-    writeln!(
-        w,
-        "    capillary      {:.4e} Pa ({:.1} %)",
-        r.terms.capillary_pa,
-        share(r.terms.capillary_pa)
-    )?;
-    writeln!(
-        w,
-        "    van der Waals  {:.4e} Pa ({:.1} %)",
-        r.terms.van_der_waals_pa,
-        share(r.terms.van_der_waals_pa)
-    )?;
-    writeln!(
-        w,
-        "    friction       {:.4e} Pa ({:.1} %)",
-        r.terms.friction_pa,
-        share(r.terms.friction_pa)
-    )?;
-    writeln!(
-        w,
-        "    viscous        {:.4e} Pa ({:.1} %)",
-        r.terms.viscous_pa,
-        share(r.terms.viscous_pa)
-    )?;
+    let t = &r.terms;
+    for (term, pa) in [
+        ("capillary", t.capillary_pa),
+        ("van der Waals", t.van_der_waals_pa),
+        ("friction", t.friction_pa),
+        ("viscous", t.viscous_pa),
+    ] {
+        writeln!(w, "    {term:<15}{pa:.4e} Pa ({:.1} %)", share(pa))?;
+    }
     if let (Some(ffc), Some(class)) = (r.ffc, &r.flowability) {
         writeln!(w, "  ffc              {ffc:.3}: {class}")?;
     } else if let Some(class) = &r.flowability {

@@ -80,7 +80,30 @@ impl Bridge {
         self.surface_tension_n_m
     }
 
-    /// The contact (H = 0, V → 0) force 2πγR*cosθ, R* the harmonic radius (2R on a plane).
+    /// The contact force of a vanishing bridge (H = 0, V → 0), the Derjaguin limit every
+    /// constant-volume model must reach.
+    ///
+    /// # Formula
+    ///
+    /// F₀ = 2π γ R* cos θ, with R* = 2R₁R₂/(R₁+R₂) the harmonic radius (R* = 2R for
+    /// sphere–plane, so F₀ = 4πγR cos θ; R* = R for equal spheres). Valid for a pendular bridge
+    /// whose half-filling angle tends to 0, with the same contact angle on both solids.
+    ///
+    /// # References
+    ///
+    /// Israelachvili, *Intermolecular and Surface Forces*, 3rd ed. (2011), ch. 17 (capillary adhesion);
+    /// Esayanur (2005), Eq. 3-6 at H = 0 and the Derjaguin limit of Eq. 4-15…4-21
+    /// (physics.md §2.2, §2.5).
+    ///
+    /// ```
+    /// use cohesion_forces::angle::ContactAngle;
+    /// use cohesion_forces::capillary::Bridge;
+    /// use cohesion_forces::geometry::Geometry;
+    /// let plane = Bridge::new(Geometry::sphere_plane(1e-6)?, 0.0, ContactAngle::from_degrees(0.0)?, 0.072)?;
+    /// let f = plane.derjaguin_contact_force_n();
+    /// assert!((f / (4.0 * std::f64::consts::PI * 0.072 * 1e-6) - 1.0).abs() < 1e-15);
+    /// # Ok::<(), cohesion_forces::error::ForceError>(())
+    /// ```
     pub fn derjaguin_contact_force_n(&self) -> f64 {
         2.0 * core::f64::consts::PI
             * self.surface_tension_n_m

@@ -435,6 +435,19 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// The extra equation of a corrector: value and gradient at y.
 type Extra<'a> = dyn Fn([f64; 3], &Eval, &[[f64; 3]; 3]) -> (f64, [f64; 3]) + 'a;
 
+/// The contact condition gap = 0 as a corrector equation (value and gradient), in units of
+/// `gap_scale`.
+fn contact_residual(gap_scale: f64, e: &Eval, j: &[[f64; 3]; 3]) -> (f64, [f64; 3]) {
+    (
+        e.gap / gap_scale,
+        [
+            j[2][0] / gap_scale,
+            j[2][1] / gap_scale,
+            j[2][2] / gap_scale,
+        ],
+    )
+}
+
 /// Pseudo-arclength machinery in scaled variables y = x/scale.
 struct Tracer<'a> {
     problem: &'a Problem,
@@ -570,16 +583,7 @@ fn contact_by_homotopy(
     let target = problem.theta.radians();
     let steps = (target.to_degrees() / 2.5).ceil().max(1.0) as usize;
     let gap_scale = scale[0] * scale[0];
-    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
-        (
-            e.gap / gap_scale,
-            [
-                j[2][0] / gap_scale,
-                j[2][1] / gap_scale,
-                j[2][2] / gap_scale,
-            ],
-        )
-    };
+    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
     let mut y: Option<[f64; 3]> = None;
     let mut last = None;
     for k in 0..=steps {
@@ -674,18 +678,9 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
         gl,
         scale,
     };
-    let gap_scale = scale[0] * scale[0];
     // Contact: f = 0 and gap = 0.
-    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
-        (
-            e.gap / gap_scale,
-            [
-                j[2][0] / gap_scale,
-                j[2][1] / gap_scale,
-                j[2][2] / gap_scale,
-            ],
-        )
-    };
+    let gap_scale = scale[0] * scale[0];
+    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
     let (y0, e0) = match tr.correct([1.0, 1.0, 1.0], &gap_zero) {
         Ok(v) => v,
         Err(_) => contact_by_homotopy(&problem, gl, scale)?,

@@ -22,6 +22,19 @@ fn check_fraction(
     }
 }
 
+/// Densest packing of equal spheres, π/(3√2).
+const CLOSE_PACKING_FRACTION: f64 = 0.740_48;
+
+/// A packing fraction in (0, π/(3√2)].
+fn check_below_close_packing(packing_fraction: f64) -> Result<f64, PackingError> {
+    check_fraction(
+        packing_fraction,
+        0.0,
+        CLOSE_PACKING_FRACTION,
+        "in (0, 0.7405] (below close packing)",
+    )
+}
+
 /// Rumpf's estimate: coordination times porosity ≈ π.
 ///
 /// # Formula
@@ -36,12 +49,7 @@ fn check_fraction(
 /// assert!((rumpf_coordination(0.5).unwrap() - std::f64::consts::TAU).abs() < 1e-12);
 /// ```
 pub fn rumpf_coordination(packing_fraction: f64) -> Result<f64, PackingError> {
-    let phi = check_fraction(
-        packing_fraction,
-        0.0,
-        0.74048,
-        "in (0, 0.7405] (below close packing)",
-    )?;
+    let phi = check_below_close_packing(packing_fraction)?;
     Ok(core::f64::consts::PI / (1.0 - phi))
 }
 
@@ -60,12 +68,7 @@ pub fn rumpf_coordination(packing_fraction: f64) -> Result<f64, PackingError> {
 /// assert!((z - 1.61 * 0.36f64.powf(-1.48)).abs() < 1e-12);
 /// ```
 pub fn nakagaki_sunada_coordination(packing_fraction: f64) -> Result<f64, PackingError> {
-    let phi = check_fraction(
-        packing_fraction,
-        0.0,
-        0.74048,
-        "in (0, 0.7405] (below close packing)",
-    )?;
+    let phi = check_below_close_packing(packing_fraction)?;
     Ok(1.61 * (1.0 - phi).powf(-1.48))
 }
 
