@@ -2,6 +2,8 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 
+use cohesion::forces::ContactAngle;
+use cohesion::forces::capillary::kelvin::{Condensate, critical_relative_humidity};
 use cohesion::perc::chain::{BasicPerc, closed_form_fc_pa};
 use cohesion::perc::plan::{evaluate_scene, evaluate_terms};
 use cohesion::perc::scene::{DEFAULT_SCENE_TOML, Scene};
@@ -217,6 +219,15 @@ fn planner_decisions_for_each_kind_of_scene() {
     let r = evaluate_scene(&scene(&humid)).unwrap();
     assert!(r.terms.capillary_pa > 0.0 && r.models_used.iter().any(|m| m.contains("Kelvin")));
     assert!((r.details.critical_relative_humidity.unwrap() - 0.31).abs() < 0.01);
+    // ... and it is the forces crate's value for the scene's temperature, roughness and angle.
+    let expected = critical_relative_humidity(
+        Condensate::WATER_20C,
+        293.15,
+        ContactAngle::from_degrees(0.0).unwrap(),
+        0.5e-9,
+    )
+    .unwrap();
+    assert!((r.details.critical_relative_humidity.unwrap() / expected - 1.0).abs() < 1e-12);
     let dry_air = humid.replace("relative_humidity = 0.6", "relative_humidity = 0.2");
     let r = evaluate_scene(&scene(&dry_air)).unwrap();
     assert_eq!(r.terms.capillary_pa, 0.0);
