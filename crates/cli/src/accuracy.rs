@@ -91,18 +91,7 @@ fn time_per_evaluation_ns(
 
 /// Runs `accuracy`.
 pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
-    let mut builder = rayon::ThreadPoolBuilder::new();
-    if let Some(t) = a.threads {
-        if t == 0 {
-            return Err(CliError::input(
-                "--threads = 0 is out of range: must be >= 1",
-            ));
-        }
-        builder = builder.num_threads(t);
-    }
-    let pool = builder
-        .build()
-        .map_err(|e| CliError::Failure(format!("thread pool: {e}")))?;
+    let pool = crate::threads::pool(a.threads)?;
     if let Some(path) = &a.region_map {
         return write_region_map(path, &pool);
     }

@@ -16,6 +16,7 @@ mod scene_file;
 mod shear_test;
 mod strength;
 mod sweep;
+mod threads;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use error::CliError;
@@ -44,6 +45,9 @@ enum Command {
     Profile(profile::ProfileCommand),
     /// Speed against error of the capillary models, measured against the exact Young-Laplace solver.
     Accuracy(accuracy::AccuracyArgs),
+    /// A random jammed packing of frictionless spheres in a periodic box (FIRE, enthalpy at a
+    /// small pressure).
+    Pack(packing_cmd::PackArgs),
     /// Contact statistics of a packing file or LAMMPS/LIGGGHTS dump.
     Contacts(packing_cmd::ContactsArgs),
     /// Predicted contact statistics of a size distribution (no simulation).
@@ -63,6 +67,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Merge(a) => sweep::merge(a),
         Command::Fit(f) => fit::run(f),
         Command::ShearTest(a) => shear_test::run(a),
+        Command::Pack(a) => packing_cmd::pack(a),
         Command::Contacts(a) => packing_cmd::contacts(a),
         Command::Accuracy(a) => accuracy::run(a),
         Command::Profile(p) => profile::run(p),

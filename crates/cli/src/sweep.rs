@@ -75,18 +75,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             "--plot draws sweeps over one or two keys, unsharded (plot a merged file instead)",
         ));
     }
-    if let Some(0) = a.threads {
-        return Err(CliError::input(
-            "--threads = 0 is out of range: must be >= 1",
-        ));
-    }
-    let mut builder = rayon::ThreadPoolBuilder::new();
-    if let Some(t) = a.threads {
-        builder = builder.num_threads(t);
-    }
-    let pool = builder
-        .build()
-        .map_err(|e| CliError::Failure(format!("thread pool: {e}")))?;
+    let pool = crate::threads::pool(a.threads)?;
 
     let total = grid.len();
     let indices: Vec<usize> = match shard {

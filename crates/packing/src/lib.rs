@@ -7,13 +7,15 @@
 //!   Rosin–Rammler, moments);
 //! - [`coordination::monosize`]: coordination against packing fraction;
 //! - [`mixture`]: partial coordination numbers and contact fractions of mixtures (analytic);
+//! - [`packing_fraction`]: packing fractions of mixtures (compressible packing model, Furnas);
+//! - [`jamming`]: random jammed packings of frictionless spheres (FIRE 2.0, enthalpy at a small
+//!   pressure, periodic box);
 //! - [`io`]: packing files and LAMMPS/LIGGGHTS dumps; [`contacts`]: contact statistics.
-//!
-//! Not built yet: the jammed-packing generator and further mixture models.
 
 pub mod contacts;
 pub mod coordination;
 pub mod io;
+pub mod jamming;
 pub mod mixture;
 pub mod packing_fraction;
 pub mod psd;

@@ -1,0 +1,146 @@
+//! `cohesion pack` end to end: files, determinism, errors, and the contacts of what it writes.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use std::process::{Command, Output};
+
+fn cohesion(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+        .output()
+        .unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).unwrap()
+}
+
+#[test]
+fn pack_writes_a_jammed_packing_that_contacts_reads() {
+    let dir = tempfile::tempdir().unwrap();
+    let f1 = dir.path().join("one.txt");
+    let f2 = dir.path().join("two.txt");
+    for (f, threads) in [(&f1, "1"), (&f2, "2")] {
+        let o = cohesion(&[
+            "pack",
+            "--n",
+            "250",
+            "--seed",
+            "3",
+            "--diameter",
+            "1e-4",
+            "--threads",
+            threads,
+            "--output",
+            f.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        assert!(text(&o.stderr).contains("packing fraction"));
+    }
+    let a = std::fs::read(&f1).unwrap();
+    assert_eq!(a, std::fs::read(&f2).unwrap(), "same seed, same file");
+    let o = cohesion(&["contacts", f1.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    assert_eq!(v["particles"], 250);
+    let phi = v["packing_fraction"].as_f64().unwrap();
+    assert!((0.62..0.66).contains(&phi), "{phi}");
+    let z = v["mechanical_coordination"].as_f64().unwrap();
+    assert!((5.9..6.5).contains(&z), "{z}");
+}
+
+#[test]
+fn pack_takes_classes_from_flags_and_scenes() {
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "300",
+        "--class",
+        "45e-6:0.5",
+        "--class",
+        "130e-6:0.5",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.contains("# box 0.0 "));
+    let radii: std::collections::BTreeSet<String> = out
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| l.split_whitespace().nth(3).unwrap().to_owned())
+        .collect();
+    assert_eq!(radii.len(), 2);
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "200",
+        "--scene",
+        "examples/bimodal_glass_beads.toml",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}
+
+#[test]
+fn pack_refuses_bad_input_and_writes_nothing_on_failure() {
+    for (args, needle) in [
+        (
+            vec!["pack", "--n", "1", "--diameter", "1e-4"],
+            "number of spheres",
+        ),
+        (vec!["pack", "--n", "100"], "exactly one of"),
+        (
+            vec![
+                "pack",
+                "--n",
+                "100",
+                "--diameter",
+                "1e-4",
+                "--class",
+                "1e-4:1",
+            ],
+            "exactly one of",
+        ),
+        (vec!["pack", "--n", "100", "--diameter", "-1"], "--diameter"),
+        (
+            vec![
+                "pack",
+                "--n",
+                "100",
+                "--diameter",
+                "1e-4",
+                "--pressure",
+                "1",
+            ],
+            "target pressure",
+        ),
+        (
+            vec!["pack", "--n", "100", "--diameter", "1e-4", "--threads", "0"],
+            "--threads",
+        ),
+    ] {
+        let o = cohesion(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stderr));
+        assert!(
+            text(&o.stderr).contains(needle),
+            "{args:?}: {}",
+            text(&o.stderr)
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("never.txt");
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "100",
+        "--diameter",
+        "1e-4",
+        "--max-iterations",
+        "10",
+        "--output",
+        f.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("--max-iterations"));
+    assert!(!f.exists());
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
