@@ -13,15 +13,18 @@
 //! The minimiser is FIRE 2.0 (inertial descent with velocity mixing, adaptive time step and the
 //! half-step correction), on the centres and on ln L together. It stops when every particle's net
 //! force is below `force_tolerance` × the mean contact force and |P − P_t| < `pressure_tolerance`
-//! × P_t. At p → 0 this is the jamming point: frictionless monosize spheres jam at φ_J ≈ 0.64 and
+//! × P_t. The target is approached through pressure decades from p = 10⁻² (jamming hard first is
+//! fast, and each later stage starts from a jammed state). At p → 0 this is the jamming point: frictionless monosize spheres jam at φ_J ≈ 0.64 and
 //! the backbone (the particles left after removing, repeatedly, those with fewer than 4 contacts:
 //! the rattlers) is isostatic, Z = 6 up to Z − 6 ∝ √p and finite-size terms of order 1/N.
 //!
 //! Neighbours: Verlet lists with a skin, built on a cell grid where each pair is found from its
 //! larger sphere (so size ratios of 10:1 cost no more than the small spheres' own cells),
-//! rebuilt when displacements or the box change could let an unlisted pair touch. Forces are
-//! gathered per particle in a fixed order, in parallel (rayon); all sums run in particle order, so
-//! the result depends on the seed only, not on the thread count.
+//! rebuilt when displacements or the box change could let an unlisted pair touch; the spheres are
+//! renumbered in cell order at each rebuild (and put back in their original order at the end).
+//! Forces are gathered per sphere from full lists in a fixed order, in parallel (rayon) over fixed
+//! chunks of spheres whose partial sums are added in chunk order, so the result depends on the seed
+//! only, not on the thread count.
 //!
 //! # References
 //! C. S. O'Hern, L. E. Silbert, A. J. Liu, S. R. Nagel, Phys. Rev. E 68 (2003) 011306 (jamming of
