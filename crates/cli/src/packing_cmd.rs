@@ -373,6 +373,15 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
     use cohesion_packing::io::write_packing;
     use cohesion_packing::jamming::{JammingOptions, generate_jammed_packing};
     let classes = pack_classes(&a)?;
+    for &(d, x) in &classes {
+        let count = x * a.n as f64;
+        if x > 0.0 && count < 100.0 {
+            eprintln!(
+                "warning: class {d:e} m gets about {count:.0} spheres of --n {}: its contacts and the skeleton it forms are statistically thin; raise --n",
+                a.n
+            );
+        }
+    }
     let mut options = JammingOptions::new(a.n, a.seed, classes);
     options.target_pressure = a.pressure;
     options.force_tolerance = a.force_tolerance;

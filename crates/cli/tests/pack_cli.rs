@@ -78,6 +78,12 @@ fn pack_takes_classes_from_flags_and_scenes() {
         "examples/bimodal_glass_beads.toml",
     ]);
     assert!(o.status.success(), "{}", text(&o.stderr));
+    // 200 spheres of a 45/130 µm mixture leave few coarse ones: said on stderr.
+    assert!(
+        text(&o.stderr).contains("statistically thin"),
+        "{}",
+        text(&o.stderr)
+    );
 }
 
 #[test]
