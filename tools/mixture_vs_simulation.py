@@ -19,6 +19,7 @@ BIN = os.path.join(ROOT, "target", "release", "cohesion")
 N = int(sys.argv[1]) if len(sys.argv) > 1 else 4000
 FINES = [0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9]
 MODELS = ["surface-area", "number"]
+DEFAULT_MODEL = "surface-area"  # what `cohesion mixture` uses without --model
 SMALL, LARGE = 45e-6, 130e-6
 
 
@@ -82,14 +83,23 @@ def main():
         if best is None or rms < best[1]:
             best = (m, rms)
     lines.append("")
-    lines.append(f"Closest: **{best[0]}** (the default of `cohesion mixture`).\n")
+    verdict = (
+        "the default of `cohesion mixture`"
+        if best[0] == DEFAULT_MODEL
+        else f"not the default of `cohesion mixture`, which is {DEFAULT_MODEL}: change the default"
+    )
+    lines.append(f"Closest: **{best[0]}** ({verdict}).\n")
     phi_err = [r[3]["packing_fraction"] - r[1]["packing_fraction"] for r in rows]
+    rumpf = [r[3]["mean_coordination"] for r in rows]
+    loose = [f"{100 * r[0]:.0f}" for r in rows if r[1]["mean_coordination"] < 5.5]
+    dense = [f"{100 * r[0]:.0f}" for r in rows if r[1]["mean_coordination"] >= 5.5]
     lines.append(
         "Packing fraction: the compressible packing model minus the simulation ranges over "
         f"{min(phi_err):+.4f} … {max(phi_err):+.4f}. Mean coordination (rattlers included): the frictionless "
-        "jammed packings have Z ≈ 6 from 40 % fines up (the backbone is isostatic) but much less at 10–25 % fines, "
-        "where many fines sit loose in the voids of the coarse skeleton; Rumpf's Zε ≈ π (the default of "
-        "`mixture` when `--coordination` is absent) gives 9–11 at these packing fractions, so give "
+        f"jammed packings have Z ≈ 6 at {', '.join(dense)} % fines (the backbone is isostatic) but less than 5.5 "
+        f"at {', '.join(loose) or 'none'} % fines, where many fines sit loose in the voids of the coarse skeleton; "
+        "Rumpf's Zε ≈ π (the default of `mixture` when `--coordination` is absent) gives "
+        f"{min(rumpf):.1f}–{max(rumpf):.1f} at these packing fractions, so give "
         "`--coordination` for frictionless or measured packings. Surface-area mixing puts too few contacts "
         "between fines and too many between coarse spheres (it makes every sphere's surface equally available, "
         "while the fines crowd each other); number mixing errs the other way, by more.\n"

@@ -342,16 +342,15 @@ fn pack_classes(a: &PackArgs) -> Result<Vec<(f64, f64)>, CliError> {
         vec![(d, 1.0)]
     } else if let Some(path) = &a.scene {
         let scene = crate::scene_file::load_scene(Some(path))?;
-        match (&scene.particles.classes, scene.particles.diameter_m) {
-            (Some(c), _) => c.iter().map(|c| (c.diameter_m, c.mass_fraction)).collect(),
-            (None, Some(d)) => vec![(d, 1.0)],
-            (None, None) => {
-                return Err(CliError::input(format!(
+        scene
+            .particles
+            .diameters_and_mass_fractions()
+            .ok_or_else(|| {
+                CliError::input(format!(
                     "--scene {}: [particles] gives neither diameter_m nor classes",
                     path.display()
-                )));
-            }
-        }
+                ))
+            })?
     } else {
         a.classes
             .iter()

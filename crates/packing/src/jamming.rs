@@ -86,34 +86,7 @@ impl JammingOptions {
                 valid: "an integer in [2, 5e6]",
             });
         }
-        if self.classes.is_empty() {
-            return Err(PackingError::Invalid {
-                parameter: "classes",
-                reason: "at least one size class is needed".into(),
-            });
-        }
-        for &(d, x) in &self.classes {
-            if !(d.is_finite() && d > 0.0) {
-                return Err(PackingError::OutOfRange {
-                    parameter: "diameter (m)",
-                    value: d,
-                    valid: "finite and > 0",
-                });
-            }
-            if !(x.is_finite() && x >= 0.0) {
-                return Err(PackingError::OutOfRange {
-                    parameter: "number fraction",
-                    value: x,
-                    valid: "finite and >= 0",
-                });
-            }
-        }
-        if self.classes.iter().map(|c| c.1).sum::<f64>() <= 0.0 {
-            return Err(PackingError::Invalid {
-                parameter: "classes",
-                reason: "the fractions sum to zero".into(),
-            });
-        }
+        crate::psd::check_classes(&self.classes, "classes (number fractions)")?;
         let (lo, hi) = self
             .classes
             .iter()
@@ -287,12 +260,11 @@ struct Neighbours {
     list: Vec<u32>,
     built_at: Vec<[f64; 3]>,
     built_box: f64,
-    skin: f64,
-    rebuilds: usize,
 }
 
 impl Neighbours {
-    fn build(pos: &[[f64; 3]], radius: &[f64], l: f64, skin: f64) -> Result<Self, PackingError> {
+    fn build(pos: &[[f64; 3]], radius: &[f64], l: f64) -> Result<Self, PackingError> {
+        let skin = SKIN;
         let n = pos.len();
         let r_min = radius.iter().copied().fold(f64::INFINITY, f64::min);
         let r_max = radius.iter().copied().fold(0.0, f64::max);
@@ -307,7 +279,7 @@ impl Neighbours {
         }
         let edge = 2.0 * r_min + skin;
         let per_axis_cap = ((8 * n) as f64).cbrt().floor().max(1.0) as usize;
-        let cells = ((l / edge).floor() as usize).clamp(1, per_axis_cap.max(1));
+        let cells = ((l / edge).floor() as usize).clamp(1, per_axis_cap);
         let cell_len = l / cells as f64;
         let index = |x: f64| (((x / l).rem_euclid(1.0) * cells as f64) as usize).min(cells - 1);
         let cell_of: Vec<[usize; 3]> = pos
@@ -400,8 +372,6 @@ impl Neighbours {
             list,
             built_at: pos.to_vec(),
             built_box: l,
-            skin,
-            rebuilds: 1,
         })
     }
 }
@@ -507,13 +477,23 @@ fn sphere_force(
     ([fx, fy, fz], 0.5 * virial, 0.5 * fsum, contacts)
 }
 
+/// The force-bearing contacts of a state and its backbone.
+struct Network {
+    /// Overlapping pairs.
+    contacts: usize,
+    /// Spheres left after removing, repeatedly, those with fewer than 4 contacts.
+    backbone: usize,
+    /// Contacts among the backbone spheres.
+    backbone_contacts: usize,
+    /// Mean δ/(r_i + r_j) over the contacts.
+    mean_overlap: f64,
+    /// Largest δ/(2 min(r_i, r_j)).
+    max_overlap: f64,
+}
+
 /// Contacts of the final state and the backbone left after removing rattlers.
-fn analyse(
-    pos: &[[f64; 3]],
-    radius: &[f64],
-    l: f64,
-    nb: &Neighbours,
-) -> (usize, usize, usize, f64, f64) {
+fn analyse(q: &Quench) -> Network {
+    let (pos, radius, l, nb) = (&q.pos, &q.radius, q.box_len, &q.nb);
     let n = pos.len();
     let mut pairs: Vec<(usize, usize)> = Vec::new();
     let (mut overlap_sum, mut overlap_max) = (0.0, 0.0f64);
@@ -537,18 +517,14 @@ fn analyse(
             }
         }
     }
-    let mut degree = vec![0usize; n];
-    for &(i, j) in &pairs {
-        degree[i] += 1;
-        degree[j] += 1;
-    }
-    let mut alive = vec![true; n];
-    let mut alive_pairs = vec![true; pairs.len()];
     let mut incident: Vec<Vec<usize>> = vec![Vec::new(); n];
     for (k, &(i, j)) in pairs.iter().enumerate() {
         incident[i].push(k);
         incident[j].push(k);
     }
+    let mut degree: Vec<usize> = incident.iter().map(Vec::len).collect();
+    let mut alive = vec![true; n];
+    let mut alive_pairs = vec![true; pairs.len()];
     let mut stack: Vec<usize> = (0..n).filter(|&i| degree[i] < 4).collect();
     while let Some(i) = stack.pop() {
         if !alive[i] {
@@ -567,20 +543,17 @@ fn analyse(
             }
         }
     }
-    let backbone = alive.iter().filter(|&&a| a).count();
-    let backbone_contacts = alive_pairs.iter().filter(|&&a| a).count();
-    let mean_overlap = if pairs.is_empty() {
-        0.0
-    } else {
-        overlap_sum / pairs.len() as f64
-    };
-    (
-        pairs.len(),
-        backbone,
-        backbone_contacts,
-        mean_overlap,
-        overlap_max,
-    )
+    Network {
+        contacts: pairs.len(),
+        backbone: alive.iter().filter(|&&a| a).count(),
+        backbone_contacts: alive_pairs.iter().filter(|&&a| a).count(),
+        mean_overlap: if pairs.is_empty() {
+            0.0
+        } else {
+            overlap_sum / pairs.len() as f64
+        },
+        max_overlap: overlap_max,
+    }
 }
 
 /// Generates a random jammed packing of frictionless spheres in a periodic cube.
@@ -637,7 +610,7 @@ pub fn generate_jammed_packing(
             [x * l, y * l, z * l]
         })
         .collect();
-    let mut quench = Quench::new(pos, radius, l)?;
+    let mut quench = Quench::new(pos, radius, l, volume_spheres)?;
     // Pressure schedule: jam at a high pressure first (fast: the spheres are pushed together
     // hard), then decompress by decades to the target, each stage starting from a jammed state.
     let mut stages = Vec::new();
@@ -658,63 +631,73 @@ pub fn generate_jammed_packing(
                 1e-2f64.max(options.pressure_tolerance),
             )
         };
-        converged = quench.relax(
-            p_stage,
-            ftol,
-            ptol,
-            options.max_iterations,
-            volume_spheres,
-            progress,
-        )?;
+        converged = quench.relax(p_stage, ftol, ptol, options.max_iterations, progress)?;
         if !converged {
             break;
         }
     }
     quench.refresh()?;
     let l = quench.box_len;
-    let (contacts, backbone, backbone_contacts, mean_overlap, max_overlap) =
-        analyse(&quench.pos, &quench.radius, l, &quench.nb);
+    let net = analyse(&quench);
+    let backbone = net.backbone as f64;
     let report = JammingReport {
         packing_fraction: volume_spheres / (l * l * l),
-        contacts,
-        mean_coordination: 2.0 * contacts as f64 / n as f64,
-        rattler_fraction: (n - backbone) as f64 / n as f64,
-        backbone_coordination: if backbone > 0 {
-            2.0 * backbone_contacts as f64 / backbone as f64
+        contacts: net.contacts,
+        mean_coordination: 2.0 * net.contacts as f64 / n as f64,
+        rattler_fraction: (n - net.backbone) as f64 / n as f64,
+        backbone_coordination: if net.backbone > 0 {
+            2.0 * net.backbone_contacts as f64 / backbone
         } else {
             0.0
         },
-        isostatic_coordination: if backbone > 0 {
-            6.0 - 4.0 / backbone as f64
+        isostatic_coordination: if net.backbone > 0 {
+            6.0 - 4.0 / backbone
         } else {
             0.0
         },
-        mean_relative_overlap: mean_overlap,
-        max_relative_overlap: max_overlap,
+        mean_relative_overlap: net.mean_overlap,
+        max_relative_overlap: net.max_overlap,
         pressure: quench.pressure,
         residual_force: quench.residual,
         iterations: quench.iterations,
-        neighbour_rebuilds: quench.nb.rebuilds,
+        neighbour_rebuilds: quench.rebuilds,
         converged,
     };
+    // Back to the generation order (classes in the order given), in metres.
     let scale = d_min_m;
-    // Back to the generation order (classes in the order given).
-    let mut by_id = vec![0usize; n];
+    let mut centres = vec![[0.0; 3]; n];
+    let mut radii = vec![0.0; n];
     for (k, &i) in quench.id.iter().enumerate() {
-        by_id[i] = k;
+        centres[i] = quench.pos[k].map(|x| (x * scale).clamp(0.0, l * scale));
+        radii[i] = quench.radius[k] * scale;
     }
     let packing = Packing {
         box_min: [0.0; 3],
         box_max: [l * scale; 3],
         periodic: [true; 3],
-        centres: by_id
-            .iter()
-            .map(|&k| quench.pos[k].map(|x| (x * scale).clamp(0.0, l * scale)))
-            .collect(),
-        radii: by_id.iter().map(|&k| quench.radius[k] * scale).collect(),
+        centres,
+        radii,
         lines: (1..=n).collect(),
     };
     Ok((packing, report))
+}
+
+/// Sphere indices sorted by cell (cells of about one smallest diameter, row-major), ties by index.
+fn cell_order(pos: &[[f64; 3]], l: f64) -> Vec<usize> {
+    let cells = (l.floor() as usize).clamp(1, 1 << 10);
+    let index = |x: f64| (((x / l) * cells as f64) as usize).min(cells - 1);
+    let mut keyed: Vec<(usize, usize)> = pos
+        .iter()
+        .enumerate()
+        .map(|(i, p)| ((index(p[0]) * cells + index(p[1])) * cells + index(p[2]), i))
+        .collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, i)| i).collect()
+}
+
+/// `v` reordered: element k of the result is `v[order[k]]`.
+fn permuted<T: Copy>(v: &[T], order: &[usize]) -> Vec<T> {
+    order.iter().map(|&i| v[i]).collect()
 }
 
 /// FIRE 2.0 on the centres and ln L (Guénolé et al. 2020, table 1 parameters).
@@ -735,6 +718,10 @@ struct Quench {
     nb: Neighbours,
     /// Largest displacement² since the neighbour list was built (affine part removed).
     max_displacement2: f64,
+    /// Neighbour-list builds so far.
+    rebuilds: usize,
+    /// Σ sphere volumes (for the packing fraction).
+    volume_spheres: f64,
     iterations: usize,
     pressure: f64,
     residual: f64,
@@ -762,13 +749,22 @@ struct Move {
 }
 
 impl Quench {
-    fn new(pos: Vec<[f64; 3]>, radius: Vec<f64>, box_len: f64) -> Result<Self, PackingError> {
-        let nb = Neighbours::build(&pos, &radius, box_len, SKIN)?;
-        let mut q = Self {
+    /// Numbers the spheres in cell order, then builds the first neighbour list.
+    fn new(
+        pos: Vec<[f64; 3]>,
+        radius: Vec<f64>,
+        box_len: f64,
+        volume_spheres: f64,
+    ) -> Result<Self, PackingError> {
+        let order = cell_order(&pos, box_len);
+        let pos = permuted(&pos, &order);
+        let radius = permuted(&radius, &order);
+        let nb = Neighbours::build(&pos, &radius, box_len)?;
+        Ok(Self {
             vel: vec![[0.0; 3]; pos.len()],
             force: vec![[0.0; 3]; pos.len()],
             inv_mass: radius.iter().map(|r| 1.0 / (2.0 * r).powi(3)).collect(),
-            id: (0..pos.len()).collect(),
+            id: order,
             sigma_max: 2.0 * radius.iter().copied().fold(0.0, f64::max),
             box_scale: 20.0 * box_len.powf(1.5),
             pos,
@@ -777,13 +773,12 @@ impl Quench {
             box_vel: 0.0,
             nb,
             max_displacement2: 0.0,
+            rebuilds: 1,
+            volume_spheres,
             iterations: 0,
             pressure: 0.0,
             residual: f64::INFINITY,
-        };
-        q.sort_spatially();
-        q.nb = Neighbours::build(&q.pos, &q.radius, q.box_len, SKIN)?;
-        Ok(q)
+        })
     }
 
     /// Rebuilds the neighbour list if an unlisted pair could touch: displacements d (after
@@ -795,36 +790,25 @@ impl Quench {
         } else {
             0.0
         };
-        if 2.0 * self.max_displacement2.sqrt() >= s * self.nb.skin - shrink {
+        if 2.0 * self.max_displacement2.sqrt() >= s * SKIN - shrink {
             self.sort_spatially();
-            let rebuilds = self.nb.rebuilds;
-            self.nb = Neighbours::build(&self.pos, &self.radius, self.box_len, SKIN)?;
-            self.nb.rebuilds = rebuilds + 1;
+            self.nb = Neighbours::build(&self.pos, &self.radius, self.box_len)?;
+            self.rebuilds += 1;
             self.max_displacement2 = 0.0;
         }
         Ok(())
     }
 
-    /// Renumbers the spheres in cell order (cells of one smallest diameter), so that neighbours
-    /// sit close in memory; `id` keeps the original numbering.
+    /// Renumbers the spheres in cell order, so that neighbours sit close in memory; `id` keeps
+    /// the original numbering.
     fn sort_spatially(&mut self) {
-        let l = self.box_len;
-        let cells = (l.floor() as usize).clamp(1, 1 << 10);
-        let index = |x: f64| (((x / l) * cells as f64) as usize).min(cells - 1);
-        let mut keyed: Vec<(usize, usize)> = self
-            .pos
-            .iter()
-            .enumerate()
-            .map(|(i, p)| ((index(p[0]) * cells + index(p[1])) * cells + index(p[2]), i))
-            .collect();
-        keyed.sort_unstable();
-        let order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
-        self.pos = order.iter().map(|&i| self.pos[i]).collect();
-        self.vel = order.iter().map(|&i| self.vel[i]).collect();
-        self.force = order.iter().map(|&i| self.force[i]).collect();
-        self.radius = order.iter().map(|&i| self.radius[i]).collect();
-        self.inv_mass = order.iter().map(|&i| self.inv_mass[i]).collect();
-        self.id = order.iter().map(|&i| self.id[i]).collect();
+        let order = cell_order(&self.pos, self.box_len);
+        self.pos = permuted(&self.pos, &order);
+        self.vel = permuted(&self.vel, &order);
+        self.force = permuted(&self.force, &order);
+        self.radius = permuted(&self.radius, &order);
+        self.inv_mass = permuted(&self.inv_mass, &order);
+        self.id = permuted(&self.id, &order);
     }
 
     /// Forces into `self.force` and the sums FIRE needs, summed chunk by chunk in order.
@@ -923,7 +907,6 @@ impl Quench {
         force_tolerance: f64,
         pressure_tolerance: f64,
         max_iterations: usize,
-        volume_spheres: f64,
         progress: &mut dyn FnMut(JammingProgress),
     ) -> Result<bool, PackingError> {
         let (n_delay, f_inc, f_dec, alpha_start, f_alpha): (usize, f64, f64, f64, f64) =
@@ -951,7 +934,7 @@ impl Quench {
             if self.iterations.is_multiple_of(500) {
                 progress(JammingProgress {
                     iteration: self.iterations,
-                    packing_fraction: volume_spheres / volume,
+                    packing_fraction: self.volume_spheres / volume,
                     pressure_ratio: self.pressure / p_target,
                     residual_force: self.residual,
                 });

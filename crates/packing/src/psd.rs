@@ -10,7 +10,9 @@ pub struct SizeDistribution {
     number_fractions: Vec<f64>,
 }
 
-fn check_classes(pairs: &[(f64, f64)], what: &'static str) -> Result<(), PackingError> {
+/// Checks (diameter m, fraction) pairs: at least one, diameters finite and > 0, fractions finite
+/// and ≥ 0 with a positive sum; `what` names the fractions in errors.
+pub(crate) fn check_classes(pairs: &[(f64, f64)], what: &'static str) -> Result<(), PackingError> {
     if pairs.is_empty() {
         return Err(PackingError::Invalid {
             parameter: what,

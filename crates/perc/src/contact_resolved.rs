@@ -48,10 +48,10 @@ pub(crate) fn evaluate_contact_resolved(
             model: "perc-contact-resolved",
             reason: "needs [[particles.classes]]".into(),
         })?;
-    let pairs: Vec<(f64, f64)> = classes
-        .iter()
-        .map(|c| (c.diameter_m, c.mass_fraction))
-        .collect();
+    let pairs = scene
+        .particles
+        .diameters_and_mass_fractions()
+        .unwrap_or_default();
     let psd = SizeDistribution::from_mass_fractions(&pairs)?;
     let (phi, coordination) = packing_state(scene, notes)?;
     let model = MixtureModel::SurfaceArea;

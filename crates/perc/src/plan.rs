@@ -526,10 +526,10 @@ pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f6
     let phi = match k.packing_fraction {
         Some(phi) => phi,
         None if classes.len() > 1 => {
-            let c: Vec<(f64, f64)> = classes
-                .iter()
-                .map(|c| (c.diameter_m, c.mass_fraction))
-                .collect();
+            let c = scene
+                .particles
+                .diameters_and_mass_fractions()
+                .unwrap_or_default();
             let phi = cohesion_packing::packing_fraction::cpm::cpm_packing_fraction(
                 &c,
                 DEFAULT_PACKING_FRACTION,

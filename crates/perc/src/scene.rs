@@ -62,6 +62,18 @@ pub struct Particles {
     pub friction_dry: Option<f64>,
 }
 
+impl Particles {
+    /// (diameter m, mass fraction) of every class: the `classes` list, or one class of
+    /// `diameter_m`; `None` when the scene gives neither.
+    pub fn diameters_and_mass_fractions(&self) -> Option<Vec<(f64, f64)>> {
+        match (&self.classes, self.diameter_m) {
+            (Some(c), _) => Some(c.iter().map(|c| (c.diameter_m, c.mass_fraction)).collect()),
+            (None, Some(d)) => Some(vec![(d, 1.0)]),
+            (None, None) => None,
+        }
+    }
+}
+
 /// One `[[particles.classes]]` entry.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
