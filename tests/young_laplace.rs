@@ -5,7 +5,10 @@
 use cohesion::forces::capillary::model::CapillaryModelKind;
 use cohesion::forces::capillary::rupture::lian_rupture_distance_m;
 use cohesion::forces::capillary::young_laplace::{
-    YoungLaplaceState, solve_at_gap, solve_family, solve_family_with_order,
+    TracedFamily, YoungLaplaceState, solve_at_gap, solve_family, solve_family_with_order,
+};
+use cohesion::forces::capillary::young_laplace_pressure::{
+    ConstantPressureFamily, ConstantPressureState,
 };
 use cohesion::forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 use std::f64::consts::PI;
@@ -269,4 +272,221 @@ fn hard_cases_extreme_ratio_tiny_volume_and_the_edge_of_rupture() {
         );
         assert_eq!(m.force(&b, 1.0001 * s).unwrap().force_n, 0.0);
     }
+}
+
+// ---- The exact constant-pressure (Kelvin) family ----
+
+fn geometry(r2: f64) -> Geometry {
+    if r2.is_infinite() {
+        Geometry::sphere_plane(1.0).unwrap()
+    } else {
+        Geometry::sphere_sphere(1.0, r2).unwrap()
+    }
+}
+
+fn kelvin_family(r2: f64, deg: f64, kelvin_over_r1: f64) -> ConstantPressureFamily {
+    ConstantPressureFamily::from_kelvin_radius(geometry(r2), angle(deg), kelvin_over_r1).unwrap()
+}
+
+fn angle(deg: f64) -> ContactAngle {
+    ContactAngle::from_degrees(deg).unwrap()
+}
+
+/// The constant-pressure state as the fixed-volume state type the ODE check takes.
+fn as_state(s: &ConstantPressureState, pressure: f64) -> YoungLaplaceState {
+    YoungLaplaceState {
+        beta1_rad: s.beta1_rad,
+        second: s.second,
+        pressure,
+        first_integral: s.first_integral,
+        gap: s.gap,
+        neck_radius: s.neck_radius,
+        volume_residual: 0.0,
+    }
+}
+
+#[test]
+fn constant_pressure_bridges_satisfy_the_ode_integrated_independently() {
+    for (r2, deg, rk) in [
+        (1.0, 10.0, -0.05),
+        (3.0, 20.0, -0.02),
+        (f64::INFINITY, 30.0, -0.01),
+        (f64::INFINITY, 60.0, -0.1),
+    ] {
+        let f = kelvin_family(r2, deg, rk);
+        for frac in [0.0, 0.5, 0.9] {
+            let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
+            let (_z_end, vol, c_end, angle_err) =
+                integrate_meridian(&as_state(&s, f.pressure()), r2, deg);
+            assert!(
+                (c_end / s.first_integral - 1.0).abs() < 1e-5,
+                "{r2} {deg} {rk} at {frac}: C {c_end} vs {}",
+                s.first_integral
+            );
+            assert!(
+                (vol / s.volume - 1.0).abs() < 1e-4,
+                "volume {vol} vs {}",
+                s.volume
+            );
+            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
+        }
+    }
+}
+
+#[test]
+fn every_fixed_volume_bridge_near_contact_lies_on_the_constant_pressure_family_of_its_pressure() {
+    for (r2, v, deg) in [
+        (f64::INFINITY, 1e-3, 20.0),
+        (1.0, 1e-2, 40.0),
+        (3.0, 1e-3, 10.0),
+        (1.0, 1e-5, 0.0),
+    ] {
+        let b = bridge(r2, v, deg);
+        let fixed = TracedFamily::new(&b).unwrap();
+        for frac in [0.0, 0.1, 0.3] {
+            let h = frac * fixed.rupture_distance_m();
+            let s = fixed.at_gap(h).unwrap().unwrap();
+            let cp = ConstantPressureFamily::new(geometry(r2), angle(deg), s.pressure).unwrap();
+            let q = cp.at_gap(h).unwrap().unwrap();
+            assert!(
+                (q.first_integral / s.first_integral - 1.0).abs() < 1e-9,
+                "{r2} {v} {deg} at {frac}: C {} vs {}",
+                q.first_integral,
+                s.first_integral
+            );
+            assert!(
+                (q.volume / v - 1.0).abs() < 1e-9,
+                "volume {} vs {v}",
+                q.volume
+            );
+        }
+        // The model built from the bridge coincides with the fixed-volume solver at contact.
+        let m = CapillaryModelKind::YoungLaplaceConstantPressure
+            .force(&b, 0.0)
+            .unwrap();
+        let e = CapillaryModelKind::YoungLaplace.force(&b, 0.0).unwrap();
+        assert!((m.force_n / e.force_n - 1.0).abs() < 1e-10);
+    }
+}
+
+/// Relative errors of seed Eq. 3-6 (F = 2πγR*(cosθ − H/(2|r_K|)), rupture 2|r_K|cosθ) at
+/// contact, at half the exact rupture distance, and of the rupture distance.
+fn kelvin_errors(r2: f64, deg: f64, rk: f64) -> (f64, f64, f64) {
+    let f = kelvin_family(r2, deg, rk);
+    let r_star = geometry(r2).harmonic_radius_m();
+    let c = angle(deg).cos();
+    let eq36 = |h: f64| r_star * (c - h / (2.0 * rk.abs()));
+    let half = 0.5 * f.rupture_distance_m();
+    let mid = f.at_gap(half).unwrap().unwrap().first_integral;
+    (
+        2.0 * f.contact().first_integral / (2.0 * eq36(0.0)) - 1.0,
+        2.0 * mid / (2.0 * eq36(half)) - 1.0,
+        f.rupture_distance_m() / (2.0 * rk.abs() * c) - 1.0,
+    )
+}
+
+#[test]
+fn kelvin_menisci_tend_to_seed_eq_3_6_with_the_square_root_and_cube_root_rates() {
+    // Derjaguin limit r_K/R → 0: the force error falls as (|r_K|/R)^(1/2) and the rupture
+    // distance error as (|r_K|/R)^(1/3): ratios √10 and 10^(1/3) per decade.
+    for (r2, deg) in [(f64::INFINITY, 0.0), (1.0, 30.0), (1000.0, 60.0)] {
+        let (c6, m6, r6) = kelvin_errors(r2, deg, -1e-6);
+        let (c7, m7, r7) = kelvin_errors(r2, deg, -1e-7);
+        assert!(
+            c7 < 0.0 && c7.abs() < 6e-4 && m7.abs() < 1e-3 && r7.abs() < 1e-2,
+            "{c7} {m7} {r7}"
+        );
+        assert!(
+            (c6 / c7 / 10f64.sqrt() - 1.0).abs() < 0.01,
+            "contact rate {}",
+            c6 / c7
+        );
+        assert!(
+            (m6 / m7 / 10f64.sqrt() - 1.0).abs() < 0.05,
+            "mid-range rate {}",
+            m6 / m7
+        );
+        assert!(
+            (r6 / r7 / 10f64.cbrt() - 1.0).abs() < 0.02,
+            "rupture rate {}",
+            r6 / r7
+        );
+    }
+    // The force error in units of √(|r_K|/R*) is the same for a plane and for equal spheres.
+    let (plane, _, _) = kelvin_errors(f64::INFINITY, 0.0, -1e-6);
+    let (spheres, _, _) = kelvin_errors(1.0, 0.0, -1e-6);
+    assert!((plane / (1e-6f64 / 2.0).sqrt() / (spheres / 1e-6f64.sqrt()) - 1.0).abs() < 0.01);
+}
+
+#[test]
+fn constant_pressure_force_falls_as_the_gap_opens_and_radii_commute() {
+    // (The volume need not fall: at θ = 40° between spheres 1:4 it first grows a little as the
+    // meniscus lengthens faster than its contact lines retreat.)
+    for (r2, deg, rk) in [
+        (1.0, 0.0, -1e-3),
+        (4.0, 40.0, -0.01),
+        (f64::INFINITY, 70.0, -1e-4),
+    ] {
+        let f = kelvin_family(r2, deg, rk);
+        let rupture = f.rupture_distance_m();
+        let mut last = *f.contact();
+        for k in 1..=20 {
+            let s = f.at_gap(rupture * k as f64 / 20.0).unwrap().unwrap();
+            assert!(
+                s.first_integral < last.first_integral && s.volume > 0.0,
+                "{r2} {deg} {rk} at {k}/20: C {} after {}",
+                s.first_integral,
+                last.first_integral,
+            );
+            last = s;
+        }
+        assert!(f.at_gap(rupture * 1.0001).unwrap().is_none());
+    }
+    let a = ConstantPressureFamily::from_kelvin_radius(
+        Geometry::sphere_sphere(1.0, 3.0).unwrap(),
+        angle(20.0),
+        -0.01,
+    )
+    .unwrap();
+    let b = ConstantPressureFamily::from_kelvin_radius(
+        Geometry::sphere_sphere(3.0, 1.0).unwrap(),
+        angle(20.0),
+        -0.01,
+    )
+    .unwrap();
+    assert_eq!(a, b);
+}
+
+#[test]
+fn constant_pressure_hard_cases_and_errors() {
+    // |r_K|/R = 1e-9 (P = −1e9), θ = 0 and 89°, R1/R2 = 1e-3: converged, finite, Eq. 3-6 close.
+    for (r2, deg) in [(f64::INFINITY, 0.0), (f64::INFINITY, 89.0), (1000.0, 45.0)] {
+        let f = kelvin_family(r2, deg, -1e-9);
+        let c = f.contact().first_integral;
+        let eq36 = geometry(r2).harmonic_radius_m() * angle(deg).cos();
+        // The error coefficient grows towards 90° (3.8e-5 at 80°, see the rate test).
+        let tolerance = if deg > 80.0 { 1e-3 } else { 1e-4 };
+        assert!(
+            (c / eq36 - 1.0).abs() < tolerance,
+            "{r2} {deg}: {c} vs {eq36}"
+        );
+        // The edge of rupture: finite, positive, and within a few % of the fold's force.
+        let s = f.at_gap(0.9999 * f.rupture_distance_m()).unwrap().unwrap();
+        assert!(s.first_integral > 0.0);
+        assert!(
+            (s.first_integral - f.fold().first_integral).abs() < 0.02 * c,
+            "{r2} {deg}: C(0.9999 H_rup) {} vs C(fold) {} (contact {c})",
+            s.first_integral,
+            f.fold().first_integral
+        );
+    }
+    let g = Geometry::sphere_plane(1.0).unwrap();
+    for rk in [0.0, f64::NAN, f64::INFINITY] {
+        assert!(ConstantPressureFamily::from_kelvin_radius(g, angle(10.0), rk).is_err());
+    }
+    assert!(ConstantPressureFamily::from_kelvin_radius(g, angle(90.0), -1e-3).is_err());
+    assert!(ConstantPressureFamily::from_kelvin_radius(g, angle(120.0), -1e-3).is_err());
+    let f = kelvin_family(f64::INFINITY, 10.0, -1e-3);
+    assert!(f.at_gap(-1e-9).is_err() && f.at_gap(f64::NAN).is_err());
+    assert_eq!(f.force_n(0.07, 1.0).unwrap(), 0.0);
 }

@@ -38,6 +38,21 @@ impl CliError {
     }
 }
 
+/// Reads a whole text file: an I/O failure is exit 1, bytes that are not UTF-8 are invalid input
+/// (exit 2) naming the file and the line of the first bad byte.
+pub fn read_utf8_file(path: &std::path::Path, what: &str) -> Result<String, CliError> {
+    let bytes =
+        std::fs::read(path).map_err(|e| CliError::io(&format!("{what} {}", path.display()), e))?;
+    String::from_utf8(bytes).map_err(|e| {
+        let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = 1 + good.iter().filter(|&&b| b == b'\n').count();
+        CliError::input(format!(
+            "{what} {}: line {line}: not valid UTF-8 text",
+            path.display()
+        ))
+    })
+}
+
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

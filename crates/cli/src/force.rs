@@ -81,7 +81,7 @@ pub struct CapillaryArgs {
     /// Surface-to-surface separation (m), 0 at contact.
     #[arg(long = "separation-m")]
     pub separation_m: Option<f64>,
-    /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius, willett, willett-simple, toroidal, toroidal-boundary or young-laplace (exact).
+    /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius, willett, willett-simple, toroidal, toroidal-boundary, young-laplace (exact) or young-laplace-constant-pressure (exact, Laplace pressure fixed at its contact value).
     #[arg(long, default_value = "auto")]
     pub model: String,
     /// Relative tolerance for --model auto: per point, the cheapest model whose measured error in

@@ -71,17 +71,20 @@ impl Sink {
     /// is renamed to FILE at the end. With `resume`, an existing partial file whose header is
     /// `header` is continued after its last complete line; returns the sink and the number of
     /// complete rows already there (0 for a new file, whose header the caller writes).
+    /// `check_row(i, line)` vets the i-th complete row (0-based, after the header) before it is
+    /// kept: a partial file that is not this sweep's own output is refused, naming the line.
     pub fn open_resumable(
         path: &Path,
         header: &str,
         resume: bool,
+        mut check_row: impl FnMut(usize, &str) -> Result<(), String>,
     ) -> Result<(Self, usize), CliError> {
         let mut name = path.as_os_str().to_owned();
         name.push(".partial");
         let partial = PathBuf::from(name);
         let what = format!("--output {}", path.display());
         let existing = if resume && partial.exists() {
-            let text = std::fs::read_to_string(&partial).map_err(|e| CliError::io(&what, e))?;
+            let text = crate::error::read_utf8_file(&partial, "--resume")?;
             // Only complete lines count; an interrupted last line is dropped.
             let complete = text.rfind('\n').map_or(0, |i| i + 1);
             (complete > 0).then(|| (text[..complete].to_owned(), complete))
@@ -97,7 +100,17 @@ impl Sink {
                         partial.display()
                     )));
                 }
-                let done = lines.count();
+                let mut done = 0;
+                for (i, line) in lines.enumerate() {
+                    check_row(i, line).map_err(|m| {
+                        CliError::input(format!(
+                            "--resume: {}: line {}: {m}; remove the file or drop --resume",
+                            partial.display(),
+                            i + 2
+                        ))
+                    })?;
+                    done += 1;
+                }
                 let mut f = std::fs::OpenOptions::new()
                     .write(true)
                     .open(&partial)

@@ -12,8 +12,7 @@ pub fn load_scene(path: Option<&Path>) -> Result<Scene, CliError> {
             Scene::from_toml_str(DEFAULT_SCENE_TOML).map_err(|e| scene_error("default scene", e))
         }
         Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .map_err(|e| CliError::io(&format!("scene {}", p.display()), e))?;
+            let text = crate::error::read_utf8_file(p, "scene")?;
             Scene::from_toml_str(&text).map_err(|e| scene_error(&p.display().to_string(), e))
         }
     }

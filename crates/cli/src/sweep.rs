@@ -104,7 +104,43 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         ));
     }
     let (mut sink, done) = match (&a.output, a.format) {
-        (Some(path), Format::Csv) => Sink::open_resumable(path, &columns.join(","), a.resume)?,
+        (Some(path), Format::Csv) => {
+            let keys = usize::from(shard.is_some()) + grid.axes.len();
+            let check_row = |i: usize, line: &str| -> Result<(), String> {
+                let index = *indices
+                    .get(i)
+                    .ok_or("the partial file has more rows than this sweep")?;
+                let fields: Vec<&str> = line.split(',').collect();
+                if fields.len() != columns.len() {
+                    return Err(format!(
+                        "{} fields where the header has {}",
+                        fields.len(),
+                        columns.len()
+                    ));
+                }
+                let mut expected = Vec::with_capacity(keys);
+                if shard.is_some() {
+                    expected.push(index as f64);
+                }
+                expected.extend(grid.point(index));
+                for (k, (field, column)) in fields.iter().zip(&columns).enumerate() {
+                    let v: f64 = field
+                        .parse()
+                        .ok()
+                        .filter(|v: &f64| v.is_finite())
+                        .ok_or_else(|| format!("{column} = '{field}' is not a finite number"))?;
+                    if let Some(&e) = expected.get(k)
+                        && v != e
+                    {
+                        return Err(format!(
+                            "{column} = {field} is not this sweep's grid value {e:?}"
+                        ));
+                    }
+                }
+                Ok(())
+            };
+            Sink::open_resumable(path, &columns.join(","), a.resume, check_row)?
+        }
         _ => (Sink::open(a.output.as_deref())?, 0),
     };
     if done > indices.len() {

@@ -405,6 +405,27 @@ fn interrupted_sweeps_resume_without_recomputing_and_give_the_same_bytes() {
     std::fs::write(dir.path().join("out.csv.partial"), "a,b\n1,2\n").unwrap();
     let o = cohesion(&args);
     assert_eq!(o.status.code(), Some(2));
+    // So is one with this sweep's header but a damaged row, or rows of another grid, or bytes
+    // that are not text (found by fuzzing): the error names the line, nothing is written.
+    let lines: Vec<&str> = text.lines().collect();
+    let damaged = format!(
+        "{}\n{}\n{}\n",
+        lines[0],
+        lines[1],
+        lines[2].replacen('.', "x", 1)
+    );
+    let shifted = format!("{}\n{}\n", lines[0], lines[2]);
+    for (partial, says) in [
+        (damaged.into_bytes(), "line 3: "),
+        (shifted.into_bytes(), "is not this sweep's grid value"),
+        (b"\xff\xfe\n".to_vec(), "line 1: not valid UTF-8"),
+    ] {
+        std::fs::write(dir.path().join("out.csv.partial"), &partial).unwrap();
+        let o = cohesion(&args);
+        assert_eq!(o.status.code(), Some(2), "{}", text_of(&o.stderr));
+        assert!(text_of(&o.stderr).contains(says), "{}", text_of(&o.stderr));
+        assert!(!out.exists() || std::fs::read_to_string(&out).unwrap() == text);
+    }
 }
 
 fn text_of(b: &[u8]) -> String {

@@ -23,6 +23,7 @@ pub mod toroidal;
 pub mod willett;
 pub mod work;
 pub mod young_laplace;
+pub mod young_laplace_pressure;
 
 use crate::angle::ContactAngle;
 use crate::error::{Result, check};

@@ -5,6 +5,7 @@ use super::pressure_difference::{Boundary, PressureDifference};
 use super::toroidal::{Toroidal, ToroidalForce};
 use super::willett::{Willett, WillettForm};
 use super::young_laplace::YoungLaplace;
+use super::young_laplace_pressure::YoungLaplaceConstantPressure;
 use super::{Bridge, CapillaryForce, CapillaryModel};
 use crate::error::{ForceError, Result};
 
@@ -28,11 +29,14 @@ pub enum CapillaryModelKind {
     ToroidalBoundary,
     /// The exact axisymmetric Young–Laplace bridge of fixed volume.
     YoungLaplace,
+    /// The exact bridge at the fixed Laplace pressure of its volume at contact (the exact
+    /// constant-radius case).
+    YoungLaplaceConstantPressure,
 }
 
 impl CapillaryModelKind {
     /// Every selectable model, in the order they are listed to users.
-    pub const ALL: [Self; 8] = [
+    pub const ALL: [Self; 9] = [
         Self::Rabinovich,
         Self::LaplaceConstantVolume,
         Self::LaplaceConstantRadius,
@@ -41,6 +45,7 @@ impl CapillaryModelKind {
         Self::Toroidal,
         Self::ToroidalBoundary,
         Self::YoungLaplace,
+        Self::YoungLaplaceConstantPressure,
     ];
 
     /// The model's command-line name.
@@ -54,6 +59,7 @@ impl CapillaryModelKind {
             Self::Toroidal => "toroidal",
             Self::ToroidalBoundary => "toroidal-boundary",
             Self::YoungLaplace => "young-laplace",
+            Self::YoungLaplaceConstantPressure => "young-laplace-constant-pressure",
         }
     }
 
@@ -94,6 +100,9 @@ impl CapillaryModel for CapillaryModelKind {
                 Toroidal::new(ToroidalForce::Boundary).rupture_distance_m(bridge)
             }
             Self::YoungLaplace => YoungLaplace.rupture_distance_m(bridge),
+            Self::YoungLaplaceConstantPressure => {
+                YoungLaplaceConstantPressure.rupture_distance_m(bridge)
+            }
         }
     }
 
@@ -114,6 +123,9 @@ impl CapillaryModel for CapillaryModelKind {
                 Toroidal::new(ToroidalForce::Boundary).force(bridge, separation_m)
             }
             Self::YoungLaplace => YoungLaplace.force(bridge, separation_m),
+            Self::YoungLaplaceConstantPressure => {
+                YoungLaplaceConstantPressure.force(bridge, separation_m)
+            }
         }
     }
 }

@@ -68,12 +68,12 @@ pub struct YoungLaplaceState {
     pub volume_residual: f64,
 }
 
-fn cap_volume(radius: f64, beta: f64) -> f64 {
+pub(super) fn cap_volume(radius: f64, beta: f64) -> f64 {
     let h = 2.0 * radius * (0.5 * beta).sin().powi(2);
     PI * h * h * (3.0 * radius - h) / 3.0
 }
 
-fn cap_height(radius: f64, beta: f64) -> f64 {
+pub(super) fn cap_height(radius: f64, beta: f64) -> f64 {
     2.0 * radius * (0.5 * beta).sin().powi(2)
 }
 
@@ -204,7 +204,7 @@ fn piece(
     Ok((dz, PI * vol))
 }
 
-fn outside(reason: &str) -> ForceError {
+pub(super) fn outside(reason: &str) -> ForceError {
     ForceError::OutsideDomain {
         model: "young-laplace",
         reason: reason.into(),
@@ -212,7 +212,7 @@ fn outside(reason: &str) -> ForceError {
 }
 
 /// Height Δz, volume π∫r²dz and extremum radius of the meridian from (r₁, sinφ₁) to (r₂, sinφ₂).
-fn meridian(
+pub(super) fn meridian(
     c: f64,
     p: f64,
     r1: f64,
@@ -663,8 +663,19 @@ fn step_along(tr: &Tracer<'_>, y: [f64; 3], t: [f64; 3], h: f64) -> Result<([f64
     tr.correct(pred, &arc)
 }
 
-fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
+/// The fixed-volume solution at contact (H = 0) only, without tracing the family to its fold.
+pub fn solve_contact(bridge: &Bridge) -> Result<YoungLaplaceState> {
     let problem = Problem::new(bridge)?;
+    let gl = GaussLegendre::order_64();
+    let (tr, y0, e0) = contact(&problem, gl)?;
+    Ok(state(tr.x(y0), &e0))
+}
+
+/// The scaled tracer of `problem` and its contact solution.
+fn contact<'a>(
+    problem: &'a Problem,
+    gl: &'a GaussLegendre,
+) -> Result<(Tracer<'a>, [f64; 3], Eval)> {
     let guess = problem.contact_guess();
     // Signed scales: y = (1, 1, 1) is the guess.
     let p_scale = if guess[2].abs() > 1e-6 {
@@ -673,18 +684,21 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
         1e-6
     };
     let scale = [guess[0].max(1e-12), guess[1].max(1e-12), p_scale];
-    let tr = Tracer {
-        problem: &problem,
-        gl,
-        scale,
-    };
+    let tr = Tracer { problem, gl, scale };
     // Contact: f = 0 and gap = 0.
     let gap_scale = scale[0] * scale[0];
     let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
     let (y0, e0) = match tr.correct([1.0, 1.0, 1.0], &gap_zero) {
         Ok(v) => v,
-        Err(_) => contact_by_homotopy(&problem, gl, scale)?,
+        Err(_) => contact_by_homotopy(problem, gl, scale)?,
     };
+    Ok((tr, y0, e0))
+}
+
+fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
+    let problem = Problem::new(bridge)?;
+    let (tr, y0, e0) = contact(&problem, gl)?;
+    let scale = tr.scale;
     let contact = state(tr.x(y0), &e0);
     let (mut y, mut e) = (y0, e0);
     let mut j = tr.jacobian(y)?;

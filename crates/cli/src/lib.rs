@@ -1,0 +1,151 @@
+//! The `cohesion` command as a library: [`run_main`] parses a command line, runs it and returns
+//! the process exit code, so the binary is one line and the fuzz targets (`fuzz/`) drive the very
+//! code users run, readers and all.
+//!
+//! Exit codes: 0 success, 2 invalid input (one line on stderr naming the parameter), 1 any other
+//! failure. Results go to stdout or `--output FILE` (written atomically).
+
+mod accuracy;
+mod error;
+mod fit;
+mod force;
+#[doc(hidden)]
+pub mod fuzzing;
+mod output;
+mod packing_cmd;
+mod plot;
+mod profile;
+mod rows;
+mod scene_file;
+mod shear_test;
+mod strength;
+mod sweep;
+mod threads;
+
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+pub use error::CliError;
+
+/// Predicts how cohesive powders flow from the forces between their particles.
+#[derive(Debug, Parser)]
+#[command(name = "cohesion", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Force between two particles: capillary bridge, van der Waals or viscous.
+    #[command(subcommand)]
+    Force(force::ForceCommand),
+    /// Unconfined yield strength f_c of a scene (default: 50 um glass beads, 1 wt% oil).
+    Strength(strength::StrengthArgs),
+    /// f_c over a cartesian grid of scene keys, in parallel.
+    Sweep(sweep::SweepArgs),
+    /// Join `sweep --shard` outputs back into grid order.
+    Merge(sweep::MergeArgs),
+    /// Force against separation for one configuration (several models, optional SVG plot).
+    #[command(subcommand)]
+    Profile(profile::ProfileCommand),
+    /// Speed against error of the capillary models, measured against the exact Young-Laplace solver.
+    Accuracy(accuracy::AccuracyArgs),
+    /// A random jammed packing of frictionless spheres in a periodic box (FIRE, enthalpy at a
+    /// small pressure).
+    Pack(packing_cmd::PackArgs),
+    /// Contact statistics of a packing file or LAMMPS/LIGGGHTS dump.
+    Contacts(packing_cmd::ContactsArgs),
+    /// Predicted contact statistics of a size distribution (no simulation).
+    Mixture(packing_cmd::MixtureArgs),
+    /// Shear-cell analysis: yield loci to f_c, σ₁, ffc and the flow function.
+    ShearTest(shear_test::ShearTestArgs),
+    /// Calibrate model parameters against measurements.
+    #[command(subcommand)]
+    Fit(fit::FitCommand),
+}
+
+fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Force(f) => force::run(f),
+        Command::Strength(a) => strength::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Merge(a) => sweep::merge(a),
+        Command::Fit(f) => fit::run(f),
+        Command::ShearTest(a) => shear_test::run(a),
+        Command::Pack(a) => packing_cmd::pack(a),
+        Command::Contacts(a) => packing_cmd::contacts(a),
+        Command::Accuracy(a) => accuracy::run(a),
+        Command::Profile(p) => profile::run(p),
+        Command::Mixture(a) => packing_cmd::mixture(a),
+    }
+}
+
+/// The command line with negative numbers accepted as values everywhere (`--speed-m-s -1e-4`,
+/// and `--r1-m -1` reaching the range check that names the parameter).
+fn command() -> clap::Command {
+    fn walk(c: clap::Command) -> clap::Command {
+        c.mut_args(|a| {
+            if a.get_action().takes_values() {
+                a.allow_negative_numbers(true)
+            } else {
+                a
+            }
+        })
+        .mut_subcommands(walk)
+    }
+    walk(Cli::command())
+}
+
+/// Parses `args` (the program name first, as in [`std::env::args_os`]), runs the command and
+/// returns the exit code: 0 success, 2 invalid input, 1 any other failure. Errors are printed on
+/// stderr as one line starting `cohesion: `; help and version go to stdout.
+pub fn run_main<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    match run_args(args) {
+        Ok(()) | Err(CliError::BrokenPipe) => 0,
+        Err(e) => {
+            eprintln!("cohesion: {e}");
+            e.exit_code()
+        }
+    }
+}
+
+/// Parses `args` and runs the command, returning its error instead of printing it (help and
+/// version requests print and return `Ok`; other argument errors are [`CliError::Input`] with
+/// clap's first line).
+pub fn run_args<I, T>(args: I) -> Result<(), CliError>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let parsed = command()
+        .try_get_matches_from(args)
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            return match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    e.print().map_err(|e| CliError::io("stdout", e))
+                }
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    let _ = e.print();
+                    Err(CliError::input("a subcommand is required (see --help)"))
+                }
+                _ => {
+                    let text = e.render().to_string();
+                    let first = text
+                        .lines()
+                        .find(|l| !l.trim().is_empty())
+                        .unwrap_or("invalid arguments")
+                        .trim_start_matches("error: ");
+                    Err(CliError::input(format!("{first} (see --help)")))
+                }
+            };
+        }
+    };
+    run(cli)
+}
