@@ -6,8 +6,10 @@ cargo build --release -p cohesion-cli
 c=target/release/cohesion
 mkdir -p docs/img docs/data
 # f_c against binder content (seed Figure 5-2): basic PERC is exactly ∝ C^1/2.
-basic=$(mktemp --suffix=.toml)
-trap 'rm -f "$basic"' EXIT
+# Derived scenes live in a scratch directory under names that the plot titles show.
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+basic="$scratch/oiled_glass_beads_basic_perc.toml"
 { cat examples/oiled_glass_beads.toml; printf '\n[model]\nstrength = "perc"\n'; } > "$basic"
 $c sweep "$basic" --vary binder.mass_fraction=0.001:0.05:25:log --plot docs/img/fc_vs_c_basic.svg --plot-log-y --output docs/data/fc_vs_c_basic.csv
 $c sweep examples/oiled_glass_beads.toml --vary binder.mass_fraction=0.001:0.05:25:log --plot docs/img/fc_vs_c_extended.svg --plot-log-y --output docs/data/fc_vs_c_extended.csv
@@ -16,13 +18,11 @@ $c sweep examples/oiled_glass_beads.toml --vary particles.diameter_m=10e-6:200e-
 # The bimodal 45 + 130 µm mixture against fines content: contact-resolved (default) and the
 # seed's weighted form.
 $c sweep examples/bimodal_glass_beads.toml --vary particles.fines_mass_fraction=0:1:21 --plot docs/img/fc_vs_fines.svg --output docs/data/fc_vs_fines.csv
-weighted=$(mktemp --suffix=.toml)
-trap 'rm -f "$basic" "$weighted"' EXIT
+weighted="$scratch/bimodal_glass_beads_weighted.toml"
 { cat examples/bimodal_glass_beads.toml; printf '\n[model]\nstrength = "perc-weighted"\n'; } > "$weighted"
 $c sweep "$weighted" --vary particles.fines_mass_fraction=0:1:21 --plot docs/img/fc_vs_fines_weighted.svg --output docs/data/fc_vs_fines_weighted.csv
 # ... and with the packing following the composition (CPM packing fraction, Rumpf coordination).
-free=$(mktemp --suffix=.toml)
-trap 'rm -f "$basic" "$weighted" "$free"' EXIT
+free="$scratch/bimodal_glass_beads_packing_from_composition.toml"
 grep -v '^packing_fraction = \|^coordination = ' examples/bimodal_glass_beads.toml > "$free"
 $c sweep "$free" --vary particles.fines_mass_fraction=0:1:21 --plot docs/img/fc_vs_fines_cpm.svg --output docs/data/fc_vs_fines_cpm.csv
 # Shear-cell analysis of the example data.
@@ -39,6 +39,10 @@ $c accuracy --region-map crates/forces/data/auto_region_map.csv
   $c accuracy --plot docs/img/accuracy_pareto.svg
   echo
   echo "![error against cost](img/accuracy_pareto.svg)"
+  echo
+  echo "## Constant radius: what the exact constant-pressure family says"
+  echo
+  echo "Seed Eq. 3-6 is the Derjaguin limit of the exact Kelvin meniscus: its error falls as (|r_K|/R*)^½ for the force (≈ 0.55 (|r_K|/R*)^½ too high at contact for θ = 0, larger at larger θ) and as (|r_K|/R)^⅓ for the rupture distance (2|r_K| cosθ is always too long), both rates pinned by \`tests/young_laplace.rs\`. Near rupture every constant-radius closed form is off by tens of per cent because its rupture distance is. The exact family is refused (a typed error, listed above) for large bridges whose meridian is almost a cylinder at contact under a positive Laplace pressure."
   echo
   echo "## Tolerance-driven choice"
   echo

@@ -6,7 +6,8 @@ use crate::plot::{AxisSpec, Series, line_plot};
 use clap::Args;
 use cohesion_forces::CapillaryModel;
 use cohesion_forces::capillary::accuracy::{
-    COMPARED, FamilySpec, PointError, Regime, accuracy_grid, compare_family,
+    COMPARED, COMPARED_CONSTANT_RADIUS, FamilySpec, KelvinSpec, PointError, Regime, accuracy_grid,
+    compare_family, compare_family_constant_pressure, compare_kelvin, kelvin_grid,
 };
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use rayon::prelude::*;
@@ -37,7 +38,9 @@ pub struct AccuracyArgs {
 
 struct Row {
     model: &'static str,
-    regime: &'static str,
+    /// The exact solution the model is measured against.
+    reference: &'static str,
+    regime: String,
     answered: usize,
     refused: usize,
     median: f64,
@@ -45,8 +48,14 @@ struct Row {
 }
 
 fn summarise(points: &[&PointError]) -> (usize, usize, f64, f64) {
-    let mut errs: Vec<f64> = points.iter().filter_map(|p| p.relative_error).collect();
-    let refused = points.len() - errs.len();
+    let errs: Vec<f64> = points.iter().filter_map(|p| p.relative_error).collect();
+    let (answered, _, median, max) = summarise_errors(errs);
+    (answered, points.len() - answered, median, max)
+}
+
+/// (count, 0, median, max) of relative errors.
+fn summarise_errors(mut errs: Vec<f64>) -> (usize, usize, f64, f64) {
+    let refused = 0;
     errs.sort_by(f64::total_cmp);
     let median = if errs.is_empty() {
         f64::NAN
@@ -89,6 +98,138 @@ fn time_per_evaluation_ns(
     best
 }
 
+/// A family whose exact solution failed: geometry, the family parameter, θ.
+struct Failed {
+    geometry: &'static str,
+    parameter: String,
+    theta_deg: f64,
+}
+
+impl Failed {
+    fn volume(s: &FamilySpec, solver: &str) -> Self {
+        Self {
+            geometry: s.geometry,
+            parameter: format!("V/R*^3 = {:e} ({solver})", s.volume_ratio),
+            theta_deg: s.theta_deg,
+        }
+    }
+
+    fn kelvin(s: &KelvinSpec) -> Self {
+        Self {
+            geometry: s.geometry,
+            parameter: format!(
+                "|r_K|/R1 = {:e} (young-laplace-constant-pressure)",
+                s.kelvin_ratio
+            ),
+            theta_deg: s.theta_deg,
+        }
+    }
+}
+
+struct ConstantRadius {
+    rows: Vec<Row>,
+    failed: Vec<(Failed, String)>,
+}
+
+/// Rows of the constant-radius models against the exact constant-pressure family.
+fn constant_radius_rows(grid: &[FamilySpec], pool: &rayon::ThreadPool) -> ConstantRadius {
+    const REFERENCE: &str = "young-laplace-constant-pressure";
+    let mut rows = Vec::new();
+    let mut failed = Vec::new();
+    let results: Vec<Result<Vec<PointError>, String>> = pool.install(|| {
+        grid.par_iter()
+            .map(|spec| {
+                compare_family_constant_pressure(*spec, &COMPARED_CONSTANT_RADIUS)
+                    .map_err(|e| e.to_string())
+            })
+            .collect()
+    });
+    let mut points = Vec::new();
+    for (spec, r) in grid.iter().zip(results) {
+        match r {
+            Ok(p) => points.extend(p),
+            Err(e) => failed.push((Failed::volume(spec, REFERENCE), e)),
+        }
+    }
+    for model in COMPARED_CONSTANT_RADIUS {
+        let mine: Vec<&PointError> = points.iter().filter(|p| p.model == model).collect();
+        for regime in [
+            Some(Regime::Contact),
+            Some(Regime::MidRange),
+            Some(Regime::NearRupture),
+            None,
+        ] {
+            let sel: Vec<&PointError> = mine
+                .iter()
+                .copied()
+                .filter(|p| regime.is_none_or(|r| Regime::of(p.gap_fraction) == r))
+                .collect();
+            let (answered, refused, median, max) = summarise(&sel);
+            rows.push(Row {
+                model: model.name(),
+                reference: REFERENCE,
+                regime: regime.map_or("all", Regime::name).to_owned(),
+                answered,
+                refused,
+                median,
+                max,
+            });
+        }
+    }
+    let kelvin = kelvin_grid();
+    let results: Vec<Result<Vec<(f64, f64)>, String>> = pool.install(|| {
+        kelvin
+            .par_iter()
+            .map(|spec| compare_kelvin(*spec).map_err(|e| e.to_string()))
+            .collect()
+    });
+    let mut errors: Vec<(KelvinSpec, f64, f64)> = Vec::new();
+    for (spec, r) in kelvin.iter().zip(results) {
+        match r {
+            Ok(p) => errors.extend(p.into_iter().map(|(frac, e)| (*spec, frac, e))),
+            Err(e) => failed.push((Failed::kelvin(spec), e)),
+        }
+    }
+    let regimes = [Regime::Contact, Regime::MidRange, Regime::NearRupture];
+    let mut push = |regime: String, sel: Vec<f64>| {
+        let (answered, refused, median, max) = summarise_errors(sel);
+        rows.push(Row {
+            model: "kelvin-meniscus (Eq. 3-6)",
+            reference: REFERENCE,
+            regime,
+            answered,
+            refused,
+            median,
+            max,
+        });
+    };
+    for regime in regimes {
+        push(
+            regime.name().to_owned(),
+            errors
+                .iter()
+                .filter(|(_, f, _)| Regime::of(*f) == regime)
+                .map(|e| e.2)
+                .collect(),
+        );
+    }
+    push("all".to_owned(), errors.iter().map(|e| e.2).collect());
+    for ratio in cohesion_forces::capillary::accuracy::KELVIN_RATIOS {
+        for regime in regimes {
+            let label = format!("{}, |r_K|/R1 = {ratio:e}", regime.name());
+            push(
+                label,
+                errors
+                    .iter()
+                    .filter(|(s, f, _)| s.kelvin_ratio == ratio && Regime::of(*f) == regime)
+                    .map(|e| e.2)
+                    .collect(),
+            );
+        }
+    }
+    ConstantRadius { rows, failed }
+}
+
 /// Runs `accuracy`.
 pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
     let pool = crate::threads::pool(a.threads)?;
@@ -102,11 +243,11 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
             .collect()
     });
     let mut points: Vec<PointError> = Vec::new();
-    let mut failed: Vec<(FamilySpec, String)> = Vec::new();
+    let mut failed: Vec<(Failed, String)> = Vec::new();
     for (spec, r) in grid.iter().zip(results) {
         match r {
             Ok(p) => points.extend(p),
-            Err(e) => failed.push((*spec, e)),
+            Err(e) => failed.push((Failed::volume(spec, "young-laplace"), e)),
         }
     }
     // Timing on the grid points (single thread).
@@ -129,7 +270,8 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
             let (answered, refused, median, max) = summarise(&sel);
             rows.push(Row {
                 model: model.name(),
-                regime: regime.name(),
+                reference: "young-laplace",
+                regime: regime.name().to_owned(),
                 answered,
                 refused,
                 median,
@@ -139,7 +281,8 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
         let (answered, refused, median, max) = summarise(&mine);
         rows.push(Row {
             model: model.name(),
-            regime: "all",
+            reference: "young-laplace",
+            regime: "all".to_owned(),
             answered,
             refused,
             median,
@@ -152,6 +295,25 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
         ));
     }
     let exact_ns = time_per_evaluation_ns(CapillaryModelKind::YoungLaplace, &exact_subset, 1);
+    let constant_radius = constant_radius_rows(&grid, &pool);
+    rows.extend(constant_radius.rows);
+    failed.extend(constant_radius.failed);
+    for model in COMPARED_CONSTANT_RADIUS {
+        let median = rows
+            .iter()
+            .find(|r| r.model == model.name() && r.regime == "all")
+            .map_or(f64::NAN, |r| r.median);
+        times.push((
+            model,
+            time_per_evaluation_ns(model, &timing_points, 5),
+            median,
+        ));
+    }
+    let exact_cp_ns = time_per_evaluation_ns(
+        CapillaryModelKind::YoungLaplaceConstantPressure,
+        &exact_subset,
+        1,
+    );
     let mut sink = Sink::open(a.output.as_deref())?;
     let w = sink.writer();
     let io = |e| CliError::io("output", e);
@@ -159,36 +321,62 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
         Format::Json => {
             let v = json!({
                 "grid": {"families": grid.len(), "exact_failures": failed.len(), "points_per_family": cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len()},
-                "rows": rows.iter().map(|r| json!({"model": r.model, "regime": r.regime, "points": r.answered, "refused": r.refused, "median_relative_error": r.median, "max_relative_error": r.max})).collect::<Vec<_>>(),
-                "time_per_evaluation_ns": times.iter().map(|(m, t, _)| json!({"model": m.name(), "ns": t})).chain(std::iter::once(json!({"model": "young-laplace", "ns": exact_ns}))).collect::<Vec<_>>(),
-                "exact_failures": failed.iter().map(|(s, e)| json!({"geometry": s.geometry, "volume_ratio": s.volume_ratio, "theta_deg": s.theta_deg, "error": e})).collect::<Vec<_>>(),
+                "rows": rows.iter().map(|r| json!({"model": r.model, "reference": r.reference, "regime": r.regime, "points": r.answered, "refused": r.refused, "median_relative_error": r.median, "max_relative_error": r.max})).collect::<Vec<_>>(),
+                "time_per_evaluation_ns": times.iter().map(|(m, t, _)| json!({"model": m.name(), "ns": t})).chain([json!({"model": "young-laplace", "ns": exact_ns}), json!({"model": "young-laplace-constant-pressure", "ns": exact_cp_ns})]).collect::<Vec<_>>(),
+                "exact_failures": failed.iter().map(|(s, e)| json!({"geometry": s.geometry, "family": s.parameter, "theta_deg": s.theta_deg, "error": e})).collect::<Vec<_>>(),
             });
             write_json_pretty(w, &v)?;
         }
         Format::Csv => {
             writeln!(
                 w,
-                "model,regime,points,refused,median_relative_error,max_relative_error"
+                "model,regime,points,refused,median_relative_error,max_relative_error,reference"
             )
             .map_err(io)?;
             for r in &rows {
                 writeln!(
                     w,
-                    "{},{},{},{},{:?},{:?}",
-                    r.model, r.regime, r.answered, r.refused, r.median, r.max
+                    "{},{},{},{},{:?},{:?},{}",
+                    r.model, r.regime, r.answered, r.refused, r.median, r.max, r.reference
                 )
                 .map_err(io)?;
             }
         }
         Format::Text => {
-            writeln!(w, "Grid: {} families (geometry x V/R*^3 x theta) x {} gaps; exact solution failed for {} families (left out).\n", grid.len(), cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len(), failed.len()).map_err(io)?;
+            let fixed_volume_failures = failed
+                .iter()
+                .filter(|(f, _)| f.parameter.ends_with("(young-laplace)"))
+                .count();
+            writeln!(w, "Grid: {} families (geometry x V/R*^3 x theta) x {} gaps; the exact fixed-volume solution failed for {} families, the constant-pressure one for {} (left out, listed below).\n", grid.len(), cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len(), fixed_volume_failures, failed.len() - fixed_volume_failures).map_err(io)?;
             writeln!(
                 w,
                 "| model | regime | points | refused | median rel. error | max rel. error |"
             )
             .map_err(io)?;
             writeln!(w, "|---|---|---:|---:|---:|---:|").map_err(io)?;
-            for r in &rows {
+            for r in rows.iter().filter(|r| r.reference == "young-laplace") {
+                writeln!(
+                    w,
+                    "| {} | {} | {} | {} | {:.2e} | {:.2e} |",
+                    r.model, r.regime, r.answered, r.refused, r.median, r.max
+                )
+                .map_err(io)?;
+            }
+            writeln!(
+                w,
+                "\nConstant radius (volatile liquids), against the exact constant-pressure family \
+                 (young-laplace-constant-pressure): `laplace-constant-radius` on the same grid, its \
+                 family through the exact contact bridge of each volume; the Kelvin meniscus of seed \
+                 Eq. 3-6 over |r_K|/R1 = 1e-6 ... 1e-2 x theta x geometry (regimes also by |r_K|/R1).\n"
+            )
+            .map_err(io)?;
+            writeln!(
+                w,
+                "| model | regime | points | refused | median rel. error | max rel. error |"
+            )
+            .map_err(io)?;
+            writeln!(w, "|---|---|---:|---:|---:|---:|").map_err(io)?;
+            for r in rows.iter().filter(|r| r.reference != "young-laplace") {
                 writeln!(
                     w,
                     "| {} | {} | {} | {} | {:.2e} | {:.2e} |",
@@ -207,13 +395,19 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
                 exact_ns / 1000.0
             )
             .map_err(io)?;
+            writeln!(
+                w,
+                "| young-laplace-constant-pressure (exact, contact + family per call) | {:.0} µs |",
+                exact_cp_ns / 1000.0
+            )
+            .map_err(io)?;
             if !failed.is_empty() {
                 writeln!(w, "\nExact-solver failures:").map_err(io)?;
                 for (s, e) in &failed {
                     writeln!(
                         w,
-                        "- {} V/R*^3 = {:e}, theta = {}°: {e}",
-                        s.geometry, s.volume_ratio, s.theta_deg
+                        "- {} {}, theta = {}°: {e}",
+                        s.geometry, s.parameter, s.theta_deg
                     )
                     .map_err(io)?;
                 }

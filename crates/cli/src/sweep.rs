@@ -206,7 +206,13 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         bar.finish_and_clear();
     }
     if let Some(path) = &a.plot {
-        plot_sweep(path, &name, &grid, &a.vary, a.plot_log_y, &plot_points)?;
+        // The title names the scene file, not where it happens to live.
+        let title = a
+            .scene
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map_or(name.clone(), |f| f.to_string_lossy().into_owned());
+        plot_sweep(path, &title, &grid, &a.vary, a.plot_log_y, &plot_points)?;
     }
     sink.finish()
 }

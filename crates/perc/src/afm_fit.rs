@@ -156,14 +156,34 @@ pub fn fit_afm_curve(
     };
     let t = student_t_quantile(0.975, dof);
     let svv: f64 = dv.iter().map(|x| x * x).sum();
+    let degenerate = || PercError::Unsupported {
+        model: "fit afm",
+        reason: format!(
+            "the curve does not determine the bridge: near the best fit (V = {:.3e} m3, \
+             gamma = {gamma:.3e} N/m) the model's force hardly changes with the volume, so its \
+             confidence interval is unbounded; check the units and that the curve shows the \
+             bridge's decay with separation",
+            ln_v.exp()
+        ),
+    };
+    if !(svv.is_finite() && svv > 0.0) {
+        return Err(degenerate());
+    }
     let (var_lnv, var_g) = if surface_tension.is_some() {
         (s2 / svv, 0.0)
     } else {
         let svg: f64 = dv.iter().zip(&f).map(|(a, b)| a * b).sum();
         let sgg: f64 = f.iter().map(|x| x * x).sum();
         let det = svv * sgg - svg * svg;
+        // (ln V, γ) are not separately identifiable when the columns of J are (nearly) parallel.
+        if !(det.is_finite() && det > 1e-10 * svv * sgg) {
+            return Err(degenerate());
+        }
         (s2 * sgg / det, s2 * svv / det)
     };
+    if !(var_lnv.is_finite() && var_g.is_finite() && ln_v + t * var_lnv.max(0.0).sqrt() < 700.0) {
+        return Err(degenerate());
+    }
     let (sd_v, sd_g) = (var_lnv.max(0.0).sqrt(), var_g.max(0.0).sqrt());
     Ok(AfmFit {
         model: model.name(),

@@ -5,9 +5,17 @@
 //! 0.999}, H_rup the exact rupture distance. Errors are |F_model − F_exact|/|F_exact|; a model that
 //! has already ruptured (F = 0) where the exact bridge still holds has error 1. Regimes: contact
 //! (H = 0), mid-range (0 < H/H_rup ≤ 0.75), near rupture (H/H_rup > 0.75).
+//!
+//! Constant radius (volatile liquids) is measured against the exact constant-pressure family
+//! ([`super::young_laplace_pressure`]): `laplace-constant-radius` on the same grid, its family
+//! through the exact contact bridge of each volume ([`compare_family_constant_pressure`]); and the
+//! Kelvin meniscus of seed Eq. 3-6 over |r_K|/R₁ ∈ {1e-6 … 1e-2} × θ × geometry
+//! ([`compare_kelvin`]), gaps as fractions of the exact rupture distance.
 
+use super::kelvin_meniscus::KelvinMeniscus;
 use super::model::CapillaryModelKind;
 use super::young_laplace::TracedFamily;
+use super::young_laplace_pressure::ConstantPressureFamily;
 use super::{Bridge, CapillaryModel};
 use crate::angle::ContactAngle;
 use crate::error::Result;
@@ -150,6 +158,102 @@ pub fn compare_family(spec: FamilySpec, models: &[CapillaryModelKind]) -> Result
         }
     }
     Ok(out)
+}
+
+/// Compares `models` with the exact constant-pressure family through the exact contact bridge of
+/// the family's volume; gaps are fractions of that family's rupture distance. `Err` if an exact
+/// solver fails.
+pub fn compare_family_constant_pressure(
+    spec: FamilySpec,
+    models: &[CapillaryModelKind],
+) -> Result<Vec<PointError>> {
+    let bridge = spec.bridge()?;
+    let exact = ConstantPressureFamily::through_contact(&bridge)?;
+    let rupture = exact.rupture_distance_m();
+    let mut out = Vec::with_capacity(GAP_FRACTIONS.len() * models.len());
+    for frac in GAP_FRACTIONS {
+        let h = frac * rupture;
+        let f_exact = exact.force_n(1.0, h)?;
+        for &model in models {
+            let relative_error = model
+                .force(&bridge, h)
+                .ok()
+                .map(|f| ((f.force_n - f_exact) / f_exact).abs());
+            out.push(PointError {
+                spec,
+                gap_fraction: frac,
+                separation_m: h,
+                model,
+                exact_n: f_exact,
+                relative_error,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The closed-form constant-radius models the report measures against the exact
+/// constant-pressure family.
+pub const COMPARED_CONSTANT_RADIUS: [CapillaryModelKind; 1] =
+    [CapillaryModelKind::LaplaceConstantRadius];
+
+/// Kelvin radii |r_K|/R₁ of the Kelvin-meniscus grid.
+pub const KELVIN_RATIOS: [f64; 5] = [1e-6, 1e-5, 1e-4, 1e-3, 1e-2];
+
+/// One Kelvin-meniscus family of the grid: geometry, |r_K|/R₁, θ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KelvinSpec {
+    /// Geometry name.
+    pub geometry: &'static str,
+    /// R₂/R₁ (∞: plane).
+    pub radius_ratio: f64,
+    /// |r_K|/R₁.
+    pub kelvin_ratio: f64,
+    /// Contact angle (degrees).
+    pub theta_deg: f64,
+}
+
+/// Every Kelvin-meniscus family of the grid, in a fixed order.
+pub fn kelvin_grid() -> Vec<KelvinSpec> {
+    let mut out = Vec::new();
+    for (geometry, radius_ratio) in GEOMETRIES {
+        for kelvin_ratio in KELVIN_RATIOS {
+            for theta_deg in ANGLES_DEG {
+                out.push(KelvinSpec {
+                    geometry,
+                    radius_ratio,
+                    kelvin_ratio,
+                    theta_deg,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// (H/H_rup, relative error of seed Eq. 3-6) over one Kelvin family, H_rup the exact rupture
+/// distance (Eq. 3-6 at zero force where the exact meniscus still holds: error 1).
+pub fn compare_kelvin(spec: KelvinSpec) -> Result<Vec<(f64, f64)>> {
+    let geometry = if spec.radius_ratio.is_infinite() {
+        Geometry::sphere_plane(1.0)?
+    } else {
+        Geometry::sphere_sphere(1.0, spec.radius_ratio)?
+    };
+    let theta = ContactAngle::from_degrees(spec.theta_deg)?;
+    let exact = ConstantPressureFamily::from_kelvin_radius(geometry, theta, -spec.kelvin_ratio)?;
+    let model = KelvinMeniscus::new(spec.kelvin_ratio)?;
+    // The bridge's volume does not enter Eq. 3-6.
+    let bridge = Bridge::new(geometry, 0.0, theta, 1.0)?;
+    let rupture = exact.rupture_distance_m();
+    GAP_FRACTIONS
+        .iter()
+        .map(|&frac| {
+            let h = frac * rupture;
+            let f_exact = exact.force_n(1.0, h)?;
+            let f = model.force(&bridge, h)?.force_n;
+            Ok((frac, ((f - f_exact) / f_exact).abs()))
+        })
+        .collect()
 }
 
 /// The closed-form models the report compares (fixed volume; the constant-radius model answers

@@ -332,40 +332,41 @@ impl ConstantPressureFamily {
             0.5
         };
         let gap_at = |b: f64| self.state(b, gl).map(|s| s.gap);
-        // Bracket the contact (gap changes sign; gap > 0 at smaller β₁).
-        let (mut lo, mut hi) = (beta_guess, beta_guess);
-        let g0 = gap_at(beta_guess)?;
-        if g0 > 0.0 {
+        let no_contact = || outside("no bridge at contact at this Laplace pressure");
+        // Bracket the contact: from a filling angle with a bridge and a positive gap (found by
+        // shrinking the guess), grow β₁ until the gap is no longer positive.
+        let top = PI - self.theta.radians();
+        let grow = |mut lo: f64| -> Option<(f64, f64)> {
             loop {
-                let next = (hi * 1.5).min(0.5 * (hi + PI - self.theta.radians()));
+                let next = (lo * 1.2).min(0.5 * (lo + top));
                 match gap_at(next) {
-                    Ok(g) if g <= 0.0 => {
-                        hi = next;
-                        break;
-                    }
-                    Ok(_) if next > hi * (1.0 + 1e-9) => {
-                        lo = next;
-                        hi = next;
-                    }
-                    _ => return Err(outside("no bridge at contact at this pressure")),
+                    Ok(g) if g <= 0.0 => return Some((lo, next)),
+                    Ok(_) if next > lo * (1.0 + 1e-9) => lo = next,
+                    _ => return None,
                 }
             }
-        } else {
-            loop {
-                let next = lo / 1.5;
-                match gap_at(next) {
-                    Ok(g) if g > 0.0 => {
-                        lo = next;
-                        break;
-                    }
-                    Ok(_) if next > 1e-12 => {
-                        hi = next;
-                        lo = next;
-                    }
-                    _ => return Err(outside("no bridge at contact at this pressure")),
-                }
-            }
+        };
+        let mut lo = beta_guess;
+        while !gap_at(lo).is_ok_and(|g| g > 0.0) && lo > 1e-12 {
+            lo /= 1.5;
         }
+        let quick = if lo > 1e-12 { grow(lo) } else { None };
+        let (lo, hi) = match quick {
+            Some(bracket) => bracket,
+            None => {
+                // Where bridges exist only on an interval of β₁ (positive pressures at large
+                // angles): the first sign change of the gap between solvable neighbours on a
+                // geometric grid over (1e-6, π − θ).
+                let n = 120;
+                let beta_at = |k: usize| 1e-6 * (0.999 * top / 1e-6).powf(k as f64 / n as f64);
+                (0..n)
+                    .map(|k| (beta_at(k), beta_at(k + 1)))
+                    .find(|&(a, b)| {
+                        gap_at(a).is_ok_and(|g| g > 0.0) && gap_at(b).is_ok_and(|g| g <= 0.0)
+                    })
+                    .ok_or_else(no_contact)?
+            }
+        };
         let beta_c = find_root_brent(
             "young-laplace constant-pressure contact",
             |b| gap_at(b).unwrap_or(f64::NAN),
