@@ -103,6 +103,7 @@ where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
 {
+    output::remove_unfinished_outputs_on_interrupt();
     match run_args(args) {
         Ok(()) | Err(CliError::BrokenPipe) => 0,
         Err(e) => {

@@ -8,6 +8,39 @@ use crate::error::CliError;
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Temporary output files not yet renamed into place: removed if the process is interrupted.
+static UNFINISHED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn track(tmp: &Path) {
+    if let Ok(mut v) = UNFINISHED.lock() {
+        v.push(tmp.to_path_buf());
+    }
+}
+
+fn untrack(tmp: &Path) {
+    if let Ok(mut v) = UNFINISHED.lock() {
+        v.retain(|p| p != tmp);
+    }
+}
+
+/// Installs (once) the handler that, on Ctrl-C, SIGTERM or SIGHUP, removes the temporary files
+/// of unfinished outputs and exits with code 130, so an interrupted command leaves the old output
+/// file or none, and no temporary file. A sweep's resumable `FILE.partial` is kept.
+pub fn remove_unfinished_outputs_on_interrupt() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let _ = ctrlc::set_handler(|| {
+            if let Ok(v) = UNFINISHED.lock() {
+                for p in v.iter() {
+                    let _ = std::fs::remove_file(p);
+                }
+            }
+            std::process::exit(130);
+        });
+    });
+}
 
 /// `--format text|json|csv`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -56,8 +89,11 @@ impl Sink {
                 tmp_name.push(name);
                 tmp_name.push(format!(".tmp-{}", std::process::id()));
                 let tmp = p.with_file_name(tmp_name);
-                let file = File::create(&tmp)
-                    .map_err(|e| CliError::io(&format!("--output {}", p.display()), e))?;
+                track(&tmp);
+                let file = File::create(&tmp).map_err(|e| {
+                    untrack(&tmp);
+                    CliError::io(&format!("--output {}", p.display()), e)
+                })?;
                 Ok(Self {
                     writer: BufWriter::with_capacity(1 << 16, Box::new(file)),
                     target: Some((tmp, p.to_path_buf())),
@@ -145,8 +181,14 @@ impl Sink {
     pub fn finish(mut self) -> Result<(), CliError> {
         self.writer.flush().map_err(|e| CliError::io("output", e))?;
         if let Some((tmp, dest)) = self.target.take() {
-            std::fs::rename(&tmp, &dest)
-                .map_err(|e| CliError::io(&format!("--output {}", dest.display()), e))?;
+            let renamed = std::fs::rename(&tmp, &dest);
+            untrack(&tmp);
+            if let Err(e) = renamed {
+                if !self.keep_partial {
+                    let _ = std::fs::remove_file(&tmp);
+                }
+                return Err(CliError::io(&format!("--output {}", dest.display()), e));
+            }
         }
         Ok(())
     }
@@ -160,7 +202,8 @@ impl Drop for Sink {
             if self.keep_partial {
                 let _ = self.writer.flush();
             } else {
-                let _ = std::fs::remove_file(tmp);
+                let _ = std::fs::remove_file(&tmp);
+                untrack(&tmp);
             }
         }
     }

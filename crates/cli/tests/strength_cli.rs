@@ -428,6 +428,102 @@ fn interrupted_sweeps_resume_without_recomputing_and_give_the_same_bytes() {
     }
 }
 
+#[test]
+fn an_interrupted_shard_resumes_to_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let full = dir.path().join("full.csv");
+    let out = dir.path().join("out.csv");
+    let base = [
+        "sweep",
+        "--vary",
+        "binder.mass_fraction=0.001:0.05:30:log",
+        "--vary",
+        "particles.diameter_m=10e-6:100e-6:20",
+        "--shard",
+        "2/3",
+    ];
+    let with_output = |path: &std::path::Path, resume: bool| {
+        let mut a = base.to_vec();
+        a.extend(["--output", path.to_str().unwrap()]);
+        if resume {
+            a.push("--resume");
+        }
+        cohesion(&a)
+    };
+    assert!(with_output(&full, false).status.success());
+    let text = std::fs::read_to_string(&full).unwrap();
+    assert!(text.starts_with("grid_index,"));
+    std::fs::write(
+        dir.path().join("out.csv.partial"),
+        &text[..text.len() / 2 + 3],
+    )
+    .unwrap();
+    let o = with_output(&out, true);
+    assert!(o.status.success(), "{}", text_of(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), text);
+    // The partial file of shard 2 does not resume shard 3: its grid indices differ.
+    std::fs::write(dir.path().join("out.csv.partial"), &text[..text.len() / 2]).unwrap();
+    let mut a = base.to_vec();
+    a[6] = "3/3";
+    a.extend(["--output", out.to_str().unwrap(), "--resume"]);
+    let o = cohesion(&a);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text_of(&o.stderr).contains("grid_index"),
+        "{}",
+        text_of(&o.stderr)
+    );
+}
+
+#[test]
+fn a_killed_command_leaves_neither_output_nor_temporary_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.json");
+    // A 2·10⁶-point JSON sweep takes seconds; it is stopped by SIGTERM once its temporary file
+    // exists.
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args([
+            "sweep",
+            "--vary",
+            "binder.mass_fraction=0.001:0.05:2000:log",
+            "--vary",
+            "particles.diameter_m=1e-5:1e-4:1000",
+            "--format",
+            "json",
+            "--output",
+            out.to_str().unwrap(),
+        ])
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    while std::fs::read_dir(dir.path()).unwrap().count() == 0 {
+        assert!(
+            started.elapsed().as_secs() < 60,
+            "no temporary file appeared"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let killed = std::process::Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    if status.success() {
+        // It finished before the signal arrived: the output is complete, nothing else is left.
+        assert!(out.exists());
+    } else {
+        assert_eq!(status.code(), Some(130));
+        assert!(!out.exists());
+    }
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .filter(|n| n != "x.json")
+        .collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+}
+
 fn text_of(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }
