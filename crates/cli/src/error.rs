@@ -23,9 +23,10 @@ impl CliError {
         }
     }
 
-    /// An invalid-input error.
+    /// An invalid-input error; control characters in it (a quoted CSV field may hold a line
+    /// break) are escaped so that the message stays one line.
     pub fn input(message: impl Into<String>) -> Self {
-        Self::Input(message.into())
+        Self::Input(one_line(message.into()))
     }
 
     /// An I/O error on `what`.
@@ -35,6 +36,23 @@ impl CliError {
         } else {
             Self::Failure(format!("{what}: {e}"))
         }
+    }
+}
+
+/// `text` with control characters escaped (`\n`, `\t`, `\u{..}`).
+fn one_line(text: String) -> String {
+    if text.chars().any(char::is_control) {
+        text.chars()
+            .map(|c| {
+                if c.is_control() {
+                    c.escape_default().to_string()
+                } else {
+                    c.to_string()
+                }
+            })
+            .collect()
+    } else {
+        text
     }
 }
 
@@ -64,6 +82,6 @@ impl fmt::Display for CliError {
 
 impl From<cohesion_forces::ForceError> for CliError {
     fn from(e: cohesion_forces::ForceError) -> Self {
-        Self::Input(e.to_string())
+        Self::input(e.to_string())
     }
 }

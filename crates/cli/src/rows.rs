@@ -37,7 +37,7 @@ impl<'a> Row<'a> {
     /// Wraps an error with the line number of a file row.
     pub fn context(&self, e: impl Into<CliError>) -> CliError {
         match (e.into(), self.line) {
-            (CliError::Input(m), Some(line)) => CliError::Input(format!("line {line}: {m}")),
+            (CliError::Input(m), Some(line)) => CliError::input(format!("line {line}: {m}")),
             (other, _) => other,
         }
     }
