@@ -490,3 +490,58 @@ fn constant_pressure_hard_cases_and_errors() {
     assert!(f.at_gap(-1e-9).is_err() && f.at_gap(f64::NAN).is_err());
     assert_eq!(f.force_n(0.07, 1.0).unwrap(), 0.0);
 }
+
+// ---- Symmetry breaking of equal spheres ----
+
+#[test]
+fn equal_spheres_at_large_angles_rupture_at_the_symmetry_breaking_point() {
+    for (deg, v, below_lo, below_hi) in [
+        (40.0, 1e-3, 0.01, 0.04),
+        (60.0, 1e-2, 0.10, 0.16),
+        (70.0, 1e-3, 0.16, 0.22),
+        (80.0, 1e-4, 0.24, 0.30),
+    ] {
+        let b = bridge(1.0, v, deg);
+        let f = solve_family(&b).unwrap();
+        let bp = f.branch_point.expect("a branch point");
+        let below = 1.0 - bp.gap / f.fold.gap;
+        assert!(
+            (below_lo..below_hi).contains(&below),
+            "{deg}° V {v}: branch point {} vs fold {} ({below})",
+            bp.gap,
+            f.fold.gap
+        );
+        // The branch point is a symmetric bridge, of the right volume.
+        assert!((bp.beta1_rad - bp.second).abs() < 1e-5 * bp.beta1_rad);
+        assert!(bp.volume_residual.abs() < 1e-9);
+        // It is the rupture: a force just before it, none just after.
+        let m = CapillaryModelKind::YoungLaplace;
+        assert_eq!(m.rupture_distance_m(&b).unwrap(), bp.gap);
+        assert!(m.force(&b, 0.999 * bp.gap).unwrap().force_n > 0.0);
+        assert!(m.force(&b, 1.001 * bp.gap).unwrap().ruptured);
+        // Independent check: a slightly unequal pair (the unfolded pitchfork) folds there.
+        let near = solve_family(&bridge(1.001, v, deg)).unwrap();
+        assert!(near.branch_point.is_none());
+        assert!(
+            (near.fold.gap / bp.gap - 1.0).abs() < 3e-3,
+            "{deg}° V {v}: R2/R1 = 1.001 folds at {} vs branch point {}",
+            near.fold.gap,
+            bp.gap
+        );
+    }
+}
+
+#[test]
+fn equal_spheres_at_small_angles_keep_the_symmetric_fold() {
+    for v in [1e-4, 1e-3, 1e-2, 1e-1] {
+        for deg in [0.0, 10.0, 20.0] {
+            let f = solve_family(&bridge(1.0, v, deg)).unwrap();
+            assert!(
+                f.branch_point.is_none(),
+                "{deg}° V {v}: {:?}",
+                f.branch_point
+            );
+            assert_eq!(f.rupture_gap(), f.fold.gap);
+        }
+    }
+}

@@ -20,10 +20,23 @@
 //! the thin-neck (unstable) branch; forces are taken on the thick-neck branch between the fold and
 //! contact.
 //!
-//! Domain: meridians with cosφ > 0 throughout (no overhang). Not detected yet: the
-//! symmetry-breaking instability of equal spheres at θ ≳ 30–40°, which ruptures the bridge
-//! before the symmetric fold (physics.md §2.7): above θ = 30° the rupture distance reported for
-//! equal spheres is the symmetric fold, an upper bound.
+//! Symmetry breaking (equal spheres): on the symmetric family the raw tangent ∇f₁ × ∇f₂ of the
+//! 2×3 system is λ·t_sym, t_sym the symmetric direction; λ changes sign where a branch of
+//! asymmetric bridges (liquid shifted towards one sphere, β₂ ≠ β₁) crosses. The crossing is
+//! located by bisection along the traced step, and a step of 1e-3 along the asymmetric null
+//! direction tells whether that branch bends back to smaller gaps on both sides (subcritical: no
+//! stable bridge beyond, so this branch point is the rupture distance) or not (then the fold
+//! stays the rupture). Measured (V/R³ = 1e-4 … 0.1): first at 30° (0.1 % below the symmetric
+//! fold at V/R³ = 0.1), then 2–3 % below it at 40°, 6–8 % at 50°, 11–15 % at 60°, 18–20 % at
+//! 70° and 26–27 % at 80°; not located for the largest bridges at 70–80° (V/R³ = 0.1 at 70°,
+//! ≥ 0.01 at 80°), where the fold is reported (an upper bound). Independent check:
+//! spheres with R₂/R₁ = 1.001 (the unfolded pitchfork) fold within 0.2 % of it. Unequal spheres
+//! trace with steps that may not reverse the raw tangent, so that a near-equal pair follows its
+//! own fold instead of jumping to the far symmetric one; where that stalls (θ ≳ 50° with
+//! V/R³ ≳ 0.01), the plain trace is used and the reported rupture of a near-equal pair can be
+//! the upper bound.
+//!
+//! Domain: meridians with cosφ > 0 throughout (no overhang).
 //!
 //! # References
 //! Physics.md §2.7; F. M. Orr, L. E. Scriven, A. P. Rivas, J. Fluid Mech. 67 (1975) 723;
@@ -562,15 +575,28 @@ fn state(x: [f64; 3], e: &Eval) -> YoungLaplaceState {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct YoungLaplace;
 
-/// The fixed-volume family of a bridge: contact solution, fold (rupture) and branch search.
+/// The fixed-volume family of a bridge: contact solution, fold, symmetry-breaking branch point
+/// and rupture.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Family {
     /// Solution at contact (H = 0).
     pub contact: YoungLaplaceState,
-    /// Solution at the fold: the rupture distance is `fold.gap × R₁`.
+    /// Solution at the fold of the traced family (the largest gap on it).
     pub fold: YoungLaplaceState,
+    /// Where another solution branch crosses the traced one before its fold: for equal spheres
+    /// at large contact angles the symmetric bridge meets the branch of bridges whose liquid
+    /// shifts towards one sphere, and no stable bridge exists beyond it (physics.md §2.7).
+    pub branch_point: Option<YoungLaplaceState>,
     /// R₁ (m).
     pub r1_m: f64,
+}
+
+impl Family {
+    /// The largest gap with a stable bridge, over R₁: the branch point if there is one, else the
+    /// fold.
+    pub fn rupture_gap(&self) -> f64 {
+        self.branch_point.map_or(self.fold.gap, |b| b.gap)
+    }
 }
 
 /// The contact solution by continuation in the contact angle from θ = 0, where the small-bridge
@@ -695,13 +721,139 @@ fn contact<'a>(
     Ok((tr, y0, e0))
 }
 
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The raw tangent ∇f₁ × ∇f₂ (not normalised).
+fn raw_tangent(j: &[[f64; 3]; 3]) -> [f64; 3] {
+    let (a, b) = (j[0], j[1]);
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// For equal spheres: where the symmetric family meets the branch of asymmetric bridges.
+///
+/// On the symmetric curve (β₂ = β₁) the raw tangent ∇f₁ × ∇f₂ is λ·t_sym, t_sym the symmetric
+/// direction (1, 1, dP/dβ); λ vanishes where the 2×3 Jacobian loses rank, i.e. where another
+/// solution branch crosses, and changes sign there (at the fold in H it does not: the curve is
+/// smooth, only perpendicular to ∇H). The traced points (contact → fold) give λ's sign; a change
+/// is located by bisection in β over bridges solved in the symmetric subspace, so that the
+/// search cannot slide onto the asymmetric branch.
+fn symmetric_branch_point(
+    tr: &Tracer<'_>,
+    points: &[TracePoint],
+) -> Result<Option<YoungLaplaceState>> {
+    let mut previous: Option<(&TracePoint, f64)> = None;
+    for p in points {
+        let j = tr.jacobian(p.y)?;
+        let lambda = symmetry_indicator(tr, &j);
+        if let Some((from, l_prev)) = previous
+            && lambda * l_prev < 0.0
+        {
+            // Bisect the traced step on the sign of λ (the same predictor–corrector as the
+            // trace, which stays on the symmetric curve).
+            let (mut a, mut b) = (0.0, from.step_to_next);
+            let mut found = None;
+            for _ in 0..60 {
+                let h = 0.5 * (a + b);
+                let (ym, em) = along(tr, from, h)?;
+                if symmetry_indicator(tr, &tr.jacobian(ym)?) * l_prev > 0.0 {
+                    a = h;
+                } else {
+                    b = h;
+                }
+                found = Some((ym, em));
+                if b - a < 1e-13 {
+                    break;
+                }
+            }
+            let Some((yb, eb)) = found else {
+                return Ok(None);
+            };
+            let x = tr.x(yb);
+            if (x[0] - x[1]).abs() > 1e-5 * x[0] {
+                // The corrector left the symmetric curve: not located.
+                return Ok(None);
+            }
+            // Subcritical (the asymmetric branch bends back to smaller gaps on both sides: no
+            // stable bridge beyond) or supercritical (stability passes to the asymmetric
+            // bridges, which go on to larger gaps; not treated as rupture).
+            let sub = subcritical(tr, yb, eb.gap)?;
+            return Ok(sub.then(|| state(x, &eb)));
+        }
+        previous = Some((p, lambda));
+    }
+    Ok(None)
+}
+
+/// Whether the asymmetric branch through the branch point `y` (gap `gap`) turns back to smaller
+/// gaps on both sides: a step of 1e-3 along the null direction that is not symmetric, corrected
+/// onto the curve.
+fn subcritical(tr: &Tracer<'_>, y: [f64; 3], gap: f64) -> Result<bool> {
+    let j = tr.jacobian(y)?;
+    let a = cross(j[1], symmetric_direction(tr, &j));
+    let n = dot(a, a).sqrt();
+    if !(n > 0.0) {
+        return Ok(false);
+    }
+    let a = [a[0] / n, a[1] / n, a[2] / n];
+    let mut back = true;
+    for h in [1e-3, -1e-3] {
+        let (_, e) = step_along(tr, y, a, h)?;
+        back &= e.gap < gap;
+    }
+    Ok(back)
+}
+
+/// λ of [`symmetric_branch_point`]: the raw tangent along the unit symmetric direction.
+fn symmetry_indicator(tr: &Tracer<'_>, j: &[[f64; 3]; 3]) -> f64 {
+    // Symmetric direction in scaled variables: dβ₁ = dβ₂ = 1, dP from the volume row.
+    let t = symmetric_direction(tr, j);
+    let n = dot(t, t).sqrt();
+    dot(raw_tangent(j), t) / n
+}
+
+/// The tangent of the symmetric curve (β₂ = β₁, volume row of `j` satisfied) in scaled
+/// variables: the gradient of the volume residual along (β, P), turned by 90°.
+fn symmetric_direction(tr: &Tracer<'_>, j: &[[f64; 3]; 3]) -> [f64; 3] {
+    let (s0, s1) = (tr.scale[0], tr.scale[1]);
+    // g(β, P) = f₂(β/s₀, β/s₁, P): ∂g/∂β and ∂g/∂P.
+    let g_beta = j[1][0] / s0 + j[1][1] / s1;
+    let g_p = j[1][2];
+    [-g_p / s0, -g_p / s1, g_beta]
+}
+
+/// Traces the family of `bridge` from contact to its fold (and, for equal spheres, finds the
+/// symmetry-breaking branch point).
+///
+/// Unequal spheres (and sphere–plane) first trace with steps that may not reverse the raw tangent (a reversal means
+/// the step jumped onto the nearby branch of the unfolded pitchfork when R₂ ≈ R₁, which would
+/// report the far symmetric fold instead of the real one); where that stalls (sharp turns at large
+/// θ and V), the plain trace is used.
 fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
+    let equal_spheres =
+        matches!(bridge.geometry(), Geometry::SphereSphere { r1_m, r2_m } if r1_m == r2_m);
+    match trace_with(bridge, gl, true) {
+        Err(_) if !equal_spheres => trace_with(bridge, gl, false),
+        traced => traced,
+    }
+}
+
+fn trace_with(bridge: &Bridge, gl: &GaussLegendre, no_jumps: bool) -> Result<Traced> {
     let problem = Problem::new(bridge)?;
     let (tr, y0, e0) = contact(&problem, gl)?;
     let scale = tr.scale;
     let contact = state(tr.x(y0), &e0);
     let (mut y, mut e) = (y0, e0);
-    let mut j = tr.jacobian(y)?;
+    let j = tr.jacobian(y)?;
     let mut t = tangent(&j);
     if dot(t, j[2]) < 0.0 {
         t = [-t[0], -t[1], -t[2]];
@@ -713,6 +865,7 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
         step_to_next: 0.0,
     }];
     let mut ds = 0.02;
+    let mut rejected = 0usize;
     let mut fold: Option<([f64; 3], Eval)> = None;
     for _ in 0..4000 {
         let Ok((yn, en)) = step_along(&tr, y, t, ds) else {
@@ -725,6 +878,20 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
         let jn = tr.jacobian(yn)?;
         let mut tn = tangent(&jn);
         if dot(tn, t) < 0.0 {
+            if no_jumps && problem.rho != 1.0 {
+                // For unequal spheres the family is one smooth curve; a reversed raw tangent
+                // means the step jumped onto a nearby branch (R₂ ≈ R₁: the unfolded pitchfork
+                // of equal spheres). Retry shorter; give up (to the plain trace) if that stalls.
+                rejected += 1;
+                if ds < 1e-4 || rejected > 60 {
+                    return Err(ForceError::NotConverged {
+                        what: "young-laplace continuation without branch jumps",
+                        estimated_error: ds,
+                    });
+                }
+                ds *= 0.25;
+                continue;
+            }
             tn = [-tn[0], -tn[1], -tn[2]];
         }
         if dot(tn, jn[2]) <= 0.0 {
@@ -776,7 +943,6 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
         }
         y = yn;
         e = en;
-        j = jn;
         t = tn;
         points.push(TracePoint {
             y,
@@ -790,12 +956,18 @@ fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
         what: "young-laplace continuation to the rupture fold",
         estimated_error: ds,
     })?;
+    // A branch point that cannot be located or classified leaves the fold as the rupture.
+    let branch_point = if problem.rho == 1.0 {
+        symmetric_branch_point(&tr, &points).ok().flatten()
+    } else {
+        None
+    };
     let family = Family {
         contact,
         fold: state(tr.x(yf), &ef),
+        branch_point,
         r1_m: problem.r1_m,
     };
-    let _ = j;
     Ok((family, points, scale))
 }
 
@@ -825,15 +997,15 @@ impl TracedFamily {
         &self.family
     }
 
-    /// Rupture distance (m).
+    /// Rupture distance (m): the branch point if the family has one, else the fold.
     pub fn rupture_distance_m(&self) -> f64 {
-        self.family.fold.gap * self.family.r1_m
+        self.family.rupture_gap() * self.family.r1_m
     }
 
     /// The thick-neck (stable) solution at a gap (m), or `None` beyond rupture.
     pub fn at_gap(&self, separation_m: f64) -> Result<Option<YoungLaplaceState>> {
         let target = separation_m / self.family.r1_m;
-        if target > self.family.fold.gap {
+        if target > self.family.rupture_gap() {
             return Ok(None);
         }
         if target == 0.0 {
