@@ -549,12 +549,7 @@ impl Tracer<'_> {
 
 /// Unit tangent of the curve f = 0 (cross product of the two gradient rows).
 fn tangent(j: &[[f64; 3]; 3]) -> [f64; 3] {
-    let (a, b) = (j[0], j[1]);
-    let t = [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ];
+    let t = raw_tangent(j);
     let n = dot(t, t).sqrt();
     [t[0] / n, t[1] / n, t[2] / n]
 }
@@ -731,12 +726,7 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 
 /// The raw tangent ∇f₁ × ∇f₂ (not normalised).
 fn raw_tangent(j: &[[f64; 3]; 3]) -> [f64; 3] {
-    let (a, b) = (j[0], j[1]);
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    cross(j[0], j[1])
 }
 
 /// For equal spheres: where the symmetric family meets the branch of asymmetric bridges.
@@ -745,8 +735,8 @@ fn raw_tangent(j: &[[f64; 3]; 3]) -> [f64; 3] {
 /// direction (1, 1, dP/dβ); λ vanishes where the 2×3 Jacobian loses rank, i.e. where another
 /// solution branch crosses, and changes sign there (at the fold in H it does not: the curve is
 /// smooth, only perpendicular to ∇H). The traced points (contact → fold) give λ's sign; a change
-/// is located by bisection in β over bridges solved in the symmetric subspace, so that the
-/// search cannot slide onto the asymmetric branch.
+/// is located by bisection along that traced step, and refused if the located bridge is not
+/// symmetric to 1e-5 (the corrector slid onto the asymmetric branch).
 fn symmetric_branch_point(
     tr: &Tracer<'_>,
     points: &[TracePoint],
@@ -834,10 +824,10 @@ fn symmetric_direction(tr: &Tracer<'_>, j: &[[f64; 3]; 3]) -> [f64; 3] {
 /// Traces the family of `bridge` from contact to its fold (and, for equal spheres, finds the
 /// symmetry-breaking branch point).
 ///
-/// Unequal spheres (and sphere–plane) first trace with steps that may not reverse the raw tangent (a reversal means
-/// the step jumped onto the nearby branch of the unfolded pitchfork when R₂ ≈ R₁, which would
-/// report the far symmetric fold instead of the real one); where that stalls (sharp turns at large
-/// θ and V), the plain trace is used.
+/// Unequal spheres (and sphere–plane) first trace with steps that may not reverse the raw
+/// tangent (a reversal means the step jumped onto the nearby branch of the unfolded pitchfork
+/// when R₂ ≈ R₁, which would report the far symmetric fold instead of the real one); where that
+/// stalls (sharp turns at large θ and V), the plain trace is used.
 fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
     let equal_spheres =
         matches!(bridge.geometry(), Geometry::SphereSphere { r1_m, r2_m } if r1_m == r2_m);
