@@ -10,6 +10,7 @@ use cohesion::forces::capillary::energy_route::{
 use cohesion::forces::capillary::kelvin_meniscus::kelvin_meniscus_force_n;
 use cohesion::forces::capillary::model::CapillaryModelKind;
 use cohesion::forces::capillary::work::work_of_separation;
+use cohesion::forces::capillary::young_laplace_pressure::ConstantPressureFamily;
 use cohesion::forces::vdw::cylinders::{crossed_cylinders, parallel_cylinders};
 use cohesion::forces::vdw::hamaker::{Dielectric, hamaker_tabor_winterton_j};
 use cohesion::forces::vdw::plates::plate_plate;
@@ -144,6 +145,16 @@ fn capillary(c: &mut Criterion) {
     });
     g.bench_function("young_laplace_point_along_profile", |b| {
         b.iter(|| exact.force(black_box(&bridge), next()))
+    });
+    g.bench_function("kelvin_family_cold", |b| {
+        // The exact constant-pressure family of a water meniscus (|r_K| ≈ 0.8 nm), new each time.
+        let mut r = -0.78e-9;
+        let plane = Geometry::sphere_plane(10e-6).unwrap();
+        b.iter(|| {
+            r *= 1.000001;
+            ConstantPressureFamily::from_kelvin_radius(plane, theta, black_box(r))
+                .map(|f| f.rupture_distance_m())
+        })
     });
     g.bench_function("work_of_separation_rabinovich", |b| {
         b.iter(|| work_of_separation(&EnergyRoute, black_box(&bridge)))

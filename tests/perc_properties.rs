@@ -203,6 +203,45 @@ fn planner_decisions_for_each_kind_of_scene() {
         r.models_used
     );
 
+    // A volatile binder with a tolerance: the exact constant-pressure solver (no constant-radius
+    // closed form has a measured error map).
+    let volatile_tol = format!(
+        "{}\n[model]\nbridge_energy = \"work-of-separation\"\ntolerance = 0.01\n",
+        DEFAULT_SCENE_TOML.replace("volatile = false", "volatile = true")
+    );
+    let r = evaluate_scene(&scene(&volatile_tol)).unwrap();
+    assert!(
+        r.models_used
+            .iter()
+            .any(|m| m.contains("young-laplace-constant-pressure (tolerance 0.01")),
+        "{:?}",
+        r.models_used
+    );
+
+    // Humid quartz with a tolerance or the exact model named: the exact Kelvin meniscus, a few
+    // per cent below Eq. 3-6 integrated (which overestimates), and the report says so.
+    let humid = std::fs::read_to_string("examples/humid_quartz.toml").unwrap();
+    let eq_3_6 = evaluate_scene(&scene(&humid)).unwrap();
+    for model in [
+        "tolerance = 0.01",
+        "capillary = \"young-laplace-constant-pressure\"",
+    ] {
+        let r = evaluate_scene(&scene(&format!("{humid}\n[model]\n{model}\n"))).unwrap();
+        assert!(
+            r.models_used
+                .iter()
+                .any(|m| m.contains("exact Kelvin meniscus")
+                    && m.contains("Eq. 3-6 integrated would give")),
+            "{:?}",
+            r.models_used
+        );
+        let ratio = r.terms.capillary_pa / eq_3_6.terms.capillary_pa;
+        assert!(
+            ratio > 0.9 && ratio < 1.0,
+            "{model}: exact / Eq. 3-6 = {ratio}"
+        );
+    }
+
     // Dry glass: capillary skipped, vdW with roughness.
     let dry = std::fs::read_to_string("examples/dry_glass_beads.toml").unwrap();
     let r = evaluate_scene(&scene(&dry)).unwrap();

@@ -545,3 +545,41 @@ fn equal_spheres_at_small_angles_keep_the_symmetric_fold() {
         }
     }
 }
+
+#[test]
+fn constant_pressure_work_is_the_integral_of_the_force_and_tends_to_eq_3_6() {
+    use cohesion::forces::capillary::kelvin_meniscus::kelvin_meniscus_work_j;
+    // Work against an independent midpoint rule on 4 000 gaps (from the asperity tops at 0.3 of
+    // the rupture distance as well as from contact).
+    let f = kelvin_family(f64::INFINITY, 20.0, -1e-3);
+    let rupture = f.rupture_distance_m();
+    for from in [0.0, 0.3 * rupture] {
+        let n = 4000;
+        let dh = (rupture - from) / n as f64;
+        let midpoint: f64 = (0..n)
+            .map(|k| f.force_n(1.0, from + (k as f64 + 0.5) * dh).unwrap() * dh)
+            .sum();
+        let w = f.work_of_separation_j(1.0, from).unwrap();
+        assert!((w / midpoint - 1.0).abs() < 1e-4, "{w} vs {midpoint}");
+    }
+    assert_eq!(f.work_of_separation_j(1.0, 1.01 * rupture).unwrap(), 0.0);
+    // Eq. 3-6 integrated overestimates the work, less and less as |r_K|/R → 0, as (|r_K|/R)^½.
+    let mut last = f64::INFINITY;
+    let mut excesses = Vec::new();
+    for rk in [1e-4, 1e-6, 1e-8] {
+        let g = geometry(f64::INFINITY);
+        let exact = kelvin_family(f64::INFINITY, 0.0, -rk)
+            .work_of_separation_j(1.0, 0.0)
+            .unwrap();
+        let eq36 = kelvin_meniscus_work_j(g, 1.0, angle(0.0), rk, 0.0).unwrap();
+        let excess = eq36 / exact - 1.0;
+        assert!(excess > 0.0 && excess < last, "|r_K|/R = {rk}: {excess}");
+        last = excess;
+        excesses.push(excess);
+    }
+    assert!(last < 1e-3, "{last}");
+    assert!(
+        (excesses[1] / excesses[2] / 10.0 - 1.0).abs() < 0.05,
+        "{excesses:?}"
+    );
+}

@@ -20,6 +20,7 @@ use cohesion_forces::capillary::kelvin_meniscus::kelvin_meniscus_work_j;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::capillary::rupture::lian_rupture_distance_m;
 use cohesion_forces::capillary::work::work_of_separation;
+use cohesion_forces::capillary::young_laplace_pressure::ConstantPressureFamily;
 use cohesion_forces::vdw::roughness::{ASPERITY_HEIGHT_PER_RMS, Roughness, roughness_factor};
 use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 use cohesion_packing::coordination::monosize::MonosizeCoordination;
@@ -333,13 +334,16 @@ pub(crate) fn contact_laws(
                             auto_model = cohesion_forces::capillary::auto::Auto::new(tol)?;
                             &auto_model
                         }
+                        // No constant-radius closed form has a measured region map: within a
+                        // tolerance only the exact constant-pressure solver is known to hold.
+                        ("auto", Some(_)) => &CapillaryModelKind::YoungLaplaceConstantPressure,
                         ("auto", _) if b.volatile => &CapillaryModelKind::LaplaceConstantRadius,
                         ("auto", _) => &CapillaryModelKind::Rabinovich,
                         (name, _) => {
                             match CapillaryModelKind::ALL.iter().find(|k| k.name() == name) {
                                 Some(k) => k,
                                 None => {
-                                    CapillaryModelKind::from_name(name)?;
+                                    capillary_model_named(name)?;
                                     &CapillaryModelKind::Rabinovich
                                 }
                             }
@@ -352,6 +356,13 @@ pub(crate) fn contact_laws(
                         ("auto", Some(t)) => format!(
                             "auto (tolerance {t}: the cheapest model within it at each gap, measured map)"
                         ),
+                        ("young-laplace-constant-pressure", Some(t))
+                            if scene.model.capillary.as_deref().unwrap_or("auto") == "auto" =>
+                        {
+                            format!(
+                                "young-laplace-constant-pressure (tolerance {t}: no constant-radius closed form has a measured error map, so the exact solver)"
+                            )
+                        }
                         (n, _) => n.to_owned(),
                     };
                     notes.used(|| {
@@ -418,16 +429,49 @@ pub(crate) fn contact_laws(
             let gamma = Condensate::WATER_20C.surface_tension_n_m;
             surface_tension = Some(gamma);
             critical_rh = Some(rh_c);
-            wet.bond_energy_j = kelvin_meniscus_work_j(pair, gamma, theta_w, r_k, start_gap_m)?;
-            wet.pull_off_force_n =
-                cohesion_forces::capillary::kelvin_meniscus::kelvin_meniscus_force_n(
-                    pair,
-                    gamma,
-                    theta_w,
-                    r_k,
-                    start_gap_m,
-                )?;
-            notes.used(|| format!("capillary: Kelvin meniscus work from the asperity tops to rupture = {:.4e} J per bridge (Eq. 3-6 integrated)", wet.bond_energy_j));
+            let eq_3_6 = kelvin_meniscus_work_j(pair, gamma, theta_w, r_k, start_gap_m)?;
+            let model = scene.model.capillary.as_deref().unwrap_or("auto");
+            let exact = match (model, scene.model.tolerance) {
+                ("young-laplace-constant-pressure" | "young-laplace", _) => {
+                    Some(format!("model.capillary = {model}"))
+                }
+                ("auto", Some(t)) => Some(format!(
+                    "model.tolerance = {t}: the exact solver, since the error of Eq. 3-6 (from contact about 2.2-2.8 (|r_K|/R*)^(1/2) in work for theta = 0-40 deg) has no measured map from asperity tops"
+                )),
+                _ => None,
+            };
+            match exact {
+                Some(why) => {
+                    // The exact meniscus at the Kelvin pressure (constant mean curvature).
+                    let family = ConstantPressureFamily::from_kelvin_radius(pair, theta_w, -r_k)?;
+                    wet.bond_energy_j = family.work_of_separation_j(gamma, start_gap_m)?;
+                    wet.pull_off_force_n = family.force_n(gamma, start_gap_m)?;
+                    notes.used(|| {
+                        format!(
+                            "capillary: exact Kelvin meniscus (young-laplace-constant-pressure; {why}): work from the asperity tops to rupture at {:.4e} m = {:.4e} J per bridge (Eq. 3-6 integrated would give {eq_3_6:.4e} J, {:+.2} %)",
+                            family.rupture_distance_m(),
+                            wet.bond_energy_j,
+                            100.0 * (eq_3_6 / wet.bond_energy_j - 1.0)
+                        )
+                    });
+                }
+                None => {
+                    if model != "auto" {
+                        capillary_model_named(model)?;
+                        notes.warn(|| format!("model.capillary = {model} applies to binder bridges; a water meniscus of constant Kelvin radius uses Eq. 3-6 or, with model.capillary = young-laplace-constant-pressure, the exact meniscus"));
+                    }
+                    wet.bond_energy_j = eq_3_6;
+                    wet.pull_off_force_n =
+                        cohesion_forces::capillary::kelvin_meniscus::kelvin_meniscus_force_n(
+                            pair,
+                            gamma,
+                            theta_w,
+                            r_k,
+                            start_gap_m,
+                        )?;
+                    notes.used(|| format!("capillary: Kelvin meniscus work from the asperity tops to rupture = {:.4e} J per bridge (Eq. 3-6 integrated, the Derjaguin limit: it overestimates by about 2.2 (|r_K|/R*)^(1/2) = {:.1e} here at theta = 0, more at larger angles; set model.tolerance or model.capillary = \"young-laplace-constant-pressure\" for the exact meniscus)", wet.bond_energy_j, 2.2 * (r_k / pair.harmonic_radius_m()).sqrt()));
+                }
+            }
             if !basic_only {
                 match p.friction_dry {
                     Some(mu) => {
@@ -885,6 +929,14 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         classes: per_class,
     };
     Ok((total, Some(report)))
+}
+
+/// The capillary model of `model.capillary`, or an error naming the key.
+fn capillary_model_named(name: &str) -> Result<CapillaryModelKind> {
+    CapillaryModelKind::from_name(name).map_err(|e| PercError::Scene {
+        location: String::new(),
+        message: format!("model.capillary: {e}"),
+    })
 }
 
 /// Plans and evaluates a scene into a full report (models used, skipped terms, warnings).

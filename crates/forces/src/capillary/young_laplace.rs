@@ -748,20 +748,34 @@ fn symmetric_branch_point(
         if let Some((from, l_prev)) = previous
             && lambda * l_prev < 0.0
         {
-            // Bisect the traced step on the sign of λ (the same predictor–corrector as the
-            // trace, which stays on the symmetric curve).
+            // Regula falsi (Illinois) on λ along the traced step (the same predictor–corrector
+            // as the trace, which stays on the symmetric curve); λ has a simple zero there.
             let (mut a, mut b) = (0.0, from.step_to_next);
+            let (mut la, mut lb) = (l_prev, lambda);
+            let mut side = 0i32;
             let mut found = None;
             for _ in 0..60 {
-                let h = 0.5 * (a + b);
+                let h = (a * lb - b * la) / (lb - la);
+                let h = if h > a && h < b { h } else { 0.5 * (a + b) };
                 let (ym, em) = along(tr, from, h)?;
-                if symmetry_indicator(tr, &tr.jacobian(ym)?) * l_prev > 0.0 {
+                let lm = symmetry_indicator(tr, &tr.jacobian(ym)?);
+                found = Some((ym, em));
+                if lm * la > 0.0 {
                     a = h;
+                    la = lm;
+                    if side == -1 {
+                        lb *= 0.5;
+                    }
+                    side = -1;
                 } else {
                     b = h;
+                    lb = lm;
+                    if side == 1 {
+                        la *= 0.5;
+                    }
+                    side = 1;
                 }
-                found = Some((ym, em));
-                if b - a < 1e-13 {
+                if b - a < 1e-12 * from.step_to_next || lm == 0.0 {
                     break;
                 }
             }

@@ -234,6 +234,66 @@ impl ConstantPressureFamily {
             .map_or(0.0, |s| 2.0 * PI * gamma * self.r1_m * s.first_integral))
     }
 
+    /// Work (J) to pull the bridge from `from_separation_m` to rupture, ∫F dH (0 when it starts
+    /// beyond rupture).
+    ///
+    /// # Formula
+    /// W = ∫_{H₀}^{H_rup} F dH with H = H_rup − (H_rup − H₀)s², so that the square-root rise of F
+    /// just before the fold is smooth in s (adaptive Gauss–Kronrod, relative tolerance 1e-9).
+    ///
+    /// # References
+    /// As the family (module documentation); seed Eq. 3-6 integrated is its Derjaguin limit.
+    ///
+    /// ```
+    /// # use cohesion_forces::{ContactAngle, Geometry};
+    /// # use cohesion_forces::capillary::young_laplace_pressure::ConstantPressureFamily;
+    /// # use cohesion_forces::capillary::kelvin_meniscus::kelvin_meniscus_work_j;
+    /// let g = Geometry::sphere_plane(10e-6)?;
+    /// let theta = ContactAngle::from_degrees(0.0)?;
+    /// let f = ConstantPressureFamily::from_kelvin_radius(g, theta, -0.78e-9)?;
+    /// let w = f.work_of_separation_j(0.0728, 0.0)?;
+    /// // Eq. 3-6 integrated overestimates: its meniscus holds on too long.
+    /// let w36 = kelvin_meniscus_work_j(g, 0.0728, theta, 0.78e-9, 0.0)?;
+    /// assert!(w36 > w && w36 < 1.2 * w);
+    /// # Ok::<(), cohesion_forces::ForceError>(())
+    /// ```
+    pub fn work_of_separation_j(
+        &self,
+        surface_tension_n_m: f64,
+        from_separation_m: f64,
+    ) -> Result<f64> {
+        let gamma = check::positive("surface_tension_n_m", surface_tension_n_m)?;
+        let h0 = check_separation(from_separation_m)?;
+        let rupture = self.rupture_distance_m();
+        if h0 >= rupture {
+            return Ok(0.0);
+        }
+        let span = rupture - h0;
+        let mut failure: Option<ForceError> = None;
+        let integrand = |s: f64| {
+            let h = (rupture - span * s * s).max(h0);
+            match self.force_n(gamma, h) {
+                Ok(f) => f * 2.0 * span * s,
+                Err(e) => {
+                    failure.get_or_insert(e);
+                    0.0
+                }
+            }
+        };
+        let q = crate::numeric::quadrature::integrate(
+            "young-laplace constant-pressure work of separation",
+            integrand,
+            0.0,
+            1.0,
+            0.0,
+            1e-9,
+        )?;
+        match failure {
+            Some(e) => Err(e),
+            None => check::finite_result("young-laplace constant-pressure work", q.value),
+        }
+    }
+
     fn plane(&self) -> bool {
         self.rho.is_infinite()
     }
