@@ -26,7 +26,18 @@ fn bridge(r2: f64, v: f64, deg: f64) -> Bridge {
 /// line on sphere 1 until the meridian reaches sphere 2 (or the plane), and returns
 /// (gap, volume, force/(2πγR₁) at the far contact line, contact-angle error there).
 fn integrate_meridian(s: &YoungLaplaceState, r2: f64, deg: f64) -> (f64, f64, f64, f64) {
+    integrate_meridian_two_angles(s, r2, deg, deg)
+}
+
+/// [`integrate_meridian`] with the contact angle `deg2` on the second solid.
+fn integrate_meridian_two_angles(
+    s: &YoungLaplaceState,
+    r2: f64,
+    deg: f64,
+    deg2: f64,
+) -> (f64, f64, f64, f64) {
     let th = deg.to_radians();
+    let th2 = deg2.to_radians();
     let b1 = s.beta1_rad;
     let (mut r, mut z, mut phi) = (b1.sin(), -(1.0 - b1.cos()), th + b1 - PI / 2.0);
     let p = s.pressure;
@@ -60,12 +71,12 @@ fn integrate_meridian(s: &YoungLaplaceState, r2: f64, deg: f64) -> (f64, f64, f6
         PI * h * h * (3.0 * radius - h) / 3.0
     };
     let (caps, angle_err) = if r2.is_infinite() {
-        (cap(1.0, b1), (phi - (PI / 2.0 - th)).abs())
+        (cap(1.0, b1), (phi - (PI / 2.0 - th2)).abs())
     } else {
         let beta2 = (r / r2).asin();
         (
             cap(1.0, b1) + cap(r2, beta2),
-            (phi - (PI / 2.0 - th - beta2)).abs(),
+            (phi - (PI / 2.0 - th2 - beta2)).abs(),
         )
     };
     let c = r * phi.cos() - 0.5 * p * r * r;
@@ -582,4 +593,60 @@ fn constant_pressure_work_is_the_integral_of_the_force_and_tends_to_eq_3_6() {
         (excesses[1] / excesses[2] / 10.0 - 1.0).abs() < 0.05,
         "{excesses:?}"
     );
+}
+
+// ---- A different contact angle on each solid ----
+
+#[test]
+fn two_contact_angles_satisfy_the_ode_and_the_mirror_and_plane_limits() {
+    // Independent RK4 integration with θ₁ on sphere 1 and θ₂ at the far contact line.
+    for (r2, v, deg, deg2) in [
+        (f64::INFINITY, 1e-3, 10.0, 50.0),
+        (2.0, 1e-3, 40.0, 15.0),
+        (1.0, 1e-2, 20.0, 60.0),
+    ] {
+        let b = bridge(r2, v, deg);
+        let f = TracedFamily::with_second_angle(&b, angle(deg2)).unwrap();
+        for frac in [0.0, 0.5] {
+            let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
+            let (_, vol, c_end, angle_err) = integrate_meridian_two_angles(&s, r2, deg, deg2);
+            assert!(
+                (c_end / s.first_integral - 1.0).abs() < 1e-5,
+                "{r2} {deg}/{deg2} at {frac}: C {c_end} vs {}",
+                s.first_integral
+            );
+            assert!((vol / v - 1.0).abs() < 1e-4, "volume {vol} vs {v}");
+            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
+        }
+    }
+    // A plane at θ₂ → 90° is the mirror plane of equal spheres (half the volume, half the gap):
+    // quadratic extrapolation from 86°, 87°, 88° gives the equal-sphere contact force and fold.
+    let full = solve_family(&bridge(1.0, 2e-3, 20.0)).unwrap();
+    let half = bridge(f64::INFINITY, 1e-3, 20.0);
+    let at = |d: f64| {
+        let f = TracedFamily::with_second_angle(&half, angle(d)).unwrap();
+        (f.family().contact.first_integral, f.family().fold.gap)
+    };
+    let (a, b, c) = (at(86.0), at(87.0), at(88.0));
+    // Lagrange extrapolation to 90 from 86, 87, 88: weights 3, −8, 6.
+    let c90 = 3.0 * a.0 - 8.0 * b.0 + 6.0 * c.0;
+    let fold90 = 3.0 * a.1 - 8.0 * b.1 + 6.0 * c.1;
+    assert!(
+        (c90 / full.contact.first_integral - 1.0).abs() < 1e-4,
+        "{c90}"
+    );
+    assert!(
+        (2.0 * fold90 / full.fold.gap - 1.0).abs() < 1e-3,
+        "{fold90}"
+    );
+    // A very large second sphere tends to the plane, angles and all.
+    let plane =
+        TracedFamily::with_second_angle(&bridge(f64::INFINITY, 1e-4, 30.0), angle(60.0)).unwrap();
+    let big = TracedFamily::with_second_angle(&bridge(1e4, 1e-4, 30.0), angle(60.0)).unwrap();
+    assert!(
+        (big.family().contact.first_integral / plane.family().contact.first_integral - 1.0).abs()
+            < 1e-3
+    );
+    // 90° and above are refused with a typed error.
+    assert!(TracedFamily::with_second_angle(&half, angle(90.0)).is_err());
 }

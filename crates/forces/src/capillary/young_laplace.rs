@@ -55,7 +55,10 @@ use core::f64::consts::PI;
 struct Problem {
     /// R₂/R₁ (∞ for a plane).
     rho: f64,
+    /// Contact angle on sphere 1 (the smaller sphere).
     theta: ContactAngle,
+    /// Contact angle on the second solid (sphere 2 or the plane).
+    theta2: ContactAngle,
     /// V/R₁³.
     volume: f64,
     /// R₁ (m), to restore units.
@@ -224,6 +227,10 @@ pub(super) fn outside(reason: &str) -> ForceError {
     }
 }
 
+/// A root of cosφ = 1 this close (relative) to a contact radius is an extremum at that contact
+/// line (a meridian meeting a plane almost at 90°, or rounding in the roots).
+const EXTREMUM_AT_CONTACT: f64 = 1e-9;
+
 /// Height Δz, volume π∫r²dz and extremum radius of the meridian from (r₁, sinφ₁) to (r₂, sinφ₂).
 pub(super) fn meridian(
     c: f64,
@@ -246,7 +253,7 @@ pub(super) fn meridian(
         let e = rs
             .iter()
             .copied()
-            .filter(|&e| e > 0.0 && e <= r1.min(r2) * (1.0 + 1e-12))
+            .filter(|&e| e > 0.0 && e <= r1.min(r2) * (1.0 + EXTREMUM_AT_CONTACT))
             .fold(f64::NAN, f64::max);
         if !e.is_finite() {
             return Err(outside("no neck between the contact lines"));
@@ -257,7 +264,7 @@ pub(super) fn meridian(
         let e = rs
             .iter()
             .copied()
-            .filter(|&e| e >= r1.max(r2) * (1.0 - 1e-12))
+            .filter(|&e| e >= r1.max(r2) * (1.0 - EXTREMUM_AT_CONTACT))
             .fold(f64::NAN, f64::min);
         if !e.is_finite() {
             return Err(outside("no bulge between the contact lines"));
@@ -283,32 +290,43 @@ pub(super) fn meridian(
 
 impl Problem {
     fn new(bridge: &Bridge) -> Result<Self> {
-        let (r1, rho) = match bridge.geometry() {
-            Geometry::SpherePlane { radius_m } => (radius_m, f64::INFINITY),
+        Self::with_angles(bridge, bridge.contact_angle())
+    }
+
+    /// The bridge's contact angle on the first solid of its geometry, `second` on the second.
+    fn with_angles(bridge: &Bridge, second: ContactAngle) -> Result<Self> {
+        let first = bridge.contact_angle();
+        let (r1, rho, theta, theta2) = match bridge.geometry() {
+            Geometry::SpherePlane { radius_m } => (radius_m, f64::INFINITY, first, second),
             Geometry::SphereSphere { r1_m, r2_m } => {
-                let (a, b) = if r1_m <= r2_m {
-                    (r1_m, r2_m)
+                if r1_m <= r2_m {
+                    (r1_m, r2_m / r1_m, first, second)
                 } else {
-                    (r2_m, r1_m)
-                };
-                (a, b / a)
+                    (r2_m, r1_m / r2_m, second, first)
+                }
             }
         };
         let volume = bridge.volume_m3() / r1.powi(3);
         if !(volume > 0.0) {
             return Err(outside("the bridge has no volume"));
         }
-        if !(bridge.contact_angle().cos() > 0.0) {
+        if !(first.cos() > 0.0 && second.cos() > 0.0) {
             return Err(outside(
                 "contact angle >= 90 degrees is not supported by the solver yet",
             ));
         }
         Ok(Self {
             rho,
-            theta: bridge.contact_angle(),
+            theta,
+            theta2,
             volume,
             r1_m: r1,
         })
+    }
+
+    /// Equal spheres with equal angles: the problem is mirror-symmetric.
+    fn symmetric(&self) -> bool {
+        self.rho == 1.0 && self.theta == self.theta2
     }
 
     fn plane(&self) -> bool {
@@ -323,17 +341,17 @@ impl Problem {
         p: f64,
         gl: &GaussLegendre,
     ) -> Result<([f64; 2], f64, f64, f64, f64)> {
-        let th = self.theta;
+        let (th, th2) = (self.theta, self.theta2);
         let r1 = beta1.sin();
         let (cos1, sin1) = (th.sin_plus(beta1), -th.cos_plus(beta1));
         let c = r1 * cos1 - 0.5 * p * r1 * r1;
         let (r2, cos2, sin2, h2, cap2) = if self.plane() {
-            (t2, th.sin(), th.cos(), 0.0, 0.0)
+            (t2, th2.sin(), th2.cos(), 0.0, 0.0)
         } else {
             (
                 self.rho * t2.sin(),
-                th.sin_plus(t2),
-                th.cos_plus(t2),
+                th2.sin_plus(t2),
+                th2.cos_plus(t2),
                 cap_height(self.rho, t2),
                 cap_volume(self.rho, t2),
             )
@@ -390,9 +408,9 @@ impl Problem {
         let gc = cap_height(1.0, beta1) + h2;
         let sum_cos = self.theta.cos_plus(beta1)
             + if self.plane() {
-                self.theta.cos()
+                self.theta2.cos()
             } else {
-                self.theta.cos_plus(t2)
+                self.theta2.cos_plus(t2)
             };
         let rho_m = gc / sum_cos.max(1e-3);
         let neck = (x - rho_m * (1.0 - self.theta.sin_plus(beta1))).max(0.3 * x);
@@ -602,14 +620,20 @@ fn contact_by_homotopy(
     scale: [f64; 3],
 ) -> Result<([f64; 3], Eval)> {
     let target = problem.theta.radians();
-    let steps = (target.to_degrees() / 2.5).ceil().max(1.0) as usize;
+    let target2 = problem.theta2.radians();
+    let steps = (target.max(target2).to_degrees() / 2.5).ceil().max(1.0) as usize;
     let gap_scale = scale[0] * scale[0];
     let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
     let mut y: Option<[f64; 3]> = None;
     let mut last = None;
     for k in 0..=steps {
         let theta = ContactAngle::from_radians(target * k as f64 / steps as f64)?;
-        let p = Problem { theta, ..*problem };
+        let theta2 = ContactAngle::from_radians(target2 * k as f64 / steps as f64)?;
+        let p = Problem {
+            theta,
+            theta2,
+            ..*problem
+        };
         let tr = Tracer {
             problem: &p,
             gl,
@@ -646,12 +670,12 @@ fn contact_by_homotopy(
 /// # Ok::<(), cohesion_forces::ForceError>(())
 /// ```
 pub fn solve_family(bridge: &Bridge) -> Result<Family> {
-    Ok(trace(bridge, GaussLegendre::order_64())?.0)
+    Ok(trace(&Problem::new(bridge)?, GaussLegendre::order_64())?.0)
 }
 
 /// [`solve_family`] with a Gauss–Legendre rule of `order` points (refinement checks).
 pub fn solve_family_with_order(bridge: &Bridge, order: usize) -> Result<Family> {
-    Ok(trace(bridge, &GaussLegendre::new(order))?.0)
+    Ok(trace(&Problem::new(bridge)?, &GaussLegendre::new(order))?.0)
 }
 
 /// A traced branch: the family, points (scaled y, gap) from contact to the fold, and the scale.
@@ -842,18 +866,15 @@ fn symmetric_direction(tr: &Tracer<'_>, j: &[[f64; 3]; 3]) -> [f64; 3] {
 /// tangent (a reversal means the step jumped onto the nearby branch of the unfolded pitchfork
 /// when R₂ ≈ R₁, which would report the far symmetric fold instead of the real one); where that
 /// stalls (sharp turns at large θ and V), the plain trace is used.
-fn trace(bridge: &Bridge, gl: &GaussLegendre) -> Result<Traced> {
-    let equal_spheres =
-        matches!(bridge.geometry(), Geometry::SphereSphere { r1_m, r2_m } if r1_m == r2_m);
-    match trace_with(bridge, gl, true) {
-        Err(_) if !equal_spheres => trace_with(bridge, gl, false),
+fn trace(problem: &Problem, gl: &GaussLegendre) -> Result<Traced> {
+    match trace_with(problem, gl, true) {
+        Err(_) if !problem.symmetric() => trace_with(problem, gl, false),
         traced => traced,
     }
 }
 
-fn trace_with(bridge: &Bridge, gl: &GaussLegendre, no_jumps: bool) -> Result<Traced> {
-    let problem = Problem::new(bridge)?;
-    let (tr, y0, e0) = contact(&problem, gl)?;
+fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<Traced> {
+    let (tr, y0, e0) = contact(problem, gl)?;
     let scale = tr.scale;
     let contact = state(tr.x(y0), &e0);
     let (mut y, mut e) = (y0, e0);
@@ -882,7 +903,7 @@ fn trace_with(bridge: &Bridge, gl: &GaussLegendre, no_jumps: bool) -> Result<Tra
         let jn = tr.jacobian(yn)?;
         let mut tn = tangent(&jn);
         if dot(tn, t) < 0.0 {
-            if no_jumps && problem.rho != 1.0 {
+            if no_jumps && !problem.symmetric() {
                 // For unequal spheres the family is one smooth curve; a reversed raw tangent
                 // means the step jumped onto a nearby branch (R₂ ≈ R₁: the unfolded pitchfork
                 // of equal spheres). Retry shorter; give up (to the plain trace) if that stalls.
@@ -961,7 +982,7 @@ fn trace_with(bridge: &Bridge, gl: &GaussLegendre, no_jumps: bool) -> Result<Tra
         estimated_error: ds,
     })?;
     // A branch point that cannot be located or classified leaves the fold as the rupture.
-    let branch_point = if problem.rho == 1.0 {
+    let branch_point = if problem.symmetric() {
         symmetric_branch_point(&tr, &points).ok().flatten()
     } else {
         None
@@ -986,8 +1007,39 @@ pub struct TracedFamily {
 impl TracedFamily {
     /// Traces the family of `bridge` from contact to the rupture fold.
     pub fn new(bridge: &Bridge) -> Result<Self> {
-        let problem = Problem::new(bridge)?;
-        let (family, points, scale) = trace(bridge, GaussLegendre::order_64())?;
+        Self::from_problem(Problem::new(bridge)?)
+    }
+
+    /// Traces the family with the bridge's contact angle on the first solid of its geometry
+    /// (`r1_m`, or the sphere of a sphere–plane pair) and `second` on the other one (`r2_m`, or
+    /// the plane), both below 90°. (A plane near 90° is nearly the mirror plane of a bridge
+    /// between equal spheres: tested by extrapolation to 90°; above about 88.5° the neck sits so
+    /// close to the plane that the solver may refuse with a typed error.)
+    ///
+    /// ```
+    /// # use cohesion_forces::{Bridge, ContactAngle, Geometry};
+    /// # use cohesion_forces::capillary::young_laplace::TracedFamily;
+    /// let (a20, a40) = (ContactAngle::from_degrees(20.0)?, ContactAngle::from_degrees(40.0)?);
+    /// // The angles follow their solids when the radii are given the other way round.
+    /// let one = Bridge::new(Geometry::sphere_sphere(1.0, 2.0)?, 1e-3, a20, 1.0)?;
+    /// let other = Bridge::new(Geometry::sphere_sphere(2.0, 1.0)?, 1e-3, a40, 1.0)?;
+    /// let (f, g) = (
+    ///     TracedFamily::with_second_angle(&one, a40)?,
+    ///     TracedFamily::with_second_angle(&other, a20)?,
+    /// );
+    /// assert_eq!(f.force_n(1.0, 0.02)?, g.force_n(1.0, 0.02)?);
+    /// // Between a20 on both and a40 on both.
+    /// let both20 = TracedFamily::new(&one)?.force_n(1.0, 0.0)?;
+    /// let mixed = f.force_n(1.0, 0.0)?;
+    /// assert!(mixed < both20);
+    /// # Ok::<(), cohesion_forces::ForceError>(())
+    /// ```
+    pub fn with_second_angle(bridge: &Bridge, second: ContactAngle) -> Result<Self> {
+        Self::from_problem(Problem::with_angles(bridge, second)?)
+    }
+
+    fn from_problem(problem: Problem) -> Result<Self> {
+        let (family, points, scale) = trace(&problem, GaussLegendre::order_64())?;
         Ok(Self {
             problem,
             family,
