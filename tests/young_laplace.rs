@@ -650,3 +650,46 @@ fn two_contact_angles_satisfy_the_ode_and_the_mirror_and_plane_limits() {
     // 90° and above are refused with a typed error.
     assert!(TracedFamily::with_second_angle(&half, angle(90.0)).is_err());
 }
+
+#[test]
+fn kelvin_menisci_with_two_angles_tend_to_the_mean_cosine_and_angles_follow_their_solids() {
+    // Sphere at 20°, plate at 60°: Derjaguin limit 2πγR*((cos θ_s + cos θ_p)/2 − H/(2|r_K|)),
+    // rupture at |r_K|(cos θ_s + cos θ_p) (physics.md §2.2's mean cosine).
+    let (s, p) = (angle(20.0), angle(60.0));
+    let mean = 0.5 * (s.cos() + p.cos());
+    let f = ConstantPressureFamily::from_kelvin_radius_with_angles(
+        geometry(f64::INFINITY),
+        s,
+        p,
+        -1e-8,
+    )
+    .unwrap();
+    let r_star = 2.0;
+    assert!((f.contact().first_integral / (0.5 * r_star * 2.0 * mean) - 1.0).abs() < 3e-4);
+    assert!((f.rupture_distance_m() / (1e-8 * 2.0 * mean) - 1.0).abs() < 1e-2);
+    let half = 0.5 * f.rupture_distance_m();
+    let expected = 0.5 * r_star * 2.0 * (mean - half / (2.0 * 1e-8));
+    let got = f.at_gap(half).unwrap().unwrap().first_integral;
+    assert!((got / expected - 1.0).abs() < 3e-3, "{got} vs {expected}");
+    // Swapping the solids swaps the angles with them.
+    let a = ConstantPressureFamily::from_kelvin_radius_with_angles(
+        Geometry::sphere_sphere(1.0, 3.0).unwrap(),
+        s,
+        p,
+        -1e-2,
+    )
+    .unwrap();
+    let b = ConstantPressureFamily::from_kelvin_radius_with_angles(
+        Geometry::sphere_sphere(3.0, 1.0).unwrap(),
+        p,
+        s,
+        -1e-2,
+    )
+    .unwrap();
+    assert_eq!(a, b);
+    // Equal angles reproduce the one-angle family exactly.
+    assert_eq!(
+        ConstantPressureFamily::from_kelvin_radius_with_angles(geometry(1.0), s, s, -1e-3).unwrap(),
+        kelvin_family(1.0, 20.0, -1e-3)
+    );
+}

@@ -77,7 +77,10 @@ pub struct ConstantPressureFamily {
     r1_m: f64,
     /// R₂/R₁ (∞ for a plane).
     rho: f64,
+    /// Contact angle on sphere 1 (the smaller sphere).
     theta: ContactAngle,
+    /// Contact angle on the second solid (sphere 2 or the plane).
+    theta2: ContactAngle,
     /// P = Δp R₁/γ.
     pressure: f64,
     contact: ConstantPressureState,
@@ -95,6 +98,20 @@ impl ConstantPressureFamily {
     /// The family at dimensionless Laplace pressure `pressure` = Δp R₁/γ (R₁ the smaller
     /// radius; negative for concave menisci).
     pub fn new(geometry: Geometry, contact_angle: ContactAngle, pressure: f64) -> Result<Self> {
+        Self::with_angles(geometry, contact_angle, contact_angle, pressure)
+    }
+
+    /// [`Self::new`] with `first` the contact angle on the first solid of `geometry` (`r1_m`, or
+    /// the sphere of a sphere–plane pair) and `second` on the other one; both below 90°.
+    ///
+    /// In the Derjaguin limit the force tends to 2πγR*((cosθ₁ + cosθ₂)/2 − H/(2|r_K|)), with
+    /// rupture at |r_K|(cosθ₁ + cosθ₂): the "mean cosine" of physics.md §2.2 (tested).
+    pub fn with_angles(
+        geometry: Geometry,
+        first: ContactAngle,
+        second: ContactAngle,
+        pressure: f64,
+    ) -> Result<Self> {
         let pressure = check::finite("laplace_pressure", pressure)?;
         if pressure == 0.0 {
             return Err(ForceError::OutOfRange {
@@ -103,21 +120,26 @@ impl ConstantPressureFamily {
                 valid: "non-zero and finite (a zero-pressure bridge has no length scale)",
             });
         }
-        if !(contact_angle.cos() > 0.0) {
+        if !(first.cos() > 0.0 && second.cos() > 0.0) {
             return Err(outside(
                 "contact angle >= 90 degrees is not supported by the solver yet",
             ));
         }
-        let (r1_m, rho) = match geometry {
-            Geometry::SpherePlane { radius_m } => (radius_m, f64::INFINITY),
+        let (r1_m, rho, theta, theta2) = match geometry {
+            Geometry::SpherePlane { radius_m } => (radius_m, f64::INFINITY, first, second),
             Geometry::SphereSphere { r1_m, r2_m } => {
-                (r1_m.min(r2_m), r1_m.max(r2_m) / r1_m.min(r2_m))
+                if r1_m <= r2_m {
+                    (r1_m, r2_m / r1_m, first, second)
+                } else {
+                    (r2_m, r1_m / r2_m, second, first)
+                }
             }
         };
         let mut family = Self {
             r1_m,
             rho,
-            theta: contact_angle,
+            theta,
+            theta2,
             pressure,
             contact: ConstantPressureState {
                 beta1_rad: 0.0,
@@ -148,6 +170,21 @@ impl ConstantPressureFamily {
         contact_angle: ContactAngle,
         kelvin_radius_m: f64,
     ) -> Result<Self> {
+        Self::from_kelvin_radius_with_angles(
+            geometry,
+            contact_angle,
+            contact_angle,
+            kelvin_radius_m,
+        )
+    }
+
+    /// [`Self::from_kelvin_radius`] with a contact angle on each solid (see [`Self::with_angles`]).
+    pub fn from_kelvin_radius_with_angles(
+        geometry: Geometry,
+        first: ContactAngle,
+        second: ContactAngle,
+        kelvin_radius_m: f64,
+    ) -> Result<Self> {
         let r = check::finite("kelvin_radius_m", kelvin_radius_m)?;
         if r == 0.0 {
             return Err(ForceError::OutOfRange {
@@ -160,7 +197,7 @@ impl ConstantPressureFamily {
             Geometry::SpherePlane { radius_m } => radius_m,
             Geometry::SphereSphere { r1_m, r2_m } => r1_m.min(r2_m),
         };
-        Self::new(geometry, contact_angle, r1 / r)
+        Self::with_angles(geometry, first, second, r1 / r)
     }
 
     /// The family through the exact fixed-volume bridge of `bridge` at contact: the same liquid
@@ -300,7 +337,7 @@ impl ConstantPressureFamily {
 
     /// The bridge whose contact line on sphere 1 is at filling angle β₁.
     fn state(&self, beta1: f64, gl: &GaussLegendre) -> Result<ConstantPressureState> {
-        let (th, p) = (self.theta, self.pressure);
+        let (th, th2, p) = (self.theta, self.theta2, self.pressure);
         if !(beta1 > 0.0 && beta1 < PI) {
             return Err(outside("filling angle out of range"));
         }
@@ -313,14 +350,14 @@ impl ConstantPressureFamily {
             ));
         }
         let (second, r2, sin2, cap_h, cap_v) = if self.plane() {
-            let d = th.sin() * th.sin() - 2.0 * p * c;
+            let d = th2.sin() * th2.sin() - 2.0 * p * c;
             if !(d >= 0.0) {
                 return Err(outside("no contact line on the plane at this pressure"));
             }
-            let r2 = 2.0 * c / (th.sin() + d.sqrt());
-            (r2, r2, th.cos(), 0.0, 0.0)
+            let r2 = 2.0 * c / (th2.sin() + d.sqrt());
+            (r2, r2, th2.cos(), 0.0, 0.0)
         } else {
-            let t2 = if self.rho == 1.0 {
+            let t2 = if self.rho == 1.0 && th == th2 {
                 beta1
             } else {
                 self.second_angle(c, beta1)?
@@ -328,7 +365,7 @@ impl ConstantPressureFamily {
             (
                 t2,
                 self.rho * t2.sin(),
-                th.cos_plus(t2),
+                th2.cos_plus(t2),
                 cap_height(self.rho, t2),
                 cap_volume(self.rho, t2),
             )
@@ -350,9 +387,9 @@ impl ConstantPressureFamily {
     }
 
     /// β₂ on sphere 2 (radius ρ): the first root from the axis of
-    /// ρ sinβ₂ sin(θ + β₂) − (P/2)ρ² sin²β₂ = C (negative at β₂ = 0).
+    /// ρ sinβ₂ sin(θ₂ + β₂) − (P/2)ρ² sin²β₂ = C (negative at β₂ = 0).
     fn second_angle(&self, c: f64, beta1: f64) -> Result<f64> {
-        let (th, p, rho) = (self.theta, self.pressure, self.rho);
+        let (th, p, rho) = (self.theta2, self.pressure, self.rho);
         let g = |t: f64| {
             let r = rho * t.sin();
             r * th.sin_plus(t) - 0.5 * p * r * r - c
@@ -386,7 +423,8 @@ impl ConstantPressureFamily {
         let gl = GaussLegendre::order_64();
         // Start: a meniscus of meridional radius 1/|P| in the wedge x²(1 + 1/ρ)/2.
         let beta_guess = if self.pressure < 0.0 {
-            let x2 = 4.0 * self.theta.cos() / (-self.pressure * (1.0 + 1.0 / self.rho));
+            let x2 = 2.0 * (self.theta.cos() + self.theta2.cos())
+                / (-self.pressure * (1.0 + 1.0 / self.rho));
             x2.sqrt().min(1.0).asin().min(1.2)
         } else {
             0.5
