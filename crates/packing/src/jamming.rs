@@ -700,7 +700,7 @@ fn permuted<T: Copy>(v: &[T], order: &[usize]) -> Vec<T> {
     order.iter().map(|&i| v[i]).collect()
 }
 
-/// FIRE 2.0 on the centres and ln L (Guénolé et al. 2020, table 1 parameters).
+/// FIRE 2.0 on the centres and ln L (Guénolé et al. 2020, table 1 parameters but f_α = 0.96).
 struct Quench {
     pos: Vec<[f64; 3]>,
     vel: Vec<[f64; 3]>,
@@ -909,8 +909,13 @@ impl Quench {
         max_iterations: usize,
         progress: &mut dyn FnMut(JammingProgress),
     ) -> Result<bool, PackingError> {
+        // FIRE 2.0's parameters, except that the mixing α decays faster (f_α = 0.96 instead of
+        // 0.99): measured over 72 runs (monosize 2 000–5 000 spheres, bimodal 3 000 and 10⁴) it
+        // needs 9–13 % fewer iterations for most monosize sizes (+3 % at 3 000) and about a
+        // third fewer for bimodal mixtures; dt_max = 10 dt₀ is the optimum (7 dt₀: +40 %,
+        // 15 dt₀: unstable).
         let (n_delay, f_inc, f_dec, alpha_start, f_alpha): (usize, f64, f64, f64, f64) =
-            (20, 1.1, 0.5, 0.25, 0.99);
+            (20, 1.1, 0.5, 0.25, 0.96);
         let dt_start: f64 = 0.05;
         let (dt_max, dt_min) = (10.0 * dt_start, 0.02 * dt_start);
         let mut dt = dt_start;
