@@ -174,7 +174,7 @@ fn contacts_of_a_generated_packing_are_found_by_the_cell_list() {
 
 #[test]
 #[ignore = "timing and large-size check: cargo test --release --test jamming -- --ignored"]
-fn speed_targets_and_ten_to_one_size_ratio() {
+fn speed_targets() {
     let t = std::time::Instant::now();
     let (_, r) = generate(&JammingOptions::monosize(5000, 1e-4, 1));
     eprintln!("5000 monosize: {:?}, {r:?}", t.elapsed());
@@ -187,6 +187,12 @@ fn speed_targets_and_ten_to_one_size_ratio() {
         vec![(s, ns / (ns + nl)), (l, nl / (ns + nl))],
     ));
     eprintln!("10^4 bimodal 45/130: {:?}, {r:?}", t.elapsed());
+}
+
+#[test]
+fn ten_to_one_size_ratio_jams_with_the_fines_loose_in_the_coarse_skeleton() {
+    // 3 000 spheres, 1 % coarse by number: the 30 coarse spheres carry the load (a backbone at
+    // the isostatic count), the fines sit loose in its voids (rattlers), nothing overlaps.
     let t = std::time::Instant::now();
     let (p, r) = generate(&JammingOptions::new(
         3000,
@@ -195,4 +201,11 @@ fn speed_targets_and_ten_to_one_size_ratio() {
     ));
     eprintln!("3000 at 10:1: {:?}, {r:?}", t.elapsed());
     assert!(r.converged && max_overlap(&p) < 1e-3);
+    assert!(r.rattler_fraction > 0.9, "{r:?}");
+    assert!(
+        (r.backbone_coordination - r.isostatic_coordination).abs() < 0.5,
+        "{r:?}"
+    );
+    let coarse = p.radii.iter().filter(|&&x| x > 2e-5).count();
+    assert_eq!(coarse, 30);
 }
