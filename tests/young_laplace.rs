@@ -589,6 +589,16 @@ fn constant_pressure_work_is_the_integral_of_the_force_and_tends_to_eq_3_6() {
         excesses.push(excess);
     }
     assert!(last < 1e-3, "{last}");
+    // The coefficient the planner quotes for Eq. 3-6 (equal spheres, θ = 0: R* = R).
+    let exact = kelvin_family(1.0, 0.0, -1e-6)
+        .work_of_separation_j(1.0, 0.0)
+        .unwrap();
+    let eq36 = kelvin_meniscus_work_j(geometry(1.0), 1.0, angle(0.0), 1e-6, 0.0).unwrap();
+    let coefficient = (eq36 / exact - 1.0) / 1e-6f64.sqrt();
+    assert!(
+        (coefficient / cohesion::perc::plan::EQ_3_6_WORK_EXCESS - 1.0).abs() < 0.05,
+        "{coefficient}"
+    );
     assert!(
         (excesses[1] / excesses[2] / 10.0 - 1.0).abs() < 0.05,
         "{excesses:?}"

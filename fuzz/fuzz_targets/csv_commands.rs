@@ -3,22 +3,11 @@
 
 #![no_main]
 
-use cohesion_cli::fuzzing::{Target, run};
+use cohesion_cli::fuzzing::{Target, run_in_process_scratch};
 use libfuzzer_sys::fuzz_target;
-use std::path::PathBuf;
-use std::sync::OnceLock;
-
-fn scratch() -> &'static PathBuf {
-    static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let d = std::env::temp_dir().join(format!("cohesion-fuzz-{}", std::process::id()));
-        std::fs::create_dir_all(&d).expect("scratch directory");
-        d
-    })
-}
 
 fuzz_target!(|data: &[u8]| {
-    if let Err(violation) = run(Target::CsvCommands, data, scratch()) {
+    if let Err(violation) = run_in_process_scratch(Target::CsvCommands, data) {
         panic!("{violation}");
     }
 });

@@ -49,13 +49,12 @@ struct Row {
 
 fn summarise(points: &[&PointError]) -> (usize, usize, f64, f64) {
     let errs: Vec<f64> = points.iter().filter_map(|p| p.relative_error).collect();
-    let (answered, _, median, max) = summarise_errors(errs);
+    let (answered, median, max) = summarise_errors(errs);
     (answered, points.len() - answered, median, max)
 }
 
-/// (count, 0, median, max) of relative errors.
-fn summarise_errors(mut errs: Vec<f64>) -> (usize, usize, f64, f64) {
-    let refused = 0;
+/// (count, median, max) of relative errors.
+fn summarise_errors(mut errs: Vec<f64>) -> (usize, f64, f64) {
     errs.sort_by(f64::total_cmp);
     let median = if errs.is_empty() {
         f64::NAN
@@ -64,12 +63,7 @@ fn summarise_errors(mut errs: Vec<f64>) -> (usize, usize, f64, f64) {
     } else {
         0.5 * (errs[errs.len() / 2 - 1] + errs[errs.len() / 2])
     };
-    (
-        errs.len(),
-        refused,
-        median,
-        errs.last().copied().unwrap_or(f64::NAN),
-    )
+    (errs.len(), median, errs.last().copied().unwrap_or(f64::NAN))
 }
 
 /// Median time per force evaluation (ns) of `model` over the given points.
@@ -98,30 +92,30 @@ fn time_per_evaluation_ns(
     best
 }
 
-/// A family whose exact solution failed: geometry, the family parameter, θ.
+/// A family whose exact solution failed: geometry, the family parameter, θ, and the solver.
 struct Failed {
     geometry: &'static str,
     parameter: String,
     theta_deg: f64,
+    solver: &'static str,
 }
 
 impl Failed {
-    fn volume(s: &FamilySpec, solver: &str) -> Self {
+    fn volume(s: &FamilySpec, solver: &'static str) -> Self {
         Self {
             geometry: s.geometry,
-            parameter: format!("V/R*^3 = {:e} ({solver})", s.volume_ratio),
+            parameter: format!("V/R*^3 = {:e}", s.volume_ratio),
             theta_deg: s.theta_deg,
+            solver,
         }
     }
 
     fn kelvin(s: &KelvinSpec) -> Self {
         Self {
             geometry: s.geometry,
-            parameter: format!(
-                "|r_K|/R1 = {:e} (young-laplace-constant-pressure)",
-                s.kelvin_ratio
-            ),
+            parameter: format!("|r_K|/R1 = {:e}", s.kelvin_ratio),
             theta_deg: s.theta_deg,
+            solver: "young-laplace-constant-pressure",
         }
     }
 }
@@ -192,13 +186,14 @@ fn constant_radius_rows(grid: &[FamilySpec], pool: &rayon::ThreadPool) -> Consta
     }
     let regimes = [Regime::Contact, Regime::MidRange, Regime::NearRupture];
     let mut push = |regime: String, sel: Vec<f64>| {
-        let (answered, refused, median, max) = summarise_errors(sel);
+        // Eq. 3-6 answers everywhere (zero force beyond its reach counts as an error).
+        let (answered, median, max) = summarise_errors(sel);
         rows.push(Row {
             model: "kelvin-meniscus (Eq. 3-6)",
             reference: REFERENCE,
             regime,
             answered,
-            refused,
+            refused: 0,
             median,
             max,
         });
@@ -323,7 +318,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
                 "grid": {"families": grid.len(), "exact_failures": failed.len(), "points_per_family": cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len()},
                 "rows": rows.iter().map(|r| json!({"model": r.model, "reference": r.reference, "regime": r.regime, "points": r.answered, "refused": r.refused, "median_relative_error": r.median, "max_relative_error": r.max})).collect::<Vec<_>>(),
                 "time_per_evaluation_ns": times.iter().map(|(m, t, _)| json!({"model": m.name(), "ns": t})).chain([json!({"model": "young-laplace", "ns": exact_ns}), json!({"model": "young-laplace-constant-pressure", "ns": exact_cp_ns})]).collect::<Vec<_>>(),
-                "exact_failures": failed.iter().map(|(s, e)| json!({"geometry": s.geometry, "family": s.parameter, "theta_deg": s.theta_deg, "error": e})).collect::<Vec<_>>(),
+                "exact_failures": failed.iter().map(|(s, e)| json!({"geometry": s.geometry, "family": format!("{} ({})", s.parameter, s.solver), "theta_deg": s.theta_deg, "error": e})).collect::<Vec<_>>(),
             });
             write_json_pretty(w, &v)?;
         }
@@ -345,7 +340,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
         Format::Text => {
             let fixed_volume_failures = failed
                 .iter()
-                .filter(|(f, _)| f.parameter.ends_with("(young-laplace)"))
+                .filter(|(f, _)| f.solver == "young-laplace")
                 .count();
             writeln!(w, "Grid: {} families (geometry x V/R*^3 x theta) x {} gaps; the exact fixed-volume solution failed for {} families, the constant-pressure one for {} (left out, listed below).\n", grid.len(), cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len(), fixed_volume_failures, failed.len() - fixed_volume_failures).map_err(io)?;
             writeln!(
@@ -406,8 +401,8 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
                 for (s, e) in &failed {
                     writeln!(
                         w,
-                        "- {} {}, theta = {}°: {e}",
-                        s.geometry, s.parameter, s.theta_deg
+                        "- {} {} ({}), theta = {}°: {e}",
+                        s.geometry, s.parameter, s.solver, s.theta_deg
                     )
                     .map_err(io)?;
                 }

@@ -52,6 +52,20 @@ pub fn run(target: Target, data: &[u8], scratch: &Path) -> Result<(), String> {
     }
 }
 
+/// [`run`] with a scratch directory of this process (`cohesion-fuzz-PID` in the temporary
+/// directory, made once): what the fuzz targets call.
+pub fn run_in_process_scratch(target: Target, data: &[u8]) -> Result<(), String> {
+    static DIR: std::sync::OnceLock<Result<std::path::PathBuf, String>> =
+        std::sync::OnceLock::new();
+    let dir = DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("cohesion-fuzz-{}", std::process::id()));
+        std::fs::create_dir_all(&d)
+            .map(|()| d)
+            .map_err(|e| format!("scratch directory: {e}"))
+    });
+    run(target, data, dir.as_ref().map_err(Clone::clone)?)
+}
+
 fn input_file(scratch: &Path, name: &str, bytes: &[u8]) -> Result<String, String> {
     let p = scratch.join(name);
     std::fs::write(&p, bytes).map_err(|e| format!("scratch file {}: {e}", p.display()))?;

@@ -469,7 +469,7 @@ pub(crate) fn contact_laws(
                             r_k,
                             start_gap_m,
                         )?;
-                    notes.used(|| format!("capillary: Kelvin meniscus work from the asperity tops to rupture = {:.4e} J per bridge (Eq. 3-6 integrated, the Derjaguin limit: it overestimates by about 2.2 (|r_K|/R*)^(1/2) = {:.1e} here at theta = 0, more at larger angles; set model.tolerance or model.capillary = \"young-laplace-constant-pressure\" for the exact meniscus)", wet.bond_energy_j, 2.2 * (r_k / pair.harmonic_radius_m()).sqrt()));
+                    notes.used(|| format!("capillary: Kelvin meniscus work from the asperity tops to rupture = {:.4e} J per bridge (Eq. 3-6 integrated, the Derjaguin limit: it overestimates by about {EQ_3_6_WORK_EXCESS} (|r_K|/R*)^(1/2) = {:.1e} here at theta = 0, more at larger angles; set model.tolerance or model.capillary = \"young-laplace-constant-pressure\" for the exact meniscus)", wet.bond_energy_j, EQ_3_6_WORK_EXCESS * (r_k / pair.harmonic_radius_m()).sqrt()));
                 }
             }
             if !basic_only {
@@ -930,6 +930,11 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     };
     Ok((total, Some(report)))
 }
+
+/// Excess of seed Eq. 3-6's work of separation (from contact) over the exact Kelvin meniscus, in
+/// units of (|r_K|/R*)^(1/2), for equal spheres at θ = 0: measured, and pinned by
+/// `tests/young_laplace.rs` (2.15; 2.8 at θ = 40°).
+pub const EQ_3_6_WORK_EXCESS: f64 = 2.2;
 
 /// The capillary model of `model.capillary`, or an error naming the key.
 fn capillary_model_named(name: &str) -> Result<CapillaryModelKind> {

@@ -137,27 +137,9 @@ pub struct PointError {
 pub fn compare_family(spec: FamilySpec, models: &[CapillaryModelKind]) -> Result<Vec<PointError>> {
     let bridge = spec.bridge()?;
     let exact = TracedFamily::new(&bridge)?;
-    let rupture = exact.rupture_distance_m();
-    let mut out = Vec::with_capacity(GAP_FRACTIONS.len() * models.len());
-    for frac in GAP_FRACTIONS {
-        let h = frac * rupture;
-        let f_exact = exact.force_n(1.0, h)?;
-        for &model in models {
-            let relative_error = model
-                .force(&bridge, h)
-                .ok()
-                .map(|f| ((f.force_n - f_exact) / f_exact).abs());
-            out.push(PointError {
-                spec,
-                gap_fraction: frac,
-                separation_m: h,
-                model,
-                exact_n: f_exact,
-                relative_error,
-            });
-        }
-    }
-    Ok(out)
+    compare_at_gap_fractions(spec, &bridge, models, exact.rupture_distance_m(), |h| {
+        exact.force_n(1.0, h)
+    })
 }
 
 /// Compares `models` with the exact constant-pressure family through the exact contact bridge of
@@ -169,14 +151,26 @@ pub fn compare_family_constant_pressure(
 ) -> Result<Vec<PointError>> {
     let bridge = spec.bridge()?;
     let exact = ConstantPressureFamily::through_contact(&bridge)?;
-    let rupture = exact.rupture_distance_m();
+    compare_at_gap_fractions(spec, &bridge, models, exact.rupture_distance_m(), |h| {
+        exact.force_n(1.0, h)
+    })
+}
+
+/// Every model against `exact_force_n` at the gaps [`GAP_FRACTIONS`] × `rupture_m`.
+fn compare_at_gap_fractions(
+    spec: FamilySpec,
+    bridge: &Bridge,
+    models: &[CapillaryModelKind],
+    rupture_m: f64,
+    exact_force_n: impl Fn(f64) -> Result<f64>,
+) -> Result<Vec<PointError>> {
     let mut out = Vec::with_capacity(GAP_FRACTIONS.len() * models.len());
     for frac in GAP_FRACTIONS {
-        let h = frac * rupture;
-        let f_exact = exact.force_n(1.0, h)?;
+        let h = frac * rupture_m;
+        let f_exact = exact_force_n(h)?;
         for &model in models {
             let relative_error = model
-                .force(&bridge, h)
+                .force(bridge, h)
                 .ok()
                 .map(|f| ((f.force_n - f_exact) / f_exact).abs());
             out.push(PointError {

@@ -145,6 +145,41 @@ pub trait CapillaryModel {
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce>;
 }
 
+/// The solution of the last bridge asked for on a thread (one slot per caller thread; the forces
+/// crate has no threads of its own): a profile, a work-of-separation integral or a batch of rows
+/// on one bridge solves it once.
+pub(crate) struct LastBridge<T>(std::cell::RefCell<Option<(Bridge, std::rc::Rc<T>)>>);
+
+impl<T> LastBridge<T> {
+    /// An empty slot (for a `thread_local!`).
+    pub(crate) const fn new() -> Self {
+        Self(std::cell::RefCell::new(None))
+    }
+
+    /// The solution for `bridge`: the kept one if it is for the same bridge, else `solve`'s
+    /// (which then replaces it).
+    pub(crate) fn get_or_solve(
+        &self,
+        bridge: &Bridge,
+        solve: impl FnOnce(&Bridge) -> Result<T>,
+    ) -> Result<std::rc::Rc<T>> {
+        let kept = self
+            .0
+            .borrow()
+            .as_ref()
+            .filter(|(b, _)| b == bridge)
+            .map(|(_, t)| t.clone());
+        match kept {
+            Some(t) => Ok(t),
+            None => {
+                let t = std::rc::Rc::new(solve(bridge)?);
+                *self.0.borrow_mut() = Some((*bridge, t.clone()));
+                Ok(t)
+            }
+        }
+    }
+}
+
 /// Validates a separation for capillary laws: finite and ≥ 0 (H = 0 is contact).
 pub(crate) fn check_separation(separation_m: f64) -> Result<f64> {
     check::non_negative("separation_m", separation_m)

@@ -43,7 +43,7 @@
 //! G. Lian, C. Thornton, M. J. Adams, J. Colloid Interface Sci. 161 (1993) 138;
 //! C. D. Willett et al., Langmuir 16 (2000) 9396.
 
-use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
+use super::{Bridge, CapillaryForce, CapillaryModel, LastBridge, check_separation};
 use crate::angle::ContactAngle;
 use crate::error::{ForceError, Result};
 use crate::geometry::Geometry;
@@ -689,6 +689,8 @@ struct TracePoint {
     gap: f64,
     tangent: [f64; 3],
     step_to_next: f64,
+    /// λ of [`symmetric_branch_point`] there (meaningful for symmetric problems only).
+    symmetry: f64,
 }
 
 /// The point on the curve at arclength step h from `from` along its tangent (predictor–corrector).
@@ -753,12 +755,55 @@ fn raw_tangent(j: &[[f64; 3]; 3]) -> [f64; 3] {
     cross(j[0], j[1])
 }
 
+/// Regula falsi with the Illinois modification on [a, b], `f` of opposite signs at the ends
+/// (given as (point, value)): `eval(x)` gives f(x) and what goes with it; stops when
+/// `stop(f(x), b − a)` holds or after `iterations`, returning what came with the last point.
+fn illinois<T>(
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+    iterations: usize,
+    mut eval: impl FnMut(f64) -> Result<(f64, T)>,
+    stop: impl Fn(f64, f64) -> bool,
+) -> Result<Option<T>> {
+    let mut last = None;
+    let mut side = 0i32;
+    for _ in 0..iterations {
+        let x = if fb != fa {
+            (a * fb - b * fa) / (fb - fa)
+        } else {
+            0.5 * (a + b)
+        };
+        let x = if x > a && x < b { x } else { 0.5 * (a + b) };
+        let (fx, with) = eval(x)?;
+        last = Some(with);
+        if stop(fx, b - a) {
+            break;
+        }
+        if fx * fa > 0.0 {
+            a = x;
+            fa = fx;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = x;
+            fb = fx;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok(last)
+}
+
 /// For equal spheres: where the symmetric family meets the branch of asymmetric bridges.
 ///
 /// On the symmetric curve (β₂ = β₁) the raw tangent ∇f₁ × ∇f₂ is λ·t_sym, t_sym the symmetric
 /// direction (1, 1, dP/dβ); λ vanishes where the 2×3 Jacobian loses rank, i.e. where another
 /// solution branch crosses, and changes sign there (at the fold in H it does not: the curve is
-/// smooth, only perpendicular to ∇H). The traced points (contact → fold) give λ's sign; a change
+/// smooth, only perpendicular to ∇H). The traced points (contact → fold) carry λ; a change
 /// is located by bisection along that traced step, and refused if the located bridge is not
 /// symmetric to 1e-5 (the corrector slid onto the asymmetric branch).
 fn symmetric_branch_point(
@@ -767,42 +812,22 @@ fn symmetric_branch_point(
 ) -> Result<Option<YoungLaplaceState>> {
     let mut previous: Option<(&TracePoint, f64)> = None;
     for p in points {
-        let j = tr.jacobian(p.y)?;
-        let lambda = symmetry_indicator(tr, &j);
+        let lambda = p.symmetry;
         if let Some((from, l_prev)) = previous
             && lambda * l_prev < 0.0
         {
             // Regula falsi (Illinois) on λ along the traced step (the same predictor–corrector
             // as the trace, which stays on the symmetric curve); λ has a simple zero there.
-            let (mut a, mut b) = (0.0, from.step_to_next);
-            let (mut la, mut lb) = (l_prev, lambda);
-            let mut side = 0i32;
-            let mut found = None;
-            for _ in 0..60 {
-                let h = (a * lb - b * la) / (lb - la);
-                let h = if h > a && h < b { h } else { 0.5 * (a + b) };
-                let (ym, em) = along(tr, from, h)?;
-                let lm = symmetry_indicator(tr, &tr.jacobian(ym)?);
-                found = Some((ym, em));
-                if lm * la > 0.0 {
-                    a = h;
-                    la = lm;
-                    if side == -1 {
-                        lb *= 0.5;
-                    }
-                    side = -1;
-                } else {
-                    b = h;
-                    lb = lm;
-                    if side == 1 {
-                        la *= 0.5;
-                    }
-                    side = 1;
-                }
-                if b - a < 1e-12 * from.step_to_next || lm == 0.0 {
-                    break;
-                }
-            }
+            let found = illinois(
+                (0.0, l_prev),
+                (from.step_to_next, lambda),
+                60,
+                |h| {
+                    let (ym, em) = along(tr, from, h)?;
+                    Ok((symmetry_indicator(tr, &tr.jacobian(ym)?), (ym, em)))
+                },
+                |lm, width| lm == 0.0 || width < 1e-12 * from.step_to_next,
+            )?;
             let Some((yb, eb)) = found else {
                 return Ok(None);
             };
@@ -878,7 +903,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
     let scale = tr.scale;
     let contact = state(tr.x(y0), &e0);
     let (mut y, mut e) = (y0, e0);
-    let j = tr.jacobian(y)?;
+    let mut j = tr.jacobian(y)?;
     let mut t = tangent(&j);
     if dot(t, j[2]) < 0.0 {
         t = [-t[0], -t[1], -t[2]];
@@ -888,6 +913,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         gap: e0.gap,
         tangent: t,
         step_to_next: 0.0,
+        symmetry: symmetry_indicator(&tr, &j),
     }];
     let mut ds = 0.02;
     let mut rejected = 0usize;
@@ -923,8 +949,8 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             // H has passed its maximum between y and yn: bisect on the arclength step from y
             // (same predictor–corrector as the trace) on the sign of dH/ds.
             let (mut lo_h, mut hi_h) = (0.0, ds);
-            let mut a = (y, e, t);
-            let mut b = (yn, en, tn);
+            let mut a = (y, e, t, j);
+            let mut b = (yn, en, tn, jn);
             for _ in 0..80 {
                 let h = 0.5 * (lo_h + hi_h);
                 let Ok((ym, em)) = step_along(&tr, y, t, h) else {
@@ -937,19 +963,19 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                 }
                 if dot(tm, jm[2]) > 0.0 {
                     lo_h = h;
-                    a = (ym, em, tm);
+                    a = (ym, em, tm, jm);
                 } else {
                     hi_h = h;
-                    b = (ym, em, tm);
+                    b = (ym, em, tm, jm);
                 }
                 if hi_h - lo_h < 1e-13 {
                     break;
                 }
             }
-            let (best, h_best) = if a.1.gap >= b.1.gap {
-                ((a.0, a.1), lo_h)
+            let (best, h_best, j_best) = if a.1.gap >= b.1.gap {
+                ((a.0, a.1), lo_h, a.3)
             } else {
-                ((b.0, b.1), hi_h)
+                ((b.0, b.1), hi_h, b.3)
             };
             fold = Some(best);
             if let Some(last) = points.last_mut() {
@@ -960,6 +986,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                 gap: best.1.gap,
                 tangent: t,
                 step_to_next: 0.0,
+                symmetry: symmetry_indicator(&tr, &j_best),
             });
             break;
         }
@@ -969,11 +996,13 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         y = yn;
         e = en;
         t = tn;
+        j = jn;
         points.push(TracePoint {
             y,
             gap: e.gap,
             tangent: t,
             step_to_next: 0.0,
+            symmetry: symmetry_indicator(&tr, &j),
         });
         ds = (ds * 1.4).min(0.25);
     }
@@ -1082,42 +1111,19 @@ impl TracedFamily {
             .max(1)
             - 1;
         let from = points[k];
-        let (mut a, mut b) = (0.0, from.step_to_next);
-        let (mut ga, mut gb) = (from.gap - target, points[k + 1].gap - target);
-        let mut best = (from.y, None::<Eval>);
-        let mut side = 0i32;
-        for _ in 0..100 {
-            let h = if gb != ga {
-                (a * gb - b * ga) / (gb - ga)
-            } else {
-                0.5 * (a + b)
-            };
-            let h = if h > a && h < b { h } else { 0.5 * (a + b) };
-            let (y, e) = along(&tr, &from, h)?;
-            let g = e.gap - target;
-            best = (y, Some(e));
-            if g.abs() <= 1e-15 * target.max(1e-300) || (b - a) < 1e-15 {
-                break;
-            }
-            if g < 0.0 {
-                a = h;
-                ga = g;
-                if side == -1 {
-                    gb *= 0.5;
-                }
-                side = -1;
-            } else {
-                b = h;
-                gb = g;
-                if side == 1 {
-                    ga *= 0.5;
-                }
-                side = 1;
-            }
-        }
+        let best = illinois(
+            (0.0, from.gap - target),
+            (from.step_to_next, points[k + 1].gap - target),
+            100,
+            |h| {
+                let (y, e) = along(&tr, &from, h)?;
+                Ok((e.gap - target, (y, e)))
+            },
+            |g, width| g.abs() <= 1e-15 * target.max(1e-300) || width < 1e-15,
+        )?;
         match best {
-            (y, Some(e)) => Ok(Some(state(tr.x(y), &e))),
-            _ => Ok(Some(state(tr.x(from.y), &tr.eval(from.y)?))),
+            Some((y, e)) => Ok(Some(state(tr.x(y), &e))),
+            None => Ok(Some(state(tr.x(from.y), &tr.eval(from.y)?))),
         }
     }
 
@@ -1139,29 +1145,13 @@ pub fn solve_at_gap(
     Ok((traced.family, s))
 }
 
-/// Runs `f` on the traced family of `bridge`, reusing the last one traced on this thread: a
-/// profile, a work-of-separation integral or a batch of rows on one bridge traces it once.
-/// (The forces crate has no threads of its own; this is one slot per caller thread.)
+/// Runs `f` on the traced family of `bridge`, reusing the last one traced on this thread.
 fn with_family<T>(bridge: &Bridge, f: impl FnOnce(&TracedFamily) -> Result<T>) -> Result<T> {
     thread_local! {
-        static LAST: std::cell::RefCell<Option<(Bridge, std::rc::Rc<TracedFamily>)>> =
-            const { std::cell::RefCell::new(None) };
+        static LAST: LastBridge<TracedFamily> = const { LastBridge::new() };
     }
-    let cached = LAST.with(|c| {
-        c.borrow()
-            .as_ref()
-            .filter(|(b, _)| b == bridge)
-            .map(|(_, t)| t.clone())
-    });
-    let traced = match cached {
-        Some(t) => t,
-        None => {
-            let t = std::rc::Rc::new(TracedFamily::new(bridge)?);
-            LAST.with(|c| *c.borrow_mut() = Some((*bridge, t.clone())));
-            t
-        }
-    };
-    f(&traced)
+    let solved = LAST.with(|last| last.get_or_solve(bridge, TracedFamily::new))?;
+    f(&solved)
 }
 
 impl CapillaryModel for YoungLaplace {

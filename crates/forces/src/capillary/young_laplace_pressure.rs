@@ -46,7 +46,7 @@
 //! ```
 
 use super::young_laplace::{cap_height, cap_volume, meridian, outside, solve_contact};
-use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
+use super::{Bridge, CapillaryForce, CapillaryModel, LastBridge, check_separation};
 use crate::angle::ContactAngle;
 use crate::error::{ForceError, Result, check};
 use crate::geometry::Geometry;
@@ -71,9 +71,9 @@ pub struct ConstantPressureState {
     pub volume: f64,
 }
 
-/// The family of bridges at one Laplace pressure, from contact to rupture.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ConstantPressureFamily {
+/// The solids, angles and pressure of a family: what every bridge of it is solved from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Meniscus {
     r1_m: f64,
     /// R₂/R₁ (∞ for a plane).
     rho: f64,
@@ -83,11 +83,37 @@ pub struct ConstantPressureFamily {
     theta2: ContactAngle,
     /// P = Δp R₁/γ.
     pressure: f64,
+}
+
+/// The family of bridges at one Laplace pressure, from contact to rupture.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstantPressureFamily {
+    meniscus: Meniscus,
     contact: ConstantPressureState,
     fold: ConstantPressureState,
     /// (β₁, H/R₁) on the thick-neck branch, β₁ descending from contact to the fold.
     branch: Vec<(f64, f64)>,
 }
+
+/// `value` if finite and non-zero (a zero pressure or Kelvin radius gives no length scale).
+fn non_zero(parameter: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value != 0.0 {
+        Ok(value)
+    } else {
+        Err(ForceError::OutOfRange {
+            parameter,
+            value,
+            valid: "non-zero and finite",
+        })
+    }
+}
+
+/// Contact, fold and thick-neck branch table of a traced family.
+type Traced = (
+    ConstantPressureState,
+    ConstantPressureState,
+    Vec<(f64, f64)>,
+);
 
 /// Points of the scan from contact towards β₁ → 0 that locates the fold.
 const SCAN_POINTS: usize = 48;
@@ -112,14 +138,7 @@ impl ConstantPressureFamily {
         second: ContactAngle,
         pressure: f64,
     ) -> Result<Self> {
-        let pressure = check::finite("laplace_pressure", pressure)?;
-        if pressure == 0.0 {
-            return Err(ForceError::OutOfRange {
-                parameter: "laplace_pressure",
-                value: pressure,
-                valid: "non-zero and finite (a zero-pressure bridge has no length scale)",
-            });
-        }
+        let pressure = non_zero("laplace_pressure", pressure)?;
         if !(first.cos() > 0.0 && second.cos() > 0.0) {
             return Err(outside(
                 "contact angle >= 90 degrees is not supported by the solver yet",
@@ -135,32 +154,20 @@ impl ConstantPressureFamily {
                 }
             }
         };
-        let mut family = Self {
+        let meniscus = Meniscus {
             r1_m,
             rho,
             theta,
             theta2,
             pressure,
-            contact: ConstantPressureState {
-                beta1_rad: 0.0,
-                second: 0.0,
-                first_integral: 0.0,
-                gap: 0.0,
-                neck_radius: 0.0,
-                volume: 0.0,
-            },
-            fold: ConstantPressureState {
-                beta1_rad: 0.0,
-                second: 0.0,
-                first_integral: 0.0,
-                gap: 0.0,
-                neck_radius: 0.0,
-                volume: 0.0,
-            },
-            branch: Vec::new(),
         };
-        family.trace()?;
-        Ok(family)
+        let (contact, fold, branch) = meniscus.trace()?;
+        Ok(Self {
+            meniscus,
+            contact,
+            fold,
+            branch,
+        })
     }
 
     /// The family of a condensate at Kelvin radius `kelvin_radius_m` (negative: concave, as
@@ -185,19 +192,8 @@ impl ConstantPressureFamily {
         second: ContactAngle,
         kelvin_radius_m: f64,
     ) -> Result<Self> {
-        let r = check::finite("kelvin_radius_m", kelvin_radius_m)?;
-        if r == 0.0 {
-            return Err(ForceError::OutOfRange {
-                parameter: "kelvin_radius_m",
-                value: r,
-                valid: "non-zero and finite",
-            });
-        }
-        let r1 = match geometry {
-            Geometry::SpherePlane { radius_m } => radius_m,
-            Geometry::SphereSphere { r1_m, r2_m } => r1_m.min(r2_m),
-        };
-        Self::with_angles(geometry, first, second, r1 / r)
+        let r = non_zero("kelvin_radius_m", kelvin_radius_m)?;
+        Self::with_angles(geometry, first, second, geometry.smaller_radius_m() / r)
     }
 
     /// The family through the exact fixed-volume bridge of `bridge` at contact: the same liquid
@@ -209,7 +205,7 @@ impl ConstantPressureFamily {
 
     /// P = Δp R₁/γ.
     pub fn pressure(&self) -> f64 {
-        self.pressure
+        self.meniscus.pressure
     }
 
     /// The bridge at contact (H = 0).
@@ -224,17 +220,17 @@ impl ConstantPressureFamily {
 
     /// R₁ (m), the unit of the dimensionless lengths.
     pub fn r1_m(&self) -> f64 {
-        self.r1_m
+        self.meniscus.r1_m
     }
 
     /// Rupture distance (m): the largest gap with a bridge.
     pub fn rupture_distance_m(&self) -> f64 {
-        self.fold.gap * self.r1_m
+        self.fold.gap * self.meniscus.r1_m
     }
 
     /// The thick-neck bridge at a gap (m), or `None` beyond rupture.
     pub fn at_gap(&self, separation_m: f64) -> Result<Option<ConstantPressureState>> {
-        let h = check_separation(separation_m)? / self.r1_m;
+        let h = check_separation(separation_m)? / self.meniscus.r1_m;
         if h > self.fold.gap {
             return Ok(None);
         }
@@ -255,20 +251,20 @@ impl ConstantPressureFamily {
         let gl = GaussLegendre::order_64();
         let beta = find_root_brent(
             "young-laplace constant-pressure filling angle",
-            |b| self.state(b, gl).map_or(f64::NAN, |s| s.gap - h),
+            |b| self.meniscus.state(b, gl).map_or(f64::NAN, |s| s.gap - h),
             lo,
             hi,
             1e-15 * hi,
         )?;
-        self.state(beta, gl).map(Some)
+        self.meniscus.state(beta, gl).map(Some)
     }
 
     /// The force (N) at a gap for surface tension γ (attractive positive), 0 beyond rupture.
     pub fn force_n(&self, surface_tension_n_m: f64, separation_m: f64) -> Result<f64> {
         let gamma = check::positive("surface_tension_n_m", surface_tension_n_m)?;
-        Ok(self
-            .at_gap(separation_m)?
-            .map_or(0.0, |s| 2.0 * PI * gamma * self.r1_m * s.first_integral))
+        Ok(self.at_gap(separation_m)?.map_or(0.0, |s| {
+            2.0 * PI * gamma * self.meniscus.r1_m * s.first_integral
+        }))
     }
 
     /// Work (J) to pull the bridge from `from_separation_m` to rupture, ∫F dH (0 when it starts
@@ -330,7 +326,9 @@ impl ConstantPressureFamily {
             None => check::finite_result("young-laplace constant-pressure work", q.value),
         }
     }
+}
 
+impl Meniscus {
     fn plane(&self) -> bool {
         self.rho.is_infinite()
     }
@@ -419,7 +417,7 @@ impl ConstantPressureFamily {
     }
 
     /// Contact, fold and the thick-neck branch table.
-    fn trace(&mut self) -> Result<()> {
+    fn trace(&self) -> Result<Traced> {
         let gl = GaussLegendre::order_64();
         // Start: a meniscus of meridional radius 1/|P| in the wedge x²(1 + 1/ρ)/2.
         let beta_guess = if self.pressure < 0.0 {
@@ -531,10 +529,7 @@ impl ConstantPressureFamily {
                 estimated_error: 1.0,
             });
         };
-        self.contact = contact;
-        self.fold = fold;
-        self.branch = branch;
-        Ok(())
+        Ok((contact, fold, branch))
     }
 }
 
@@ -551,24 +546,11 @@ fn with_family<T>(
     f: impl FnOnce(&ConstantPressureFamily) -> Result<T>,
 ) -> Result<T> {
     thread_local! {
-        static LAST: std::cell::RefCell<Option<(Bridge, std::rc::Rc<ConstantPressureFamily>)>> =
-            const { std::cell::RefCell::new(None) };
+        static LAST: LastBridge<ConstantPressureFamily> = const { LastBridge::new() };
     }
-    let cached = LAST.with(|c| {
-        c.borrow()
-            .as_ref()
-            .filter(|(b, _)| b == bridge)
-            .map(|(_, t)| t.clone())
-    });
-    let family = match cached {
-        Some(t) => t,
-        None => {
-            let t = std::rc::Rc::new(ConstantPressureFamily::through_contact(bridge)?);
-            LAST.with(|c| *c.borrow_mut() = Some((*bridge, t.clone())));
-            t
-        }
-    };
-    f(&family)
+    let solved =
+        LAST.with(|last| last.get_or_solve(bridge, ConstantPressureFamily::through_contact))?;
+    f(&solved)
 }
 
 impl CapillaryModel for YoungLaplaceConstantPressure {
@@ -585,7 +567,7 @@ impl CapillaryModel for YoungLaplaceConstantPressure {
         with_family(bridge, |f| match f.at_gap(h)? {
             None => Ok(CapillaryForce::RUPTURED),
             Some(s) => Ok(CapillaryForce {
-                force_n: 2.0 * PI * bridge.surface_tension_n_m() * f.r1_m * s.first_integral,
+                force_n: 2.0 * PI * bridge.surface_tension_n_m() * f.r1_m() * s.first_integral,
                 half_filling_angle_rad: s.beta1_rad,
                 ruptured: false,
             }),
