@@ -11,7 +11,7 @@ use cohesion::forces::capillary::young_laplace_pressure::{
     ConstantPressureFamily, ConstantPressureState,
 };
 use cohesion::forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
-use std::f64::consts::PI;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 fn bridge(r2: f64, v: f64, deg: f64) -> Bridge {
     let g = if r2.is_infinite() {
@@ -121,7 +121,8 @@ fn refinement_of_the_quadrature_changes_nothing() {
         (f64::INFINITY, 1e-1, 30.0),
     ] {
         let b = bridge(r2, v, deg);
-        let a = solve_family_with_order(&b, 64).unwrap();
+        // The solver's default rule (20 points) against 128 points.
+        let a = solve_family(&b).unwrap();
         let c = solve_family_with_order(&b, 128).unwrap();
         assert!(
             (a.contact.first_integral / c.contact.first_integral - 1.0).abs() < 1e-11,
@@ -232,6 +233,70 @@ fn willett_fit_agrees_with_the_exact_solution_inside_its_fitted_range() {
     }
 }
 
+/// The toroidal volume: the expanded antiderivative where it is well conditioned, the cylinder
+/// as the meridian straightens (β + θ → 90°), and no spurious bridge from rounding there.
+#[test]
+fn toroidal_volume_is_exact_and_stable_as_the_meridian_straightens() {
+    use cohesion::forces::capillary::toroidal::toroidal_shape;
+    let spheres = Geometry::sphere_sphere(1.0, 1.0).unwrap();
+    let cap = |h: f64| PI * h * h * (3.0 - h) / 3.0;
+    // Moderate shape: the textbook antiderivative of π∫(a − √(ρ² − u²))² du.
+    let (theta, beta, gap) = (20f64.to_radians(), 0.3, 0.05);
+    let s = toroidal_shape(
+        spheres,
+        ContactAngle::from_radians(theta).unwrap(),
+        beta,
+        gap,
+    )
+    .unwrap();
+    let (rho, a) = (s.meridian_radius_m, s.neck_radius_m + s.meridian_radius_m);
+    let prim = |u: f64| {
+        let f = 0.5 * u * (rho * rho - u * u).sqrt() + 0.5 * rho * rho * (u / rho).asin();
+        (a * a + rho * rho) * u - 2.0 * a * f - u.powi(3) / 3.0
+    };
+    let u = rho * (beta + theta).cos();
+    let textbook = PI * (prim(u) - prim(-u)) - 2.0 * cap(1.0 - beta.cos());
+    assert!(
+        (s.volume_m3 / textbook - 1.0).abs() < 1e-12,
+        "{} vs {textbook}",
+        s.volume_m3
+    );
+    // Almost straight: the cylinder of radius sinβ between the contact lines.
+    let theta = 70f64.to_radians();
+    let beta = (FRAC_PI_2 - theta) * (1.0 - 1e-9);
+    let s = toroidal_shape(
+        spheres,
+        ContactAngle::from_radians(theta).unwrap(),
+        beta,
+        gap,
+    )
+    .unwrap();
+    let h_cap = 1.0 - beta.cos();
+    let cylinder = PI * beta.sin().powi(2) * (gap + 2.0 * h_cap) - 2.0 * cap(h_cap);
+    assert!(
+        (s.volume_m3 / cylinder - 1.0).abs() < 1e-6,
+        "{} vs {cylinder}",
+        s.volume_m3
+    );
+    // A bridge too large for any toroidal shape at small gaps is refused there (rounding near
+    // the cylinder used to give isolated spurious roots at H = 0.09 and 0.18 for 1:4 spheres,
+    // V = 0.1 R*³, θ = 70°; genuine toroidal shapes appear from H ≈ 0.34 on).
+    let b = Bridge::new(
+        Geometry::sphere_sphere(1.0, 4.0).unwrap(),
+        0.1 * 1.6f64.powi(3),
+        ContactAngle::from_degrees(70.0).unwrap(),
+        1.0,
+    )
+    .unwrap();
+    for k in 0..=60 {
+        let h = 0.005 * f64::from(k);
+        assert!(
+            CapillaryModelKind::Toroidal.force(&b, h).is_err(),
+            "H = {h}"
+        );
+    }
+}
+
 #[test]
 fn toroidal_gorge_force_is_within_ten_per_cent_of_the_exact_solution_away_from_rupture() {
     let m = CapillaryModelKind::Toroidal;
@@ -282,6 +347,34 @@ fn hard_cases_extreme_ratio_tiny_volume_and_the_edge_of_rupture() {
             near.force_n
         );
         assert_eq!(m.force(&b, 1.0001 * s).unwrap().force_n, 0.0);
+    }
+}
+
+/// The fold (rupture of the traced family) is a smooth function of the contact angle: a step of
+/// the continuation that jumps across the fold to a distant part of the curve shows up as a kink
+/// of 5–50 % in H_fold(θ) (earlier versions had them in about 9 % of the families of this grid).
+#[test]
+fn the_fold_is_a_smooth_function_of_the_contact_angle() {
+    for r2 in [1.0, 2.0, 100.0, f64::INFINITY] {
+        for v in [1e-6, 1e-4, 1e-2] {
+            let folds: Vec<f64> = (0..=74)
+                .map(|deg| {
+                    solve_family(&bridge(r2, v, f64::from(deg)))
+                        .unwrap_or_else(|e| panic!("R2 {r2} V {v} θ {deg}: {e}"))
+                        .fold
+                        .gap
+                })
+                .collect();
+            for (deg, w) in folds.windows(3).enumerate() {
+                let kink = (w[0] - 2.0 * w[1] + w[2]).abs() / w[1];
+                assert!(
+                    kink < 3e-3,
+                    "R2 {r2} V {v}: H_fold at {}..{}° = {w:?} (second difference {kink:.1e})",
+                    deg,
+                    deg + 2
+                );
+            }
+        }
     }
 }
 

@@ -6,6 +6,7 @@ use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
 use crate::angle::ContactAngle;
 use crate::error::{ForceError, Result};
 use crate::geometry::Geometry;
+use crate::numeric::gauss_legendre::GaussLegendre;
 use crate::numeric::root::find_root_brent;
 use core::f64::consts::{FRAC_PI_2, PI};
 
@@ -48,7 +49,12 @@ pub struct ToroidalShape {
 /// Spheres (R → R* for unequal radii): ρ = (H/2 + R(1 − cosβ))/cos(β + θ);
 /// sphere–plane: ρ = (H + R(1 − cosβ))/(cosθ + cos(β + θ)); r_n = R sinβ − ρ(1 − sin(β + θ)).
 /// Volume: π∫(a − √(ρ² − u²))² du over the meridian, a = r_n + ρ, minus the spherical cap(s)
-/// πh²(3R − h)/3, h = R(1 − cosβ) = 2R sin²(β/2).
+/// πh²(3R − h)/3, h = R(1 − cosβ) = 2R sin²(β/2). With u = ρ sinψ the integrand is
+/// (r_n + 2ρ sin²(ψ/2))² ρ cosψ, a sum of positive terms: no cancellation as the meridian
+/// straightens (β + θ → 90°, ρ → ∞), where the expanded antiderivative loses every digit. It is
+/// integrated by 10-point Gauss–Legendre (the integrand is entire in ψ and the interval at most
+/// π long: error below 1e-14 relative), from
+/// ψ = −(90° − β − θ) (or −(90° − θ) on the plane) to 90° − β − θ.
 ///
 /// # References
 /// R. A. Fisher, J. Agric. Sci. 16 (1926) 492; G. Lian, C. Thornton, M. J. Adams, J. Colloid
@@ -76,36 +82,44 @@ pub fn toroidal_shape(
     };
     let one_minus_cos = 2.0 * (0.5 * beta).sin().powi(2);
     let h_cap = r * one_minus_cos;
-    let c_beta = theta.cos_plus(beta);
-    let (rho, u_lo) = if plane {
+    // ψ at the contact line on the (smaller) sphere: 90° − β − θ, so cos(β + θ) = sin ψ_b and
+    // 1 − sin(β + θ) = 2 sin²(ψ_b/2), both without cancellation near 90°.
+    let psi_b = (FRAC_PI_2 - theta.radians()) - beta;
+    let c_beta = psi_b.sin();
+    let (rho, psi_lo) = if plane {
         let rho = (separation_m + h_cap) / (theta.cos() + c_beta);
-        (rho, -rho * theta.cos())
+        (rho, -(FRAC_PI_2 - theta.radians()))
     } else {
         let rho = (0.5 * separation_m + h_cap) / c_beta;
-        (rho, -rho * c_beta)
+        (rho, -psi_b)
     };
-    let u_hi = rho * c_beta;
     if !(rho > 0.0 && c_beta > 0.0) {
         return Err(ForceError::OutsideDomain {
             model: "toroidal",
             reason: "no circular meridian at this filling angle".into(),
         });
     }
-    let r_n = r * beta.sin() - rho * (1.0 - theta.sin_plus(beta));
+    let r_n = r * beta.sin() - 2.0 * rho * (0.5 * psi_b).sin().powi(2);
     if !(r_n > 0.0) {
         return Err(ForceError::OutsideDomain {
             model: "toroidal",
             reason: "the circular meridian crosses the axis (no neck)".into(),
         });
     }
-    let a = r_n + rho;
-    let prim = |u: f64| {
-        let s = (rho * rho - u * u).max(0.0).sqrt();
-        let f = 0.5 * u * s + 0.5 * rho * rho * (u / rho).clamp(-1.0, 1.0).asin();
-        (a * a + rho * rho) * u - 2.0 * a * f - u * u * u / 3.0
-    };
+    let width = psi_b - psi_lo;
+    let gl = GaussLegendre::order_10();
+    let integral: f64 = gl
+        .nodes
+        .iter()
+        .zip(&gl.weights)
+        .map(|(&x, &w)| {
+            let s2 = (0.5 * (psi_lo + width * x)).sin().powi(2);
+            let radius = r_n + 2.0 * rho * s2;
+            w * radius * radius * rho * (1.0 - 2.0 * s2)
+        })
+        .sum();
     let caps = if plane { 1.0 } else { 2.0 } * PI * h_cap * h_cap * (3.0 * r - h_cap) / 3.0;
-    let volume = PI * (prim(u_hi) - prim(u_lo)) - caps;
+    let volume = PI * width * integral - caps;
     Ok(ToroidalShape {
         meridian_radius_m: rho,
         neck_radius_m: r_n,

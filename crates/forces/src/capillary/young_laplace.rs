@@ -9,7 +9,9 @@
 //! a meridian piece are the quadratures ∫ cosφ/|sinφ| dr and π∫ r² cosφ/|sinφ| dr; the square-root
 //! singularity where sinφ = 0 (neck or bulge) is removed by r = r_e + (r_end − r_e)u², and
 //! 1 − cosφ is written as −(P/2)(r − r₊)(r − r₋)/r with the roots r± of Pr²/2 − r + C = 0, so it is
-//! exact near r_e. Gauss–Legendre quadrature of order 64 in u.
+//! exact near r_e. Gauss–Legendre quadrature of order 20 in u: the integrands are so smooth after
+//! the substitution that 20 points agree with 128 to the solver's own convergence tolerance
+//! (measured over V/R³ = 1e-9 … 0.3, θ = 0 … 85°, R₂/R₁ = 1 … 1000 and the plane).
 //!
 //! Boundary data: on sphere 1 at filling angle β₁, r₁ = sinβ₁, φ₁ = θ + β₁ − π/2; on sphere 2
 //! (radius ρ = R₂/R₁) at β₂, r₂ = ρ sinβ₂, φ₂ = π/2 − θ − β₂; on a plane, φ₂ = π/2 − θ. For a given
@@ -23,7 +25,7 @@
 //! Symmetry breaking (equal spheres): on the symmetric family the raw tangent ∇f₁ × ∇f₂ of the
 //! 2×3 system is λ·t_sym, t_sym the symmetric direction; λ changes sign where a branch of
 //! asymmetric bridges (liquid shifted towards one sphere, β₂ ≠ β₁) crosses. The crossing is
-//! located by bisection along the traced step, and a step of 1e-3 along the asymmetric null
+//! located by regula falsi along the traced step, and a step of 1e-3 along the asymmetric null
 //! direction tells whether that branch bends back to smaller gaps on both sides (subcritical: no
 //! stable bridge beyond, so this branch point is the rupture distance) or not (then the fold
 //! stays the rupture). Measured (V/R³ = 1e-4 … 0.1): first at 30° (0.1 % below the symmetric
@@ -515,23 +517,70 @@ impl Tracer<'_> {
         Ok(j)
     }
 
-    /// Newton on [f = 0, extra(y) = 0] with backtracking.
-    fn correct(&self, mut y: [f64; 3], extra: &Extra<'_>) -> Result<([f64; 3], Eval)> {
+    /// Newton on [f = 0, extra(y) = 0] with backtracking, from a fresh Jacobian at y.
+    fn correct(&self, y: [f64; 3], extra: &Extra<'_>) -> Result<([f64; 3], Eval)> {
+        self.correct_from(y, extra, None)
+    }
+
+    /// Newton on [f = 0, extra(y) = 0]: chord steps with the last Jacobian (`known`, at a nearby
+    /// point of the curve, or the last one computed) while each full step at least halves the
+    /// residual, otherwise a fresh Jacobian and a Newton step with backtracking. (A Jacobian
+    /// costs six evaluations, a chord step one.)
+    fn correct_from(
+        &self,
+        y: [f64; 3],
+        extra: &Extra<'_>,
+        known: Option<&[[f64; 3]; 3]>,
+    ) -> Result<([f64; 3], Eval)> {
+        self.correct_keeping(y, extra, known)
+            .map(|(y, e, _)| (y, e))
+    }
+
+    /// [`Tracer::correct_from`], also returning the last Jacobian used (for the next nearby
+    /// correction).
+    fn correct_keeping(
+        &self,
+        mut y: [f64; 3],
+        extra: &Extra<'_>,
+        known: Option<&[[f64; 3]; 3]>,
+    ) -> Result<([f64; 3], Eval, [[f64; 3]; 3])> {
         let mut e = self.eval(y)?;
         let mut last = f64::INFINITY;
-        for _ in 0..40 {
-            let j = self.jacobian(y)?;
+        let mut j = match known {
+            Some(j) => *j,
+            None => self.jacobian(y)?,
+        };
+        let mut fresh = known.is_none();
+        for _ in 0..60 {
             let (g, dg) = extra(y, &e, &j);
             let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
             if norm < 1e-14 || (norm < 1e-11 && norm >= 0.5 * last) {
-                return Ok((y, e));
+                return Ok((y, e, j));
+            }
+            let step = solve3([j[0], j[1], dg], [e.f[0], e.f[1], g]);
+            if !fresh {
+                // Chord step: kept only if it contracts well.
+                if let Some(step) = step {
+                    let trial = [y[0] - step[0], y[1] - step[1], y[2] - step[2]];
+                    if let Ok(et) = self.eval(trial) {
+                        let (gt, _) = extra(trial, &et, &j);
+                        if et.f[0].abs() + et.f[1].abs() + gt.abs() < 0.5 * norm {
+                            last = norm;
+                            y = trial;
+                            e = et;
+                            continue;
+                        }
+                    }
+                }
+                j = self.jacobian(y)?;
+                fresh = true;
+                continue;
             }
             last = norm;
-            let step =
-                solve3([j[0], j[1], dg], [e.f[0], e.f[1], g]).ok_or(ForceError::NotConverged {
-                    what: "young-laplace corrector (singular system)",
-                    estimated_error: norm,
-                })?;
+            let step = step.ok_or(ForceError::NotConverged {
+                what: "young-laplace corrector (singular system)",
+                estimated_error: norm,
+            })?;
             let mut t = 1.0;
             let mut moved = false;
             for _ in 0..30 {
@@ -549,7 +598,7 @@ impl Tracer<'_> {
             }
             if !moved {
                 return if norm < 1e-11 {
-                    Ok((y, e))
+                    Ok((y, e, j))
                 } else {
                     Err(ForceError::NotConverged {
                         what: "young-laplace corrector",
@@ -557,6 +606,8 @@ impl Tracer<'_> {
                     })
                 };
             }
+            // Go on with chord steps on this Jacobian.
+            fresh = false;
         }
         Err(ForceError::NotConverged {
             what: "young-laplace corrector",
@@ -670,7 +721,7 @@ fn contact_by_homotopy(
 /// # Ok::<(), cohesion_forces::ForceError>(())
 /// ```
 pub fn solve_family(bridge: &Bridge) -> Result<Family> {
-    Ok(trace(&Problem::new(bridge)?, GaussLegendre::order_64())?.0)
+    Ok(trace(&Problem::new(bridge)?, GaussLegendre::order_20())?.0)
 }
 
 /// [`solve_family`] with a Gauss–Legendre rule of `order` points (refinement checks).
@@ -691,15 +742,24 @@ struct TracePoint {
     step_to_next: f64,
     /// λ of [`symmetric_branch_point`] there (meaningful for symmetric problems only).
     symmetry: f64,
+    /// ∂(f₁, f₂, gap)/∂y there.
+    jacobian: [[f64; 3]; 3],
 }
 
 /// The point on the curve at arclength step h from `from` along its tangent (predictor–corrector).
 fn along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([f64; 3], Eval)> {
-    step_along(tr, from.y, from.tangent, h)
+    step_along(tr, from.y, from.tangent, h, Some(&from.jacobian))
 }
 
-/// Predictor y + h·t, corrected back onto the curve in the plane normal to t.
-fn step_along(tr: &Tracer<'_>, y: [f64; 3], t: [f64; 3], h: f64) -> Result<([f64; 3], Eval)> {
+/// Predictor y + h·t, corrected back onto the curve in the plane normal to t (chord steps with
+/// `known`, the Jacobian at y, while they contract).
+fn step_along(
+    tr: &Tracer<'_>,
+    y: [f64; 3],
+    t: [f64; 3],
+    h: f64,
+    known: Option<&[[f64; 3]; 3]>,
+) -> Result<([f64; 3], Eval)> {
     let pred = [y[0] + h * t[0], y[1] + h * t[1], y[2] + h * t[2]];
     let arc = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
         (
@@ -707,13 +767,13 @@ fn step_along(tr: &Tracer<'_>, y: [f64; 3], t: [f64; 3], h: f64) -> Result<([f64
             t,
         )
     };
-    tr.correct(pred, &arc)
+    tr.correct_from(pred, &arc, known)
 }
 
 /// The fixed-volume solution at contact (H = 0) only, without tracing the family to its fold.
 pub fn solve_contact(bridge: &Bridge) -> Result<YoungLaplaceState> {
     let problem = Problem::new(bridge)?;
-    let gl = GaussLegendre::order_64();
+    let gl = GaussLegendre::order_20();
     let (tr, y0, e0) = contact(&problem, gl)?;
     Ok(state(tr.x(y0), &e0))
 }
@@ -804,7 +864,7 @@ fn illinois<T>(
 /// direction (1, 1, dP/dβ); λ vanishes where the 2×3 Jacobian loses rank, i.e. where another
 /// solution branch crosses, and changes sign there (at the fold in H it does not: the curve is
 /// smooth, only perpendicular to ∇H). The traced points (contact → fold) carry λ; a change
-/// is located by bisection along that traced step, and refused if the located bridge is not
+/// is located by regula falsi along that traced step, and refused if the located bridge is not
 /// symmetric to 1e-5 (the corrector slid onto the asymmetric branch).
 fn symmetric_branch_point(
     tr: &Tracer<'_>,
@@ -860,7 +920,7 @@ fn subcritical(tr: &Tracer<'_>, y: [f64; 3], gap: f64) -> Result<bool> {
     let a = [a[0] / n, a[1] / n, a[2] / n];
     let mut back = true;
     for h in [1e-3, -1e-3] {
-        let (_, e) = step_along(tr, y, a, h)?;
+        let (_, e) = step_along(tr, y, a, h, Some(&j))?;
         back &= e.gap < gap;
     }
     Ok(back)
@@ -914,12 +974,13 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         tangent: t,
         step_to_next: 0.0,
         symmetry: symmetry_indicator(&tr, &j),
+        jacobian: j,
     }];
     let mut ds = 0.02;
     let mut rejected = 0usize;
     let mut fold: Option<([f64; 3], Eval)> = None;
     for _ in 0..4000 {
-        let Ok((yn, en)) = step_along(&tr, y, t, ds) else {
+        let Ok((yn, en)) = step_along(&tr, y, t, ds, Some(&j)) else {
             ds *= 0.5;
             if ds < 1e-10 {
                 break;
@@ -945,38 +1006,46 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             }
             tn = [-tn[0], -tn[1], -tn[2]];
         }
+        // A corrector that moved far off the predictor, or a tangent that turned sharply, can
+        // mean a jump to a distant part of the curve (even past the fold): retry shorter.
+        let off = [
+            yn[0] - y[0] - ds * t[0],
+            yn[1] - y[1] - ds * t[1],
+            yn[2] - y[2] - ds * t[2],
+        ];
+        if (dot(tn, t) < 0.8 || dot(off, off).sqrt() > 0.5 * ds) && ds > 1e-8 {
+            ds *= 0.5;
+            continue;
+        }
         if dot(tn, jn[2]) <= 0.0 {
-            // H has passed its maximum between y and yn: bisect on the arclength step from y
-            // (same predictor–corrector as the trace) on the sign of dH/ds.
-            let (mut lo_h, mut hi_h) = (0.0, ds);
-            let mut a = (y, e, t, j);
-            let mut b = (yn, en, tn, jn);
-            for _ in 0..80 {
-                let h = 0.5 * (lo_h + hi_h);
-                let Ok((ym, em)) = step_along(&tr, y, t, h) else {
-                    break;
-                };
-                let jm = tr.jacobian(ym)?;
-                let mut tm = tangent(&jm);
-                if dot(tm, t) < 0.0 {
-                    tm = [-tm[0], -tm[1], -tm[2]];
-                }
-                if dot(tm, jm[2]) > 0.0 {
-                    lo_h = h;
-                    a = (ym, em, tm, jm);
-                } else {
-                    hi_h = h;
-                    b = (ym, em, tm, jm);
-                }
-                if hi_h - lo_h < 1e-13 {
-                    break;
-                }
-            }
-            let (best, h_best, j_best) = if a.1.gap >= b.1.gap {
-                ((a.0, a.1), lo_h, a.3)
-            } else {
-                ((b.0, b.1), hi_h, b.3)
+            // H has passed its maximum between y and yn: regula falsi (Illinois) on dH/ds along
+            // the arclength step from y (same predictor–corrector as the trace). H is quadratic
+            // in the step there, so locating the step to 1e-10 gives H to rounding; the point
+            // with the largest H seen is the fold.
+            let slope = |tm: [f64; 3], jm: &[[f64; 3]; 3]| {
+                let sign = if dot(tm, t) < 0.0 { -1.0 } else { 1.0 };
+                sign * dot(tm, jm[2])
             };
+            let mut top = if e.gap >= en.gap {
+                (y, e, 0.0, j)
+            } else {
+                (yn, en, ds, jn)
+            };
+            let _ = illinois(
+                (0.0, slope(t, &j)),
+                (ds, slope(tn, &jn)),
+                40,
+                |h| {
+                    let (ym, em) = step_along(&tr, y, t, h, Some(&j))?;
+                    let jm = tr.jacobian(ym)?;
+                    if em.gap > top.1.gap {
+                        top = (ym, em, h, jm);
+                    }
+                    Ok((slope(tangent(&jm), &jm), ()))
+                },
+                |d, width| d == 0.0 || width < 1e-10 * ds,
+            );
+            let (best, h_best, j_best) = ((top.0, top.1), top.2, top.3);
             fold = Some(best);
             if let Some(last) = points.last_mut() {
                 last.step_to_next = h_best;
@@ -987,6 +1056,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                 tangent: t,
                 step_to_next: 0.0,
                 symmetry: symmetry_indicator(&tr, &j_best),
+                jacobian: j_best,
             });
             break;
         }
@@ -1003,6 +1073,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             tangent: t,
             step_to_next: 0.0,
             symmetry: symmetry_indicator(&tr, &j),
+            jacobian: j,
         });
         ds = (ds * 1.4).min(0.25);
     }
@@ -1023,6 +1094,42 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         r1_m: problem.r1_m,
     };
     Ok((family, points, scale))
+}
+
+/// The solution at gap `target` on the traced step from `from` to `to` (away from the fold):
+/// Newton on [f = 0, gap = target] from the linear interpolation between the two points, with
+/// chord steps on `from`'s Jacobian. `None` if it does not converge or lands off the step.
+fn gap_on_step(
+    tr: &Tracer<'_>,
+    from: &TracePoint,
+    to: &TracePoint,
+    target: f64,
+) -> Option<YoungLaplaceState> {
+    let frac = (target - from.gap) / (to.gap - from.gap);
+    let chord = [
+        to.y[0] - from.y[0],
+        to.y[1] - from.y[1],
+        to.y[2] - from.y[2],
+    ];
+    let start = [
+        from.y[0] + frac * chord[0],
+        from.y[1] + frac * chord[1],
+        from.y[2] + frac * chord[2],
+    ];
+    let gap_scale = tr.scale[0] * tr.scale[0];
+    let at_target = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
+        let (r, grad) = contact_residual(gap_scale, e, j);
+        (r - target / gap_scale, grad)
+    };
+    let (y, e) = tr
+        .correct_from(start, &at_target, Some(&from.jacobian))
+        .ok()?;
+    let along = dot(
+        [y[0] - from.y[0], y[1] - from.y[1], y[2] - from.y[2]],
+        chord,
+    ) / dot(chord, chord);
+    ((-1e-6..=1.0 + 1e-6).contains(&along) && (e.gap - target).abs() <= 1e-12 * target)
+        .then(|| state(tr.x(y), &e))
 }
 
 /// A traced fixed-volume family, reusable for many gaps (profiles, accuracy maps).
@@ -1068,7 +1175,7 @@ impl TracedFamily {
     }
 
     fn from_problem(problem: Problem) -> Result<Self> {
-        let (family, points, scale) = trace(&problem, GaussLegendre::order_64())?;
+        let (family, points, scale) = trace(&problem, GaussLegendre::order_20())?;
         Ok(Self {
             problem,
             family,
@@ -1098,11 +1205,10 @@ impl TracedFamily {
         }
         let tr = Tracer {
             problem: &self.problem,
-            gl: GaussLegendre::order_64(),
+            gl: GaussLegendre::order_20(),
             scale: self.scale,
         };
-        // The traced step that brackets the target, then regula falsi (Illinois) on the
-        // arclength from its start: robust up to the fold, where dH/ds → 0.
+        // The traced step that brackets the target.
         let points = &self.points;
         let k = points
             .iter()
@@ -1111,9 +1217,17 @@ impl TracedFamily {
             .max(1)
             - 1;
         let from = points[k];
+        let to = points[k + 1];
+        if k + 2 < points.len()
+            && let Some(found) = gap_on_step(&tr, &from, &to, target)
+        {
+            return Ok(Some(found));
+        }
+        // The step that ends at the fold (or a direct solve that failed): regula falsi
+        // (Illinois) on the arclength from its start, robust up to the fold, where dH/ds → 0.
         let best = illinois(
             (0.0, from.gap - target),
-            (from.step_to_next, points[k + 1].gap - target),
+            (from.step_to_next, to.gap - target),
             100,
             |h| {
                 let (y, e) = along(&tr, &from, h)?;

@@ -248,7 +248,7 @@ impl ConstantPressureFamily {
             .unwrap_or(self.branch.len() - 1)
             .max(1);
         let (hi, lo) = (self.branch[k - 1].0, self.branch[k].0);
-        let gl = GaussLegendre::order_64();
+        let gl = GaussLegendre::order_20();
         let beta = find_root_brent(
             "young-laplace constant-pressure filling angle",
             |b| self.meniscus.state(b, gl).map_or(f64::NAN, |s| s.gap - h),
@@ -418,7 +418,7 @@ impl Meniscus {
 
     /// Contact, fold and the thick-neck branch table.
     fn trace(&self) -> Result<Traced> {
-        let gl = GaussLegendre::order_64();
+        let gl = GaussLegendre::order_20();
         // Start: a meniscus of meridional radius 1/|P| in the wedge x²(1 + 1/ρ)/2.
         let beta_guess = if self.pressure < 0.0 {
             let x2 = 2.0 * (self.theta.cos() + self.theta2.cos())

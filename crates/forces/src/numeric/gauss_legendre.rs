@@ -63,6 +63,20 @@ impl GaussLegendre {
         Self { nodes, weights }
     }
 
+    /// The cached 10-point rule.
+    pub fn order_10() -> &'static Self {
+        static RULE: OnceLock<GaussLegendre> = OnceLock::new();
+        RULE.get_or_init(|| Self::new(10))
+    }
+
+    /// The cached 20-point rule (the exact bridge solvers' default: their integrands are smooth
+    /// after the sinh²/sin² substitution, and 20 points agree with 128 to the solvers' own
+    /// convergence tolerance).
+    pub fn order_20() -> &'static Self {
+        static RULE: OnceLock<GaussLegendre> = OnceLock::new();
+        RULE.get_or_init(|| Self::new(20))
+    }
+
     /// The cached 64-point rule.
     pub fn order_64() -> &'static Self {
         static RULE: OnceLock<GaussLegendre> = OnceLock::new();
