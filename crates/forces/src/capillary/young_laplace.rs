@@ -1019,9 +1019,8 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         }
         if dot(tn, jn[2]) <= 0.0 {
             // H has passed its maximum between y and yn: regula falsi (Illinois) on dH/ds along
-            // the arclength step from y (same predictor–corrector as the trace). H is quadratic
-            // in the step there, so locating the step to 1e-10 gives H to rounding; the point
-            // with the largest H seen is the fold.
+            // the arclength step from y (same predictor–corrector as the trace); the point with
+            // the largest H seen is the fold.
             let slope = |tm: [f64; 3], jm: &[[f64; 3]; 3]| {
                 let sign = if dot(tm, t) < 0.0 { -1.0 } else { 1.0 };
                 sign * dot(tm, jm[2])
@@ -1031,9 +1030,13 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             } else {
                 (yn, en, ds, jn)
             };
+            let (d_start, d_end) = (slope(t, &j), slope(tn, &jn));
+            // Near the maximum H ≈ H* − κ(s − s*)²/2, so a slope |d| ≤ 1e-6 of the bracket's
+            // leaves H within 1e-12 (H* − H_start) of H*.
+            let small = 1e-6 * d_start.abs().max(d_end.abs());
             let _ = illinois(
-                (0.0, slope(t, &j)),
-                (ds, slope(tn, &jn)),
+                (0.0, d_start),
+                (ds, d_end),
                 40,
                 |h| {
                     let (ym, em) = step_along(&tr, y, t, h, Some(&j))?;
@@ -1043,7 +1046,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                     }
                     Ok((slope(tangent(&jm), &jm), ()))
                 },
-                |d, width| d == 0.0 || width < 1e-10 * ds,
+                |d, width| d.abs() <= small || width < 1e-10 * ds,
             );
             let (best, h_best, j_best) = ((top.0, top.1), top.2, top.3);
             fold = Some(best);
