@@ -437,6 +437,43 @@ fn constant_pressure_bridges_satisfy_the_ode_integrated_independently() {
     }
 }
 
+/// Large bridges at large angles have a positive Laplace pressure, and their constant-pressure
+/// families live on a narrow window of filling angles next to contact (these three used to be
+/// refused: no contact found by the scan, or the first step already past the fold). Each is
+/// checked against the independent ODE integration and starts from the fixed-volume bridge.
+#[test]
+fn positive_pressure_families_through_large_bridges_satisfy_the_ode() {
+    for (r2, v, deg) in [
+        (1.0, 0.1, 60.0),
+        (1.0, 0.1, 70.0),
+        (4.0, 0.1 * 1.6f64.powi(3), 60.0),
+    ] {
+        let b = bridge(r2, v, deg);
+        let fixed = solve_family(&b).unwrap().contact;
+        assert!(fixed.pressure > 0.0);
+        let f = ConstantPressureFamily::through_contact(&b)
+            .unwrap_or_else(|e| panic!("{r2} {v} {deg}: {e}"));
+        assert!((f.contact().first_integral / fixed.first_integral - 1.0).abs() < 1e-9);
+        assert!(f.rupture_distance_m() > 0.0);
+        for frac in [0.0, 0.5, 0.9, 1.0] {
+            let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
+            let (_z_end, vol, c_end, angle_err) =
+                integrate_meridian(&as_state(&s, f.pressure()), r2, deg);
+            assert!(
+                (c_end / s.first_integral - 1.0).abs() < 1e-5,
+                "{r2} {v} {deg} at {frac}: C {c_end} vs {}",
+                s.first_integral
+            );
+            assert!(
+                (vol / s.volume - 1.0).abs() < 1e-4,
+                "volume {vol} vs {}",
+                s.volume
+            );
+            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
+        }
+    }
+}
+
 #[test]
 fn every_fixed_volume_bridge_near_contact_lies_on_the_constant_pressure_family_of_its_pressure() {
     for (r2, v, deg) in [

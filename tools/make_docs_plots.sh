@@ -42,7 +42,7 @@ $c accuracy --region-map crates/forces/data/auto_region_map.csv
   echo
   echo "## Constant radius: what the exact constant-pressure family says"
   echo
-  echo "Seed Eq. 3-6 is the Derjaguin limit of the exact Kelvin meniscus: its error falls as (|r_K|/R*)^½ for the force (≈ 0.55 (|r_K|/R*)^½ too high at contact for θ = 0, larger at larger θ) and as (|r_K|/R)^⅓ for the rupture distance (2|r_K| cosθ is always too long), both rates pinned by \`tests/young_laplace.rs\`. Near rupture every constant-radius closed form is off by tens of per cent because its rupture distance is. The exact family is refused (a typed error, listed above) for large bridges whose meridian is almost a cylinder at contact under a positive Laplace pressure."
+  echo "Seed Eq. 3-6 is the Derjaguin limit of the exact Kelvin meniscus: its error falls as (|r_K|/R*)^½ for the force (≈ 0.55 (|r_K|/R*)^½ too high at contact for θ = 0, larger at larger θ) and as (|r_K|/R)^⅓ for the rupture distance (2|r_K| cosθ is always too long), both rates pinned by \`tests/young_laplace.rs\`. Near rupture every constant-radius closed form is off by tens of per cent because its rupture distance is. The exact family is refused (a typed error, listed above) for the largest bridges at large angles (positive Laplace pressure) where the second contact line reaches the point at which its two possible positions merge, so that the family turns back in the filling angle."
   echo
   echo "## Tolerance-driven choice"
   echo

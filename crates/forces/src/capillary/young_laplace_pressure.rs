@@ -138,6 +138,18 @@ impl ConstantPressureFamily {
         second: ContactAngle,
         pressure: f64,
     ) -> Result<Self> {
+        Self::traced(geometry, first, second, pressure, None)
+    }
+
+    /// The family, its contact searched near the filling angle `contact_hint` on sphere 1 if
+    /// one is known.
+    fn traced(
+        geometry: Geometry,
+        first: ContactAngle,
+        second: ContactAngle,
+        pressure: f64,
+        contact_hint: Option<f64>,
+    ) -> Result<Self> {
         let pressure = non_zero("laplace_pressure", pressure)?;
         if !(first.cos() > 0.0 && second.cos() > 0.0) {
             return Err(outside(
@@ -161,7 +173,7 @@ impl ConstantPressureFamily {
             theta2,
             pressure,
         };
-        let (contact, fold, branch) = meniscus.trace()?;
+        let (contact, fold, branch) = meniscus.trace(contact_hint)?;
         Ok(Self {
             meniscus,
             contact,
@@ -198,9 +210,16 @@ impl ConstantPressureFamily {
 
     /// The family through the exact fixed-volume bridge of `bridge` at contact: the same liquid
     /// at H = 0, then held at that Laplace pressure as the gap opens.
+    ///
+    /// The contact is searched near the fixed-volume bridge's filling angle: at positive
+    /// pressures (large bridges at large angles) the gap of the constant-pressure bridges
+    /// against β₁ can dip to zero in a window too narrow for a scan to find.
     pub fn through_contact(bridge: &Bridge) -> Result<Self> {
         let contact = solve_contact(bridge)?;
-        Self::new(bridge.geometry(), bridge.contact_angle(), contact.pressure)
+        let angle = bridge.contact_angle();
+        // Both solvers put sphere 1 on the smaller radius.
+        let hint = Some(contact.beta1_rad);
+        Self::traced(bridge.geometry(), angle, angle, contact.pressure, hint)
     }
 
     /// P = Δp R₁/γ.
@@ -416,8 +435,9 @@ impl Meniscus {
         Err(outside("no contact line on sphere 2 at this pressure"))
     }
 
-    /// Contact, fold and the thick-neck branch table.
-    fn trace(&self) -> Result<Traced> {
+    /// Contact (near `hint`, a filling angle on sphere 1, if given), fold and the thick-neck
+    /// branch table.
+    fn trace(&self, hint: Option<f64>) -> Result<Traced> {
         let gl = GaussLegendre::order_20();
         // Start: a meniscus of meridional radius 1/|P| in the wedge x²(1 + 1/ρ)/2.
         let beta_guess = if self.pressure < 0.0 {
@@ -442,11 +462,19 @@ impl Meniscus {
                 }
             }
         };
+        // Near the hint: the narrowest bracket with the gap positive below and not above.
+        let near_hint = hint.and_then(|b| {
+            [1e-9, 1e-7, 1e-5, 1e-3].into_iter().find_map(|d| {
+                let (a, c) = (b * (1.0 - d), b * (1.0 + d));
+                (gap_at(a).is_ok_and(|g| g > 0.0) && gap_at(c).is_ok_and(|g| g <= 0.0))
+                    .then_some((a, c))
+            })
+        });
         let mut lo = beta_guess;
-        while !gap_at(lo).is_ok_and(|g| g > 0.0) && lo > 1e-12 {
+        while near_hint.is_none() && !gap_at(lo).is_ok_and(|g| g > 0.0) && lo > 1e-12 {
             lo /= 1.5;
         }
-        let quick = if lo > 1e-12 { grow(lo) } else { None };
+        let quick = near_hint.or_else(|| if lo > 1e-12 { grow(lo) } else { None });
         let (lo, hi) = match quick {
             Some(bracket) => bracket,
             None => {
@@ -472,20 +500,43 @@ impl Meniscus {
         )?;
         let mut contact = self.state(beta_c, gl)?;
         contact.gap = 0.0;
-        // Scan towards β₁ → 0 on a geometric grid until the gap stops rising.
-        let ratio = SCAN_DEPTH.powf(1.0 / SCAN_POINTS as f64);
+        // Scan towards β₁ → 0 on a geometric grid until the gap stops rising. Where no bridge
+        // exists at the next point (families that live on a narrow window of β₁, e.g. large
+        // bridges at positive pressure), or where the first step already passes the fold, the
+        // step is cut by 4, down to 1e-9 in ln β₁.
+        let full_step = SCAN_DEPTH.ln() / SCAN_POINTS as f64;
+        let mut step = full_step;
         let mut branch = vec![(beta_c, 0.0)];
         let mut peak: Option<usize> = None;
         let mut beta = beta_c;
-        for _ in 0..SCAN_POINTS {
-            beta *= ratio;
-            let Ok(g) = gap_at(beta) else { break };
+        for _ in 0..8 * SCAN_POINTS {
+            if beta <= beta_c * SCAN_DEPTH {
+                break;
+            }
+            let next = beta * step.exp();
+            let Ok(g) = gap_at(next) else {
+                step *= 0.25;
+                if step.abs() < 1e-9 {
+                    break;
+                }
+                continue;
+            };
             let last = branch.last().map_or(0.0, |&(_, g)| g);
-            branch.push((beta, g));
+            if g < last && branch.len() == 1 {
+                // Past the fold in the first step: it lies closer to contact.
+                step *= 0.25;
+                if step.abs() < 1e-9 {
+                    break;
+                }
+                continue;
+            }
+            branch.push((next, g));
             if g < last {
                 peak = Some(branch.len() - 2);
                 break;
             }
+            beta = next;
+            step = (2.0 * step).max(full_step);
         }
         let k = peak.unwrap_or(branch.len() - 1);
         let fold = if peak.is_some() && k >= 1 {
