@@ -523,9 +523,11 @@ impl Tracer<'_> {
     }
 
     /// Newton on [f = 0, extra(y) = 0]: chord steps with the last Jacobian (`known`, at a nearby
-    /// point of the curve, or the last one computed) while each full step at least halves the
-    /// residual, otherwise a fresh Jacobian and a Newton step with backtracking. (A Jacobian
-    /// costs six evaluations, a chord step one.)
+    /// point of the curve, or the last one computed), kept up to date by Broyden's rank-one
+    /// update, while each full step at least halves the residual; otherwise a fresh Jacobian
+    /// and a Newton step with backtracking. (A Jacobian costs six evaluations, a chord step
+    /// one.) Started from `known`, it gives up after three fresh Jacobians (the caller shortens
+    /// its step or retries patiently with `None`, which has no such limit).
     fn correct_from(
         &self,
         y: [f64; 3],
@@ -551,6 +553,20 @@ impl Tracer<'_> {
             None => self.jacobian(y)?,
         };
         let mut fresh = known.is_none();
+        let mut refreshed = usize::from(fresh);
+        // Broyden's rank-one update of the rows (f₁, f₂, gap) after a step s = y' − y.
+        let broyden = |j: &mut [[f64; 3]; 3], s: [f64; 3], e: &Eval, et: &Eval| {
+            let ss = dot(s, s);
+            if ss > 0.0 {
+                let d = [et.f[0] - e.f[0], et.f[1] - e.f[1], et.gap - e.gap];
+                for (row, dr) in j.iter_mut().zip(d) {
+                    let c = (dr - dot(*row, s)) / ss;
+                    for (a, sk) in row.iter_mut().zip(s) {
+                        *a += c * sk;
+                    }
+                }
+            }
+        };
         for _ in 0..60 {
             let (g, dg) = extra(y, &e, &j);
             let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
@@ -566,14 +582,27 @@ impl Tracer<'_> {
                         let (gt, _) = extra(trial, &et, &j);
                         if et.f[0].abs() + et.f[1].abs() + gt.abs() < 0.5 * norm {
                             last = norm;
+                            broyden(&mut j, [-step[0], -step[1], -step[2]], &e, &et);
                             y = trial;
                             e = et;
                             continue;
                         }
                     }
                 }
+                if norm < 1e-11 && norm >= 0.5 * last {
+                    // Converged to rounding: the chord step only failed to halve noise.
+                    return Ok((y, e, j));
+                }
+                if known.is_some() && refreshed >= 3 {
+                    // Hard going on a continuation step: the caller shortens it.
+                    return Err(ForceError::NotConverged {
+                        what: "young-laplace corrector",
+                        estimated_error: norm,
+                    });
+                }
                 j = self.jacobian(y)?;
                 fresh = true;
+                refreshed += 1;
                 continue;
             }
             last = norm;
@@ -588,6 +617,7 @@ impl Tracer<'_> {
                 if let Ok(et) = self.eval(trial) {
                     let (gt, _) = extra(trial, &et, &j);
                     if et.f[0].abs() + et.f[1].abs() + gt.abs() < norm {
+                        broyden(&mut j, [-t * step[0], -t * step[1], -t * step[2]], &e, &et);
                         y = trial;
                         e = et;
                         moved = true;
@@ -606,7 +636,7 @@ impl Tracer<'_> {
                     })
                 };
             }
-            // Go on with chord steps on this Jacobian.
+            // Go on with chord steps on this Jacobian (Broyden-updated).
             fresh = false;
         }
         Err(ForceError::NotConverged {
@@ -748,7 +778,20 @@ struct TracePoint {
 
 /// The point on the curve at arclength step h from `from` along its tangent (predictor–corrector).
 fn along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([f64; 3], Eval)> {
-    step_along(tr, from.y, from.tangent, h, Some(&from.jacobian))
+    patient_step_along(tr, from.y, from.tangent, h, &from.jacobian)
+}
+
+/// [`step_along`] starting from the Jacobian `known` at y, and if that gives up, again with
+/// the patient corrector (fresh Jacobians as often as needed): for the refinements (fold,
+/// branch point, gap), whose steps cannot simply be shortened.
+fn patient_step_along(
+    tr: &Tracer<'_>,
+    y: [f64; 3],
+    t: [f64; 3],
+    h: f64,
+    known: &[[f64; 3]; 3],
+) -> Result<([f64; 3], Eval)> {
+    step_along(tr, y, t, h, Some(known)).or_else(|_| step_along(tr, y, t, h, None))
 }
 
 /// Predictor y + h·t, corrected back onto the curve in the plane normal to t (chord steps with
@@ -920,7 +963,7 @@ fn subcritical(tr: &Tracer<'_>, y: [f64; 3], gap: f64) -> Result<bool> {
     let a = [a[0] / n, a[1] / n, a[2] / n];
     let mut back = true;
     for h in [1e-3, -1e-3] {
-        let (_, e) = step_along(tr, y, a, h, Some(&j))?;
+        let (_, e) = patient_step_along(tr, y, a, h, &j)?;
         back &= e.gap < gap;
     }
     Ok(back)
@@ -980,7 +1023,10 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
     let mut rejected = 0usize;
     let mut fold: Option<([f64; 3], Eval)> = None;
     for _ in 0..4000 {
-        let Ok((yn, en)) = step_along(&tr, y, t, ds, Some(&j)) else {
+        // Short steps (after failures) get the patient corrector, which may refresh its
+        // Jacobian as often as it needs.
+        let known = (ds > 1e-4).then_some(&j);
+        let Ok((yn, en)) = step_along(&tr, y, t, ds, known) else {
             ds *= 0.5;
             if ds < 1e-10 {
                 break;
@@ -1034,12 +1080,14 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             // Near the maximum H ≈ H* − κ(s − s*)²/2, so a slope |d| ≤ 1e-6 of the bracket's
             // leaves H within 1e-12 (H* − H_start) of H*.
             let small = 1e-6 * d_start.abs().max(d_end.abs());
-            let _ = illinois(
+            // A refinement that fails would leave the fold at a bracket end, short by up to
+            // the step: a typed error instead.
+            illinois(
                 (0.0, d_start),
                 (ds, d_end),
                 40,
                 |h| {
-                    let (ym, em) = step_along(&tr, y, t, h, Some(&j))?;
+                    let (ym, em) = patient_step_along(&tr, y, t, h, &j)?;
                     let jm = tr.jacobian(ym)?;
                     if em.gap > top.1.gap {
                         top = (ym, em, h, jm);
@@ -1047,7 +1095,11 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                     Ok((slope(tangent(&jm), &jm), ()))
                 },
                 |d, width| d.abs() <= small || width < 1e-10 * ds,
-            );
+            )
+            .map_err(|_| ForceError::NotConverged {
+                what: "young-laplace fold refinement",
+                estimated_error: (en.gap - e.gap).abs(),
+            })?;
             let (best, h_best, j_best) = ((top.0, top.1), top.2, top.3);
             fold = Some(best);
             if let Some(last) = points.last_mut() {
