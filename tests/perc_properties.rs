@@ -349,3 +349,84 @@ fn scene_errors_name_the_path_and_line() {
     .to_string();
     assert!(e.contains("particles.diameter_m"), "{e}");
 }
+
+/// A dry scene (van der Waals + friction) with σ₁ and Tomas's κ.
+fn consolidating_scene(kappa: Option<f64>, sigma1: f64) -> Scene {
+    let kappa_line = kappa.map_or(String::new(), |k| {
+        format!("consolidation_coefficient = {k:e}")
+    });
+    scene(&format!(
+        r#"
+[particles]
+density_kg_m3 = 2500
+diameter_m = 20e-6
+hamaker_j = 6.5e-20
+roughness_rms_m = 0.5e-9
+asperity_spacing_m = 100e-9
+friction_dry = 0.2
+[packing]
+packing_fraction = 0.6
+shear_layers = 10
+[stress]
+yield_locus_angle_deg = 30
+major_principal_stress_pa = {sigma1:e}
+{kappa_line}
+"#
+    ))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Tomas's load-dependent adhesion: f_c is the linear flow function f_c0 + a₁σ₁ it reports,
+    /// κ = 0 is the load-independent model, the terms still add up to f_c, and the ffc follows.
+    #[test]
+    fn consolidation_gives_a_linear_flow_function(
+        kappa in 0.01f64..2.0,
+        s1 in log_uniform(10.0, 1e5),
+        s2 in log_uniform(10.0, 1e5),
+    ) {
+        let plain = evaluate_scene(&consolidating_scene(None, s1)).unwrap();
+        let none = evaluate_scene(&consolidating_scene(Some(0.0), s1)).unwrap();
+        prop_assert!((none.fc_pa / plain.fc_pa - 1.0).abs() < 1e-12);
+        let a = evaluate_scene(&consolidating_scene(Some(kappa), s1)).unwrap();
+        let b = evaluate_scene(&consolidating_scene(Some(kappa), s2)).unwrap();
+        let ff = a.flow_function.unwrap();
+        prop_assert_eq!(ff.consolidation_coefficient, kappa);
+        prop_assert!((ff.fc_at_pa(s1) / a.fc_pa - 1.0).abs() < 1e-9);
+        prop_assert!((ff.fc_at_pa(s2) / b.fc_pa - 1.0).abs() < 1e-9);
+        prop_assert!((a.terms.total_pa() / a.fc_pa - 1.0).abs() < 1e-12);
+        // f_c0 is (1 + κ) times the unconsolidated dry strength; the slope is positive.
+        prop_assert!((ff.fc0_pa / ((1.0 + kappa) * plain.fc_pa) - 1.0).abs() < 1e-9);
+        prop_assert!(ff.slope > 0.0 && a.fc_pa > plain.fc_pa);
+        prop_assert!((a.ffc.unwrap() - s1 / a.fc_pa).abs() <= 1e-12 * a.ffc.unwrap());
+    }
+}
+
+#[test]
+fn consolidation_is_skipped_where_no_dry_contact_can_consolidate_and_errors_name_the_key() {
+    // Every contact of the oiled default scene is a liquid bridge: no load dependence.
+    let text = DEFAULT_SCENE_TOML.replace("[stress]", "[stress]\nconsolidation_coefficient = 0.5");
+    let wet = evaluate_scene(&scene(&text)).unwrap();
+    let plain = evaluate_scene(&scene(DEFAULT_SCENE_TOML)).unwrap();
+    assert_eq!(wet.fc_pa, plain.fc_pa);
+    assert!(wet.flow_function.is_none());
+    assert!(
+        wet.skipped
+            .iter()
+            .any(|s| s.term == "consolidation" && s.why.contains("liquid bridges")),
+        "{:?}",
+        wet.skipped
+    );
+    // A negative coefficient is refused, naming the key and its range.
+    let e = Scene::from_toml_str(&text.replace(
+        "consolidation_coefficient = 0.5",
+        "consolidation_coefficient = -0.5",
+    ))
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("stress.consolidation_coefficient") && e.contains(">= 0"),
+        "{e}"
+    );
+}

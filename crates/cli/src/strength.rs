@@ -88,6 +88,13 @@ fn write_text(w: &mut dyn Write, name: &str, r: &StrengthReport) -> std::io::Res
     } else if let Some(class) = &r.flowability {
         writeln!(w, "  ffc              -: {class}")?;
     }
+    if let Some(f) = &r.flow_function {
+        writeln!(
+            w,
+            "  flow function    f_c = {:.4e} Pa + {:.4} sigma1 (Tomas, kappa = {})",
+            f.fc0_pa, f.slope, f.consolidation_coefficient
+        )?;
+    }
     writeln!(
         w,
         "  comparators      Rumpf f_c {:.4e} Pa{}",

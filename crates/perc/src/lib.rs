@@ -24,6 +24,7 @@ pub mod afm_fit;
 pub mod calibrate;
 pub mod chain;
 pub mod comparators;
+pub mod consolidation;
 mod contact_resolved;
 pub mod error;
 pub mod extended;

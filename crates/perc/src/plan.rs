@@ -10,6 +10,7 @@ use crate::chain::{
     half_filling_angle_rad,
 };
 use crate::comparators::{jenike, mohr_coulomb, rumpf, schubert};
+use crate::consolidation::{FlowFunction, adhesion_factor, contact_normal_force_n};
 use crate::error::{PercError, Result};
 use crate::extended::{
     ContactLaw, StrengthTerms, dry_contact, viscous_bridge_energy_j, zone_strength,
@@ -127,6 +128,10 @@ pub struct StrengthReport {
     /// Per-class strengths of a polydisperse powder.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub classes: Vec<ClassStrength>,
+    /// The linear flow function f_c(σ₁) when the scene gives a contact consolidation
+    /// coefficient (monosize scenes with dry contacts); `fc_pa` is then its value at σ₁.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flow_function: Option<FlowFunction>,
 }
 
 /// The strength models a scene may ask for.
@@ -197,6 +202,7 @@ impl Notes {
 struct Mono {
     terms: StrengthTerms,
     details: Details,
+    flow: Option<FlowFunction>,
     wet_force_n: f64,
     dry_force_n: f64,
     surface_tension_n_m: Option<f64>,
@@ -678,6 +684,7 @@ fn evaluate_monosize(
     scene: &Scene,
     radius_m: f64,
     model: StrengthModel,
+    monosize: bool,
     notes: &mut Notes,
 ) -> Result<Mono> {
     let k = &scene.packing;
@@ -688,7 +695,7 @@ fn evaluate_monosize(
     let liquid = decide_liquid(scene, notes)?;
     let Laws {
         wet,
-        dry,
+        mut dry,
         wet_fraction,
         bridge_volume,
         alpha,
@@ -711,16 +718,74 @@ fn evaluate_monosize(
     // --- the zone ----------------------------------------------------------------------------
     let n_per_area = bridges_per_area_m2(phi, coordination, radius_m);
     let step = elementary_step_m(radius_m, phi);
-    let terms = zone_strength(
-        n_per_area,
-        step,
-        k.shear_layers,
-        k.rupture_probability,
-        phi_rad,
-        wet_fraction,
-        &wet,
-        &dry,
-    );
+    let zone = |wet: &ContactLaw, dry: &ContactLaw| {
+        zone_strength(
+            n_per_area,
+            step,
+            k.shear_layers,
+            k.rupture_probability,
+            phi_rad,
+            wet_fraction,
+            wet,
+            dry,
+        )
+    };
+    let flow = match scene.stress.consolidation_coefficient {
+        None => None,
+        Some(_) if !monosize => {
+            notes.skip("consolidation", || {
+                "stress.consolidation_coefficient is applied to monosize scenes only".into()
+            });
+            None
+        }
+        Some(_) if basic_only => {
+            notes.skip("consolidation", || {
+                "model.strength = perc: the basic model has no dry contacts to consolidate".into()
+            });
+            None
+        }
+        Some(_) if !(wet_fraction < 1.0 && dry.pull_off_force_n > 0.0) => {
+            notes.skip("consolidation", || {
+                "no dry contacts with adhesion: liquid bridges do not consolidate (Tomas's kappa acts on solid-solid adhesion)".into()
+            });
+            None
+        }
+        Some(kappa) => {
+            let sigma1 = scene.stress.major_principal_stress_pa.unwrap_or(0.0);
+            let diameter = 2.0 * radius_m;
+            let normal = contact_normal_force_n(sigma1, diameter, porosity, coordination);
+            let unloaded = dry.pull_off_force_n;
+            let factor = adhesion_factor(kappa, normal, unloaded);
+            let fc_dry = zone(&ContactLaw::default(), &dry).total_pa();
+            let fc_wet = zone(&wet, &ContactLaw::default()).total_pa();
+            dry.bond_energy_j *= factor;
+            dry.pull_off_force_n *= factor;
+            notes.used(|| {
+                format!(
+                    "consolidation (Tomas): dry adhesion F_H = (1 + kappa) F_H0 + kappa F_N with kappa = {kappa}, F_N = {normal:.4e} N per contact under sigma1 = {sigma1} Pa (Rumpf): dry bond energy and friction x {factor:.4}"
+                )
+            });
+            let slope =
+                kappa * fc_dry * contact_normal_force_n(1.0, diameter, porosity, coordination)
+                    / unloaded;
+            if slope >= 1.0 {
+                notes.warn(|| {
+                    format!(
+                        "the flow function rises {slope:.3} times as fast as sigma1, so ffc < 1 at every consolidation (a powder that flows at all has f_c < sigma1): the consolidated friction term mu F_H l dominates"
+                    )
+                });
+            }
+            Some(FlowFunction {
+                consolidation_coefficient: kappa,
+                major_principal_stress_pa: sigma1,
+                contact_normal_force_n: normal,
+                adhesion_factor: factor,
+                fc0_pa: fc_wet + (1.0 + kappa) * fc_dry,
+                slope,
+            })
+        }
+    };
+    let terms = zone(&wet, &dry);
 
     // --- validity ----------------------------------------------------------------------------
     if alpha > BRIDGE_COALESCENCE_RAD {
@@ -742,6 +807,7 @@ fn evaluate_monosize(
     }
     Ok(Mono {
         terms,
+        flow,
         details: Details {
             packing_fraction: phi,
             coordination,
@@ -820,7 +886,7 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     for (i, &(radius, fraction)) in classes.iter().enumerate() {
         let mut class_notes =
             Notes::new(report && i == 0 && model != StrengthModel::PercContactResolved);
-        let mono = evaluate_monosize(scene, radius, inner, &mut class_notes)?;
+        let mono = evaluate_monosize(scene, radius, inner, classes.len() == 1, &mut class_notes)?;
         if i == 0 {
             notes.used.append(&mut class_notes.used);
             notes.skipped.append(&mut class_notes.skipped);
@@ -909,6 +975,9 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     if model == StrengthModel::Perc {
         assumptions.push("friction and van der Waals ignored (basic model)".into());
     }
+    if first.flow.is_some() {
+        assumptions.push("dry contacts consolidated under sigma1 with Rumpf's normal force per contact; liquid bridges load-independent (Tomas)".into());
+    }
     let comparators = Comparators {
         rumpf_tensile_pa: rumpf_t,
         rumpf_fc_pa: rumpf_fc,
@@ -927,6 +996,7 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         details: first.details,
         comparators,
         classes: per_class,
+        flow_function: first.flow,
     };
     Ok((total, Some(report)))
 }

@@ -160,6 +160,11 @@ pub struct Stress {
     /// Shear rate of the zone (1/s); with `binder.viscosity_pa_s` it switches the viscous term on.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shear_rate_1_s: Option<f64>,
+    /// Tomas's elastic-plastic contact consolidation coefficient κ ≥ 0: dry adhesion grows with
+    /// the normal force that consolidated the contact, F_H = (1 + κ)F_H0 + κF_N, which makes
+    /// f_c a linear function of σ₁ (the flow function).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub consolidation_coefficient: Option<f64>,
 }
 
 /// `[model]`.
@@ -352,6 +357,9 @@ impl Scene {
         if let Some(x) = s.shear_rate_1_s {
             non_negative("stress.shear_rate_1_s", x)?;
         }
+        if let Some(x) = s.consolidation_coefficient {
+            non_negative("stress.consolidation_coefficient", x)?;
+        }
         if let Some(t) = self.model.tolerance
             && !(t.is_finite() && t > 0.0 && t < 1.0)
         {
@@ -361,7 +369,7 @@ impl Scene {
     }
 
     /// The numeric keys a sweep may vary.
-    pub const NUMERIC_KEYS: [&'static str; 22] = [
+    pub const NUMERIC_KEYS: [&'static str; 23] = [
         "particles.density_kg_m3",
         "particles.diameter_m",
         "particles.hamaker_j",
@@ -384,6 +392,7 @@ impl Scene {
         "stress.yield_locus_angle_deg",
         "stress.major_principal_stress_pa",
         "stress.shear_rate_1_s",
+        "stress.consolidation_coefficient",
     ];
 
     /// Sets one numeric key (dotted path) without revalidating; see [`Scene::NUMERIC_KEYS`].
@@ -470,6 +479,9 @@ impl Scene {
                 self.stress.major_principal_stress_pa = Some(value)
             }
             "stress.shear_rate_1_s" => self.stress.shear_rate_1_s = Some(value),
+            "stress.consolidation_coefficient" => {
+                self.stress.consolidation_coefficient = Some(value)
+            }
             other => {
                 return Err(PercError::Scene {
                     location: String::new(),
