@@ -833,3 +833,60 @@ fn kelvin_menisci_with_two_angles_tend_to_the_mean_cosine_and_angles_follow_thei
         kelvin_family(1.0, 20.0, -1e-3)
     );
 }
+
+/// One contact angle per solid through the `CapillaryModel` interface: the same answers as the
+/// solver's explicit two-angle entry, the mean-cosine Derjaguin limit, the constant-pressure
+/// family through the same contact bridge, closed forms refused, `auto` handing over.
+#[test]
+fn a_bridge_with_an_angle_per_solid_goes_to_the_exact_solvers() {
+    use cohesion::forces::capillary::auto::choose_model;
+    let exact = CapillaryModelKind::YoungLaplace;
+    let plain = bridge(2.0, 1e-3, 20.0);
+    // The same angle set twice changes nothing.
+    let same = plain.with_second_contact_angle(angle(20.0));
+    assert!(same.has_one_contact_angle());
+    assert_eq!(
+        exact.force(&same, 0.02).unwrap(),
+        exact.force(&plain, 0.02).unwrap()
+    );
+    let two = plain.with_second_contact_angle(angle(50.0));
+    let traced = TracedFamily::with_second_angle(&plain, angle(50.0)).unwrap();
+    assert_eq!(
+        exact.rupture_distance_m(&two).unwrap(),
+        traced.rupture_distance_m()
+    );
+    for frac in [0.0, 0.3, 0.8] {
+        let h = frac * traced.rupture_distance_m();
+        let f = exact.force(&two, h).unwrap().force_n;
+        let g = traced.force_n(1.0, h).unwrap();
+        assert!((f / g - 1.0).abs() < 1e-9, "H/Hr {frac}: {f} vs {g}");
+    }
+    // The constant-pressure family through the same contact bridge starts at its force.
+    let cp = CapillaryModelKind::YoungLaplaceConstantPressure;
+    let f0 = cp.force(&two, 0.0).unwrap().force_n;
+    assert!((f0 / traced.force_n(1.0, 0.0).unwrap() - 1.0).abs() < 1e-9);
+    // Small bridges tend to the mean-cosine Derjaguin force 2πγR*(cosθ₁ + cosθ₂)/2, the error
+    // falling as V^(1/4) (as with one angle): 3.2e-3 at V/R³ = 1e-8, 3.2e-4 at 1e-12.
+    let derjaguin_error = |v: f64| {
+        let tiny = bridge(f64::INFINITY, v, 20.0).with_second_contact_angle(angle(60.0));
+        exact.force(&tiny, 0.0).unwrap().force_n / tiny.derjaguin_contact_force_n() - 1.0
+    };
+    let (e8, e12) = (derjaguin_error(1e-8), derjaguin_error(1e-12));
+    assert!(
+        e12.abs() < 5e-4 && (e8 / e12 - 10.0).abs() < 1.0,
+        "{e8} {e12}"
+    );
+    // Closed forms take one angle and say so; auto with a tolerance hands over to the exact one.
+    for m in CapillaryModelKind::ALL {
+        if matches!(
+            m,
+            CapillaryModelKind::YoungLaplace | CapillaryModelKind::YoungLaplaceConstantPressure
+        ) {
+            continue;
+        }
+        let e = m.force(&two, 0.01).unwrap_err().to_string();
+        assert!(e.contains("20°") && e.contains("50°"), "{}: {e}", m.name());
+        assert!(m.rupture_distance_m(&two).is_err());
+    }
+    assert_eq!(choose_model(&two, 0.01, 0.05), exact);
+}

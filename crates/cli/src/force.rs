@@ -2,7 +2,7 @@
 
 use crate::error::CliError;
 use crate::output::{Format, RecordWriter, Sink, Value};
-use crate::rows::{Row, for_each_csv_row};
+use crate::rows::{Row, for_each_csv_row_with};
 use clap::{Args, Subcommand};
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::vdw::roughness::{Roughness, rabinovich_rough_sphere_plane};
@@ -72,9 +72,14 @@ pub struct CapillaryArgs {
     /// Liquid bridge volume (m^3).
     #[arg(long = "volume-m3")]
     pub volume_m3: Option<f64>,
-    /// Contact angle on the solids (degrees, 0..180).
+    /// Contact angle on the solids (degrees, 0..180); with --contact-angle-2-deg, on the first one.
     #[arg(long = "contact-angle-deg")]
     pub contact_angle_deg: Option<f64>,
+    /// Contact angle on the second solid (r2, or the plane), when it differs (degrees; also an
+    /// optional input column contact_angle_2_deg). Only the exact models take one angle per
+    /// solid; auto then uses young-laplace.
+    #[arg(long = "contact-angle-2-deg")]
+    pub contact_angle_2_deg: Option<f64>,
     /// Surface tension of the liquid (N/m).
     #[arg(long = "surface-tension-n-m")]
     pub surface_tension_n_m: Option<f64>,
@@ -155,7 +160,10 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 number_field("surface_tension_n_m", a.surface_tension_n_m),
                 number_field("separation_m", a.separation_m),
             ]);
-            drive(&a.common, &flags, &CAPILLARY_OUT, |row| {
+            if a.contact_angle_2_deg.is_some() {
+                flags.push(number_field("contact_angle_2_deg", a.contact_angle_2_deg));
+            }
+            drive(&a.common, &flags, &capillary_columns, |row| {
                 capillary_row(row, model)
             })
         }
@@ -170,7 +178,7 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 number_field("separation_m", a.separation_m),
             ]);
             let defaults = (a.roughness_rms_m, a.asperity_spacing_m);
-            drive(&a.common, &flags, &VDW_OUT, |row| {
+            drive(&a.common, &flags, &|_| VDW_OUT.to_vec(), |row| {
                 vdw_row(row, form, defaults)
             })
         }
@@ -181,7 +189,7 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 number_field("speed_m_s", a.speed_m_s),
                 number_field("separation_m", a.separation_m),
             ]);
-            drive(&a.common, &flags, &VISCOUS_OUT, viscous_row)
+            drive(&a.common, &flags, &|_| VISCOUS_OUT.to_vec(), viscous_row)
         }
     }
 }
@@ -199,6 +207,19 @@ const CAPILLARY_OUT: [&str; 11] = [
     "rupture_distance_m",
     "model",
 ];
+/// The capillary output columns: [`CAPILLARY_OUT`], with `contact_angle_2_deg` after
+/// `contact_angle_deg` when the input has that column (or the flag).
+fn capillary_columns(header: &[String]) -> Vec<&'static str> {
+    let mut columns = CAPILLARY_OUT.to_vec();
+    if header.iter().any(|h| h == SECOND_ANGLE) {
+        columns.insert(5, SECOND_ANGLE);
+    }
+    columns
+}
+
+/// The optional input column (and flag) of a contact angle on the second solid.
+const SECOND_ANGLE: &str = "contact_angle_2_deg";
+
 const VDW_OUT: [&str; 7] = [
     "geometry",
     "r1_m",
@@ -218,11 +239,12 @@ const VISCOUS_OUT: [&str; 7] = [
     "force_n",
 ];
 
-/// Evaluates the flag point or every CSV row and streams the records.
+/// Evaluates the flag point or every CSV row and streams the records; `columns` gives the
+/// output columns from the input's header (the flags' names for a single point).
 fn drive(
     common: &Common,
     flags: &[(&'static str, Option<String>)],
-    columns: &[&'static str],
+    columns: &dyn Fn(&[String]) -> Vec<&'static str>,
     eval: impl Fn(&Row<'_>) -> Result<Vec<Value>, CliError>,
 ) -> Result<(), CliError> {
     let input_columns: Vec<&str> = flags.iter().map(|(n, _)| *n).collect();
@@ -236,22 +258,18 @@ fn drive(
     }
     let mut sink = Sink::open(common.output.as_deref())?;
     {
-        let single = common.input.is_none();
-        let mut out = RecordWriter::new(
-            sink.writer(),
-            common.format,
-            columns.iter().copied(),
-            single,
-        )?;
-        match &common.input {
+        let out = match &common.input {
             None => {
                 let header: Vec<String> = flags.iter().map(|(n, _)| (*n).to_owned()).collect();
                 let record: csv::StringRecord = flags
                     .iter()
                     .map(|(_, v)| v.clone().unwrap_or_default())
                     .collect();
+                let mut out =
+                    RecordWriter::new(sink.writer(), common.format, columns(&header), true)?;
                 let row = Row::new(&header, &record, None);
                 out.write(&eval(&row)?)?;
+                out
             }
             Some(path) => {
                 let required: Vec<&str> = input_columns
@@ -259,12 +277,19 @@ fn drive(
                     .copied()
                     .filter(|c| *c != "r2_m" && *c != "r1_m")
                     .collect();
-                for_each_csv_row(path, &required, |row| {
-                    let values = eval(row)?;
-                    out.write(&values)
-                })?;
+                for_each_csv_row_with(
+                    path,
+                    &required,
+                    |header| {
+                        RecordWriter::new(sink.writer(), common.format, columns(header), false)
+                    },
+                    |out, row| {
+                        let values = eval(row)?;
+                        out.write(&values)
+                    },
+                )?
             }
-        }
+        };
         out.finish()?;
     }
     sink.finish()
@@ -282,6 +307,9 @@ fn opt_num(x: Option<f64>) -> Value {
 #[derive(Debug, Clone, Copy)]
 enum CapillaryChoice {
     Named(CapillaryModelKind),
+    /// `auto` without a tolerance: the seed's energy route, or the exact solver for a bridge
+    /// with an angle per solid (which no closed form takes).
+    Seed,
     /// The cheapest model whose measured error in the point's region is within the tolerance.
     Tolerance(f64),
 }
@@ -304,7 +332,7 @@ impl CapillaryChoice {
         match name {
             // Without a tolerance, `auto` is the seed's energy-route model (the fastest); the
             // output column says so.
-            "auto" => Ok(Self::Named(CapillaryModelKind::Rabinovich)),
+            "auto" => Ok(Self::Seed),
             other => CapillaryModelKind::from_name(other)
                 .map(Self::Named)
                 .map_err(|e| CliError::input(format!("--model: {e}"))),
@@ -314,6 +342,8 @@ impl CapillaryChoice {
     fn model(self, bridge: &Bridge, separation_m: f64) -> CapillaryModelKind {
         match self {
             Self::Named(k) => k,
+            Self::Seed if bridge.has_one_contact_angle() => CapillaryModelKind::Rabinovich,
+            Self::Seed => CapillaryModelKind::YoungLaplace,
             Self::Tolerance(t) => {
                 cohesion_forces::capillary::auto::choose_model(bridge, separation_m, t)
             }
@@ -352,11 +382,20 @@ fn capillary_row(row: &Row<'_>, choice: CapillaryChoice) -> Result<Vec<Value>, C
     let h = row.number("separation_m")?;
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
     let theta = ContactAngle::from_degrees(theta_deg).map_err(ctx)?;
-    let bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
+    let mut bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
+    let second_deg = row.optional_number(SECOND_ANGLE)?;
+    if let Some(deg) = second_deg {
+        let second = ContactAngle::from_degrees(deg).map_err(|_| {
+            row.context(CliError::input(format!(
+                "{SECOND_ANGLE} = {deg} is out of range: must be in [0, 180]"
+            )))
+        })?;
+        bridge = bridge.with_second_contact_angle(second);
+    }
     let model = choice.model(&bridge, h);
     let force = model.force(&bridge, h).map_err(ctx)?;
     let rupture = model.rupture_distance_m(&bridge).map_err(ctx)?;
-    Ok(vec![
+    let mut values = vec![
         Value::Str(name.into()),
         num(row.number("r1_m")?),
         opt_num(r2),
@@ -368,7 +407,12 @@ fn capillary_row(row: &Row<'_>, choice: CapillaryChoice) -> Result<Vec<Value>, C
         num(force.half_filling_angle_rad),
         num(rupture),
         Value::Str(CapillaryModel::name(&model).into()),
-    ])
+    ];
+    if row.has_column(SECOND_ANGLE) {
+        // The same place as in `capillary_columns`.
+        values.insert(5, opt_num(second_deg));
+    }
+    Ok(values)
 }
 
 fn vdw_row(

@@ -45,9 +45,13 @@ pub struct CapillaryProfileArgs {
     /// Liquid bridge volume (m^3).
     #[arg(long = "volume-m3")]
     pub volume_m3: f64,
-    /// Contact angle (degrees).
+    /// Contact angle (degrees); with --contact-angle-2-deg, on the first solid.
     #[arg(long = "contact-angle-deg")]
     pub contact_angle_deg: f64,
+    /// Contact angle on the second solid (r2, or the plane), when it differs (degrees); only
+    /// the exact models take one angle per solid.
+    #[arg(long = "contact-angle-2-deg")]
+    pub contact_angle_2_deg: Option<f64>,
     /// Surface tension (N/m).
     #[arg(long = "surface-tension-n-m")]
     pub surface_tension_n_m: f64,
@@ -126,12 +130,20 @@ fn check_points(n: usize) -> Result<(), CliError> {
 fn capillary(a: CapillaryProfileArgs) -> Result<(), CliError> {
     check_points(a.out.points)?;
     let geometry = pair_geometry(&a.pair)?;
-    let bridge = Bridge::new(
+    let mut bridge = Bridge::new(
         geometry,
         a.volume_m3,
         ContactAngle::from_degrees(a.contact_angle_deg)?,
         a.surface_tension_n_m,
     )?;
+    if let Some(deg) = a.contact_angle_2_deg {
+        let second = ContactAngle::from_degrees(deg).map_err(|_| {
+            CliError::input(format!(
+                "--contact-angle-2-deg = {deg} is out of range: must be in [0, 180]"
+            ))
+        })?;
+        bridge = bridge.with_second_contact_angle(second);
+    }
     let mut columns = Vec::new();
     let mut names = Vec::new();
     let mut max_rupture: f64 = 0.0;

@@ -43,6 +43,11 @@ impl<'a> Row<'a> {
     }
 
     /// The trimmed text of `name`, or None if the column is absent or empty.
+    /// Whether the input has a column `name` (its value may still be empty).
+    pub fn has_column(&self, name: &str) -> bool {
+        self.header.iter().any(|h| h == name)
+    }
+
     pub fn text(&self, name: &str) -> Option<&'a str> {
         let i = self.header.iter().position(|h| h == name)?;
         let v = self.record.get(i)?.trim();
@@ -87,6 +92,17 @@ pub fn for_each_csv_row(
     required: &[&str],
     mut each: impl FnMut(&Row<'_>) -> Result<(), CliError>,
 ) -> Result<(), CliError> {
+    for_each_csv_row_with(path, required, |_| Ok(()), |_, row| each(row))
+}
+
+/// [`for_each_csv_row`] with a state made from the header (`start`, e.g. an output whose
+/// columns echo the input's) that every row's `each` gets, and that is returned at the end.
+pub fn for_each_csv_row_with<S>(
+    path: &Path,
+    required: &[&str],
+    start: impl FnOnce(&[String]) -> Result<S, CliError>,
+    mut each: impl FnMut(&mut S, &Row<'_>) -> Result<(), CliError>,
+) -> Result<S, CliError> {
     let reader: Box<dyn Read> = if path.as_os_str() == "-" {
         Box::new(std::io::stdin().lock())
     } else {
@@ -116,18 +132,19 @@ pub fn for_each_csv_row(
             )));
         }
     }
+    let mut state = start(&header)?;
     let mut record = csv::StringRecord::new();
     loop {
         match csv.read_record(&mut record) {
             Ok(false) => break,
             Ok(true) => {
                 let line = record.position().map(|p| p.line());
-                each(&Row::new(&header, &record, line))?;
+                each(&mut state, &Row::new(&header, &record, line))?;
             }
             Err(e) => return Err(csv_error(path, e)),
         }
     }
-    Ok(())
+    Ok(state)
 }
 
 fn csv_error(path: &Path, e: csv::Error) -> CliError {

@@ -368,3 +368,74 @@ fn profiles_of_capillary_and_vdw_forces() {
     assert_eq!(v.as_array().unwrap().len(), 5);
     assert!(v[0]["force_n_full"].as_f64().unwrap() < v[0]["force_n_derjaguin"].as_f64().unwrap());
 }
+
+#[test]
+fn a_contact_angle_per_solid_from_a_flag_or_a_column_goes_to_the_exact_solver() {
+    let input = "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,contact_angle_2_deg,surface_tension_n_m,separation_m\n\
+                 sphere-plane,1e-5,,1e-18,20,60,0.03,1e-7\n\
+                 sphere-plane,1e-5,,1e-18,20,,0.03,1e-7\n";
+    let o = cohesion(
+        &["force", "capillary", "--input", "-", "--format", "csv"],
+        Some(input),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    // The optional input column is echoed in its place.
+    assert_eq!(
+        lines[0],
+        "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,contact_angle_2_deg,surface_tension_n_m,separation_m,force_n,half_filling_angle_rad,rupture_distance_m,model"
+    );
+    let two: Vec<&str> = lines[1].split(',').collect();
+    let one: Vec<&str> = lines[2].split(',').collect();
+    // auto: the exact solver for two angles, the seed's energy route for one.
+    assert_eq!((two[5], two[11]), ("60.0", "young-laplace"));
+    assert_eq!((one[5], one[11]), ("", "rabinovich"));
+    // The flag gives the same point.
+    let flag = cohesion(
+        &[
+            "force",
+            "capillary",
+            "--geometry",
+            "sphere-plane",
+            "--r1-m",
+            "1e-5",
+            "--volume-m3",
+            "1e-18",
+            "--contact-angle-deg",
+            "20",
+            "--contact-angle-2-deg",
+            "60",
+            "--surface-tension-n-m",
+            "0.03",
+            "--separation-m",
+            "1e-7",
+            "--format",
+            "csv",
+        ],
+        None,
+    );
+    assert!(flag.status.success(), "{}", stderr(&flag));
+    assert_eq!(stdout(&flag).lines().nth(1), Some(lines[1]));
+    // A closed form refuses, naming both angles; an angle out of range names the column.
+    let closed = cohesion(
+        &["force", "capillary", "--input", "-", "--model", "willett"],
+        Some(input),
+    );
+    assert_eq!(closed.status.code(), Some(2));
+    assert!(
+        stderr(&closed).contains("20° and 60°"),
+        "{}",
+        stderr(&closed)
+    );
+    let bad = cohesion(
+        &["force", "capillary", "--input", "-"],
+        Some(&input.replace(",60,", ",200,")),
+    );
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(
+        stderr(&bad).contains("contact_angle_2_deg = 200") && stderr(&bad).contains("line 2"),
+        "{}",
+        stderr(&bad)
+    );
+}

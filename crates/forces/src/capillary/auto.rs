@@ -55,8 +55,13 @@ pub fn geometry_class(geometry: Geometry) -> u8 {
     }
 }
 
-/// The region of a point, or None outside the mapped domain.
+/// The region of a point, or None outside the mapped domain (which has one contact angle on
+/// both solids).
 pub fn region_of(bridge: &Bridge, separation_m: f64) -> Option<Region> {
+    // The map measures one angle on both solids.
+    if !bridge.has_one_contact_angle() {
+        return None;
+    }
     let g = bridge.geometry();
     let r_star = g.harmonic_radius_m();
     let v = bridge.volume_m3() / r_star.powi(3);

@@ -165,10 +165,12 @@ impl CapillaryModel for EnergyRoute {
     }
 
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        bridge.require_one_contact_angle(self.name())?;
         lian_rupture_distance_m(bridge.volume_m3(), bridge.contact_angle())
     }
 
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
         // H > (1 + θ/2)V^{1/3}, compared as cubes (no cube root on the hot path); the margin
         // of 8ε keeps H = rupture_distance_m() itself on the bridge side despite rounding.

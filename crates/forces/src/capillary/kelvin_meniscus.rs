@@ -106,10 +106,12 @@ impl CapillaryModel for KelvinMeniscus {
     }
 
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        bridge.require_one_contact_angle(self.name())?;
         Ok((2.0 * self.kelvin_radius_abs_m * bridge.contact_angle().cos()).max(0.0))
     }
 
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
         let rupture = self.rupture_distance_m(bridge)?;
         if h >= rupture {

@@ -26,7 +26,7 @@ pub mod young_laplace;
 pub mod young_laplace_pressure;
 
 use crate::angle::ContactAngle;
-use crate::error::{Result, check};
+use crate::error::{ForceError, Result, check};
 use crate::geometry::Geometry;
 
 /// A pendular liquid bridge: the solids, the liquid and how much of it there is.
@@ -35,13 +35,15 @@ pub struct Bridge {
     geometry: Geometry,
     volume_m3: f64,
     contact_angle: ContactAngle,
+    second_contact_angle: ContactAngle,
     surface_tension_n_m: f64,
 }
 
 impl Bridge {
     /// A validated bridge: volume ≥ 0 and finite, surface tension > 0 and finite.
     ///
-    /// The contact angle is the same on both solids. V = 0 is allowed: it is the limit of a
+    /// The contact angle is the same on both solids (see [`Bridge::with_second_contact_angle`]
+    /// for one per solid). V = 0 is allowed: it is the limit of a
     /// vanishing bridge (the Derjaguin limit at H = 0, no force at H > 0).
     pub fn new(
         geometry: Geometry,
@@ -57,8 +59,60 @@ impl Bridge {
             geometry,
             volume_m3: check::non_negative("volume_m3", volume_m3)?,
             contact_angle,
+            second_contact_angle: contact_angle,
             surface_tension_n_m: check::positive("surface_tension_n_m", surface_tension_n_m)?,
         })
+    }
+
+    /// The same bridge with `angle` on the second solid of its geometry (`r2_m`, or the plane
+    /// of a sphere–plane pair); [`Bridge::contact_angle`] stays on the first. Only the exact
+    /// solvers (`young-laplace`, `young-laplace-constant-pressure`) take one angle per solid;
+    /// the closed forms refuse such a bridge with a typed error.
+    ///
+    /// ```
+    /// # use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
+    /// # use cohesion_forces::capillary::model::CapillaryModelKind;
+    /// let b = Bridge::new(Geometry::sphere_plane(1.0)?, 1e-4, ContactAngle::from_degrees(20.0)?, 1.0)?
+    ///     .with_second_contact_angle(ContactAngle::from_degrees(60.0)?);
+    /// assert!(CapillaryModelKind::YoungLaplace.force(&b, 0.0)?.force_n > 0.0);
+    /// assert!(CapillaryModelKind::Rabinovich.force(&b, 0.0).is_err());
+    /// # Ok::<(), cohesion_forces::ForceError>(())
+    /// ```
+    pub fn with_second_contact_angle(self, angle: ContactAngle) -> Self {
+        Self {
+            second_contact_angle: angle,
+            ..self
+        }
+    }
+
+    /// Contact angle on the second solid (the same as [`Bridge::contact_angle`] unless set by
+    /// [`Bridge::with_second_contact_angle`]).
+    pub fn second_contact_angle(&self) -> ContactAngle {
+        self.second_contact_angle
+    }
+
+    /// Whether both solids have the same contact angle.
+    pub fn has_one_contact_angle(&self) -> bool {
+        self.second_contact_angle == self.contact_angle
+    }
+
+    /// `Ok` for a bridge with one contact angle, else the typed error of a closed form `model`
+    /// that takes only one.
+    pub(crate) fn require_one_contact_angle(&self, model: &'static str) -> Result<()> {
+        if self.has_one_contact_angle() {
+            Ok(())
+        } else {
+            // Degrees to 1e-9 (an angle set as 60° reads back as 59.99999999999999°).
+            let deg = |a: ContactAngle| (a.degrees() * 1e9).round() / 1e9;
+            Err(ForceError::OutsideDomain {
+                model,
+                reason: format!(
+                    "the contact angles differ on the two solids ({}° and {}°): only young-laplace and young-laplace-constant-pressure take one angle per solid",
+                    deg(self.contact_angle),
+                    deg(self.second_contact_angle)
+                ),
+            })
+        }
     }
 
     /// The solids.
@@ -71,7 +125,7 @@ impl Bridge {
         self.volume_m3
     }
 
-    /// Contact angle on the solids.
+    /// Contact angle on the (first) solid.
     pub fn contact_angle(&self) -> ContactAngle {
         self.contact_angle
     }
@@ -88,7 +142,8 @@ impl Bridge {
     ///
     /// F₀ = 2π γ R* cos θ, with R* = 2R₁R₂/(R₁+R₂) the harmonic radius (R* = 2R for
     /// sphere–plane, so F₀ = 4πγR cos θ; R* = R for equal spheres). Valid for a pendular bridge
-    /// whose half-filling angle tends to 0, with the same contact angle on both solids.
+    /// whose half-filling angle tends to 0. With an angle on each solid, cos θ is their mean
+    /// (cos θ₁ + cos θ₂)/2 (the Laplace pressure of the thin meniscus; physics.md §2.2).
     ///
     /// # References
     ///
@@ -109,7 +164,8 @@ impl Bridge {
         2.0 * core::f64::consts::PI
             * self.surface_tension_n_m
             * self.geometry.harmonic_radius_m()
-            * self.contact_angle.cos()
+            * 0.5
+            * (self.contact_angle.cos() + self.second_contact_angle.cos())
     }
 }
 

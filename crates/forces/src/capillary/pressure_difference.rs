@@ -197,6 +197,7 @@ impl CapillaryModel for PressureDifference {
     /// Constant volume: Lian's estimate (the closed form itself never ruptures). Constant
     /// radius: the end of the meniscus branch, H = r(cosθ_s + cosθ_p)·(gap factor).
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        bridge.require_one_contact_angle(self.name())?;
         match self.boundary {
             Boundary::ConstantVolume => {
                 lian_rupture_distance_m(bridge.volume_m3(), bridge.contact_angle())
@@ -211,6 +212,7 @@ impl CapillaryModel for PressureDifference {
     }
 
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
         let red = Self::reduce(bridge)?;
         let hbar = h / (red.gap_factor * red.radius_m);

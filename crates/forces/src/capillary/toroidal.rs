@@ -173,12 +173,14 @@ impl CapillaryModel for Toroidal {
     }
 
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        bridge.require_one_contact_angle(self.name())?;
         lian_rupture_distance_m(bridge.volume_m3(), bridge.contact_angle())
     }
 
     /// # Formula
     /// Gorge: F = πγr_n(1 + r_n/ρ); boundary: F = 2πγR sinβ sin(β + θ) − πR² sin²β·γ(1/r_n − 1/ρ).
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
         if h > self.rupture_distance_m(bridge)? || bridge.volume_m3() == 0.0 {
             return Ok(CapillaryForce::RUPTURED);

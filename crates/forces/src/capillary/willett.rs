@@ -131,6 +131,7 @@ impl CapillaryModel for Willett {
     }
 
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        bridge.require_one_contact_angle(self.name())?;
         let (r_star, _) = self.check(bridge)?;
         Ok(willett_rupture_distance_m(
             r_star,
@@ -142,6 +143,7 @@ impl CapillaryModel for Willett {
     /// # Formula
     /// F = 2πγR*·F*, F* from the full fit or the simple form 1/(1 + 2.1S⁺ + 10S⁺²) (times cosθ).
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
+        bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
         let (r_star, v) = self.check(bridge)?;
         let theta = bridge.contact_angle();

@@ -292,7 +292,7 @@ pub(super) fn meridian(
 
 impl Problem {
     fn new(bridge: &Bridge) -> Result<Self> {
-        Self::with_angles(bridge, bridge.contact_angle())
+        Self::with_angles(bridge, bridge.second_contact_angle())
     }
 
     /// The bridge's contact angle on the first solid of its geometry, `second` on the second.

@@ -216,10 +216,15 @@ impl ConstantPressureFamily {
     /// against β₁ can dip to zero in a window too narrow for a scan to find.
     pub fn through_contact(bridge: &Bridge) -> Result<Self> {
         let contact = solve_contact(bridge)?;
-        let angle = bridge.contact_angle();
         // Both solvers put sphere 1 on the smaller radius.
         let hint = Some(contact.beta1_rad);
-        Self::traced(bridge.geometry(), angle, angle, contact.pressure, hint)
+        Self::traced(
+            bridge.geometry(),
+            bridge.contact_angle(),
+            bridge.second_contact_angle(),
+            contact.pressure,
+            hint,
+        )
     }
 
     /// P = Δp R₁/γ.
