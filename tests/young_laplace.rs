@@ -636,9 +636,14 @@ fn constant_pressure_hard_cases_and_errors() {
 
 #[test]
 fn equal_spheres_at_large_angles_rupture_at_the_symmetry_breaking_point() {
+    // (The 1.001 pairs at 70° V 1e-2 and 48° V 0.1 used to jump to the far symmetric fold: the
+    // trace that may not reverse the raw tangent compared it with the tangent oriented towards
+    // larger gaps, so it gave up at the first step whenever that orientation flipped it.)
     for (deg, v, below_lo, below_hi) in [
         (40.0, 1e-3, 0.01, 0.04),
+        (48.0, 1e-1, 0.06, 0.08),
         (60.0, 1e-2, 0.10, 0.16),
+        (70.0, 1e-2, 0.18, 0.22),
         (70.0, 1e-3, 0.16, 0.22),
         (80.0, 1e-4, 0.24, 0.30),
     ] {

@@ -34,9 +34,10 @@
 //! ≥ 0.01 at 80°), where the fold is reported (an upper bound). Independent check:
 //! spheres with R₂/R₁ = 1.001 (the unfolded pitchfork) fold within 0.2 % of it. Unequal spheres
 //! trace with steps that may not reverse the raw tangent, so that a near-equal pair follows its
-//! own fold instead of jumping to the far symmetric one; where that stalls (θ ≳ 50° with
-//! V/R³ ≳ 0.01), the plain trace is used and the reported rupture of a near-equal pair can be
-//! the upper bound.
+//! own fold instead of jumping to the far symmetric one (R₂/R₁ = 1.001 folds within 0.15 % of
+//! the equal-sphere branch point for V/R³ = 1e-3 … 0.1 up to 77°); where that stalls, the plain
+//! trace is used, and where that fails too (a few families at θ ≥ 74°, and R₂/R₁ = 1.001 at
+//! V/R³ = 0.1, 61°) the error is typed.
 //!
 //! Domain: meridians with cosφ > 0 throughout (no overhang).
 //!
@@ -1007,10 +1008,11 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
     let contact = state(tr.x(y0), &e0);
     let (mut y, mut e) = (y0, e0);
     let mut j = tr.jacobian(y)?;
-    let mut t = tangent(&j);
-    if dot(t, j[2]) < 0.0 {
-        t = [-t[0], -t[1], -t[2]];
-    }
+    // The raw tangent ∇f₁ × ∇f₂ is continuous along the curve; `orient` turns it towards
+    // larger gaps at contact, and every later tangent gets the same sign before it is compared.
+    let t_raw = tangent(&j);
+    let orient = if dot(t_raw, j[2]) < 0.0 { -1.0 } else { 1.0 };
+    let mut t = t_raw.map(|c| orient * c);
     let mut points = vec![TracePoint {
         y: y0,
         gap: e0.gap,
@@ -1034,7 +1036,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             continue;
         };
         let jn = tr.jacobian(yn)?;
-        let mut tn = tangent(&jn);
+        let mut tn = tangent(&jn).map(|c| orient * c);
         if dot(tn, t) < 0.0 {
             if no_jumps && !problem.symmetric() {
                 // For unequal spheres the family is one smooth curve; a reversed raw tangent
