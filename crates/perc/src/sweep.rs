@@ -202,6 +202,10 @@ pub struct SweepRow {
 pub fn evaluate_points(base: &Scene, grid: &Grid, indices: &[usize]) -> Result<Vec<SweepRow>> {
     indices
         .par_iter()
+        // About 8 tasks per thread, not more: fewer scene clones and task hand-offs (a 10⁴-point
+        // basic sweep scales 1.7–1.8× on 2 threads instead of 1.2–1.5×), yet small sweeps of
+        // expensive points still spread over every thread.
+        .with_min_len((indices.len() / (8 * rayon::current_num_threads())).max(1))
         // One scene per worker task, reused: every point overwrites all varied keys.
         .map_init(
             || base.clone(),
