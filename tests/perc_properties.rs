@@ -430,3 +430,104 @@ fn consolidation_is_skipped_where_no_dry_contact_can_consolidate_and_errors_name
         "{e}"
     );
 }
+
+/// A simple cubic lattice (periodic, 8³ spheres of diameter 50 µm) whose spheres alternate
+/// between two radii 1e-4 apart in relative terms: two classes, every contact between them
+/// (Z_AB = 6, Z_AA = 0; the smaller spheres' gaps, 5e-5 of a diameter, are within the contact
+/// tolerance). Written to a file under the target directory; returns its path.
+fn checkerboard_packing_file(name: &str) -> std::path::PathBuf {
+    let (n, r) = (8usize, 25e-6);
+    let mut text = format!(
+        "# box 0 {0:e} 0 {0:e} 0 {0:e} periodic\n",
+        n as f64 * 2.0 * r
+    );
+    for i in 0..n {
+        for j in 0..n {
+            for k in 0..n {
+                let radius = if (i + j + k) % 2 == 0 {
+                    r
+                } else {
+                    r * (1.0 - 1e-4)
+                };
+                let c = |m: usize| (2 * m + 1) as f64 * r;
+                text += &format!("{:e} {:e} {:e} {radius:e}\n", c(i), c(j), c(k));
+            }
+        }
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn measured_partial_coordination_from_a_packing_file_drives_the_contact_resolved_model() {
+    let path = checkerboard_packing_file("checkerboard_sc.txt");
+    // The default scene without its packing fraction and coordination (the file's then count).
+    let two_classes = DEFAULT_SCENE_TOML
+        .replace("diameter_m = 50e-6", "")
+        .replace("packing_fraction = 0.64\ncoordination = 6\n", "")
+        .replace(
+            "[packing]",
+            &format!("[packing]\ncontacts_file = '{}'", path.display()),
+        )
+        + "\n[[particles.classes]]\ndiameter_m = 50e-6\nmass_fraction = 0.5\n\
+           [[particles.classes]]\ndiameter_m = 49.995e-6\nmass_fraction = 0.5\n";
+    let mut mixture = scene(&two_classes);
+    // Named but not read: a clear error.
+    let e = evaluate_scene(&mixture).unwrap_err().to_string();
+    assert!(
+        e.contains("packing.contacts_file") && e.contains("not read"),
+        "{e}"
+    );
+    mixture.load_measured_packing(None).unwrap();
+    let measured = mixture.measured_packing.clone().unwrap();
+    assert_eq!(measured.particles, 512);
+    assert!((measured.mean_coordination - 6.0).abs() < 1e-12);
+    let r = evaluate_scene(&mixture).unwrap();
+    assert!(
+        r.models_used
+            .iter()
+            .any(|m| m.contains("partial coordination numbers: measured")),
+        "{:?}",
+        r.models_used
+    );
+    // The same powder as one class, at the lattice's packing fraction and coordination: every
+    // contact is between the two classes in the file, but a contact is a contact (the classes
+    // differ by 1e-4 in size; counting the cross contacts once too few or too many would be off
+    // by a factor of 2).
+    let mono = scene(&DEFAULT_SCENE_TOML.replace(
+        "packing_fraction = 0.64",
+        &format!("packing_fraction = {:e}", measured.packing_fraction),
+    ));
+    assert!((measured.packing_fraction / (std::f64::consts::PI / 6.0) - 1.0).abs() < 1e-3);
+    assert!(
+        r.models_used
+            .iter()
+            .any(|m| m.contains("packing fraction") && m.contains("measured")),
+        "{:?}",
+        r.models_used
+    );
+    let m = evaluate_scene(&mono).unwrap();
+    assert!(
+        (r.fc_pa / m.fc_pa - 1.0).abs() < 3e-4,
+        "{} vs {}",
+        r.fc_pa,
+        m.fc_pa
+    );
+    // Classes that do not match the file's are refused, naming the key and both lists.
+    let mut other = scene(&two_classes.replace("49.995e-6", "130e-6"));
+    other.load_measured_packing(None).unwrap();
+    let e = evaluate_scene(&other).unwrap_err().to_string();
+    assert!(
+        e.contains("packing.contacts_file") && e.contains("do not match"),
+        "{e}"
+    );
+    // A missing file names the key.
+    let mut missing = scene(&two_classes.replace("checkerboard_sc.txt", "no_such_file.txt"));
+    let e = missing.load_measured_packing(None).unwrap_err().to_string();
+    assert!(
+        e.contains("packing.contacts_file") && e.contains("no_such_file"),
+        "{e}"
+    );
+}

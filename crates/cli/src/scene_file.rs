@@ -13,7 +13,13 @@ pub fn load_scene(path: Option<&Path>) -> Result<Scene, CliError> {
         }
         Some(p) => {
             let text = crate::error::read_utf8_file(p, "scene")?;
-            Scene::from_toml_str(&text).map_err(|e| scene_error(&p.display().to_string(), e))
+            let name = p.display().to_string();
+            let mut scene = Scene::from_toml_str(&text).map_err(|e| scene_error(&name, e))?;
+            // A packing file named by the scene is read once, from the scene's directory.
+            scene
+                .load_measured_packing(p.parent())
+                .map_err(|e| scene_error(&name, e))?;
+            Ok(scene)
         }
     }
 }

@@ -583,3 +583,72 @@ fn fit_afm_recovers_the_bridge_of_a_model_curve() {
     );
     assert!((v["surface_tension_n_m"].as_f64().unwrap() / 0.03 - 1.0).abs() < 1e-4);
 }
+
+#[test]
+fn a_scene_reads_its_packing_file_from_its_own_directory() {
+    // pack writes a packing of the bimodal scene; a copy of the scene without packing fraction
+    // and coordination names it by a relative path, from another working directory.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("scene_with_packing");
+    std::fs::create_dir_all(&dir).unwrap();
+    let packing = dir.join("bimodal_packing.txt");
+    let examples = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/bimodal_glass_beads.toml"
+    );
+    let o = cohesion(&[
+        "pack",
+        "--scene",
+        examples,
+        "--n",
+        "600",
+        "--seed",
+        "3",
+        "--output",
+        packing.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let scene: String = std::fs::read_to_string(examples)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with("packing_fraction") && !l.starts_with("coordination"))
+        .map(|l| {
+            if l == "[packing]" {
+                "[packing]\ncontacts_file = \"bimodal_packing.txt\"\n".to_owned()
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    let scene_path = dir.join("scene.toml");
+    std::fs::write(&scene_path, scene).unwrap();
+    let o = cohesion(&["strength", scene_path.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let used: Vec<String> = v["models_used"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m.as_str().unwrap().to_owned())
+        .collect();
+    for what in [
+        "packing fraction",
+        "coordination",
+        "partial coordination numbers",
+    ] {
+        assert!(
+            used.iter()
+                .any(|m| m.starts_with(what) && m.contains("measured in bimodal_packing.txt")),
+            "{what}: {used:?}"
+        );
+    }
+    assert!(v["fc_pa"].as_f64().unwrap() > 0.0);
+    // A scene naming a file that is not there: exit 2 naming the key.
+    std::fs::remove_file(&packing).unwrap();
+    let o = cohesion(&["strength", scene_path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("packing.contacts_file"),
+        "{}",
+        text(&o.stderr)
+    );
+}

@@ -7,7 +7,7 @@
 use crate::chain::HEXAGONAL_PACKING_FRACTION;
 use crate::error::{PercError, Result};
 use crate::extended::StrengthTerms;
-use crate::plan::{Liquid, Notes, contact_laws, decide_liquid, packing_state};
+use crate::plan::{Liquid, Notes, contact_laws, decide_liquid, measured_packing, packing_state};
 use crate::scene::Scene;
 use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
 use cohesion_packing::psd::SizeDistribution;
@@ -23,8 +23,9 @@ pub(crate) struct ContactResolved {
 /// f_c of a mixture from its contact statistics.
 ///
 /// # Formula
-/// Number densities n_i = φx_i/((4/3)πR_i³) (x_i mass fractions, one solid density); Z_ij from
-/// the surface-area mixture model at the scene's mean coordination. Binder coats the particles by
+/// Number densities n_i = φx_i/((4/3)πR_i³) (x_i mass fractions, one solid density); Z_ij
+/// measured in `packing.contacts_file` when the scene gives one, else from the surface-area
+/// mixture model at the scene's mean coordination. Binder coats the particles by
 /// surface area: v_i = (Cρ_sφ/ρ_l)·4πR_i²/Σ_k n_k 4πR_k², and a bridge of type ij holds
 /// V_ij = v_i/Z_i + v_j/Z_j (for one class: V₁ of Eq. 5-2). Each pair type has the contact laws of
 /// the planner for spheres R_i, R_j (harmonic radius R*_ij, α from V_ij = (π/2)R*³α⁴).
@@ -54,14 +55,44 @@ pub(crate) fn evaluate_contact_resolved(
         .unwrap_or_default();
     let psd = SizeDistribution::from_mass_fractions(&pairs)?;
     let (phi, coordination) = packing_state(scene, notes)?;
-    let model = MixtureModel::SurfaceArea;
-    let mix = predict_mixture_contacts(&psd, model, coordination)?;
-    notes.used(|| {
-        format!(
-            "partial coordination numbers: {} mixture model at mean coordination {coordination:.3}",
-            model.name()
-        )
-    });
+    let (z, zi) = match measured_packing(scene)? {
+        Some(m) => {
+            let diameters: Vec<f64> = classes.iter().map(|c| c.diameter_m).collect();
+            let (z, file_fractions) = m.classes_for(&diameters)?;
+            notes.used(|| {
+                format!(
+                    "partial coordination numbers: measured in {} ({} spheres)",
+                    m.file, m.particles
+                )
+            });
+            let off = classes
+                .iter()
+                .zip(&file_fractions)
+                .map(|(c, x)| (c.mass_fraction - x).abs())
+                .fold(0.0, f64::max);
+            if off > 0.02 {
+                notes.warn(|| {
+                    format!(
+                        "the mass fractions of {} ({file_fractions:.3?}) differ from the scene's by up to {off:.3}: its contact numbers belong to another composition",
+                        m.file
+                    )
+                });
+            }
+            let zi: Vec<f64> = z.iter().map(|row| row.iter().sum()).collect();
+            (z, zi)
+        }
+        None => {
+            let model = MixtureModel::SurfaceArea;
+            let mix = predict_mixture_contacts(&psd, model, coordination)?;
+            notes.used(|| {
+                format!(
+                    "partial coordination numbers: {} mixture model at mean coordination {coordination:.3}",
+                    model.name()
+                )
+            });
+            (mix.partial_coordination, mix.class_coordination)
+        }
+    };
     let liquid = decide_liquid(scene, notes)?;
     let k = classes.len();
     let radii: Vec<f64> = classes.iter().map(|c| 0.5 * c.diameter_m).collect();
@@ -79,8 +110,6 @@ pub(crate) fn evaluate_contact_resolved(
     let v: Vec<f64> = (0..k)
         .map(|i| binder_per_volume * 4.0 * PI * radii[i] * radii[i] / surface)
         .collect();
-    let z = &mix.partial_coordination;
-    let zi = &mix.class_coordination;
     let porosity = 1.0 - phi;
     let mut weighted_length = 0.0;
     let mut contacts = 0.0;

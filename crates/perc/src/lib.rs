@@ -28,6 +28,7 @@ pub mod consolidation;
 mod contact_resolved;
 pub mod error;
 pub mod extended;
+pub mod measured_packing;
 pub mod plan;
 pub mod scene;
 pub mod shear_cell;

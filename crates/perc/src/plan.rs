@@ -573,9 +573,19 @@ pub(crate) fn contact_laws(
 pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f64)> {
     let k = &scene.packing;
     let classes = scene.particles.classes.as_deref().unwrap_or(&[]);
-    let phi = match k.packing_fraction {
-        Some(phi) => phi,
-        None if classes.len() > 1 => {
+    let measured = measured_packing(scene)?;
+    let phi = match (k.packing_fraction, measured) {
+        (Some(phi), _) => phi,
+        (None, Some(m)) => {
+            notes.used(|| {
+                format!(
+                    "packing fraction {:.4} measured in {} ({} spheres; no packing.packing_fraction given)",
+                    m.packing_fraction, m.file, m.particles
+                )
+            });
+            m.packing_fraction
+        }
+        (None, None) if classes.len() > 1 => {
             let c = scene
                 .particles
                 .diameters_and_mass_fractions()
@@ -590,7 +600,7 @@ pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f6
             });
             phi
         }
-        None => {
+        (None, None) => {
             notes.used(|| {
                 format!("packing fraction {DEFAULT_PACKING_FRACTION}: random close packing of monosize spheres (no packing.packing_fraction given)")
             });
@@ -600,12 +610,21 @@ pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f6
     if k.packing_fraction.is_some() {
         notes.used(|| format!("packing fraction {phi} (given)"));
     }
-    let coordination = match k.coordination {
-        Some(z) => {
+    let coordination = match (k.coordination, measured) {
+        (Some(z), _) => {
             notes.used(|| format!("coordination {z} (given)"));
             z
         }
-        None => {
+        (None, Some(m)) => {
+            notes.used(|| {
+                format!(
+                    "coordination {:.3} measured in {} (no packing.coordination given)",
+                    m.mean_coordination, m.file
+                )
+            });
+            m.mean_coordination
+        }
+        (None, None) => {
             let corr = MonosizeCoordination::Rumpf;
             let z = corr.coordination(phi)?;
             notes.used(|| {
@@ -999,6 +1018,23 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         flow_function: first.flow,
     };
     Ok((total, Some(report)))
+}
+
+/// The statistics of `packing.contacts_file`, or an error if the scene names a file that was
+/// not read ([`Scene::load_measured_packing`]).
+pub(crate) fn measured_packing(
+    scene: &Scene,
+) -> Result<Option<&crate::measured_packing::MeasuredPacking>> {
+    match (&scene.packing.contacts_file, &scene.measured_packing) {
+        (_, Some(m)) => Ok(Some(m)),
+        (None, None) => Ok(None),
+        (Some(name), None) => Err(PercError::Scene {
+            location: String::new(),
+            message: format!(
+                "packing.contacts_file = '{name}' was not read (Scene::load_measured_packing)"
+            ),
+        }),
+    }
 }
 
 /// Excess of seed Eq. 3-6's work of separation (from contact) over the exact Kelvin meniscus, in

@@ -6,6 +6,7 @@
 //! the engine says what it assumed (`models_used`).
 
 use crate::error::{PercError, Result, out_of_range};
+use crate::measured_packing::MeasuredPacking;
 use serde::{Deserialize, Serialize};
 
 /// The embedded default scene: the seed's 50 µm glass beads with 1 wt% mineral oil.
@@ -30,6 +31,10 @@ pub struct Scene {
     /// What to compute; absent means the engine decides.
     #[serde(default)]
     pub model: ModelChoice,
+    /// The statistics of `packing.contacts_file`, once [`Scene::load_measured_packing`] has
+    /// read it (not part of the TOML).
+    #[serde(skip)]
+    pub measured_packing: Option<std::sync::Arc<MeasuredPacking>>,
 }
 
 /// `[particles]`.
@@ -142,6 +147,11 @@ pub struct Packing {
     /// Probability that a bridge in the zone breaks; standard 1 (every bridge).
     #[serde(default = "one")]
     pub rupture_probability: f64,
+    /// A packing file or LAMMPS/LIGGGHTS dump whose measured packing fraction, coordination
+    /// and partial coordination numbers replace the packing models (a relative path is taken
+    /// from the scene file's directory); the keys above still win where given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contacts_file: Option<String>,
 }
 
 fn one() -> f64 {
@@ -220,6 +230,23 @@ impl Scene {
     /// The embedded default scene.
     pub fn default_scene() -> Result<Self> {
         Self::from_toml_str(DEFAULT_SCENE_TOML)
+    }
+
+    /// Reads and analyses `packing.contacts_file` (if the scene names one and it is not read
+    /// yet), a relative path taken from `base_dir` (the scene file's directory).
+    pub fn load_measured_packing(&mut self, base_dir: Option<&std::path::Path>) -> Result<()> {
+        let Some(name) = self.packing.contacts_file.as_deref() else {
+            return Ok(());
+        };
+        if self.measured_packing.is_none() {
+            let path = std::path::Path::new(name);
+            let full = match base_dir {
+                Some(dir) if path.is_relative() => dir.join(path),
+                _ => path.to_path_buf(),
+            };
+            self.measured_packing = Some(std::sync::Arc::new(MeasuredPacking::read(&full, name)?));
+        }
+        Ok(())
     }
 
     /// Checks every value against its range; the error names the dotted path.
