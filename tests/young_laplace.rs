@@ -418,22 +418,28 @@ fn constant_pressure_bridges_satisfy_the_ode_integrated_independently() {
         (f64::INFINITY, 60.0, -0.1),
     ] {
         let f = kelvin_family(r2, deg, rk);
-        for frac in [0.0, 0.5, 0.9] {
-            let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
-            let (_z_end, vol, c_end, angle_err) =
-                integrate_meridian(&as_state(&s, f.pressure()), r2, deg);
-            assert!(
-                (c_end / s.first_integral - 1.0).abs() < 1e-5,
-                "{r2} {deg} {rk} at {frac}: C {c_end} vs {}",
-                s.first_integral
-            );
-            assert!(
-                (vol / s.volume - 1.0).abs() < 1e-4,
-                "volume {vol} vs {}",
-                s.volume
-            );
-            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
-        }
+        assert_family_satisfies_the_ode(&f, r2, deg, &[0.0, 0.5, 0.9]);
+    }
+}
+
+/// The constant-pressure bridges of `f` at these fractions of its rupture distance against the
+/// independent RK4 integration: first integral at the far contact line, volume, contact angle.
+fn assert_family_satisfies_the_ode(f: &ConstantPressureFamily, r2: f64, deg: f64, fracs: &[f64]) {
+    for &frac in fracs {
+        let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
+        let (_z_end, vol, c_end, angle_err) =
+            integrate_meridian(&as_state(&s, f.pressure()), r2, deg);
+        assert!(
+            (c_end / s.first_integral - 1.0).abs() < 1e-5,
+            "R2 {r2} θ {deg} at H/Hr {frac}: C {c_end} vs {}",
+            s.first_integral
+        );
+        assert!(
+            (vol / s.volume - 1.0).abs() < 1e-4,
+            "volume {vol} vs {}",
+            s.volume
+        );
+        assert!(angle_err < 1e-3, "contact angle error {angle_err}");
     }
 }
 
@@ -455,22 +461,7 @@ fn positive_pressure_families_through_large_bridges_satisfy_the_ode() {
             .unwrap_or_else(|e| panic!("{r2} {v} {deg}: {e}"));
         assert!((f.contact().first_integral / fixed.first_integral - 1.0).abs() < 1e-9);
         assert!(f.rupture_distance_m() > 0.0);
-        for frac in [0.0, 0.5, 0.9, 1.0] {
-            let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
-            let (_z_end, vol, c_end, angle_err) =
-                integrate_meridian(&as_state(&s, f.pressure()), r2, deg);
-            assert!(
-                (c_end / s.first_integral - 1.0).abs() < 1e-5,
-                "{r2} {v} {deg} at {frac}: C {c_end} vs {}",
-                s.first_integral
-            );
-            assert!(
-                (vol / s.volume - 1.0).abs() < 1e-4,
-                "volume {vol} vs {}",
-                s.volume
-            );
-            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
-        }
+        assert_family_satisfies_the_ode(&f, r2, deg, &[0.0, 0.5, 0.9, 1.0]);
     }
 }
 

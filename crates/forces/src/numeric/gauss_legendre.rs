@@ -76,18 +76,6 @@ impl GaussLegendre {
         static RULE: OnceLock<GaussLegendre> = OnceLock::new();
         RULE.get_or_init(|| Self::new(20))
     }
-
-    /// The cached 64-point rule.
-    pub fn order_64() -> &'static Self {
-        static RULE: OnceLock<GaussLegendre> = OnceLock::new();
-        RULE.get_or_init(|| Self::new(64))
-    }
-
-    /// The cached 128-point rule (refinement checks).
-    pub fn order_128() -> &'static Self {
-        static RULE: OnceLock<GaussLegendre> = OnceLock::new();
-        RULE.get_or_init(|| Self::new(128))
-    }
 }
 
 #[cfg(test)]
