@@ -240,15 +240,19 @@ fn toroidal_volume_is_exact_and_stable_as_the_meridian_straightens() {
     use cohesion::forces::capillary::toroidal::toroidal_shape;
     let spheres = Geometry::sphere_sphere(1.0, 1.0).unwrap();
     let cap = |h: f64| PI * h * h * (3.0 - h) / 3.0;
+    let gap = 0.05;
+    let shape = |theta: f64, beta: f64| {
+        toroidal_shape(
+            spheres,
+            ContactAngle::from_radians(theta).unwrap(),
+            beta,
+            gap,
+        )
+        .unwrap()
+    };
     // Moderate shape: the textbook antiderivative of π∫(a − √(ρ² − u²))² du.
-    let (theta, beta, gap) = (20f64.to_radians(), 0.3, 0.05);
-    let s = toroidal_shape(
-        spheres,
-        ContactAngle::from_radians(theta).unwrap(),
-        beta,
-        gap,
-    )
-    .unwrap();
+    let (theta, beta) = (20f64.to_radians(), 0.3);
+    let s = shape(theta, beta);
     let (rho, a) = (s.meridian_radius_m, s.neck_radius_m + s.meridian_radius_m);
     let prim = |u: f64| {
         let f = 0.5 * u * (rho * rho - u * u).sqrt() + 0.5 * rho * rho * (u / rho).asin();
@@ -264,13 +268,7 @@ fn toroidal_volume_is_exact_and_stable_as_the_meridian_straightens() {
     // Almost straight: the cylinder of radius sinβ between the contact lines.
     let theta = 70f64.to_radians();
     let beta = (FRAC_PI_2 - theta) * (1.0 - 1e-9);
-    let s = toroidal_shape(
-        spheres,
-        ContactAngle::from_radians(theta).unwrap(),
-        beta,
-        gap,
-    )
-    .unwrap();
+    let s = shape(theta, beta);
     let h_cap = 1.0 - beta.cos();
     let cylinder = PI * beta.sin().powi(2) * (gap + 2.0 * h_cap) - 2.0 * cap(h_cap);
     assert!(
