@@ -781,8 +781,25 @@ fn two_contact_angles_satisfy_the_ode_and_the_mirror_and_plane_limits() {
         (big.family().contact.first_integral / plane.family().contact.first_integral - 1.0).abs()
             < 1e-3
     );
-    // 90° and above are refused with a typed error.
-    assert!(TracedFamily::with_second_angle(&half, angle(90.0)).is_err());
+    // Both solids hydrophobic (sphere 100°, plane 120°): the ODE holds there too. Angles on
+    // opposite sides of 90° with the hydrophilic one first can need a meridian with both a neck
+    // and a bulge, which the solver does not take, and above 150° it refuses: typed errors.
+    let wet = bridge(f64::INFINITY, 1e-3, 100.0);
+    let hydrophobic = TracedFamily::with_second_angle(&wet, angle(120.0)).unwrap();
+    let s = hydrophobic
+        .at_gap(0.5 * hydrophobic.rupture_distance_m())
+        .unwrap()
+        .unwrap();
+    let (_z, vol, c_end, angle_err) =
+        integrate_meridian_two_angles(&s, f64::INFINITY, 100.0, 120.0);
+    assert!(
+        (c_end / s.first_integral - 1.0).abs() < 1e-5,
+        "{c_end} vs {}",
+        s.first_integral
+    );
+    assert!((vol / 1e-3 - 1.0).abs() < 1e-4 && angle_err < 1e-3);
+    assert!(TracedFamily::with_second_angle(&half, angle(120.0)).is_err());
+    assert!(TracedFamily::with_second_angle(&half, angle(151.0)).is_err());
 }
 
 #[test]
@@ -883,4 +900,54 @@ fn a_bridge_with_an_angle_per_solid_goes_to_the_exact_solvers() {
         assert!(m.rupture_distance_m(&two).is_err());
     }
     assert_eq!(choose_model(&two, 0.01, 0.05), exact);
+}
+
+/// Contact angles above 90° (bulging, at contact repulsive bridges): the solution satisfies the
+/// ODE, small bridges tend to the Derjaguin force 2πγR* cosθ (negative), and a slightly unequal
+/// pair folds where equal spheres break symmetry.
+#[test]
+fn obtuse_contact_angles_satisfy_the_ode_and_the_limits() {
+    for (r2, v, deg) in [
+        (1.0, 1e-3, 100.0),
+        (2.0, 1e-3, 120.0),
+        (f64::INFINITY, 1e-3, 110.0),
+        (1.0, 1e-2, 140.0),
+    ] {
+        let b = bridge(r2, v, deg);
+        let family = TracedFamily::new(&b).unwrap_or_else(|e| panic!("{r2} {v} {deg}: {e}"));
+        for frac in [0.0, 0.5, 0.95] {
+            let h = frac * family.rupture_distance_m();
+            let s = family.at_gap(h).unwrap().unwrap();
+            let (_z_end, vol, c_end, angle_err) = integrate_meridian(&s, r2, deg);
+            assert!(
+                (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
+                "{r2} {v} {deg} H/Hr {frac}: C {c_end} vs {}",
+                s.first_integral
+            );
+            assert!((vol / v - 1.0).abs() < 1e-4, "volume {vol} vs {v}");
+            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
+        }
+    }
+    for deg in [100.0, 120.0] {
+        let c0 = |v: f64| {
+            solve_family(&bridge(1.0, v, deg))
+                .unwrap()
+                .contact
+                .first_integral
+        };
+        let derjaguin = f64::cos(deg.to_radians());
+        let (e6, e10) = (c0(1e-6) / derjaguin - 1.0, c0(1e-10) / derjaguin - 1.0);
+        assert!(
+            e10.abs() < 1e-2 && e10.abs() < e6.abs(),
+            "{deg}°: {e6} {e10}"
+        );
+        let eq = solve_family(&bridge(1.0, 1e-3, deg)).unwrap();
+        let near = solve_family(&bridge(1.001, 1e-3, deg)).unwrap();
+        let bp = eq.branch_point.expect("a branch point").gap;
+        assert!(
+            (near.fold.gap / bp - 1.0).abs() < 3e-3,
+            "{deg}°: {} vs {bp}",
+            near.fold.gap
+        );
+    }
 }
