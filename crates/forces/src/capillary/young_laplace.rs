@@ -236,6 +236,11 @@ pub(super) fn outside(reason: &str) -> ForceError {
     }
 }
 
+/// A corrector whose residual (relative volume, first-integral mismatch over r₁) has stopped
+/// falling below this has converged to the rounding of the quadrature (which reaches 1e-11
+/// near 90°, where the meridian is nearly vertical at a contact line).
+const STALLED: f64 = 1e-10;
+
 /// The largest contact angle the fixed-volume solver takes (degrees): validated against the ODE
 /// and the limits up to 140°, every family of a scan over V/R³ = 1e-6 … 0.1 converges for
 /// 91–140° (one of 18 fails at 150°).
@@ -583,7 +588,7 @@ impl Tracer<'_> {
         for _ in 0..60 {
             let (g, dg) = extra(y, &e, &j);
             let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
-            if norm < 1e-14 || (norm < 1e-11 && norm >= 0.5 * last) {
+            if norm < 1e-14 || (norm < STALLED && norm >= 0.5 * last) {
                 return Ok((y, e, j));
             }
             let step = solve3([j[0], j[1], dg], [e.f[0], e.f[1], g]);
@@ -602,7 +607,7 @@ impl Tracer<'_> {
                         }
                     }
                 }
-                if norm < 1e-11 && norm >= 0.5 * last {
+                if norm < STALLED && norm >= 0.5 * last {
                     // Converged to rounding: the chord step only failed to halve noise.
                     return Ok((y, e, j));
                 }
@@ -640,7 +645,7 @@ impl Tracer<'_> {
                 t *= 0.5;
             }
             if !moved {
-                return if norm < 1e-11 {
+                return if norm < STALLED {
                     Ok((y, e, j))
                 } else {
                     Err(ForceError::NotConverged {
