@@ -23,6 +23,10 @@ else
     export RUSTC_BOOTSTRAP=1
     fuzz=(cargo fuzz)
 fi
+if ! "${fuzz[@]}" --help > /dev/null 2>&1; then
+    echo "tools/fuzz.sh: cargo-fuzz is not installed (cargo install cargo-fuzz)" >&2
+    exit 1
+fi
 for t in "${targets[@]}"; do
     mkdir -p "fuzz/corpus/$t"
     cp -n fuzz/seeds/"$t"/* "fuzz/corpus/$t/" 2>/dev/null || true
