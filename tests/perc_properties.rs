@@ -531,3 +531,48 @@ fn measured_partial_coordination_from_a_packing_file_drives_the_contact_resolved
         "{e}"
     );
 }
+
+#[test]
+fn a_binder_that_does_not_wet_the_particles_forms_no_bridges() {
+    let text = DEFAULT_SCENE_TOML.replace("contact_angle_deg = 10", "contact_angle_deg = 120");
+    let r = evaluate_scene(&scene(&text)).unwrap();
+    assert_eq!(r.terms.capillary_pa, 0.0);
+    assert!(r.terms.van_der_waals_pa > 0.0 && r.fc_pa > 0.0);
+    assert!(
+        r.skipped
+            .iter()
+            .any(|s| s.term == "capillary" && s.why.contains("does not wet")),
+        "{:?}",
+        r.skipped
+    );
+    // The same for water from humid air on hydrophobic particles.
+    let humid = include_str!("../examples/humid_quartz.toml").replace(
+        "relative_humidity = 0.6",
+        "relative_humidity = 0.6\nwater_contact_angle_deg = 100",
+    );
+    let r = evaluate_scene(&scene(&humid)).unwrap();
+    assert_eq!(r.terms.capillary_pa, 0.0);
+    assert!(
+        r.skipped
+            .iter()
+            .any(|s| s.term == "capillary" && s.why.contains("does not wet")),
+        "{:?}",
+        r.skipped
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Whatever the contact angle, no strength term is negative and f_c is finite.
+    #[test]
+    fn no_term_is_negative_for_any_contact_angle(theta in 0.0f64..=180.0, d in log_uniform(5e-6, 500e-6)) {
+        let s = wet_scene("perc-extended", d, 0.01, theta, 6.0, 0.64, 10.0, 30.0, true);
+        let r = evaluate_scene(&s).unwrap();
+        let t = r.terms;
+        prop_assert!(r.fc_pa.is_finite() && r.fc_pa >= 0.0);
+        for x in [t.capillary_pa, t.van_der_waals_pa, t.friction_pa, t.viscous_pa] {
+            prop_assert!(x >= 0.0, "{t:?} at {theta} degrees");
+        }
+    }
+}

@@ -644,6 +644,15 @@ pub(crate) fn decide_liquid(scene: &Scene, notes: &mut Notes) -> Result<Liquid> 
     let p = &scene.particles;
     // --- which liquid, if any -------------------------------------------------------------
     let liquid = match (&scene.binder, &scene.environment) {
+        (Some(b), _) if b.mass_fraction > 0.0 && b.contact_angle_deg >= 90.0 => {
+            notes.skip("capillary", || {
+                format!(
+                    "binder.contact_angle_deg = {}: a liquid that does not wet the particles (>= 90 degrees) forms no attractive pendular bridges (2 pi gamma R cos(theta) <= 0 at contact); the contacts are treated as dry",
+                    b.contact_angle_deg
+                )
+            });
+            Liquid::Dry
+        }
         (Some(b), _) if b.mass_fraction > 0.0 => Liquid::Binder,
         (Some(_), _) => {
             notes.skip("capillary", || {
@@ -658,6 +667,15 @@ pub(crate) fn decide_liquid(scene: &Scene, notes: &mut Notes) -> Result<Liquid> 
                 env.water_contact_angle_deg,
             )?;
             let water = Condensate::WATER_20C;
+            if theta_w.cos() <= 0.0 {
+                notes.skip("capillary", || {
+                    format!(
+                        "environment.water_contact_angle_deg = {}: water does not wet the particles (>= 90 degrees) and condenses into no attractive menisci",
+                        theta_w.degrees()
+                    )
+                });
+                return Ok(Liquid::Dry);
+            }
             let rh_c = match p.roughness_rms_m {
                 Some(rms) => critical_relative_humidity(water, env.temperature_k, theta_w, rms)?,
                 None => 0.0,
