@@ -5,12 +5,23 @@
 use cohesion::forces::ContactAngle;
 use cohesion::forces::capillary::kelvin::{Condensate, critical_relative_humidity};
 use cohesion::perc::chain::{BasicPerc, closed_form_fc_pa};
-use cohesion::perc::plan::{evaluate_scene, evaluate_terms};
+use cohesion::perc::plan::{StrengthReport, evaluate_scene, evaluate_terms};
 use cohesion::perc::scene::{DEFAULT_SCENE_TOML, Scene};
 use proptest::prelude::*;
 
 fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     (lo.log10()..hi.log10()).prop_map(|e| 10f64.powf(e))
+}
+
+/// The report skipped `term` with a reason that mentions `why`.
+fn assert_skipped(r: &StrengthReport, term: &str, why: &str) {
+    assert!(
+        r.skipped
+            .iter()
+            .any(|s| s.term == term && s.why.contains(why)),
+        "{term} / {why}: {:?}",
+        r.skipped
+    );
 }
 
 fn scene(text: &str) -> Scene {
@@ -411,13 +422,7 @@ fn consolidation_is_skipped_where_no_dry_contact_can_consolidate_and_errors_name
     let plain = evaluate_scene(&scene(DEFAULT_SCENE_TOML)).unwrap();
     assert_eq!(wet.fc_pa, plain.fc_pa);
     assert!(wet.flow_function.is_none());
-    assert!(
-        wet.skipped
-            .iter()
-            .any(|s| s.term == "consolidation" && s.why.contains("liquid bridges")),
-        "{:?}",
-        wet.skipped
-    );
+    assert_skipped(&wet, "consolidation", "liquid bridges");
     // A negative coefficient is refused, naming the key and its range.
     let e = Scene::from_toml_str(&text.replace(
         "consolidation_coefficient = 0.5",
@@ -538,13 +543,7 @@ fn a_binder_that_does_not_wet_the_particles_forms_no_bridges() {
     let r = evaluate_scene(&scene(&text)).unwrap();
     assert_eq!(r.terms.capillary_pa, 0.0);
     assert!(r.terms.van_der_waals_pa > 0.0 && r.fc_pa > 0.0);
-    assert!(
-        r.skipped
-            .iter()
-            .any(|s| s.term == "capillary" && s.why.contains("does not wet")),
-        "{:?}",
-        r.skipped
-    );
+    assert_skipped(&r, "capillary", "does not wet");
     // The same for water from humid air on hydrophobic particles.
     let humid = include_str!("../examples/humid_quartz.toml").replace(
         "relative_humidity = 0.6",
@@ -552,13 +551,7 @@ fn a_binder_that_does_not_wet_the_particles_forms_no_bridges() {
     );
     let r = evaluate_scene(&scene(&humid)).unwrap();
     assert_eq!(r.terms.capillary_pa, 0.0);
-    assert!(
-        r.skipped
-            .iter()
-            .any(|s| s.term == "capillary" && s.why.contains("does not wet")),
-        "{:?}",
-        r.skipped
-    );
+    assert_skipped(&r, "capillary", "does not wet");
 }
 
 proptest! {
