@@ -212,13 +212,15 @@ const CAPILLARY_OUT: [&str; 11] = [
 fn capillary_columns(header: &[String]) -> Vec<&'static str> {
     let mut columns = CAPILLARY_OUT.to_vec();
     if header.iter().any(|h| h == SECOND_ANGLE) {
-        columns.insert(5, SECOND_ANGLE);
+        columns.insert(SECOND_ANGLE_AT, SECOND_ANGLE);
     }
     columns
 }
 
 /// The optional input column (and flag) of a contact angle on the second solid.
 const SECOND_ANGLE: &str = "contact_angle_2_deg";
+/// Its place in the output: right after `contact_angle_deg` (index 4 of [`CAPILLARY_OUT`]).
+const SECOND_ANGLE_AT: usize = 5;
 
 const VDW_OUT: [&str; 7] = [
     "geometry",
@@ -409,8 +411,7 @@ fn capillary_row(row: &Row<'_>, choice: CapillaryChoice) -> Result<Vec<Value>, C
         Value::Str(CapillaryModel::name(&model).into()),
     ];
     if row.has_column(SECOND_ANGLE) {
-        // The same place as in `capillary_columns`.
-        values.insert(5, opt_num(second_deg));
+        values.insert(SECOND_ANGLE_AT, opt_num(second_deg));
     }
     Ok(values)
 }

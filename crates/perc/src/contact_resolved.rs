@@ -7,7 +7,7 @@
 use crate::chain::HEXAGONAL_PACKING_FRACTION;
 use crate::error::{PercError, Result};
 use crate::extended::StrengthTerms;
-use crate::plan::{Liquid, Notes, contact_laws, decide_liquid, measured_packing, packing_state};
+use crate::plan::{Liquid, Notes, contact_laws, decide_liquid, packing_state};
 use crate::scene::Scene;
 use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
 use cohesion_packing::psd::SizeDistribution;
@@ -55,7 +55,7 @@ pub(crate) fn evaluate_contact_resolved(
         .unwrap_or_default();
     let psd = SizeDistribution::from_mass_fractions(&pairs)?;
     let (phi, coordination) = packing_state(scene, notes)?;
-    let (z, zi) = match measured_packing(scene)? {
+    let (z, zi) = match scene.measured_packing()? {
         Some(m) => {
             let diameters: Vec<f64> = classes.iter().map(|c| c.diameter_m).collect();
             let (z, file_fractions) = m.classes_for(&diameters)?;

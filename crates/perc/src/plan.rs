@@ -573,7 +573,7 @@ pub(crate) fn contact_laws(
 pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f64)> {
     let k = &scene.packing;
     let classes = scene.particles.classes.as_deref().unwrap_or(&[]);
-    let measured = measured_packing(scene)?;
+    let measured = scene.measured_packing()?;
     let phi = match (k.packing_fraction, measured) {
         (Some(phi), _) => phi,
         (None, Some(m)) => {
@@ -721,7 +721,6 @@ fn evaluate_monosize(
     scene: &Scene,
     radius_m: f64,
     model: StrengthModel,
-    monosize: bool,
     notes: &mut Notes,
 ) -> Result<Mono> {
     let k = &scene.packing;
@@ -769,7 +768,13 @@ fn evaluate_monosize(
     };
     let flow = match scene.stress.consolidation_coefficient {
         None => None,
-        Some(_) if !monosize => {
+        Some(_)
+            if scene
+                .particles
+                .classes
+                .as_ref()
+                .is_some_and(|c| c.len() > 1) =>
+        {
             notes.skip("consolidation", || {
                 "stress.consolidation_coefficient is applied to monosize scenes only".into()
             });
@@ -923,7 +928,7 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     for (i, &(radius, fraction)) in classes.iter().enumerate() {
         let mut class_notes =
             Notes::new(report && i == 0 && model != StrengthModel::PercContactResolved);
-        let mono = evaluate_monosize(scene, radius, inner, classes.len() == 1, &mut class_notes)?;
+        let mono = evaluate_monosize(scene, radius, inner, &mut class_notes)?;
         if i == 0 {
             notes.used.append(&mut class_notes.used);
             notes.skipped.append(&mut class_notes.skipped);
@@ -1036,23 +1041,6 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         flow_function: first.flow,
     };
     Ok((total, Some(report)))
-}
-
-/// The statistics of `packing.contacts_file`, or an error if the scene names a file that was
-/// not read ([`Scene::load_measured_packing`]).
-pub(crate) fn measured_packing(
-    scene: &Scene,
-) -> Result<Option<&crate::measured_packing::MeasuredPacking>> {
-    match (&scene.packing.contacts_file, &scene.measured_packing) {
-        (_, Some(m)) => Ok(Some(m)),
-        (None, None) => Ok(None),
-        (Some(name), None) => Err(PercError::Scene {
-            location: String::new(),
-            message: format!(
-                "packing.contacts_file = '{name}' was not read (Scene::load_measured_packing)"
-            ),
-        }),
-    }
 }
 
 /// Excess of seed Eq. 3-6's work of separation (from contact) over the exact Kelvin meniscus, in

@@ -232,6 +232,21 @@ impl Scene {
         Self::from_toml_str(DEFAULT_SCENE_TOML)
     }
 
+    /// The statistics of `packing.contacts_file`, or an error if the scene names a file that
+    /// [`Scene::load_measured_packing`] has not read.
+    pub fn measured_packing(&self) -> Result<Option<&MeasuredPacking>> {
+        match (&self.packing.contacts_file, &self.measured_packing) {
+            (_, Some(m)) => Ok(Some(m)),
+            (None, None) => Ok(None),
+            (Some(name), None) => Err(PercError::Scene {
+                location: String::new(),
+                message: format!(
+                    "packing.contacts_file = '{name}' was not read (Scene::load_measured_packing)"
+                ),
+            }),
+        }
+    }
+
     /// Reads and analyses `packing.contacts_file` (if the scene names one and it is not read
     /// yet), a relative path taken from `base_dir` (the scene file's directory).
     pub fn load_measured_packing(&mut self, base_dir: Option<&std::path::Path>) -> Result<()> {

@@ -548,22 +548,10 @@ impl Tracer<'_> {
     /// its step or retries patiently with `None`, which has no such limit).
     fn correct_from(
         &self,
-        y: [f64; 3],
-        extra: &Extra<'_>,
-        known: Option<&[[f64; 3]; 3]>,
-    ) -> Result<([f64; 3], Eval)> {
-        self.correct_keeping(y, extra, known)
-            .map(|(y, e, _)| (y, e))
-    }
-
-    /// [`Tracer::correct_from`], also returning the last Jacobian used (for the next nearby
-    /// correction).
-    fn correct_keeping(
-        &self,
         mut y: [f64; 3],
         extra: &Extra<'_>,
         known: Option<&[[f64; 3]; 3]>,
-    ) -> Result<([f64; 3], Eval, [[f64; 3]; 3])> {
+    ) -> Result<([f64; 3], Eval)> {
         let mut e = self.eval(y)?;
         let mut last = f64::INFINITY;
         let mut j = match known {
@@ -589,7 +577,7 @@ impl Tracer<'_> {
             let (g, dg) = extra(y, &e, &j);
             let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
             if norm < 1e-14 || (norm < STALLED && norm >= 0.5 * last) {
-                return Ok((y, e, j));
+                return Ok((y, e));
             }
             let step = solve3([j[0], j[1], dg], [e.f[0], e.f[1], g]);
             if !fresh {
@@ -609,7 +597,7 @@ impl Tracer<'_> {
                 }
                 if norm < STALLED && norm >= 0.5 * last {
                     // Converged to rounding: the chord step only failed to halve noise.
-                    return Ok((y, e, j));
+                    return Ok((y, e));
                 }
                 if known.is_some() && refreshed >= 3 {
                     // Hard going on a continuation step: the caller shortens it.
@@ -646,7 +634,7 @@ impl Tracer<'_> {
             }
             if !moved {
                 return if norm < STALLED {
-                    Ok((y, e, j))
+                    Ok((y, e))
                 } else {
                     Err(ForceError::NotConverged {
                         what: "young-laplace corrector",
@@ -1198,11 +1186,11 @@ fn gap_on_step(
     let (y, e) = tr
         .correct_from(start, &at_target, Some(&from.jacobian))
         .ok()?;
-    let along = dot(
+    let position = dot(
         [y[0] - from.y[0], y[1] - from.y[1], y[2] - from.y[2]],
         chord,
     ) / dot(chord, chord);
-    ((-1e-6..=1.0 + 1e-6).contains(&along) && (e.gap - target).abs() <= 1e-12 * target)
+    ((-1e-6..=1.0 + 1e-6).contains(&position) && (e.gap - target).abs() <= 1e-12 * target)
         .then(|| state(tr.x(y), &e))
 }
 

@@ -519,22 +519,19 @@ impl Meniscus {
                 break;
             }
             let next = beta * step.exp();
-            let Ok(g) = gap_at(next) else {
+            let last = branch.last().map_or(0.0, |&(_, g)| g);
+            // No bridge there, or past the fold already in the first step (it lies closer to
+            // contact): a shorter step.
+            let Some(g) = gap_at(next)
+                .ok()
+                .filter(|&g| !(g < last && branch.len() == 1))
+            else {
                 step *= 0.25;
                 if step.abs() < 1e-9 {
                     break;
                 }
                 continue;
             };
-            let last = branch.last().map_or(0.0, |&(_, g)| g);
-            if g < last && branch.len() == 1 {
-                // Past the fold in the first step: it lies closer to contact.
-                step *= 0.25;
-                if step.abs() < 1e-9 {
-                    break;
-                }
-                continue;
-            }
             branch.push((next, g));
             if g < last {
                 peak = Some(branch.len() - 2);
