@@ -175,7 +175,7 @@ proptest! {
         classes in proptest::collection::vec((1e-6..1e-3f64, 0.01..1.0f64), 1..6), z in 3.0..12.0f64,
     ) {
         let d = SizeDistribution::from_mass_fractions(&classes).unwrap();
-        for model in [MixtureModel::SurfaceArea, MixtureModel::Number] {
+        for model in MixtureModel::ALL {
             let m = predict_mixture_contacts(&d, model, z).unwrap();
             let n = d.number_fractions();
             for i in 0..n.len() {
@@ -193,12 +193,25 @@ proptest! {
     fn splitting_a_monosize_mixture_changes_nothing(d in 1e-6..1e-3f64, x in 0.01..0.99f64, z in 3.0..12.0f64) {
         let one = SizeDistribution::from_mass_fractions(&[(d, 1.0)]).unwrap();
         let two = SizeDistribution::from_mass_fractions(&[(d, x), (d, 1.0 - x)]).unwrap();
-        for model in [MixtureModel::SurfaceArea, MixtureModel::Number] {
+        for model in MixtureModel::ALL {
             let a = predict_mixture_contacts(&one, model, z).unwrap();
             let b = predict_mixture_contacts(&two, model, z).unwrap();
             let zb = &b.partial_coordination;
             prop_assert!((zb[0][0] + zb[0][1] - a.partial_coordination[0][0]).abs() < 1e-12 * z);
             prop_assert!((b.class_coordination[1] - a.class_coordination[0]).abs() < 1e-12 * z);
+        }
+    }
+
+    #[test]
+    fn shell_area_mixing_has_its_closed_form_class_coordination(
+        classes in proptest::collection::vec((1e-6..1e-3f64, 0.01..1.0f64), 1..6), z in 3.0..12.0f64,
+    ) {
+        let d = SizeDistribution::from_mass_fractions(&classes).unwrap();
+        let m = predict_mixture_contacts(&d, MixtureModel::ShellArea, z).unwrap();
+        let (m1, m2) = (d.moment(1), d.moment(2));
+        for (zi, di) in m.class_coordination.iter().zip(d.diameters_m()) {
+            let want = z * (di * di + 2.0 * di * m1 + m2) / (2.0 * (m2 + m1 * m1));
+            prop_assert!((zi / want - 1.0).abs() < 1e-12, "{} against {}", zi, want);
         }
     }
 
@@ -234,6 +247,7 @@ fn sparse_packings_in_huge_boxes_use_bounded_memory() {
 mod packing_fraction_models {
     use cohesion::packing::packing_fraction::cpm::cpm_packing_fraction;
     use cohesion::packing::packing_fraction::furnas::furnas_binary_limit;
+    use cohesion::packing::packing_fraction::yu_standish::yu_standish_packing_fraction;
     use proptest::prelude::*;
 
     proptest! {
@@ -250,6 +264,64 @@ mod packing_fraction_models {
             let bin = cpm_packing_fraction(&[(d * ratio, 1.0 - x), (d, x)], phi, k).unwrap();
             prop_assert!(bin >= phi - 1e-12, "a binary mixture packs at least as densely as its classes: {} < {}", bin, phi);
             prop_assert!(bin <= furnas_binary_limit(phi, phi, x).unwrap() + 1e-12);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        #[test]
+        fn linear_packing_model_reduces_to_furnas_and_falls_with_the_size_ratio(
+            d in 1e-6..1e-3f64, r in 1e-9..0.741f64, x in 0.0..1.0f64, phi in 0.3..0.7f64, split in 0.01..0.99f64,
+        ) {
+            let mono = yu_standish_packing_fraction(&[(d, 1.0)], phi).unwrap();
+            prop_assert_eq!(mono, phi);
+            // Splitting a class into two identical ones changes nothing.
+            let halves = yu_standish_packing_fraction(&[(d, x * split), (d / r, 1.0 - x), (d, x * (1.0 - split))], phi).unwrap();
+            let whole = yu_standish_packing_fraction(&[(d, x), (d / r, 1.0 - x)], phi).unwrap();
+            prop_assert!((halves - whole).abs() <= 1e-14);
+            // φ₀ ≤ Φ(r) ≤ Φ(r/2) ≤ Furnas, and Φ → Furnas as r → 0.
+            let finer = yu_standish_packing_fraction(&[(d * r * 0.5, x), (d, 1.0 - x)], phi).unwrap();
+            let furnas = furnas_binary_limit(phi, phi, x).unwrap();
+            prop_assert!(whole >= phi * (1.0 - 1e-15));
+            prop_assert!(finer >= whole * (1.0 - 1e-15), "Φ(r/2) = {} < Φ(r) = {}", finer, whole);
+            prop_assert!(finer <= furnas * (1.0 + 1e-15));
+            let limit = yu_standish_packing_fraction(&[(d * 1e-9, x), (d, 1.0 - x)], phi).unwrap();
+            prop_assert!((limit / furnas - 1.0).abs() < 1e-8, "r = 1e-9: {} against Furnas {}", limit, furnas);
+            // No interaction above r = 0.741.
+            let close = yu_standish_packing_fraction(&[(d * 0.75, x), (d, 1.0 - x)], phi).unwrap();
+            prop_assert_eq!(close, phi);
+        }
+    }
+
+    #[test]
+    fn linear_packing_model_matches_its_oracle_and_refuses_bad_input() {
+        // tools/oracles/yu_standish.py (exact rational arithmetic).
+        let binary = [(130e-6, 0.5), (45e-6, 0.5)];
+        let ternary = [(1000e-6, 0.5), (200e-6, 0.3), (40e-6, 0.2)];
+        let cases = [
+            (&binary[..], 0.64, 0.700_278_406_327_721_2),
+            (&ternary[..], 0.6, 0.809_261_087_660_939_2),
+        ];
+        for (classes, phi, want) in cases {
+            let got = yu_standish_packing_fraction(classes, phi).unwrap();
+            assert!((got / want - 1.0).abs() < 1e-13, "{got} against {want}");
+            // The order of the classes does not matter.
+            let mut rev = classes.to_vec();
+            rev.reverse();
+            assert_eq!(yu_standish_packing_fraction(&rev, phi).unwrap(), got);
+        }
+        for (classes, phi, needle) in [
+            (vec![(1e-4, 1.0)], 1.0, "packing_fraction"),
+            (vec![(1e-4, 1.0)], f64::NAN, "packing_fraction"),
+            (vec![], 0.6, "classes"),
+            (vec![(-1e-4, 1.0)], 0.6, "classes"),
+            (vec![(1e-4, 0.0)], 0.6, "classes"),
+        ] {
+            let e = yu_standish_packing_fraction(&classes, phi)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(needle), "{e}");
         }
     }
 

@@ -300,7 +300,7 @@ fn planner_decisions_for_each_kind_of_scene() {
     assert!(
         r.models_used
             .iter()
-            .any(|m| m.contains("surface-area mixture model"))
+            .any(|m| m.contains("shell-area mixture model"))
     );
     assert_eq!(r.classes.len(), 2);
     let weighted = format!("{bimodal}\n[model]\nstrength = \"perc-weighted\"\n");

@@ -18,8 +18,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "target", "release", "cohesion")
 N = int(sys.argv[1]) if len(sys.argv) > 1 else 4000
 FINES = [0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9]
-MODELS = ["surface-area", "number"]
-DEFAULT_MODEL = "surface-area"  # what `cohesion mixture` uses without --model
+MODELS = ["shell-area", "surface-area", "number"]
+DEFAULT_MODEL = "shell-area"  # what `cohesion mixture` uses without --model
+PACKING_MODELS = ["cpm", "yu-standish"]
+DEFAULT_PACKING_MODEL = "cpm"  # what `cohesion mixture` uses without --packing-model
+PACKING_NAMES = {"cpm": "CPM", "yu-standish": "LPM"}
 SMALL, LARGE = 45e-6, 130e-6
 
 
@@ -42,8 +45,11 @@ def main():
                 models[m] = json.loads(
                     run(["mixture", "--model", m, "--coordination", str(z), "--format", "json"] + classes)
                 )
-            cpm = json.loads(run(["mixture", "--format", "json"] + classes))
-            rows.append((x, sim, models, cpm))
+            phis = {
+                p: json.loads(run(["mixture", "--packing-model", p, "--format", "json"] + classes))
+                for p in PACKING_MODELS
+            }
+            rows.append((x, sim, models, phis))
             print(f"fines {x}: phi {sim['packing_fraction']:.4f}, Z {z:.3f}", file=sys.stderr)
 
     err = {m: [] for m in MODELS}
@@ -55,16 +61,19 @@ def main():
         "(frictionless, jammed at p = 1e-4), `cohesion contacts` on the packing (gap tolerance 1e-3), and "
         "`cohesion mixture --model M --coordination Z_sim` for each model. The models get the simulated mean "
         "coordination, so the table compares how each model splits contacts between pairs of classes; "
-        "φ compares de Larrard's compressible packing model (the default of `mixture`) with the simulation.\n"
+        "φ compares de Larrard's compressible packing model (CPM) and Yu and Standish's linear packing model "
+        "(LPM), both from the monosize 0.64, with the simulation.\n"
     )
-    lines.append("| fines wt% | φ sim | φ CPM | Z sim | f_ss sim | f_sl sim | f_ll sim | "
+    lines.append("| fines wt% | φ sim | " + " | ".join(f"φ {PACKING_NAMES[p]}" for p in PACKING_MODELS)
+                 + " | Z sim | f_ss sim | f_sl sim | f_ll sim | "
                  + " | ".join(f"f_ss/f_sl/f_ll {m}" for m in MODELS) + " |")
-    lines.append("|" + "---|" * (7 + len(MODELS)))
-    for x, sim, models, cpm in rows:
+    lines.append("|" + "---|" * (6 + len(PACKING_MODELS) + len(MODELS)))
+    for x, sim, models, phis in rows:
         fs = sim["contact_fractions"]
         s = [fs["0-0"], fs["0-1"], fs["1-1"]]
-        cells = [f"{100 * x:.0f}", f"{sim['packing_fraction']:.4f}", f"{cpm['packing_fraction']:.4f}",
-                 f"{sim['mean_coordination']:.3f}"] + [f"{v:.3f}" for v in s]
+        cells = ([f"{100 * x:.0f}", f"{sim['packing_fraction']:.4f}"]
+                 + [f"{phis[p]['packing_fraction']:.4f}" for p in PACKING_MODELS]
+                 + [f"{sim['mean_coordination']:.3f}"] + [f"{v:.3f}" for v in s])
         for m in MODELS:
             f = models[m]["contact_fractions"]
             p = [f["0-0"], f["0-1"], f["1-1"]]
@@ -89,20 +98,38 @@ def main():
         else f"not the default of `cohesion mixture`, which is {DEFAULT_MODEL}: change the default"
     )
     lines.append(f"Closest: **{best[0]}** ({verdict}).\n")
-    phi_err = [r[3]["packing_fraction"] - r[1]["packing_fraction"] for r in rows]
-    rumpf = [r[3]["mean_coordination"] for r in rows]
+    lines.append("Packing fraction, model minus simulation over the rows:\n")
+    lines.append("| packing model | rms Δφ | range of Δφ |")
+    lines.append("|---|---|---|")
+    best_phi = None
+    for p in PACKING_MODELS:
+        e = [r[3][p]["packing_fraction"] - r[1]["packing_fraction"] for r in rows]
+        rms = math.sqrt(sum(v * v for v in e) / len(e))
+        lines.append(f"| {PACKING_NAMES[p]} (`--packing-model {p}`) | {rms:.4f} | {min(e):+.4f} … {max(e):+.4f} |")
+        if best_phi is None or rms < best_phi[1]:
+            best_phi = (p, rms)
+    lines.append("")
+    verdict = (
+        "the default of `cohesion mixture`"
+        if best_phi[0] == DEFAULT_PACKING_MODEL
+        else f"not the default of `cohesion mixture`, which is {DEFAULT_PACKING_MODEL}: change the default"
+    )
+    lines.append(f"Closest packing fraction: **{PACKING_NAMES[best_phi[0]]}** ({verdict}).\n")
+    rumpf = [r[3][DEFAULT_PACKING_MODEL]["mean_coordination"] for r in rows]
     loose = [f"{100 * r[0]:.0f}" for r in rows if r[1]["mean_coordination"] < 5.5]
     dense = [f"{100 * r[0]:.0f}" for r in rows if r[1]["mean_coordination"] >= 5.5]
     lines.append(
-        "Packing fraction: the compressible packing model minus the simulation ranges over "
-        f"{min(phi_err):+.4f} … {max(phi_err):+.4f}. Mean coordination (rattlers included): the frictionless "
+        "Mean coordination (rattlers included): the frictionless "
         f"jammed packings have Z ≈ 6 at {', '.join(dense)} % fines (the backbone is isostatic) but less than 5.5 "
         f"at {', '.join(loose) or 'none'} % fines, where many fines sit loose in the voids of the coarse skeleton; "
         "Rumpf's Zε ≈ π (the default of `mixture` when `--coordination` is absent) gives "
         f"{min(rumpf):.1f}–{max(rumpf):.1f} at these packing fractions, so give "
         "`--coordination` for frictionless or measured packings. Surface-area mixing puts too few contacts "
         "between fines and too many between coarse spheres (it makes every sphere's surface equally available, "
-        "while the fines crowd each other); number mixing errs the other way, by more.\n"
+        "while the fines crowd each other); number mixing errs the other way, by more; shell-area mixing (a "
+        "partner's centre on the contact shell of area π(d_i + d_j)²) sits between them and closest to the "
+        "simulations, except at the lowest fines content, where the fines that rattle in the coarse skeleton "
+        "leave fewer fine–fine contacts than it predicts and surface-area mixing comes closer.\n"
     )
     with open(os.path.join(ROOT, "docs", "mixture_vs_simulation.md"), "w") as f:
         f.write("\n".join(lines))

@@ -21,6 +21,18 @@ pub enum InputFormat {
     LammpsDump,
 }
 
+/// `mixture --packing-model`: how the packing fraction of a mixture is predicted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PackingModel {
+    /// de Larrard's compressible packing model (monosize 0.64, compaction index K = 9).
+    Cpm,
+    /// Yu and Standish's linear packing model (monosize 0.64).
+    YuStandish,
+}
+
+/// Monosize packing fraction both packing models start from: frictionless random close packing.
+const MONOSIZE_PACKING_FRACTION: f64 = 0.64;
+
 /// `cohesion contacts`.
 #[derive(Debug, Args)]
 pub struct ContactsArgs {
@@ -164,12 +176,15 @@ pub struct MixtureArgs {
     /// A size class D:MASS_FRACTION (repeatable), D in m.
     #[arg(long = "class", value_name = "D:MASS_FRACTION", required = true)]
     pub classes: Vec<String>,
-    /// Mixture model: surface-area or number.
-    #[arg(long, default_value = "surface-area")]
+    /// Mixture model for the partial coordination numbers: shell-area, surface-area or number.
+    #[arg(long, default_value = "shell-area")]
     pub model: String,
-    /// Packing fraction (default: de Larrard's compressible packing model, monosize 0.64, K = 9).
+    /// Packing fraction (default: predicted by --packing-model).
     #[arg(long)]
     pub packing_fraction: Option<f64>,
+    /// Model that predicts the packing fraction when --packing-fraction is absent.
+    #[arg(long, value_enum, default_value_t = PackingModel::Cpm)]
+    pub packing_model: PackingModel,
     /// Mean coordination (default: Rumpf Zε = π at the packing fraction).
     #[arg(long)]
     pub coordination: Option<f64>,
@@ -220,16 +235,23 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
             p
         }
         None => {
-            let phi = cohesion_packing::packing_fraction::cpm::cpm_packing_fraction(
-                &classes,
-                0.64,
-                cohesion_packing::packing_fraction::cpm::COMPACTION_VIBRATED_COMPRESSED,
-            )
-            .map_err(|e| CliError::input(e.to_string()))?;
-            models.push(
-                "packing fraction: de Larrard's compressible packing model (monosize 0.64, K = 9)"
-                    .into(),
-            );
+            use cohesion_packing::packing_fraction::{cpm, yu_standish};
+            let (phi, name) = match a.packing_model {
+                PackingModel::Cpm => (
+                    cpm::cpm_packing_fraction(
+                        &classes,
+                        MONOSIZE_PACKING_FRACTION,
+                        cpm::COMPACTION_VIBRATED_COMPRESSED,
+                    ),
+                    "de Larrard's compressible packing model (monosize 0.64, K = 9)",
+                ),
+                PackingModel::YuStandish => (
+                    yu_standish::yu_standish_packing_fraction(&classes, MONOSIZE_PACKING_FRACTION),
+                    "Yu and Standish's linear packing model (monosize 0.64)",
+                ),
+            };
+            let phi = phi.map_err(|e| CliError::input(e.to_string()))?;
+            models.push(format!("packing fraction: {name}"));
             phi
         }
     };

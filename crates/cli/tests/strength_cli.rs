@@ -371,8 +371,47 @@ fn contacts_and_mixture_commands() {
         .map(|k| v["contact_fractions"][k].as_f64().unwrap())
         .sum();
     assert!((f - 1.0).abs() < 1e-12);
+    let models = v["models"].to_string();
+    assert!(models.contains("shell-area"), "{models}");
+    assert!(models.contains("compressible packing model"), "{models}");
+    // The linear packing model, named in the output; its value is the library's.
+    let o = cohesion(&[
+        "mixture",
+        "--class",
+        "45e-6:0.5",
+        "--class",
+        "130e-6:0.5",
+        "--packing-model",
+        "yu-standish",
+        "--model",
+        "surface-area",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    // tools/oracles/yu_standish.py
+    assert!((v["packing_fraction"].as_f64().unwrap() - 0.700_278_406_327_721_2).abs() < 1e-13);
+    let models = v["models"].to_string();
+    assert!(
+        models.contains("linear packing model") && models.contains("surface-area"),
+        "{models}"
+    );
     let o = cohesion(&["mixture", "--class", "45e-6"]);
     assert_eq!(o.status.code(), Some(2));
+    let o = cohesion(&[
+        "mixture",
+        "--class",
+        "45e-6:1",
+        "--packing-model",
+        "furnace",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("--packing-model"),
+        "{}",
+        text(&o.stderr)
+    );
 }
 
 #[test]

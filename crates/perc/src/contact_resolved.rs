@@ -24,8 +24,8 @@ pub(crate) struct ContactResolved {
 ///
 /// # Formula
 /// Number densities n_i = φx_i/((4/3)πR_i³) (x_i mass fractions, one solid density); Z_ij
-/// measured in `packing.contacts_file` when the scene gives one, else from the surface-area
-/// mixture model at the scene's mean coordination. Binder coats the particles by
+/// measured in `packing.contacts_file` when the scene gives one, else from the default
+/// (shell-area) mixture model at the scene's mean coordination. Binder coats the particles by
 /// surface area: v_i = (Cρ_sφ/ρ_l)·4πR_i²/Σ_k n_k 4πR_k², and a bridge of type ij holds
 /// V_ij = v_i/Z_i + v_j/Z_j (for one class: V₁ of Eq. 5-2). Each pair type has the contact laws of
 /// the planner for spheres R_i, R_j (harmonic radius R*_ij, α from V_ij = (π/2)R*³α⁴).
@@ -82,7 +82,7 @@ pub(crate) fn evaluate_contact_resolved(
             (z, zi)
         }
         None => {
-            let model = MixtureModel::SurfaceArea;
+            let model = MixtureModel::default();
             let mix = predict_mixture_contacts(&psd, model, coordination)?;
             notes.used(|| {
                 format!(
