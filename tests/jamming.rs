@@ -209,3 +209,39 @@ fn ten_to_one_size_ratio_jams_with_the_fines_loose_in_the_coarse_skeleton() {
     let coarse = p.radii.iter().filter(|&&x| x > 2e-5).count();
     assert_eq!(coarse, 30);
 }
+
+#[test]
+fn the_default_mixture_model_is_the_closest_to_simulated_bimodal_packings() {
+    // The rule, checked on small packings of the seed's 45 + 130 µm case (the full
+    // table, 4 000 spheres and seven compositions, is docs/mixture_vs_simulation.md): the
+    // default partition model has the smallest rms error of the contact fractions.
+    use cohesion::packing::mixture::{MixtureModel, predict_mixture_contacts};
+    use cohesion::packing::psd::SizeDistribution;
+    let (s, l) = (45e-6f64, 130e-6f64);
+    let mut squared = [0.0f64; MixtureModel::ALL.len()];
+    for fines in [0.4, 0.6] {
+        let psd = SizeDistribution::from_mass_fractions(&[(s, fines), (l, 1.0 - fines)]).unwrap();
+        let n = psd.number_fractions();
+        let (p, r) = generate(&JammingOptions::new(1500, 1, vec![(s, n[0]), (l, n[1])]));
+        assert!(r.converged);
+        let stats = contact_statistics(&p, &ContactOptions::default()).unwrap();
+        let measured: Vec<f64> = stats.contact_fractions.iter().map(|f| f.1).collect();
+        assert_eq!(measured.len(), 3);
+        for (k, model) in MixtureModel::ALL.into_iter().enumerate() {
+            let m = predict_mixture_contacts(&psd, model, stats.mean_coordination).unwrap();
+            for (predicted, simulated) in m.contact_fractions.iter().zip(&measured) {
+                squared[k] += (predicted.1 - simulated).powi(2);
+            }
+        }
+    }
+    let best = MixtureModel::ALL
+        .into_iter()
+        .zip(squared)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    assert_eq!(
+        best.0,
+        MixtureModel::default(),
+        "squared errors {squared:?}"
+    );
+}
