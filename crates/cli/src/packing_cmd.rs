@@ -268,6 +268,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         }
     };
     let m = predict_mixture_contacts(&psd, model, z).map_err(|e| CliError::input(e.to_string()))?;
+    let upper_bound = furnas_upper_bound(&classes)?;
     let fractions: Vec<(String, f64)> = m
         .contact_fractions
         .iter()
@@ -280,6 +281,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         "partial_coordination": m.partial_coordination,
         "contact_fractions": fractions_json(&fractions),
         "number_fractions": psd.number_fractions(),
+        "furnas_limit": upper_bound,
         "models": models,
     });
     let mut sink = Sink::open(a.output.as_deref())?;
@@ -302,12 +304,35 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         for (k, f) in &fractions {
             writeln!(w, "  f_{k} = {f:.5}")?;
         }
+        if let Some(b) = upper_bound {
+            writeln!(
+                w,
+                "  Furnas limit (infinite size ratio, monosize 0.64): packing fraction <= {b:.5}"
+            )?;
+        }
         for s in &models {
             writeln!(w, "  - {s}")?;
         }
         Ok(())
     })?;
     sink.finish()
+}
+
+/// The Furnas limit of a binary mixture (both classes at the monosize packing fraction), the
+/// upper bound of its packing fraction at any size ratio; `None` for other than two classes.
+fn furnas_upper_bound(classes: &[(f64, f64)]) -> Result<Option<f64>, CliError> {
+    let [a, b] = classes else {
+        return Ok(None);
+    };
+    let (fine, coarse) = if a.0 <= b.0 { (a, b) } else { (b, a) };
+    let fines_fraction = fine.1 / (fine.1 + coarse.1);
+    cohesion_packing::packing_fraction::furnas::furnas_binary_limit(
+        MONOSIZE_PACKING_FRACTION,
+        MONOSIZE_PACKING_FRACTION,
+        fines_fraction,
+    )
+    .map(Some)
+    .map_err(|e| CliError::input(e.to_string()))
 }
 
 /// `cohesion pack`.

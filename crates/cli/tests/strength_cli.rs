@@ -397,6 +397,9 @@ fn contacts_and_mixture_commands() {
         models.contains("linear packing model") && models.contains("surface-area"),
         "{models}"
     );
+    // The Furnas limit bounds a binary mixture's packing fraction; Furnas's peak is at 0.8704.
+    let bound = v["furnas_limit"].as_f64().unwrap();
+    assert!(bound >= v["packing_fraction"].as_f64().unwrap() && bound <= 0.64 + 0.36 * 0.64);
     let o = cohesion(&["mixture", "--class", "45e-6"]);
     assert_eq!(o.status.code(), Some(2));
     let o = cohesion(&[
