@@ -272,7 +272,7 @@ mod packing_fraction_models {
 
         #[test]
         fn linear_packing_model_reduces_to_furnas_and_falls_with_the_size_ratio(
-            d in 1e-6..1e-3f64, r in 1e-9..0.741f64, x in 0.0..1.0f64, phi in 0.3..0.7f64, split in 0.01..0.99f64,
+            d in 1e-6..1e-3f64, r in 1e-9..0.7408f64, x in 0.0..1.0f64, phi in 0.3..0.7f64, split in 0.01..0.99f64,
         ) {
             let mono = yu_standish_packing_fraction(&[(d, 1.0)], phi).unwrap();
             prop_assert_eq!(mono, phi);
@@ -288,9 +288,11 @@ mod packing_fraction_models {
             prop_assert!(finer <= furnas * (1.0 + 1e-15));
             let limit = yu_standish_packing_fraction(&[(d * 1e-9, x), (d, 1.0 - x)], phi).unwrap();
             prop_assert!((limit / furnas - 1.0).abs() < 1e-8, "r = 1e-9: {} against Furnas {}", limit, furnas);
-            // No interaction above r = 0.741.
-            let close = yu_standish_packing_fraction(&[(d * 0.75, x), (d, 1.0 - x)], phi).unwrap();
-            prop_assert_eq!(close, phi);
+            // No interaction from the root r = 1/1.35 of the interaction polynomial.
+            for ratio in [1.0 / 1.35, 0.7409, 0.75] {
+                let close = yu_standish_packing_fraction(&[(d * ratio, x), (d, 1.0 - x)], phi).unwrap();
+                prop_assert_eq!(close, phi);
+            }
         }
     }
 

@@ -31,6 +31,21 @@ def run(args):
     return out.stdout
 
 
+def rms(errors):
+    return math.sqrt(sum(e * e for e in errors) / len(errors))
+
+
+def closest(rms_by_model, default, names=None):
+    """'NAME** (verdict)' for the model with the smallest rms, checked against the default."""
+    best = min(rms_by_model, key=rms_by_model.get)
+    verdict = (
+        "the default of `cohesion mixture`"
+        if best == default
+        else f"not the default of `cohesion mixture`, which is {default}: change the default"
+    )
+    return f"{(names or {}).get(best, best)}** ({verdict})"
+
+
 def main():
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -84,37 +99,22 @@ def main():
     lines.append("Root-mean-square difference of the contact fractions from the simulation, over all rows and pairs:\n")
     lines.append("| model | rms Δf | max abs Δf |")
     lines.append("|---|---|---|")
-    best = None
+    rms_f = {}
     for m in MODELS:
-        rms = math.sqrt(sum(e * e for e in err[m]) / len(err[m]))
-        mx = max(abs(e) for e in err[m])
-        lines.append(f"| {m} | {rms:.3f} | {mx:.3f} |")
-        if best is None or rms < best[1]:
-            best = (m, rms)
+        rms_f[m] = rms(err[m])
+        lines.append(f"| {m} | {rms_f[m]:.3f} | {max(abs(e) for e in err[m]):.3f} |")
     lines.append("")
-    verdict = (
-        "the default of `cohesion mixture`"
-        if best[0] == DEFAULT_MODEL
-        else f"not the default of `cohesion mixture`, which is {DEFAULT_MODEL}: change the default"
-    )
-    lines.append(f"Closest: **{best[0]}** ({verdict}).\n")
+    lines.append(f"Closest: **{closest(rms_f, DEFAULT_MODEL)}.\n")
     lines.append("Packing fraction, model minus simulation over the rows:\n")
     lines.append("| packing model | rms Δφ | range of Δφ |")
     lines.append("|---|---|---|")
-    best_phi = None
+    rms_phi = {}
     for p in PACKING_MODELS:
         e = [r[3][p]["packing_fraction"] - r[1]["packing_fraction"] for r in rows]
-        rms = math.sqrt(sum(v * v for v in e) / len(e))
-        lines.append(f"| {PACKING_NAMES[p]} (`--packing-model {p}`) | {rms:.4f} | {min(e):+.4f} … {max(e):+.4f} |")
-        if best_phi is None or rms < best_phi[1]:
-            best_phi = (p, rms)
+        rms_phi[p] = rms(e)
+        lines.append(f"| {PACKING_NAMES[p]} (`--packing-model {p}`) | {rms_phi[p]:.4f} | {min(e):+.4f} … {max(e):+.4f} |")
     lines.append("")
-    verdict = (
-        "the default of `cohesion mixture`"
-        if best_phi[0] == DEFAULT_PACKING_MODEL
-        else f"not the default of `cohesion mixture`, which is {DEFAULT_PACKING_MODEL}: change the default"
-    )
-    lines.append(f"Closest packing fraction: **{PACKING_NAMES[best_phi[0]]}** ({verdict}).\n")
+    lines.append(f"Closest packing fraction: **{closest(rms_phi, DEFAULT_PACKING_MODEL, PACKING_NAMES)}.\n")
     rumpf = [r[3][DEFAULT_PACKING_MODEL]["mean_coordination"] for r in rows]
     loose = [f"{100 * r[0]:.0f}" for r in rows if r[1]["mean_coordination"] < 5.5]
     dense = [f"{100 * r[0]:.0f}" for r in rows if r[1]["mean_coordination"] >= 5.5]

@@ -21,7 +21,9 @@ def linear_packing(classes, phi0):
             if j == i:
                 continue
             r = min(di, dj) / max(di, dj)
-            if r > F(741, 1000):
+            # No interaction from the root 1/1.35 of (1 - r)(1 - 1.35 r) (the paper rounds it
+            # to 0.741, between which and the root the polynomial would be negative).
+            if r >= F(100, 135):
                 continue
             p = phi0 + phi0 * (1 - phi0) * (1 - F(235, 100) * r + F(135, 100) * r * r)
             coarse = (1 - r * r) / (2 - phi0)

@@ -35,14 +35,7 @@ pub fn cpm_packing_fraction(
     monosize_packing_fraction: f64,
     compaction_index: f64,
 ) -> Result<f64, PackingError> {
-    let phi0 = monosize_packing_fraction;
-    if !(phi0.is_finite() && phi0 > 0.0 && phi0 < 1.0) {
-        return Err(PackingError::OutOfRange {
-            parameter: "packing_fraction",
-            value: phi0,
-            valid: "in (0, 1)",
-        });
-    }
+    let phi0 = super::check_monosize_packing_fraction(monosize_packing_fraction)?;
     let k = compaction_index;
     if !(k.is_finite() && k > 0.0) {
         return Err(PackingError::OutOfRange {
@@ -51,30 +44,8 @@ pub fn cpm_packing_fraction(
             valid: "> 0 and finite",
         });
     }
-    if classes.is_empty() {
-        return Err(PackingError::Invalid {
-            parameter: "classes",
-            reason: "at least one class is needed".into(),
-        });
-    }
-    let mut c: Vec<(f64, f64)> = classes.to_vec();
-    for &(d, y) in &c {
-        if !(d.is_finite() && d > 0.0 && y.is_finite() && y >= 0.0) {
-            return Err(PackingError::Invalid {
-                parameter: "classes",
-                reason: "diameters > 0 and fractions >= 0 are needed".into(),
-            });
-        }
-    }
-    let total: f64 = c.iter().map(|x| x.1).sum();
-    if !(total > 0.0) {
-        return Err(PackingError::Invalid {
-            parameter: "classes",
-            reason: "the fractions sum to 0".into(),
-        });
-    }
-    c.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let y: Vec<f64> = c.iter().map(|x| x.1 / total).collect();
+    let c = super::sorted_classes(classes)?;
+    let y: Vec<f64> = c.iter().map(|x| x.1).collect();
     let d: Vec<f64> = c.iter().map(|x| x.0).collect();
     let beta = phi0 * (1.0 + k) / k;
     if !(beta < 1.0) {

@@ -2,9 +2,11 @@
 
 use crate::PackingError;
 
-/// Size ratio above which two classes do not interact in the linear packing model:
-/// the root 1/1.35 of its binary interaction polynomial (1 − r)(1 − 1.35 r).
-pub const NO_INTERACTION_SIZE_RATIO: f64 = 0.741;
+/// Size ratio from which two classes do not interact in the linear packing model: the root
+/// 1/1.35 = 0.7407 of its binary interaction polynomial (1 − r)(1 − 1.35 r). The paper rounds
+/// it to 0.741; between the two the polynomial is negative and a mixture would pack looser
+/// than its classes, so the root itself is used.
+pub const NO_INTERACTION_SIZE_RATIO: f64 = 1.0 / 1.35;
 
 /// Packing fraction of a mixture by the linear packing model.
 ///
@@ -13,16 +15,16 @@ pub const NO_INTERACTION_SIZE_RATIO: f64 = 0.741;
 /// for every class. For each pair, with r = d_small/d_large ≤ 1:
 /// the binary maximum packing fraction p_ij = φ₀ + φ₀(1 − φ₀)(1 − 2.35 r + 1.35 r²) and the
 /// volume fraction of j at that maximum X_ij = (1 − r²)/(2 − φ₀) when j is coarser than i,
-/// X_ij = 1 − (1 − r²)/(2 − φ₀) when j is finer; pairs with r > 0.741 do not interact
+/// X_ij = 1 − (1 − r²)/(2 − φ₀) when j is finer; pairs with r ≥ 1/1.35 ≈ 0.741 do not interact
 /// (p_ij = φ₀). With class i dominant the mixture packs at
 /// Φ_i = φ₀ / (1 − Σ_{j≠i} (1 − φ₀/p_ij) x_j / X_ij),
 /// linear in x in terms of the specific volume 1/Φ_i; the mixture's packing fraction is
 /// Φ = min_i Φ_i (a denominator ≤ 0 sets no limit). At r → 0 the binary model is the Furnas
 /// limit ([`furnas_binary_limit`](super::furnas::furnas_binary_limit)); it never exceeds it;
-/// it falls monotonically to φ₀ as r rises to 0.741.
+/// it falls monotonically to φ₀ as r rises to 1/1.35.
 /// Validity: random packings of spheres of one material and one packing process (φ₀ for
 /// that process); fitted to binary and ternary packings of glass beads and coal; size ratios
-/// between 0.741 and 1 are predicted to pack exactly as the monosize spheres, a known
+/// between 1/1.35 and 1 are predicted to pack exactly as the monosize spheres, a known
 /// simplification (simulations gain about 1 % there).
 ///
 /// # References
@@ -43,38 +45,8 @@ pub fn yu_standish_packing_fraction(
     classes: &[(f64, f64)],
     monosize_packing_fraction: f64,
 ) -> Result<f64, PackingError> {
-    let phi0 = monosize_packing_fraction;
-    if !(phi0.is_finite() && phi0 > 0.0 && phi0 < 1.0) {
-        return Err(PackingError::OutOfRange {
-            parameter: "packing_fraction",
-            value: phi0,
-            valid: "in (0, 1)",
-        });
-    }
-    if classes.is_empty() {
-        return Err(PackingError::Invalid {
-            parameter: "classes",
-            reason: "at least one class is needed".into(),
-        });
-    }
-    if classes
-        .iter()
-        .any(|&(d, x)| !(d.is_finite() && d > 0.0 && x.is_finite() && x >= 0.0))
-    {
-        return Err(PackingError::Invalid {
-            parameter: "classes",
-            reason: "diameters > 0 and fractions >= 0 are needed".into(),
-        });
-    }
-    let total: f64 = classes.iter().map(|c| c.1).sum();
-    if !(total > 0.0 && total.is_finite()) {
-        return Err(PackingError::Invalid {
-            parameter: "classes",
-            reason: "the fractions must have a positive, finite sum".into(),
-        });
-    }
-    let mut c = classes.to_vec();
-    c.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let phi0 = super::check_monosize_packing_fraction(monosize_packing_fraction)?;
+    let c = super::sorted_classes(classes)?;
     let mut packing = f64::INFINITY;
     for (i, &(di, _)) in c.iter().enumerate() {
         let mut s = 0.0;
@@ -83,7 +55,7 @@ pub fn yu_standish_packing_fraction(
                 continue;
             }
             let r = di.min(dj) / di.max(dj);
-            if r > NO_INTERACTION_SIZE_RATIO {
+            if r >= NO_INTERACTION_SIZE_RATIO {
                 continue;
             }
             let binary_max = phi0 + phi0 * (1.0 - phi0) * (1.0 - r) * (1.0 - 1.35 * r);
@@ -94,7 +66,7 @@ pub fn yu_standish_packing_fraction(
             } else {
                 1.0 - coarse_share
             };
-            s += (1.0 - phi0 / binary_max) * (xj / total) / at_max;
+            s += (1.0 - phi0 / binary_max) * xj / at_max;
         }
         if s < 1.0 {
             packing = packing.min(phi0 / (1.0 - s));
