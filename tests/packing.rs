@@ -336,3 +336,20 @@ mod packing_fraction_models {
         assert!((peak - (0.64 + 0.36 * 0.64)).abs() < 5e-3);
     }
 }
+
+#[test]
+fn random_mixing_refuses_inputs_it_cannot_weigh() {
+    use cohesion::packing::mixture::random_mixing;
+    let shell = |a: f64, b: f64| (a + b) * (a + b);
+    for (n, d) in [
+        (vec![], vec![]),
+        (vec![1.0], vec![1.0, 2.0]),
+        (vec![0.5, 0.5], vec![1.0, -2.0]),
+        (vec![0.5, f64::NAN], vec![1.0, 2.0]),
+        (vec![0.0, 0.0], vec![1.0, 2.0]),
+    ] {
+        let e = random_mixing(&n, &d, 6.0, shell).unwrap_err().to_string();
+        assert!(e.starts_with("classes"), "{e}");
+    }
+    assert!(random_mixing(&[1.0], &[3e-5], 6.0, shell).unwrap()[0][0] == 6.0);
+}

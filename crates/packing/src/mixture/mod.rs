@@ -119,7 +119,7 @@ pub fn contact_fractions(number_fractions: &[f64], z: &[Vec<f64>]) -> Vec<((usiz
 ///
 /// ```
 /// # use cohesion_packing::mixture::random_mixing;
-/// let z = random_mixing(&[0.5, 0.5], &[1.0, 2.0], 6.0, |a, b| (a + b) * (a + b));
+/// let z = random_mixing(&[0.5, 0.5], &[1.0, 2.0], 6.0, |a, b| (a + b) * (a + b)).unwrap();
 /// assert!((0.5 * z[0][1] - 0.5 * z[1][0]).abs() < 1e-12);
 /// assert!((0.5 * (z[0][0] + z[0][1]) + 0.5 * (z[1][0] + z[1][1]) - 6.0).abs() < 1e-12);
 /// ```
@@ -128,13 +128,23 @@ pub fn random_mixing(
     diameters: &[f64],
     mean_coordination: f64,
     weight: impl Fn(f64, f64) -> f64,
-) -> Vec<Vec<f64>> {
+) -> Result<Vec<Vec<f64>>, PackingError> {
+    let n = number_fractions;
+    let k = n.len();
+    if k == 0
+        || diameters.len() != k
+        || diameters.iter().any(|d| !(d.is_finite() && *d > 0.0))
+        || n.iter().any(|x| !(x.is_finite() && *x >= 0.0))
+    {
+        return Err(PackingError::Invalid {
+            parameter: "classes",
+            reason: "as many diameters (> 0) as number fractions (>= 0), at least one".into(),
+        });
+    }
     // Diameters relative to the largest, so that powers of µm-sized diameters stay far from
     // underflow; every weight here is homogeneous, so the ratio Z_ij is unchanged.
     let scale = diameters.iter().cloned().fold(0.0, f64::max);
     let d: Vec<f64> = diameters.iter().map(|x| x / scale).collect();
-    let n = number_fractions;
-    let k = n.len();
     let w: Vec<Vec<f64>> = (0..k)
         .map(|i| (0..k).map(|j| weight(d[i], d[j])).collect())
         .collect();
@@ -142,13 +152,19 @@ pub fn random_mixing(
         .flat_map(|i| (0..k).map(move |j| (i, j)))
         .map(|(i, j)| n[i] * n[j] * w[i][j])
         .sum();
-    (0..k)
+    if !(total > 0.0 && total.is_finite()) {
+        return Err(PackingError::Invalid {
+            parameter: "classes",
+            reason: format!("the pair weights sum to {total} over the mixture (must be > 0)"),
+        });
+    }
+    Ok((0..k)
         .map(|i| {
             (0..k)
                 .map(|j| mean_coordination * n[j] * w[i][j] / total)
                 .collect()
         })
-        .collect()
+        .collect())
 }
 
 /// Predicts Z_ij and f_ij for a size distribution at mean coordination Z̄.
@@ -190,7 +206,7 @@ pub fn predict_mixture_contacts(
     let n = distribution.number_fractions();
     let z = random_mixing(n, distribution.diameters_m(), mean_coordination, |a, b| {
         model.pair_weight(a, b)
-    });
+    })?;
     let zi: Vec<f64> = z.iter().map(|row| row.iter().sum()).collect();
     let mean = n.iter().zip(&zi).map(|(a, b)| a * b).sum();
     Ok(MixtureContacts {
