@@ -376,6 +376,70 @@ fn the_fold_is_a_smooth_function_of_the_contact_angle() {
     }
 }
 
+#[test]
+fn near_90_degrees_unequal_spheres_and_the_plane_trace_smoothly_and_satisfy_the_ode() {
+    // Within a few degrees of 90° a neck or bulge crosses a contact line on the way to rupture;
+    // the meridian is integrated in its phase there, so the family passes through smoothly (this
+    // grid failed at 32 of its 315 angles, with two silent jumps, before).
+    for r2 in [2.0, 4.0, f64::INFINITY] {
+        for v in [1e-6, 1e-3, 1e-2] {
+            let folds: Vec<f64> = (80..=100)
+                .map(|deg| {
+                    solve_family(&bridge(r2, v, f64::from(deg)))
+                        .unwrap_or_else(|e| panic!("R2 {r2} V {v} θ {deg}: {e}"))
+                        .fold
+                        .gap
+                })
+                .collect();
+            for (k, w) in folds.windows(3).enumerate() {
+                let kink = (w[0] - 2.0 * w[1] + w[2]).abs() / w[1];
+                assert!(
+                    kink < 1e-3,
+                    "R2 {r2} V {v}: H_fold at {}..{}° = {w:?}",
+                    80 + k,
+                    82 + k
+                );
+            }
+            for deg in [85.0, 90.0, 95.0] {
+                let f = TracedFamily::new(&bridge(r2, v, deg)).unwrap();
+                let s = f.at_gap(0.5 * f.rupture_distance_m()).unwrap().unwrap();
+                let (_, vol, c_end, angle_err) = integrate_meridian(&s, r2, deg);
+                assert!(
+                    (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
+                    "R2 {r2} V {v} {deg}°: C {c_end} vs {}",
+                    s.first_integral
+                );
+                assert!(
+                    (vol / v - 1.0).abs() < 1e-4 && angle_err < 1e-3,
+                    "{vol} {angle_err}"
+                );
+            }
+        }
+    }
+    // Families where a long continuation step used to land on a nearby branch and report a
+    // fold 14–41 % too long at one angle (now each step's midpoint is checked).
+    for (r2, v, from, to) in [
+        (4.0, 1e-5, 74, 86),
+        (2.0, 1e-4, 74, 84),
+        (1.001, 0.3, 64, 76),
+    ] {
+        let folds: Vec<f64> = (from..=to)
+            .map(|deg| {
+                solve_family(&bridge(r2, v, f64::from(deg)))
+                    .unwrap()
+                    .fold
+                    .gap
+            })
+            .collect();
+        for w in folds.windows(3) {
+            assert!(
+                (w[0] - 2.0 * w[1] + w[2]).abs() / w[1] < 1e-3,
+                "R2 {r2} V {v}: {w:?}"
+            );
+        }
+    }
+}
+
 // ---- The exact constant-pressure (Kelvin) family ----
 
 fn geometry(r2: f64) -> Geometry {
@@ -781,9 +845,8 @@ fn two_contact_angles_satisfy_the_ode_and_the_mirror_and_plane_limits() {
         (big.family().contact.first_integral / plane.family().contact.first_integral - 1.0).abs()
             < 1e-3
     );
-    // Both solids hydrophobic (sphere 100°, plane 120°): the ODE holds there too. Angles on
-    // opposite sides of 90° with the hydrophilic one first can need a meridian with both a neck
-    // and a bulge, which the solver does not take, and above 150° it refuses: typed errors.
+    // Both solids hydrophobic (sphere 100°, plane 120°): the ODE holds there too. Above 150° the
+    // solver refuses: a typed error.
     let wet = bridge(f64::INFINITY, 1e-3, 100.0);
     let hydrophobic = TracedFamily::with_second_angle(&wet, angle(120.0)).unwrap();
     let s = hydrophobic
@@ -798,8 +861,37 @@ fn two_contact_angles_satisfy_the_ode_and_the_mirror_and_plane_limits() {
         s.first_integral
     );
     assert!((vol / 1e-3 - 1.0).abs() < 1e-4 && angle_err < 1e-3);
-    assert!(TracedFamily::with_second_angle(&half, angle(120.0)).is_err());
     assert!(TracedFamily::with_second_angle(&half, angle(151.0)).is_err());
+}
+
+#[test]
+fn a_wetting_and_a_non_wetting_solid_satisfy_the_ode() {
+    // Angles on opposite sides of 90° (a hydrophilic sphere on a hydrophobic plane or sphere,
+    // and the reverse): the meridian can pass a neck and then a bulge, or meet a solid at an
+    // extremum on the way. Independent RK4 integration at contact, mid-range and near rupture.
+    for (r2, v, deg, deg2) in [
+        (f64::INFINITY, 1e-3, 20.0, 120.0),
+        (f64::INFINITY, 1e-5, 5.0, 140.0),
+        (2.0, 1e-3, 30.0, 110.0),
+        (1.0, 1e-2, 10.0, 130.0),
+        (1.0, 1e-3, 60.0, 120.0),
+        (f64::INFINITY, 1e-2, 120.0, 20.0),
+    ] {
+        let b = bridge(r2, v, deg);
+        let f = TracedFamily::with_second_angle(&b, angle(deg2))
+            .unwrap_or_else(|e| panic!("{r2} {v} {deg}/{deg2}: {e}"));
+        for frac in [0.0, 0.5, 0.95] {
+            let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
+            let (_, vol, c_end, angle_err) = integrate_meridian_two_angles(&s, r2, deg, deg2);
+            assert!(
+                (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
+                "{r2} {v} {deg}/{deg2} at {frac}: C {c_end} vs {}",
+                s.first_integral
+            );
+            assert!((vol / v - 1.0).abs() < 1e-4, "volume {vol} vs {v}");
+            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
+        }
+    }
 }
 
 #[test]

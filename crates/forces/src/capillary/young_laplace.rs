@@ -6,12 +6,17 @@
 //! axis direction: dr/ds = sinφ, dz/ds = cosφ, dφ/ds = cosφ/r − P, P = (p_l − p_g)R₁/γ. The first
 //! integral C = r cosφ − Pr²/2 is constant along the meridian and F = 2πγR₁C (attractive positive)
 //! at the neck and at every contact line. So cosφ = (C + Pr²/2)/r, and the height and volume of
-//! a meridian piece are the quadratures ∫ cosφ/|sinφ| dr and π∫ r² cosφ/|sinφ| dr; the square-root
-//! singularity where sinφ = 0 (neck or bulge) is removed by r = r_e + (r_end − r_e)u², and
-//! 1 − cosφ is written as −(P/2)(r − r₊)(r − r₋)/r with the roots r± of Pr²/2 − r + C = 0, so it is
-//! exact near r_e. Gauss–Legendre quadrature of order 20 in u: the integrands are so smooth after
-//! the substitution that 20 points agree with 128 to the solver's own convergence tolerance
-//! (measured over V/R³ = 1e-9 … 0.3, θ = 0 … 85°, R₂/R₁ = 1 … 1000 and the plane).
+//! the meridian are the quadratures ∫ cosφ/|sinφ| dr and π∫ r² cosφ/|sinφ| dr. With the roots
+//! r± of Pr²/2 − r + C = 0 (where sinφ = 0: necks and bulges), 1 − cosφ = −(P/2)(r − r₊)(r − r₋)/r,
+//! and the meridian is integrated in its phase t: r = r₋ + (r₊ − r₋) sin²t for P > 0 (it
+//! oscillates between a neck and a bulge), r = r₊ + (r₊ − r₋) sinh²t for P < 0 (one neck),
+//! which removes the square-root singularities: dz/dt = 2cosφ √(2r/(|P|(1 + cosφ))). The phase of
+//! each contact line comes from its own (r, φ) without root differences, so necks and bulges can
+//! cross contact lines smoothly, and one formula covers necks, bulges, monotone meridians and a
+//! neck followed by a bulge (P = 0, the catenoid, keeps r = r_e + (r_end − r_e)u²).
+//! Gauss–Legendre quadrature of order 20 per piece (pieces end at necks): 20 points agree with 128
+//! to the solver's own convergence tolerance (measured over V/R³ = 1e-9 … 0.3, θ = 0 … 85°,
+//! R₂/R₁ = 1 … 1000 and the plane).
 //!
 //! Boundary data: on sphere 1 at filling angle β₁, r₁ = sinβ₁, φ₁ = θ + β₁ − π/2; on sphere 2
 //! (radius ρ = R₂/R₁) at β₂, r₂ = ρ sinβ₂, φ₂ = π/2 − θ − β₂; on a plane, φ₂ = π/2 − θ. For a given
@@ -39,13 +44,16 @@
 //! trace is used, and where that fails too (a few families at θ ≥ 74°, and R₂/R₁ = 1.001 at
 //! V/R³ = 0.1, 61°) the error is typed.
 //!
-//! Domain: meridians with cosφ > 0 throughout (no overhang); contact angles up to 150°. Above
+//! Domain: meridians with cosφ > 0 throughout (no overhang); contact angles up to 150°, one per
+//! solid (a wetting sphere on a non-wetting plane or sphere: tested against the ODE). Above
 //! 90° the bridge bulges, pulls less and at contact pushes (C < 0, F → 2πγR* cosθ as V → 0:
 //! tested), and equal spheres break symmetry well before the fold (a 1.001 pair folds within
-//! 0.3 % of that branch point: tested). Measured trouble spot: within a few degrees of 90°
-//! (84–90°, mostly small V/R³, and the plane at 90° exactly) the neck or bulge sits on a contact
-//! line and the continuation can stall: a typed error (a scan over V/R³ = 1e-6 … 0.1 × three
-//! geometries fails 1–7 of 18 families per degree there, none at 91–140°).
+//! 0.3 % of that branch point: tested). Measured trouble spot: equal spheres within a few
+//! degrees of 90°, whose symmetric bridge passes through an exact cylinder (neck and bulge on
+//! both contact lines at once; there the height is ill-conditioned in (β₁, β₂, P)) — a typed
+//! error for about one family in six at 86–89° (V/R³ 1e-4 … 1e-2); unequal spheres and the
+//! plane trace through 80–100° (4 of 315 families of a scan over R₂/R₁ = 2, 4, plane ×
+//! V/R³ = 1e-6 … 1e-2 refused, none silently wrong).
 //!
 //! # References
 //! Physics.md §2.7; F. M. Orr, L. E. Scriven, A. P. Rivas, J. Fluid Mech. 67 (1975) 723;
@@ -133,10 +141,10 @@ fn cos_phi(c: f64, p: f64, r: f64) -> Result<f64> {
 
 /// ∫ over r between `anchor` and `other` of (cosφ/|sinφ|, r² cosφ/|sinφ|), cosφ = g = (C + Pr²/2)/r.
 ///
-/// With the roots e (nearer to the interval) and o of Pr²/2 − r + C = 0,
-/// 1 − g = −(P/2)(r − e)(r − o)/r, and the substitution r = e ± |e − o| sinh²t (o on the other
-/// side of e) or r = e + (o − e) sin²t (o beyond the interval) turns dr/√|(r − e)(r − o)| into
-/// 2dt: the integrand is smooth even where the roots nearly coincide (near-cylindrical necks).
+/// For P ≤ 0 (positive pressures go through [`unduloid_meridian`]). With the roots e (nearer to
+/// the interval) and o of Pr²/2 − r + C = 0, 1 − g = −(P/2)(r − e)(r − o)/r; for P < 0 the
+/// other root o lies on the other side of e, and the substitution r = e ± |e − o| sinh²t turns
+/// dr/√|(r − e)(r − o)| into 2dt: the integrand is smooth even where the roots nearly coincide.
 fn piece(
     c: f64,
     p: f64,
@@ -168,24 +176,16 @@ fn piece(
             (rs[1], rs[0])
         };
         let side = if lo >= e { 1.0 } else { -1.0 }; // interval above or below e
-        let o_beyond = (o - e) * side > 0.0;
+        if (o - e) * side > 0.0 {
+            // Both roots on one side: an unduloid (P > 0), which this piece does not handle.
+            return Err(outside(
+                "a positive-pressure meridian reached the negative-pressure quadrature",
+            ));
+        }
         let span = (e - o).abs();
-        let map = |t: f64| -> (f64, f64) {
-            // (r, dr/dt / √|(r − e)(r − o)|) = (r, 2)
-            if o_beyond {
-                (e + side * span * t.sin().powi(2), 2.0)
-            } else {
-                (e + side * span * t.sinh().powi(2), 2.0)
-            }
-        };
-        let t_of = |r: f64| {
-            let q = ((r - e).abs() / span).max(0.0);
-            if o_beyond {
-                q.sqrt().min(1.0).asin()
-            } else {
-                q.sqrt().asinh()
-            }
-        };
+        // (r, dr/dt / √|(r − e)(r − o)|) = (r, 2)
+        let map = |t: f64| -> (f64, f64) { (e + side * span * t.sinh().powi(2), 2.0) };
+        let t_of = |r: f64| (((r - e).abs() / span).max(0.0)).sqrt().asinh();
         let (ta, tb) = (t_of(lo), t_of(hi));
         let (t0, t1) = if ta <= tb { (ta, tb) } else { (tb, ta) };
         let width = t1 - t0;
@@ -260,6 +260,12 @@ pub(super) fn meridian(
     s2: f64,
     gl: &GaussLegendre,
 ) -> Result<(f64, f64, f64)> {
+    if p > 0.0 {
+        return unduloid_meridian(c, p, r1, s1, r2, s2, gl);
+    }
+    if p < 0.0 {
+        return nodoid_meridian(c, p, r1, s1, r2, s2, gl);
+    }
     let rs = roots(c, p);
     // Both halves of a meridian through an extremum (neck or bulge) at radius e.
     let through = |e: f64| -> Result<(f64, f64, f64)> {
@@ -305,6 +311,204 @@ pub(super) fn meridian(
         let (z, v) = piece(c, p, anchor, other, &rs, gl)?;
         Ok((z, v, if s1.abs() <= s2.abs() { r1 } else { r2 }))
     }
+}
+
+/// Where a contact line (radius r, sinφ = s in the direction from contact 1 to contact 2) sits
+/// on the unduloid of pressure P > 0 through it: (u, w) = (r − r_neck, r_bulge − r) and the
+/// phase t with r = r_neck + (u + w) sin²t, negative while r falls (towards a neck).
+///
+/// With q = Pr − 1 and 1 − cosφ = s²/(1 + cosφ): u w = 2r(1 − cosφ)/P, u − w = 2q/P and
+/// u + w = 2√d/P with d = (1 − Pr cosφ)² + (Pr s)² = 1 − 2PC; the larger of u, w comes from
+/// the sum and difference, the smaller from the product, so both keep their relative accuracy
+/// when the contact line sits at an extremum (u or w → 0), where a root-difference would not.
+fn unduloid_phase(p: f64, r: f64, s: f64) -> (f64, f64, f64) {
+    let cos = (1.0 - s * s).max(0.0).sqrt();
+    let one_minus_cos = s * s / (1.0 + cos);
+    let q = p.mul_add(r, -1.0);
+    let x = -q + p * r * one_minus_cos;
+    let y = p * r * s;
+    let sq = x.hypot(y);
+    let product = 2.0 * r * one_minus_cos / p;
+    let (u, w) = if q >= 0.0 {
+        let u = (sq + q) / p;
+        (u, if u > 0.0 { product / u } else { 0.0 })
+    } else {
+        let w = (sq - q) / p;
+        (if w > 0.0 { product / w } else { 0.0 }, w)
+    };
+    let tau = u.sqrt().atan2(w.sqrt());
+    (u, w, if s < 0.0 { -tau } else { tau })
+}
+
+/// The meridian of a bridge at positive Laplace pressure from contact 1 to contact 2: a piece
+/// of the curve r = e + S sin²t, which oscillates between the roots e = 2C/(1 + √(1 − 2PC)) (a
+/// neck if C > 0; negative, so never reached, if C < 0) and e + S, S = 2√(1 − 2PC)/P (a
+/// bulge), integrated in its phase t: 1 − cosφ = (P/2)S² sin²t cos²t/r, and
+/// dz/dt = 2 cosφ √(2r/(P(1 + cosφ))), regular everywhere (no square-root end points). The
+/// phase runs forward from contact 1 over (0, π) to the next point with contact 2's phase
+/// (mod π, the period of r), so one formula covers necks, bulges, monotone meridians and a
+/// neck followed by a bulge (a wetting first solid, a non-wetting second one), and the residual
+/// stays smooth when an extremum crosses a contact line. Pieces end at the necks (t ≡ 0 mod π),
+/// where a thin neck makes the integrand vary fastest.
+fn unduloid_meridian(
+    c: f64,
+    p: f64,
+    r1: f64,
+    s1: f64,
+    r2: f64,
+    s2: f64,
+    gl: &GaussLegendre,
+) -> Result<(f64, f64, f64)> {
+    let (_, _, t1) = unduloid_phase(p, r1, s1);
+    let (_, _, t2) = unduloid_phase(p, r2, s2);
+    let sq = (1.0 - 2.0 * p * c).max(0.0).sqrt();
+    let neck = 2.0 * c / (1.0 + sq);
+    let span = 2.0 * sq / p;
+    let length = (t2 - t1).rem_euclid(PI);
+    let end = t1 + length;
+    let (mut dz, mut vol) = (0.0, 0.0);
+    let mut a = t1;
+    let mut next_neck = (t1 / PI).floor() * PI + PI;
+    if next_neck - t1 <= 0.0 {
+        next_neck += PI;
+    }
+    let mut has_neck = false;
+    loop {
+        let b = if next_neck < end { next_neck } else { end };
+        let width = b - a;
+        for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
+            let t = a + width * u;
+            let (sn, cs) = t.sin_cos();
+            let r = neck + span * sn * sn;
+            let sc = span * sn * cs;
+            let g = 1.0 - 0.5 * p * sc * sc / r;
+            if !(r > 0.0 && g > -1e-9) {
+                return Err(outside(
+                    "the meridian turns back on itself (cos(phi) <= 0: overhang)",
+                ));
+            }
+            let g = g.max(0.0);
+            let f = width * 2.0 * g * (2.0 * r / (p * (1.0 + g))).sqrt();
+            dz += w * f;
+            vol += w * f * r * r;
+        }
+        if !(b < end) {
+            break;
+        }
+        has_neck = true;
+        a = b;
+        next_neck += PI;
+    }
+    // A neck inside (or at an end of) the meridian, else a bulge, else the contact radius
+    // nearer to an extremum.
+    let through = |k: f64| {
+        let m = ((t1 - k) / PI).ceil() * PI + k;
+        m >= t1 && m <= end
+    };
+    let extremum = if has_neck || through(0.0) {
+        neck
+    } else if through(0.5 * PI) {
+        neck + span
+    } else if s1.abs() <= s2.abs() {
+        r1
+    } else {
+        r2
+    };
+    Ok((dz, PI * vol, extremum))
+}
+
+/// Where a contact line (radius r, sinφ = s in the direction from contact 1 to contact 2) sits
+/// on the meridian of pressure P < 0 through it, r = e + S sinh²t (e the neck radius, S the
+/// distance of the other, negative root): t ≥ 0 with the sign of s (negative while r falls
+/// towards the neck).
+///
+/// (r − e)(r − e + S) = 2r(1 − cosφ)/|P| and S = 2√d/|P|, d = (1 + |P|r cosφ)² + (Pr s)²:
+/// r − e is the product over the larger factor, so it keeps its relative accuracy at the neck.
+fn nodoid_phase(p: f64, r: f64, s: f64) -> f64 {
+    let cos = (1.0 - s * s).max(0.0).sqrt();
+    let one_minus_cos = s * s / (1.0 + cos);
+    let a = -p;
+    let sq = (1.0 + a * r * cos).hypot(a * r * s);
+    let span = 2.0 * sq / a;
+    let product = 2.0 * r * one_minus_cos / a;
+    let v = 0.5 * (span + (span * span + 4.0 * product).sqrt());
+    let u = product / v;
+    let tau = (u / span).sqrt().asinh();
+    if s < 0.0 { -tau } else { tau }
+}
+
+/// The meridian of a bridge at negative Laplace pressure (C > 0: a single neck, e =
+/// 2C/(1 + √(1 − 2PC)), the other root e − S negative, S = 2√(1 − 2PC)/|P|) from contact 1 to
+/// contact 2, integrated in t with r = e + S sinh²t: 1 − cosφ = (|P|/2)S² sinh²t cosh²t/r and
+/// dz/dt = 2 cosφ √(2r/(|P|(1 + cosφ))). The phases of the contact lines come from their own
+/// data ([`nodoid_phase`]), so the residual stays smooth when the neck crosses a contact line
+/// (a second solid near 90°); the piece is split at the neck, where a thin neck makes the
+/// integrand vary fastest.
+fn nodoid_meridian(
+    c: f64,
+    p: f64,
+    r1: f64,
+    s1: f64,
+    r2: f64,
+    s2: f64,
+    gl: &GaussLegendre,
+) -> Result<(f64, f64, f64)> {
+    let a = -p;
+    if !(c > 0.0) {
+        return Err(outside(
+            "the meridian turns back on itself (cos(phi) <= 0: overhang)",
+        ));
+    }
+    let sq = (1.0 - 2.0 * p * c).sqrt();
+    let neck = 2.0 * c / (1.0 + sq);
+    let span = 2.0 * sq / a;
+    let t1 = nodoid_phase(p, r1, s1);
+    // Contact 2 at its own phase, so that the residual stays smooth as the neck crosses it; while
+    // the two first integrals still differ that phase can lie beyond the point of contact 1's
+    // meridian where cosφ reaches 0 (r² = 2C/|P|), and is held there.
+    let limit = ((((2.0 * c / a).sqrt() - neck) / span).max(0.0))
+        .sqrt()
+        .asinh();
+    let t2 = nodoid_phase(p, r2, s2).min(limit);
+    if !(t2 > t1) {
+        return Err(outside(
+            "the contact lines cannot be joined by a monotone meridian",
+        ));
+    }
+    let (mut dz, mut vol) = (0.0, 0.0);
+    let through_neck = t1 < 0.0 && t2 > 0.0;
+    let pieces: &[(f64, f64)] = if through_neck {
+        &[(t1, 0.0), (0.0, t2)]
+    } else {
+        &[(t1, t2)]
+    };
+    for &(lo, hi) in pieces {
+        let width = hi - lo;
+        for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
+            let t = lo + width * u;
+            let (sh, ch) = (t.sinh(), t.cosh());
+            let r = neck + span * sh * sh;
+            let sc = span * sh * ch;
+            let g = 1.0 - 0.5 * a * sc * sc / r;
+            if !(g > -1e-9) {
+                return Err(outside(
+                    "the meridian turns back on itself (cos(phi) <= 0: overhang)",
+                ));
+            }
+            let g = g.max(0.0);
+            let f = width * 2.0 * g * (2.0 * r / (a * (1.0 + g))).sqrt();
+            dz += w * f;
+            vol += w * f * r * r;
+        }
+    }
+    let extremum = if t1 <= 0.0 && t2 >= 0.0 {
+        neck
+    } else if s1.abs() <= s2.abs() {
+        r1
+    } else {
+        r2
+    };
+    Ok((dz, PI * vol, extremum))
 }
 
 impl Problem {
@@ -1069,6 +1273,26 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         if (dot(tn, t) < 0.8 || dot(off, off).sqrt() > 0.5 * ds) && ds > 1e-8 {
             ds *= 0.5;
             continue;
+        }
+        // Where two solution branches pass close to each other, a long step can land on the
+        // other one with a similar tangent. The curve between the two points then does not
+        // pass near their midpoint: the solution half way along the step must lie within a
+        // sagitta (0.15 ds, a turn of about 60°) of it.
+        if ds > 1e-3 {
+            let mid = step_along(&tr, y, t, 0.5 * ds, Some(&j))
+                .ok()
+                .map(|(ym, _)| {
+                    let d = [
+                        ym[0] - 0.5 * (y[0] + yn[0]),
+                        ym[1] - 0.5 * (y[1] + yn[1]),
+                        ym[2] - 0.5 * (y[2] + yn[2]),
+                    ];
+                    dot(d, d).sqrt()
+                });
+            if !mid.is_some_and(|dev| dev <= 0.15 * ds) {
+                ds *= 0.5;
+                continue;
+            }
         }
         if dot(tn, jn[2]) <= 0.0 {
             // H has passed its maximum between y and yn: regula falsi (Illinois) on dH/ds along
