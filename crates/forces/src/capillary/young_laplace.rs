@@ -486,7 +486,10 @@ fn nodoid_meridian(
         let width = hi - lo;
         for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
             let t = lo + width * u;
-            let (sh, ch) = (t.sinh(), t.cosh());
+            // sinh and cosh from one exponential (|t| stays O(1); the rounding of sinh near
+            // t = 0 is absolute, and sinh enters only through S sinh²t and S sinh t cosh t).
+            let ex = t.exp();
+            let (sh, ch) = (0.5 * (ex - 1.0 / ex), 0.5 * (ex + 1.0 / ex));
             let r = neck + span * sh * sh;
             let sc = span * sh * ch;
             let g = 1.0 - 0.5 * a * sc * sc / r;
@@ -1275,10 +1278,13 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             continue;
         }
         // Where two solution branches pass close to each other, a long step can land on the
-        // other one with a similar tangent. The curve between the two points then does not
-        // pass near their midpoint: the solution half way along the step must lie within a
-        // sagitta (0.15 ds, a turn of about 60°) of it.
-        if ds > 1e-3 {
+        // other one with a similar tangent. The gap then usually does not follow the trapezoid
+        // rule of its slopes at the two ends, and the curve between the two points does not
+        // pass near their midpoint: for such steps the solution half way along must lie within
+        // a sagitta (0.15 ds, a turn of about 60°) of the chord's midpoint.
+        let trapezoid = 0.5 * ds * (dot(t, j[2]) + dot(tn, jn[2]));
+        let rise = en.gap - e.gap;
+        if ds > 1e-3 && (rise - trapezoid).abs() > 0.05 * rise.abs().max(trapezoid.abs()) {
             let mid = step_along(&tr, y, t, 0.5 * ds, Some(&j))
                 .ok()
                 .map(|(ym, _)| {
