@@ -731,6 +731,45 @@ fn equal_spheres_at_large_angles_rupture_at_the_symmetry_breaking_point() {
 }
 
 #[test]
+fn the_branch_point_is_located_and_smooth_up_to_and_beyond_90_degrees() {
+    // Equal spheres: the rupture is the symmetry-breaking branch point from about 30° on; it is
+    // refined on the symmetric curve (β₂ = β₁ imposed), past the exact-cylinder bridge near
+    // 90° − β where the solver's variables are degenerate (this used to lose it for the larger
+    // bridges at 70–90° and report the symmetric fold, 30–45 % too long).
+    for v in [1e-4, 1e-2] {
+        let bps: Vec<f64> = (30..=50)
+            .map(|k| {
+                let deg = f64::from(2 * k);
+                let f = solve_family(&bridge(1.0, v, deg))
+                    .unwrap_or_else(|e| panic!("V {v} θ {deg}: {e}"));
+                f.branch_point
+                    .unwrap_or_else(|| panic!("V {v} θ {deg}: no branch point"))
+                    .gap
+            })
+            .collect();
+        for (k, w) in bps.windows(3).enumerate() {
+            assert!(
+                (w[0] - 2.0 * w[1] + w[2]).abs() / w[1] < 2e-3,
+                "V {v}: branch points at {}..{}° = {w:?}",
+                60 + 2 * k,
+                64 + 2 * k
+            );
+        }
+        for deg in [80.0, 88.0, 96.0] {
+            let f = TracedFamily::new(&bridge(1.0, v, deg)).unwrap();
+            let s = f.at_gap(0.5 * f.rupture_distance_m()).unwrap().unwrap();
+            let (_, vol, c_end, angle_err) = integrate_meridian(&s, 1.0, deg);
+            assert!(
+                (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
+                "V {v} {deg}°: C {c_end} vs {}",
+                s.first_integral
+            );
+            assert!((vol / v - 1.0).abs() < 1e-4 && angle_err < 1e-3);
+        }
+    }
+}
+
+#[test]
 fn equal_spheres_at_small_angles_keep_the_symmetric_fold() {
     for v in [1e-4, 1e-3, 1e-2, 1e-1] {
         for deg in [0.0, 10.0, 20.0] {
@@ -817,25 +856,23 @@ fn two_contact_angles_satisfy_the_ode_and_the_mirror_and_plane_limits() {
             assert!(angle_err < 1e-3, "contact angle error {angle_err}");
         }
     }
-    // A plane at θ₂ → 90° is the mirror plane of equal spheres (half the volume, half the gap):
-    // quadratic extrapolation from 86°, 87°, 88° gives the equal-sphere contact force and fold.
+    // A plane at θ₂ = 90° is the mirror plane of equal spheres (half the volume, half the gap):
+    // the same contact force and half the fold, to the solvers' tolerance.
     let full = solve_family(&bridge(1.0, 2e-3, 20.0)).unwrap();
     let half = bridge(f64::INFINITY, 1e-3, 20.0);
-    let at = |d: f64| {
-        let f = TracedFamily::with_second_angle(&half, angle(d)).unwrap();
-        (f.family().contact.first_integral, f.family().fold.gap)
-    };
-    let (a, b, c) = (at(86.0), at(87.0), at(88.0));
-    // Lagrange extrapolation to 90 from 86, 87, 88: weights 3, −8, 6.
-    let c90 = 3.0 * a.0 - 8.0 * b.0 + 6.0 * c.0;
-    let fold90 = 3.0 * a.1 - 8.0 * b.1 + 6.0 * c.1;
+    let mirror = TracedFamily::with_second_angle(&half, angle(90.0)).unwrap();
+    let m = mirror.family();
     assert!(
-        (c90 / full.contact.first_integral - 1.0).abs() < 1e-4,
-        "{c90}"
+        (m.contact.first_integral / full.contact.first_integral - 1.0).abs() < 1e-8,
+        "{} vs {}",
+        m.contact.first_integral,
+        full.contact.first_integral
     );
     assert!(
-        (2.0 * fold90 / full.fold.gap - 1.0).abs() < 1e-3,
-        "{fold90}"
+        (2.0 * m.fold.gap / full.fold.gap - 1.0).abs() < 1e-8,
+        "{} vs {}",
+        m.fold.gap,
+        full.fold.gap
     );
     // A very large second sphere tends to the plane, angles and all.
     let plane =

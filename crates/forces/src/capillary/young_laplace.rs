@@ -30,13 +30,19 @@
 //! Symmetry breaking (equal spheres): on the symmetric family the raw tangent ∇f₁ × ∇f₂ of the
 //! 2×3 system is λ·t_sym, t_sym the symmetric direction; λ changes sign where a branch of
 //! asymmetric bridges (liquid shifted towards one sphere, β₂ ≠ β₁) crosses. The crossing is
-//! located by regula falsi along the traced step, and a step of 1e-3 along the asymmetric null
+//! located by regula falsi along the traced step on the symmetric curve (β₂ = β₁ imposed, which
+//! is regular there, unlike the full system), and a step of 1e-3 along the asymmetric null
 //! direction tells whether that branch bends back to smaller gaps on both sides (subcritical: no
 //! stable bridge beyond, so this branch point is the rupture distance) or not (then the fold
-//! stays the rupture). Measured (V/R³ = 1e-4 … 0.1): first at 30° (0.1 % below the symmetric
-//! fold at V/R³ = 0.1), then 2–3 % below it at 40°, 6–8 % at 50°, 11–15 % at 60°, 18–20 % at
-//! 70° and 26–27 % at 80°; not located for the largest bridges at 70–80° (V/R³ = 0.1 at 70°,
-//! ≥ 0.01 at 80°), where the fold is reported (an upper bound). Independent check:
+//! stays the rupture). A sign change of λ that cannot be refined is skipped (near 90° − β the
+//! symmetric bridge passes through an exact cylinder, where λ can flip without a crossing).
+//! Measured (V/R³ = 1e-4 … 0.1): first at 30° (0.1 % below the symmetric fold at V/R³ = 0.1),
+//! then 2–3 % below it at 40°, 6–8 % at 50°, 11–15 % at 60°, 18–20 % at 70° and 26–27 % at 80°;
+//! a 1° scan over V/R³ = 1e-6 … 0.3 × 35–120° locates it everywhere except V/R³ = 0.1 at 78°
+//! and 0.3 at 72° (the fold is reported there, an upper bound) and refuses 79° and 74° there.
+//! Where the trace stalls beyond a located branch point (the largest bridges at large angles),
+//! the family is kept with the branch point as its rupture and the fold unlocated
+//! ([`Family::fold_located`]). Independent check:
 //! spheres with R₂/R₁ = 1.001 (the unfolded pitchfork) fold within 0.2 % of it. Unequal spheres
 //! trace with steps that may not reverse the raw tangent, so that a near-equal pair follows its
 //! own fold instead of jumping to the far symmetric one (R₂/R₁ = 1.001 folds within 0.15 % of
@@ -48,12 +54,13 @@
 //! solid (a wetting sphere on a non-wetting plane or sphere: tested against the ODE). Above
 //! 90° the bridge bulges, pulls less and at contact pushes (C < 0, F → 2πγR* cosθ as V → 0:
 //! tested), and equal spheres break symmetry well before the fold (a 1.001 pair folds within
-//! 0.3 % of that branch point: tested). Measured trouble spot: equal spheres within a few
-//! degrees of 90°, whose symmetric bridge passes through an exact cylinder (neck and bulge on
-//! both contact lines at once; there the height is ill-conditioned in (β₁, β₂, P)) — a typed
-//! error for about one family in six at 86–89° (V/R³ 1e-4 … 1e-2); unequal spheres and the
-//! plane trace through 80–100° (4 of 315 families of a scan over R₂/R₁ = 2, 4, plane ×
-//! V/R³ = 1e-6 … 1e-2 refused, none silently wrong).
+//! 0.3 % of that branch point: tested). Measured trouble spot: the symmetric bridge of equal
+//! spheres passes through an exact cylinder at β = 90° − θ (neck and bulge on both contact
+//! lines at once; the height is ill-conditioned in (β₁, β₂, P) there), where the trace can
+//! stall — beyond the branch point, which is the rupture, so the family is kept with its fold
+//! unlocated. Unequal spheres and the plane trace through 80–100° (4 of 315 families of a scan
+//! over R₂/R₁ = 2, 4, plane × V/R³ = 1e-6 … 1e-2 refused with a typed error, none silently
+//! wrong).
 //!
 //! # References
 //! Physics.md §2.7; F. M. Orr, L. E. Scriven, A. P. Rivas, J. Fluid Mech. 67 (1975) 723;
@@ -888,8 +895,14 @@ pub struct YoungLaplace;
 pub struct Family {
     /// Solution at contact (H = 0).
     pub contact: YoungLaplaceState,
-    /// Solution at the fold of the traced family (the largest gap on it).
+    /// Solution at the fold of the traced family (the largest gap on it); when
+    /// `fold_located` is false, the largest gap the trace reached beyond the branch point (a
+    /// lower bound of the fold).
     pub fold: YoungLaplaceState,
+    /// Whether `fold` is the located fold. The trace of the largest equal-sphere bridges at
+    /// large angles can stall between a located branch point (the rupture) and the symmetric
+    /// fold; the family is then kept with the branch point as its rupture.
+    pub fold_located: bool,
     /// Where another solution branch crosses the traced one before its fold: for equal spheres
     /// at large contact angles the symmetric bridge meets the branch of bridges whose liquid
     /// shifts towards one sphere, and no stable bridge exists beyond it (physics.md §2.7).
@@ -992,6 +1005,84 @@ struct TracePoint {
 /// The point on the curve at arclength step h from `from` along its tangent (predictor–corrector).
 fn along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([f64; 3], Eval)> {
     patient_step_along(tr, from.y, from.tangent, h, &from.jacobian)
+}
+
+/// The point of the symmetric curve (equal spheres, β₂ = β₁) a distance `h` along `from`'s
+/// tangent: Newton on [volume, arclength] in (β, P) with β₂ tied to β₁. At the symmetry-breaking
+/// branch point the full corrector is singular (two branches cross there), this one is not.
+fn symmetric_step_along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([f64; 3], Eval)> {
+    let (s0, s1) = (tr.scale[0], tr.scale[1]);
+    let t = from.tangent;
+    let pred = [
+        from.y[0] + h * t[0],
+        from.y[1] + h * t[1],
+        from.y[2] + h * t[2],
+    ];
+    let at = |beta: f64, q: f64| [beta / s0, beta / s1, q];
+    let residual = |beta: f64, q: f64| -> Result<([f64; 2], Eval)> {
+        let y = at(beta, q);
+        let e = tr.eval(y)?;
+        let arc = dot(t, [y[0] - pred[0], y[1] - pred[1], y[2] - pred[2]]);
+        Ok(([e.f[1], arc], e))
+    };
+    let (mut beta, mut q) = (0.5 * (pred[0] * s0 + pred[1] * s1), pred[2]);
+    let (mut g, mut e) = residual(beta, q)?;
+    let mut last = f64::INFINITY;
+    for _ in 0..40 {
+        let norm = g[0].abs() + g[1].abs();
+        if norm < 1e-14 || (norm < STALLED && norm >= 0.5 * last) {
+            return Ok((at(beta, q), e));
+        }
+        last = norm;
+        let (hb, hq) = (1e-7 * beta.abs().max(1e-6), 1e-7 * q.abs().max(1e-3));
+        let (gbp, _) = residual(beta + hb, q)?;
+        let (gbm, _) = residual(beta - hb, q)?;
+        let (gqp, _) = residual(beta, q + hq)?;
+        let (gqm, _) = residual(beta, q - hq)?;
+        let a = [
+            [
+                (gbp[0] - gbm[0]) / (2.0 * hb),
+                (gqp[0] - gqm[0]) / (2.0 * hq),
+            ],
+            [
+                (gbp[1] - gbm[1]) / (2.0 * hb),
+                (gqp[1] - gqm[1]) / (2.0 * hq),
+            ],
+        ];
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        if !(det.abs() > 0.0 && det.is_finite()) {
+            break;
+        }
+        let db = (g[0] * a[1][1] - g[1] * a[0][1]) / det;
+        let dq = (a[0][0] * g[1] - a[1][0] * g[0]) / det;
+        let mut step = 1.0;
+        let mut moved = false;
+        for _ in 0..30 {
+            if let Ok((gt, et)) = residual(beta - step * db, q - step * dq)
+                && gt[0].abs() + gt[1].abs() < norm
+            {
+                beta -= step * db;
+                q -= step * dq;
+                g = gt;
+                e = et;
+                moved = true;
+                break;
+            }
+            step *= 0.5;
+        }
+        if !moved {
+            break;
+        }
+    }
+    let norm = g[0].abs() + g[1].abs();
+    if norm < STALLED {
+        Ok((at(beta, q), e))
+    } else {
+        Err(ForceError::NotConverged {
+            what: "young-laplace symmetric corrector",
+            estimated_error: norm,
+        })
+    }
 }
 
 /// [`step_along`] starting from the Jacobian `known` at y, and if that gives up, again with
@@ -1126,39 +1217,38 @@ fn symmetric_branch_point(
     tr: &Tracer<'_>,
     points: &[TracePoint],
 ) -> Result<Option<YoungLaplaceState>> {
-    let mut previous: Option<(&TracePoint, f64)> = None;
-    for p in points {
-        let lambda = p.symmetry;
-        if let Some((from, l_prev)) = previous
-            && lambda * l_prev < 0.0
-        {
-            // Regula falsi (Illinois) on λ along the traced step (the same predictor–corrector
-            // as the trace, which stays on the symmetric curve); λ has a simple zero there.
-            let found = illinois(
-                (0.0, l_prev),
-                (from.step_to_next, lambda),
-                60,
-                |h| {
-                    let (ym, em) = along(tr, from, h)?;
-                    Ok((symmetry_indicator(tr, &tr.jacobian(ym)?), (ym, em)))
-                },
-                |lm, width| lm == 0.0 || width < 1e-12 * from.step_to_next,
-            )?;
-            let Some((yb, eb)) = found else {
-                return Ok(None);
-            };
-            let x = tr.x(yb);
-            if (x[0] - x[1]).abs() > 1e-5 * x[0] {
-                // The corrector left the symmetric curve: not located.
-                return Ok(None);
-            }
-            // Subcritical (the asymmetric branch bends back to smaller gaps on both sides: no
-            // stable bridge beyond) or supercritical (stability passes to the asymmetric
-            // bridges, which go on to larger gaps; not treated as rupture).
-            let sub = subcritical(tr, yb, eb.gap)?;
-            return Ok(sub.then(|| state(x, &eb)));
+    // Each sign change of λ along the trace in turn: one that cannot be refined (near 90° the
+    // symmetric bridge passes through an exact cylinder, where the solver's variables are
+    // degenerate and λ can flip without a branch crossing) is skipped.
+    for pair in points.windows(2) {
+        let (from, to) = (&pair[0], &pair[1]);
+        let (l_prev, lambda) = (from.symmetry, to.symmetry);
+        if !(lambda * l_prev < 0.0) {
+            continue;
         }
-        previous = Some((p, lambda));
+        // Regula falsi (Illinois) on λ along the traced step, on the symmetric curve (β₂ = β₁
+        // imposed, which stays regular at the crossing); λ has a simple zero there.
+        let found = illinois(
+            (0.0, l_prev),
+            (from.step_to_next, lambda),
+            60,
+            |h| {
+                let (ym, em) = symmetric_step_along(tr, from, h)?;
+                Ok((symmetry_indicator(tr, &tr.jacobian(ym)?), (ym, em)))
+            },
+            |lm, width| lm == 0.0 || width < 1e-12 * from.step_to_next,
+        );
+        let Ok(Some((yb, eb))) = found else {
+            continue;
+        };
+        let x = tr.x(yb);
+        // Subcritical (the asymmetric branch bends back to smaller gaps on both sides: no
+        // stable bridge beyond) or supercritical (stability passes to the asymmetric bridges,
+        // which go on to larger gaps; not treated as rupture).
+        let Ok(sub) = subcritical(tr, yb, eb.gap) else {
+            continue;
+        };
+        return Ok(sub.then(|| state(x, &eb)));
     }
     Ok(None)
 }
@@ -1369,19 +1459,39 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         });
         ds = (ds * 1.4).min(0.25);
     }
-    let (yf, ef) = fold.ok_or(ForceError::NotConverged {
-        what: "young-laplace continuation to the rupture fold",
-        estimated_error: ds,
-    })?;
     // A branch point that cannot be located or classified leaves the fold as the rupture.
     let branch_point = if problem.symmetric() {
         symmetric_branch_point(&tr, &points).ok().flatten()
     } else {
         None
     };
+    let stalled = ForceError::NotConverged {
+        what: "young-laplace continuation to the rupture fold",
+        estimated_error: ds,
+    };
+    let (fold, fold_located) = match (fold, branch_point) {
+        (Some((yf, ef)), _) => (state(tr.x(yf), &ef), true),
+        // Stalled beyond a located (subcritical) branch point: no stable bridge exists past
+        // it, so the rupture is known; the fold is not.
+        (None, Some(bp)) => {
+            let far = points
+                .iter()
+                .max_by(|a, b| a.gap.total_cmp(&b.gap))
+                .ok_or(stalled)?;
+            if !(far.gap > bp.gap) {
+                return Err(ForceError::NotConverged {
+                    what: "young-laplace continuation to the rupture fold",
+                    estimated_error: ds,
+                });
+            }
+            (state(tr.x(far.y), &tr.eval(far.y)?), false)
+        }
+        (None, None) => return Err(stalled),
+    };
     let family = Family {
         contact,
-        fold: state(tr.x(yf), &ef),
+        fold,
+        fold_located,
         branch_point,
         r1_m: problem.r1_m,
     };
@@ -1440,9 +1550,8 @@ impl TracedFamily {
 
     /// Traces the family with the bridge's contact angle on the first solid of its geometry
     /// (`r1_m`, or the sphere of a sphere–plane pair) and `second` on the other one (`r2_m`, or
-    /// the plane), each up to 150°. (A plane near 90° is nearly the mirror plane of a bridge
-    /// between equal spheres: tested by extrapolation to 90°; above about 88.5° the neck sits so
-    /// close to the plane that the solver may refuse with a typed error.)
+    /// the plane), each up to 150°. (A plane at 90° is the mirror plane of a bridge between
+    /// equal spheres: the same contact force and half the fold, tested to 1e-8.)
     ///
     /// ```
     /// # use cohesion_forces::{Bridge, ContactAngle, Geometry};
