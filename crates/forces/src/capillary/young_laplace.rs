@@ -1683,11 +1683,10 @@ impl CapillaryModel for YoungLaplace {
         with_family(bridge, |t| match t.at_gap(h)? {
             None => Ok(CapillaryForce::RUPTURED),
             Some(s) => Ok(CapillaryForce {
-                force_n: 2.0
-                    * PI
-                    * bridge.surface_tension_n_m()
-                    * t.family().r1_m
-                    * s.first_integral,
+                force_n: crate::error::check::finite_result(
+                    "young-laplace",
+                    2.0 * PI * bridge.surface_tension_n_m() * t.family().r1_m * s.first_integral,
+                )?,
                 half_filling_angle_rad: s.beta1_rad,
                 ruptured: false,
             }),

@@ -620,7 +620,10 @@ impl CapillaryModel for YoungLaplaceConstantPressure {
         with_family(bridge, |f| match f.at_gap(h)? {
             None => Ok(CapillaryForce::RUPTURED),
             Some(s) => Ok(CapillaryForce {
-                force_n: 2.0 * PI * bridge.surface_tension_n_m() * f.r1_m() * s.first_integral,
+                force_n: crate::error::check::finite_result(
+                    "young-laplace-constant-pressure",
+                    2.0 * PI * bridge.surface_tension_n_m() * f.r1_m() * s.first_integral,
+                )?,
                 half_filling_angle_rad: s.beta1_rad,
                 ruptured: false,
             }),
