@@ -814,6 +814,10 @@ impl Tracer<'_> {
                     return Ok((y, e));
                 }
                 if known.is_some() && refreshed >= 3 {
+                    if norm < STALLED {
+                        // Converged to rounding; further steps only stir the noise.
+                        return Ok((y, e));
+                    }
                     // Hard going on a continuation step: the caller shortens it.
                     return Err(ForceError::NotConverged {
                         what: "young-laplace corrector",
@@ -859,9 +863,14 @@ impl Tracer<'_> {
             // Go on with chord steps on this Jacobian (Broyden-updated).
             fresh = false;
         }
+        let (g, _) = extra(y, &e, &j);
+        let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
+        if norm < STALLED {
+            return Ok((y, e));
+        }
         Err(ForceError::NotConverged {
             what: "young-laplace corrector",
-            estimated_error: last,
+            estimated_error: norm,
         })
     }
 }
