@@ -749,6 +749,24 @@ impl Tracer<'_> {
         Ok(j)
     }
 
+    /// Rows of ∂(f₁, f₂, gap)/∂y by forward differences from the known values `e` at y: half
+    /// the evaluations of [`Self::jacobian`], for the correctors, the continuation's steps and
+    /// the fold refinement (Newton, tangents and the slope dH/ds, whose zero fixes H to second
+    /// order, need no more); the branch-point refinement keeps central differences.
+    fn jacobian_from(&self, y: [f64; 3], e: &Eval) -> Result<[[f64; 3]; 3]> {
+        let mut j = [[0.0; 3]; 3];
+        for k in 0..3 {
+            let h = 1e-7 * y[k].abs().max(1e-3);
+            let mut yp = y;
+            yp[k] += h;
+            let ep = self.eval(yp)?;
+            j[0][k] = (ep.f[0] - e.f[0]) / h;
+            j[1][k] = (ep.f[1] - e.f[1]) / h;
+            j[2][k] = (ep.gap - e.gap) / h;
+        }
+        Ok(j)
+    }
+
     /// Newton on [f = 0, extra(y) = 0] with backtracking, from a fresh Jacobian at y.
     fn correct(&self, y: [f64; 3], extra: &Extra<'_>) -> Result<([f64; 3], Eval)> {
         self.correct_from(y, extra, None)
@@ -770,7 +788,7 @@ impl Tracer<'_> {
         let mut last = f64::INFINITY;
         let mut j = match known {
             Some(j) => *j,
-            None => self.jacobian(y)?,
+            None => self.jacobian_from(y, &e)?,
         };
         let mut fresh = known.is_none();
         let mut refreshed = usize::from(fresh);
@@ -824,7 +842,7 @@ impl Tracer<'_> {
                         estimated_error: norm,
                     });
                 }
-                j = self.jacobian(y)?;
+                j = self.jacobian_from(y, &e)?;
                 fresh = true;
                 refreshed += 1;
                 continue;
@@ -1346,7 +1364,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             }
             continue;
         };
-        let jn = tr.jacobian(yn)?;
+        let jn = tr.jacobian_from(yn, &en)?;
         let mut tn = tangent(&jn).map(|c| orient * c);
         if dot(tn, t) < 0.0 {
             if no_jumps && !problem.symmetric() {
@@ -1424,7 +1442,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                 40,
                 |h| {
                     let (ym, em) = patient_step_along(&tr, y, t, h, &j)?;
-                    let jm = tr.jacobian(ym)?;
+                    let jm = tr.jacobian_from(ym, &em)?;
                     if em.gap > top.1.gap {
                         top = (ym, em, h, jm);
                     }
