@@ -775,9 +775,11 @@ impl Tracer<'_> {
     /// Newton on [f = 0, extra(y) = 0]: chord steps with the last Jacobian (`known`, at a nearby
     /// point of the curve, or the last one computed), kept up to date by Broyden's rank-one
     /// update, while each full step at least halves the residual; otherwise a fresh Jacobian
-    /// and a Newton step with backtracking. (A Jacobian costs six evaluations, a chord step
-    /// one.) Started from `known`, it gives up after three fresh Jacobians (the caller shortens
-    /// its step or retries patiently with `None`, which has no such limit).
+    /// and a Newton step with backtracking. (A Jacobian costs three evaluations, a chord step
+    /// one.) Started from `known`, it gives up when a fresh Jacobian does not finish the job
+    /// (the caller shortens its step, which costs less than insisting, or retries patiently with
+    /// `None`, which has no such limit; measured: a cold family 9 % faster than giving up after
+    /// three, the scans' refusals 7 → 6).
     fn correct_from(
         &self,
         mut y: [f64; 3],
@@ -831,7 +833,7 @@ impl Tracer<'_> {
                     // Converged to rounding: the chord step only failed to halve noise.
                     return Ok((y, e));
                 }
-                if known.is_some() && refreshed >= 3 {
+                if known.is_some() && refreshed >= 1 {
                     if norm < STALLED {
                         // Converged to rounding; further steps only stir the noise.
                         return Ok((y, e));
