@@ -1054,54 +1054,64 @@ fn symmetric_step_along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([
         let arc = dot(t, [y[0] - pred[0], y[1] - pred[1], y[2] - pred[2]]);
         Ok(([e.f[1], arc], e))
     };
+    // Forward differences from the current point; the arclength row is linear and exact.
+    let jacobian = |beta: f64, q: f64, g: [f64; 2]| -> Result<[[f64; 2]; 2]> {
+        let hb = 1e-7 * beta.abs().max(1e-6);
+        let (gb, _) = residual(beta + hb, q)?;
+        let hq = 1e-7 * q.abs().max(1e-3);
+        let (gq, _) = residual(beta, q + hq)?;
+        Ok([
+            [(gb[0] - g[0]) / hb, (gq[0] - g[0]) / hq],
+            [t[0] / s0 + t[1] / s1, t[2]],
+        ])
+    };
     let (mut beta, mut q) = (0.5 * (pred[0] * s0 + pred[1] * s1), pred[2]);
     let (mut g, mut e) = residual(beta, q)?;
+    let mut a = jacobian(beta, q, g)?;
+    let mut fresh = true;
     let mut last = f64::INFINITY;
     for _ in 0..40 {
         let norm = g[0].abs() + g[1].abs();
         if norm < 1e-14 || (norm < STALLED && norm >= 0.5 * last) {
             return Ok((at(beta, q), e));
         }
-        last = norm;
-        let (hb, hq) = (1e-7 * beta.abs().max(1e-6), 1e-7 * q.abs().max(1e-3));
-        let (gbp, _) = residual(beta + hb, q)?;
-        let (gbm, _) = residual(beta - hb, q)?;
-        let (gqp, _) = residual(beta, q + hq)?;
-        let (gqm, _) = residual(beta, q - hq)?;
-        let a = [
-            [
-                (gbp[0] - gbm[0]) / (2.0 * hb),
-                (gqp[0] - gqm[0]) / (2.0 * hq),
-            ],
-            [
-                (gbp[1] - gbm[1]) / (2.0 * hb),
-                (gqp[1] - gqm[1]) / (2.0 * hq),
-            ],
-        ];
         let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        if !(det.abs() > 0.0 && det.is_finite()) {
-            break;
-        }
-        let db = (g[0] * a[1][1] - g[1] * a[0][1]) / det;
-        let dq = (a[0][0] * g[1] - a[1][0] * g[0]) / det;
-        let mut step = 1.0;
+        let step = (det.abs() > 0.0 && det.is_finite()).then(|| {
+            (
+                (g[0] * a[1][1] - g[1] * a[0][1]) / det,
+                (a[0][0] * g[1] - a[1][0] * g[0]) / det,
+            )
+        });
+        // Chord steps on the last Jacobian while they halve the residual; otherwise a fresh
+        // Jacobian and a Newton step with backtracking.
         let mut moved = false;
-        for _ in 0..30 {
-            if let Ok((gt, et)) = residual(beta - step * db, q - step * dq)
-                && gt[0].abs() + gt[1].abs() < norm
-            {
-                beta -= step * db;
-                q -= step * dq;
-                g = gt;
-                e = et;
-                moved = true;
-                break;
+        if let Some((db, dq)) = step {
+            let mut scale = 1.0;
+            for _ in 0..if fresh { 30 } else { 1 } {
+                if let Ok((gt, et)) = residual(beta - scale * db, q - scale * dq) {
+                    let nt = gt[0].abs() + gt[1].abs();
+                    if nt < if fresh { norm } else { 0.5 * norm } {
+                        beta -= scale * db;
+                        q -= scale * dq;
+                        g = gt;
+                        e = et;
+                        moved = true;
+                        break;
+                    }
+                }
+                scale *= 0.5;
             }
-            step *= 0.5;
         }
-        if !moved {
+        if moved {
+            last = norm;
+            fresh = false;
+            continue;
+        }
+        if fresh {
             break;
         }
+        a = jacobian(beta, q, g)?;
+        fresh = true;
     }
     let norm = g[0].abs() + g[1].abs();
     if norm < STALLED {
@@ -1265,7 +1275,12 @@ fn symmetric_branch_point(
                 let (ym, em) = symmetric_step_along(tr, from, h)?;
                 Ok((symmetry_indicator(tr, &tr.jacobian(ym)?), (ym, em)))
             },
-            |lm, width| lm == 0.0 || width < 1e-12 * from.step_to_next,
+            // λ has come down to its finite-difference noise (about 1e-10 of its size at the
+            // ends of the step), or the bracket to rounding.
+            |lm, width| {
+                lm.abs() <= 1e-9 * l_prev.abs().max(lambda.abs())
+                    || width < 1e-12 * from.step_to_next
+            },
         );
         let Ok(Some((yb, eb))) = found else {
             continue;
