@@ -83,6 +83,46 @@ fn integrate_meridian_two_angles(
     (z, volume_integral - caps, c, angle_err)
 }
 
+/// The folds of the families of `bridge(r2, v, θ)` over the given angles (degrees).
+fn folds_over(r2: f64, v: f64, degrees: impl Iterator<Item = i32>) -> Vec<f64> {
+    degrees
+        .map(|deg| {
+            solve_family(&bridge(r2, v, f64::from(deg)))
+                .unwrap_or_else(|e| panic!("R2 {r2} V {v} θ {deg}: {e}"))
+                .fold
+                .gap
+        })
+        .collect()
+}
+
+/// Relative second differences of `values` (sampled every `step` degrees from `first`) below
+/// `tolerance`: no kink, no jump.
+fn assert_smooth(values: &[f64], first: i32, step: i32, tolerance: f64, what: &str) {
+    for (k, w) in values.windows(3).enumerate() {
+        let kink = (w[0] - 2.0 * w[1] + w[2]).abs() / w[1];
+        let at = first + step * k as i32;
+        assert!(
+            kink < tolerance,
+            "{what}: {w:?} at {at}..{}° (second difference {kink:.1e})",
+            at + 2 * step
+        );
+    }
+}
+
+/// `s` (θ₁ on sphere 1, θ₂ on the second solid, volume `v`) satisfies the independently
+/// integrated ODE: first integral at the far contact line, volume and contact angle.
+fn assert_on_the_ode(s: &YoungLaplaceState, r2: f64, v: f64, deg: f64, deg2: f64) {
+    let (_, vol, c_end, angle_err) = integrate_meridian_two_angles(s, r2, deg, deg2);
+    assert!(
+        (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
+        "R2 {r2} V {v} {deg}°/{deg2}° at H {}: C {c_end} vs {}",
+        s.gap,
+        s.first_integral
+    );
+    assert!((vol / v - 1.0).abs() < 1e-4, "volume {vol} vs {v}");
+    assert!(angle_err < 1e-3, "contact angle error {angle_err}");
+}
+
 #[test]
 fn quadrature_solution_satisfies_the_ode_integrated_independently() {
     // θ > 0: the meridian crosses the solid surface (at θ = 0 it only touches it).
@@ -355,23 +395,8 @@ fn hard_cases_extreme_ratio_tiny_volume_and_the_edge_of_rupture() {
 fn the_fold_is_a_smooth_function_of_the_contact_angle() {
     for r2 in [1.0, 2.0, 100.0, f64::INFINITY] {
         for v in [1e-6, 1e-4, 1e-2] {
-            let folds: Vec<f64> = (0..=74)
-                .map(|deg| {
-                    solve_family(&bridge(r2, v, f64::from(deg)))
-                        .unwrap_or_else(|e| panic!("R2 {r2} V {v} θ {deg}: {e}"))
-                        .fold
-                        .gap
-                })
-                .collect();
-            for (deg, w) in folds.windows(3).enumerate() {
-                let kink = (w[0] - 2.0 * w[1] + w[2]).abs() / w[1];
-                assert!(
-                    kink < 3e-3,
-                    "R2 {r2} V {v}: H_fold at {}..{}° = {w:?} (second difference {kink:.1e})",
-                    deg,
-                    deg + 2
-                );
-            }
+            let what = format!("R2 {r2} V {v}: H_fold");
+            assert_smooth(&folds_over(r2, v, 0..=74), 0, 1, 3e-3, &what);
         }
     }
 }
@@ -383,60 +408,24 @@ fn near_90_degrees_unequal_spheres_and_the_plane_trace_smoothly_and_satisfy_the_
     // grid failed at 32 of its 315 angles, with two silent jumps, before).
     for r2 in [2.0, 4.0, f64::INFINITY] {
         for v in [1e-6, 1e-3, 1e-2] {
-            let folds: Vec<f64> = (80..=100)
-                .map(|deg| {
-                    solve_family(&bridge(r2, v, f64::from(deg)))
-                        .unwrap_or_else(|e| panic!("R2 {r2} V {v} θ {deg}: {e}"))
-                        .fold
-                        .gap
-                })
-                .collect();
-            for (k, w) in folds.windows(3).enumerate() {
-                let kink = (w[0] - 2.0 * w[1] + w[2]).abs() / w[1];
-                assert!(
-                    kink < 1e-3,
-                    "R2 {r2} V {v}: H_fold at {}..{}° = {w:?}",
-                    80 + k,
-                    82 + k
-                );
-            }
+            let what = format!("R2 {r2} V {v}: H_fold");
+            assert_smooth(&folds_over(r2, v, 80..=100), 80, 1, 1e-3, &what);
             for deg in [85.0, 90.0, 95.0] {
                 let f = TracedFamily::new(&bridge(r2, v, deg)).unwrap();
                 let s = f.at_gap(0.5 * f.rupture_distance_m()).unwrap().unwrap();
-                let (_, vol, c_end, angle_err) = integrate_meridian(&s, r2, deg);
-                assert!(
-                    (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
-                    "R2 {r2} V {v} {deg}°: C {c_end} vs {}",
-                    s.first_integral
-                );
-                assert!(
-                    (vol / v - 1.0).abs() < 1e-4 && angle_err < 1e-3,
-                    "{vol} {angle_err}"
-                );
+                assert_on_the_ode(&s, r2, v, deg, deg);
             }
         }
     }
     // Families where a long continuation step used to land on a nearby branch and report a
-    // fold 14–41 % too long at one angle (now each step's midpoint is checked).
+    // fold 14–41 % too long at one angle (now such steps have their midpoint checked).
     for (r2, v, from, to) in [
         (4.0, 1e-5, 74, 86),
         (2.0, 1e-4, 74, 84),
         (1.001, 0.3, 64, 76),
     ] {
-        let folds: Vec<f64> = (from..=to)
-            .map(|deg| {
-                solve_family(&bridge(r2, v, f64::from(deg)))
-                    .unwrap()
-                    .fold
-                    .gap
-            })
-            .collect();
-        for w in folds.windows(3) {
-            assert!(
-                (w[0] - 2.0 * w[1] + w[2]).abs() / w[1] < 1e-3,
-                "R2 {r2} V {v}: {w:?}"
-            );
-        }
+        let what = format!("R2 {r2} V {v}: H_fold");
+        assert_smooth(&folds_over(r2, v, from..=to), from, 1, 1e-3, &what);
     }
 }
 
@@ -747,24 +736,11 @@ fn the_branch_point_is_located_and_smooth_up_to_and_beyond_90_degrees() {
                     .gap
             })
             .collect();
-        for (k, w) in bps.windows(3).enumerate() {
-            assert!(
-                (w[0] - 2.0 * w[1] + w[2]).abs() / w[1] < 2e-3,
-                "V {v}: branch points at {}..{}° = {w:?}",
-                60 + 2 * k,
-                64 + 2 * k
-            );
-        }
+        assert_smooth(&bps, 60, 2, 2e-3, &format!("V {v}: branch points"));
         for deg in [80.0, 88.0, 96.0] {
             let f = TracedFamily::new(&bridge(1.0, v, deg)).unwrap();
             let s = f.at_gap(0.5 * f.rupture_distance_m()).unwrap().unwrap();
-            let (_, vol, c_end, angle_err) = integrate_meridian(&s, 1.0, deg);
-            assert!(
-                (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
-                "V {v} {deg}°: C {c_end} vs {}",
-                s.first_integral
-            );
-            assert!((vol / v - 1.0).abs() < 1e-4 && angle_err < 1e-3);
+            assert_on_the_ode(&s, 1.0, v, deg, deg);
         }
     }
 }
@@ -919,14 +895,7 @@ fn a_wetting_and_a_non_wetting_solid_satisfy_the_ode() {
             .unwrap_or_else(|e| panic!("{r2} {v} {deg}/{deg2}: {e}"));
         for frac in [0.0, 0.5, 0.95] {
             let s = f.at_gap(frac * f.rupture_distance_m()).unwrap().unwrap();
-            let (_, vol, c_end, angle_err) = integrate_meridian_two_angles(&s, r2, deg, deg2);
-            assert!(
-                (c_end - s.first_integral).abs() < 1e-5 * s.first_integral.abs().max(1e-2),
-                "{r2} {v} {deg}/{deg2} at {frac}: C {c_end} vs {}",
-                s.first_integral
-            );
-            assert!((vol / v - 1.0).abs() < 1e-4, "volume {vol} vs {v}");
-            assert!(angle_err < 1e-3, "contact angle error {angle_err}");
+            assert_on_the_ode(&s, r2, v, deg, deg2);
         }
     }
 }

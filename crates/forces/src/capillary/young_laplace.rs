@@ -320,6 +320,21 @@ pub(super) fn meridian(
     }
 }
 
+/// dz/dt of a meridian integrated in its phase: 2cosφ √(2r/(|P|(1 + cosφ))) with
+/// 1 − cosφ = (|P|/2)(S sinh t cosh t)²/r (P < 0) or (P/2)(S sin t cos t)²/r (P > 0), `sc` the
+/// product in brackets; a clearly negative cosφ (overhang) is refused, rounding below 0 clamped.
+fn phase_integrand(p: f64, r: f64, sc: f64) -> Result<f64> {
+    let a = p.abs();
+    let g = 1.0 - 0.5 * a * sc * sc / r;
+    if !(r > 0.0 && g > -1e-9) {
+        return Err(outside(
+            "the meridian turns back on itself (cos(phi) <= 0: overhang)",
+        ));
+    }
+    let g = g.max(0.0);
+    Ok(2.0 * g * (2.0 * r / (a * (1.0 + g))).sqrt())
+}
+
 /// Where a contact line (radius r, sinφ = s in the direction from contact 1 to contact 2) sits
 /// on the unduloid of pressure P > 0 through it: (u, w) = (r − r_neck, r_bulge − r) and the
 /// phase t with r = r_neck + (u + w) sin²t, negative while r falls (towards a neck).
@@ -388,14 +403,7 @@ fn unduloid_meridian(
             let (sn, cs) = t.sin_cos();
             let r = neck + span * sn * sn;
             let sc = span * sn * cs;
-            let g = 1.0 - 0.5 * p * sc * sc / r;
-            if !(r > 0.0 && g > -1e-9) {
-                return Err(outside(
-                    "the meridian turns back on itself (cos(phi) <= 0: overhang)",
-                ));
-            }
-            let g = g.max(0.0);
-            let f = width * 2.0 * g * (2.0 * r / (p * (1.0 + g))).sqrt();
+            let f = width * phase_integrand(p, r, sc)?;
             dz += w * f;
             vol += w * f * r * r;
         }
@@ -499,14 +507,7 @@ fn nodoid_meridian(
             let (sh, ch) = (0.5 * (ex - 1.0 / ex), 0.5 * (ex + 1.0 / ex));
             let r = neck + span * sh * sh;
             let sc = span * sh * ch;
-            let g = 1.0 - 0.5 * a * sc * sc / r;
-            if !(g > -1e-9) {
-                return Err(outside(
-                    "the meridian turns back on itself (cos(phi) <= 0: overhang)",
-                ));
-            }
-            let g = g.max(0.0);
-            let f = width * 2.0 * g * (2.0 * r / (a * (1.0 + g))).sqrt();
+            let f = width * phase_integrand(p, r, sc)?;
             dz += w * f;
             vol += w * f * r * r;
         }
