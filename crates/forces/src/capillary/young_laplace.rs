@@ -336,14 +336,14 @@ fn phase_integrand(p: f64, r: f64, sc: f64) -> Result<f64> {
 }
 
 /// Where a contact line (radius r, sinφ = s in the direction from contact 1 to contact 2) sits
-/// on the unduloid of pressure P > 0 through it: (u, w) = (r − r_neck, r_bulge − r) and the
-/// phase t with r = r_neck + (u + w) sin²t, negative while r falls (towards a neck).
+/// on the unduloid of pressure P > 0 through it: the phase t with r = r_neck + (u + w) sin²t,
+/// (u, w) = (r − r_neck, r_bulge − r), negative while r falls (towards a neck).
 ///
 /// With q = Pr − 1 and 1 − cosφ = s²/(1 + cosφ): u w = 2r(1 − cosφ)/P, u − w = 2q/P and
 /// u + w = 2√d/P with d = (1 − Pr cosφ)² + (Pr s)² = 1 − 2PC; the larger of u, w comes from
 /// the sum and difference, the smaller from the product, so both keep their relative accuracy
 /// when the contact line sits at an extremum (u or w → 0), where a root-difference would not.
-fn unduloid_phase(p: f64, r: f64, s: f64) -> (f64, f64, f64) {
+fn unduloid_phase(p: f64, r: f64, s: f64) -> f64 {
     let cos = (1.0 - s * s).max(0.0).sqrt();
     let one_minus_cos = s * s / (1.0 + cos);
     let q = p.mul_add(r, -1.0);
@@ -359,7 +359,7 @@ fn unduloid_phase(p: f64, r: f64, s: f64) -> (f64, f64, f64) {
         (if w > 0.0 { product / w } else { 0.0 }, w)
     };
     let tau = u.sqrt().atan2(w.sqrt());
-    (u, w, if s < 0.0 { -tau } else { tau })
+    if s < 0.0 { -tau } else { tau }
 }
 
 /// The meridian of a bridge at positive Laplace pressure from contact 1 to contact 2: a piece
@@ -381,8 +381,7 @@ fn unduloid_meridian(
     s2: f64,
     gl: &GaussLegendre,
 ) -> Result<(f64, f64, f64)> {
-    let (_, _, t1) = unduloid_phase(p, r1, s1);
-    let (_, _, t2) = unduloid_phase(p, r2, s2);
+    let (t1, t2) = (unduloid_phase(p, r1, s1), unduloid_phase(p, r2, s2));
     let sq = (1.0 - 2.0 * p * c).max(0.0).sqrt();
     let neck = 2.0 * c / (1.0 + sq);
     let span = 2.0 * sq / p;
@@ -434,7 +433,7 @@ fn unduloid_meridian(
 
 /// Where a contact line (radius r, sinφ = s in the direction from contact 1 to contact 2) sits
 /// on the meridian of pressure P < 0 through it, r = e + S sinh²t (e the neck radius, S the
-/// distance of the other, negative root): t ≥ 0 with the sign of s (negative while r falls
+/// distance of the other, negative root): |t| from the contact data, with the sign of s (negative while r falls
 /// towards the neck).
 ///
 /// (r − e)(r − e + S) = 2r(1 − cosφ)/|P| and S = 2√d/|P|, d = (1 + |P|r cosφ)² + (Pr s)²:
