@@ -433,8 +433,8 @@ fn unduloid_meridian(
 
 /// Where a contact line (radius r, sinφ = s in the direction from contact 1 to contact 2) sits
 /// on the meridian of pressure P < 0 through it, r = e + S sinh²t (e the neck radius, S the
-/// distance of the other, negative root): |t| from the contact data, with the sign of s (negative while r falls
-/// towards the neck).
+/// distance of the other, negative root): |t| from the contact data, with the sign of s
+/// (negative while r falls towards the neck).
 ///
 /// (r − e)(r − e + S) = 2r(1 − cosφ)/|P| and S = 2√d/|P|, d = (1 + |P|r cosφ)² + (Pr s)²:
 /// r − e is the product over the larger factor, so it keeps its relative accuracy at the neck.
