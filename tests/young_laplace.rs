@@ -405,9 +405,9 @@ fn the_fold_is_a_smooth_function_of_the_contact_angle() {
 fn near_90_degrees_unequal_spheres_and_the_plane_trace_smoothly_and_satisfy_the_ode() {
     // Within a few degrees of 90° a neck or bulge crosses a contact line on the way to rupture;
     // the meridian is integrated in its phase there, so the family passes through smoothly (this
-    // grid failed at 32 of its 315 angles, with two silent jumps, before).
+    // grid failed at 24 of its 252 angles and had a silent 60 % jump in H_fold before).
     for r2 in [2.0, 4.0, f64::INFINITY] {
-        for v in [1e-6, 1e-3, 1e-2] {
+        for v in [1e-6, 1e-4, 1e-3, 1e-2] {
             let what = format!("R2 {r2} V {v}: H_fold");
             assert_smooth(&folds_over(r2, v, 80..=100), 80, 1, 1e-3, &what);
             for deg in [85.0, 90.0, 95.0] {

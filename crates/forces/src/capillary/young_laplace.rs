@@ -58,7 +58,7 @@
 //! spheres passes through an exact cylinder at β = 90° − θ (neck and bulge on both contact
 //! lines at once; the height is ill-conditioned in (β₁, β₂, P) there), where the trace can
 //! stall — beyond the branch point, which is the rupture, so the family is kept with its fold
-//! unlocated. Unequal spheres and the plane trace through 80–100° (4 of 315 families of a scan
+//! unlocated. Unequal spheres and the plane trace through 80–100° (1 of 315 families of a scan
 //! over R₂/R₁ = 2, 4, plane × V/R³ = 1e-6 … 1e-2 refused with a typed error, none silently
 //! wrong).
 //!
@@ -484,17 +484,26 @@ fn nodoid_meridian(
         .sqrt()
         .asinh();
     let t2 = nodoid_phase(p, r2, s2).min(limit);
-    if !(t2 > t1) {
+    if !(t1.is_finite() && t2.is_finite()) {
         return Err(outside(
             "the contact lines cannot be joined by a monotone meridian",
         ));
     }
-    let (mut dz, mut vol) = (0.0, 0.0);
-    let through_neck = t1 < 0.0 && t2 > 0.0;
-    let pieces: &[(f64, f64)] = if through_neck {
-        &[(t1, 0.0), (0.0, t2)]
+    // Contact 2 behind contact 1 (only while the iterates are off the solution: no meridian
+    // joins them) integrates backwards, with negative height and volume: the residual continues
+    // smoothly through the zero-length meridian, and can never be satisfied there (a bridge has
+    // positive volume and gap).
+    let (lo_t, hi_t, sign) = if t2 >= t1 {
+        (t1, t2, 1.0)
     } else {
-        &[(t1, t2)]
+        (t2, t1, -1.0)
+    };
+    let (mut dz, mut vol) = (0.0, 0.0);
+    let through_neck = lo_t < 0.0 && hi_t > 0.0;
+    let pieces: &[(f64, f64)] = if through_neck {
+        &[(lo_t, 0.0), (0.0, hi_t)]
+    } else {
+        &[(lo_t, hi_t)]
     };
     for &(lo, hi) in pieces {
         let width = hi - lo;
@@ -518,7 +527,7 @@ fn nodoid_meridian(
     } else {
         r2
     };
-    Ok((dz, PI * vol, extremum))
+    Ok((sign * dz, sign * PI * vol, extremum))
 }
 
 impl Problem {
