@@ -221,8 +221,13 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         .collect::<Result<Vec<_>, _>>()?;
     let psd = SizeDistribution::from_mass_fractions(&classes)
         .map_err(|e| CliError::input(e.to_string()))?;
-    let model =
-        MixtureModel::from_name(&a.model).map_err(|e| CliError::input(format!("--model: {e}")))?;
+    let model = MixtureModel::from_name(&a.model).map_err(|_| {
+        CliError::input(format!(
+            "--model {}: unknown mixture model; expected one of {}",
+            a.model,
+            MixtureModel::ALL.map(MixtureModel::name).join(", ")
+        ))
+    })?;
     let mut models = vec![format!("partial coordination: {}", model.name())];
     let phi = match a.packing_fraction {
         Some(p) => {

@@ -402,6 +402,13 @@ fn contacts_and_mixture_commands() {
     assert!(bound >= v["packing_fraction"].as_f64().unwrap() && bound <= 0.64 + 0.36 * 0.64);
     let o = cohesion(&["mixture", "--class", "45e-6"]);
     assert_eq!(o.status.code(), Some(2));
+    let o = cohesion(&["mixture", "--class", "45e-6:1", "--model", "bogus"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = text(&o.stderr);
+    assert!(
+        e.contains("--model bogus") && e.contains("shell-area, surface-area, number"),
+        "{e}"
+    );
     let o = cohesion(&[
         "mixture",
         "--class",
