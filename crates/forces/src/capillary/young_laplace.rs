@@ -16,7 +16,9 @@
 //! neck followed by a bulge (P = 0, the catenoid, keeps r = r_e + (r_end − r_e)u²).
 //! Gauss–Legendre quadrature of order 20 per piece (pieces end at necks): 20 points agree with 128
 //! to the solver's own convergence tolerance (measured over V/R³ = 1e-9 … 0.3, θ = 0 … 85°,
-//! R₂/R₁ = 1 … 1000 and the plane).
+//! R₂/R₁ = 1 … 1000 and the plane). The continuation steps between contact and fold use 10
+//! points (within ~1e-8 of the 20-point curve over a 3 648-family scan); every reported state —
+//! contact, fold, branch point, the bridge at a gap — is solved with 20.
 //!
 //! Boundary data: on sphere 1 at filling angle β₁, r₁ = sinβ₁, φ₁ = θ + β₁ − π/2; on sphere 2
 //! (radius ρ = R₂/R₁) at β₂, r₂ = ρ sinβ₂, φ₂ = π/2 − θ − β₂; on a plane, φ₂ = π/2 − θ. For a given
@@ -660,6 +662,9 @@ impl Problem {
         [beta1, t2, 1.0 / neck - 1.0 / rho_m]
     }
 }
+
+/// A state tried by the fold refinement: (y, its values, its arclength step, its Jacobian).
+type FoldCandidate = ([f64; 3], Eval, f64, [[f64; 3]; 3]);
 
 /// Values at one point of the (β₁, t₂, P) space.
 #[derive(Debug, Clone, Copy)]
@@ -1376,6 +1381,14 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         symmetry: symmetry_indicator(&tr, &j),
         jacobian: j,
     }];
+    // The continuation steps on 10-point quadrature (within ~1e-8 of the 20-point curve over
+    // the scans); the contact, the fold, the branch point and every force at a gap are solved
+    // with the 20-point rule from those points.
+    let coarse = Tracer {
+        problem,
+        gl: GaussLegendre::order_10(),
+        scale,
+    };
     let mut ds = 0.02;
     let mut rejected = 0usize;
     let mut fold: Option<([f64; 3], Eval)> = None;
@@ -1383,14 +1396,14 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         // Short steps (after failures) get the patient corrector, which may refresh its
         // Jacobian as often as it needs.
         let known = (ds > 1e-4).then_some(&j);
-        let Ok((yn, en)) = step_along(&tr, y, t, ds, known) else {
+        let Ok((yn, en)) = step_along(&coarse, y, t, ds, known) else {
             ds *= 0.5;
             if ds < 1e-10 {
                 break;
             }
             continue;
         };
-        let jn = tr.jacobian_from(yn, &en)?;
+        let jn = coarse.jacobian_from(yn, &en)?;
         let mut tn = tangent(&jn).map(|c| orient * c);
         if dot(tn, t) < 0.0 {
             if no_jumps && !problem.symmetric() {
@@ -1428,7 +1441,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
         let trapezoid = 0.5 * ds * (dot(t, j[2]) + dot(tn, jn[2]));
         let rise = en.gap - e.gap;
         if ds > 1e-3 && (rise - trapezoid).abs() > 0.05 * rise.abs().max(trapezoid.abs()) {
-            let mid = step_along(&tr, y, t, 0.5 * ds, Some(&j))
+            let mid = step_along(&coarse, y, t, 0.5 * ds, Some(&j))
                 .ok()
                 .map(|(ym, _)| {
                     let d = [
@@ -1451,11 +1464,8 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                 let sign = if dot(tm, t) < 0.0 { -1.0 } else { 1.0 };
                 sign * dot(tm, jm[2])
             };
-            let mut top = if e.gap >= en.gap {
-                (y, e, 0.0, j)
-            } else {
-                (yn, en, ds, jn)
-            };
+            // The bracket's ends are coarse states; the fold is the best fine one.
+            let mut top: Option<FoldCandidate> = None;
             let (d_start, d_end) = (slope(t, &j), slope(tn, &jn));
             // Near the maximum H ≈ H* − κ(s − s*)²/2, so a slope |d| ≤ 1e-6 of the bracket's
             // leaves H within 1e-12 (H* − H_start) of H*.
@@ -1469,14 +1479,18 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
                 |h| {
                     let (ym, em) = patient_step_along(&tr, y, t, h, &j)?;
                     let jm = tr.jacobian_from(ym, &em)?;
-                    if em.gap > top.1.gap {
-                        top = (ym, em, h, jm);
+                    if top.as_ref().is_none_or(|best| em.gap > best.1.gap) {
+                        top = Some((ym, em, h, jm));
                     }
                     Ok((slope(tangent(&jm), &jm), ()))
                 },
                 |d, width| d.abs() <= small || width < 1e-10 * ds,
             )
             .map_err(|_| ForceError::NotConverged {
+                what: "young-laplace fold refinement",
+                estimated_error: (en.gap - e.gap).abs(),
+            })?;
+            let top = top.ok_or(ForceError::NotConverged {
                 what: "young-laplace fold refinement",
                 estimated_error: (en.gap - e.gap).abs(),
             })?;
@@ -1507,7 +1521,7 @@ fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<T
             gap: e.gap,
             tangent: t,
             step_to_next: 0.0,
-            symmetry: symmetry_indicator(&tr, &j),
+            symmetry: symmetry_indicator(&coarse, &j),
             jacobian: j,
         });
         ds = (ds * 1.4).min(0.25);
