@@ -41,7 +41,7 @@
 //! Measured (V/R³ = 1e-4 … 0.1): first at 30° (0.1 % below the symmetric fold at V/R³ = 0.1),
 //! then 2–3 % below it at 40°, 6–8 % at 50°, 11–15 % at 60°, 18–20 % at 70° and 26–27 % at 80°;
 //! a 1° scan over V/R³ = 1e-6 … 0.3 × 35–120° locates it everywhere except V/R³ = 0.1 at 78°
-//! and 0.3 at 72° (the fold is reported there, an upper bound) and refuses 79° and 74° there.
+//! (the fold is reported there, an upper bound) and refuses none.
 //! Where the trace stalls beyond a located branch point (the largest bridges at large angles),
 //! the family is kept with the branch point as its rupture and the fold unlocated
 //! ([`Family::fold_located`]). Independent check:
