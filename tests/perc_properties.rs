@@ -14,6 +14,15 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
 }
 
 /// The report skipped `term` with a reason that mentions `why`.
+/// The report names a model or choice containing `needle` among those it used.
+fn assert_used(r: &StrengthReport, needle: &str) {
+    assert!(
+        r.models_used.iter().any(|m| m.contains(needle)),
+        "{needle} not in {:?}",
+        r.models_used
+    );
+}
+
 fn assert_skipped(r: &StrengthReport, term: &str, why: &str) {
     assert!(
         r.skipped
@@ -164,11 +173,7 @@ fn dry_limit_leaves_only_the_dry_terms() {
 fn planner_decisions_for_each_kind_of_scene() {
     // Oil: constant volume, no dry vdW inside bridges, no viscous term without a rate.
     let oil = evaluate_scene(&scene(DEFAULT_SCENE_TOML)).unwrap();
-    assert!(
-        oil.models_used
-            .iter()
-            .any(|m| m.contains("constant volume"))
-    );
+    assert_used(&oil, "constant volume");
     assert!(oil.skipped.iter().any(|s| s.term == "van_der_waals"));
     assert!(oil.skipped.iter().any(|s| s.term == "viscous"));
     assert!(oil.ffc.is_some() && oil.flowability.as_deref().unwrap().contains("Jenike"));
@@ -176,7 +181,7 @@ fn planner_decisions_for_each_kind_of_scene() {
     // A volatile binder: constant radius.
     let volatile = DEFAULT_SCENE_TOML.replace("volatile = false", "volatile = true");
     let r = evaluate_scene(&scene(&volatile)).unwrap();
-    assert!(r.models_used.iter().any(|m| m.contains("constant radius")));
+    assert_used(&r, "constant radius");
 
     // Viscosity and a shear rate switch the viscous term on.
     let viscous = DEFAULT_SCENE_TOML
@@ -208,11 +213,7 @@ fn planner_decisions_for_each_kind_of_scene() {
         "{DEFAULT_SCENE_TOML}\n[model]\nbridge_energy = \"work-of-separation\"\ncapillary = \"toroidal\"\n"
     );
     let r = evaluate_scene(&scene(&named)).unwrap();
-    assert!(
-        r.models_used.iter().any(|m| m.contains("toroidal model")),
-        "{:?}",
-        r.models_used
-    );
+    assert_used(&r, "toroidal model");
 
     // A volatile binder with a tolerance: the exact constant-pressure solver (no constant-radius
     // closed form has a measured error map).
@@ -221,13 +222,7 @@ fn planner_decisions_for_each_kind_of_scene() {
         DEFAULT_SCENE_TOML.replace("volatile = false", "volatile = true")
     );
     let r = evaluate_scene(&scene(&volatile_tol)).unwrap();
-    assert!(
-        r.models_used
-            .iter()
-            .any(|m| m.contains("young-laplace-constant-pressure (tolerance 0.01")),
-        "{:?}",
-        r.models_used
-    );
+    assert_used(&r, "young-laplace-constant-pressure (tolerance 0.01");
 
     // Humid quartz with a tolerance or the exact model named: the exact Kelvin meniscus, a few
     // per cent below Eq. 3-6 integrated (which overestimates), and the report says so.
@@ -257,11 +252,7 @@ fn planner_decisions_for_each_kind_of_scene() {
     let dry = std::fs::read_to_string("examples/dry_glass_beads.toml").unwrap();
     let r = evaluate_scene(&scene(&dry)).unwrap();
     assert!(r.skipped.iter().any(|s| s.term == "capillary"));
-    assert!(
-        r.models_used
-            .iter()
-            .any(|m| m.contains("roughness factor K"))
-    );
+    assert_used(&r, "roughness factor K");
     assert!(r.details.roughness_factor > 1.0);
 
     // Humid quartz: water bridges above the critical humidity, none below.
@@ -297,11 +288,7 @@ fn planner_decisions_for_each_kind_of_scene() {
         "{:?}",
         r.models_used
     );
-    assert!(
-        r.models_used
-            .iter()
-            .any(|m| m.contains("shell-area mixture model"))
-    );
+    assert_used(&r, "shell-area mixture model");
     assert_eq!(r.classes.len(), 2);
     let weighted = format!("{bimodal}\n[model]\nstrength = \"perc-weighted\"\n");
     let r = evaluate_scene(&scene(&weighted)).unwrap();
@@ -490,13 +477,7 @@ fn measured_partial_coordination_from_a_packing_file_drives_the_contact_resolved
     assert_eq!(measured.particles, 512);
     assert!((measured.mean_coordination - 6.0).abs() < 1e-12);
     let r = evaluate_scene(&mixture).unwrap();
-    assert!(
-        r.models_used
-            .iter()
-            .any(|m| m.contains("partial coordination numbers: measured")),
-        "{:?}",
-        r.models_used
-    );
+    assert_used(&r, "partial coordination numbers: measured");
     // The same powder as one class, at the lattice's packing fraction and coordination: every
     // contact is between the two classes in the file, but a contact is a contact (the classes
     // differ by 1e-4 in size; counting the cross contacts once too few or too many would be off

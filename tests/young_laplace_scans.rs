@@ -21,6 +21,16 @@ fn family(r2: f64, v: f64, deg: f64) -> Result<Family, String> {
     solve_family(&b).map_err(|e| e.to_string())
 }
 
+/// The family, or `None` after counting and printing why it was refused.
+fn solved(r2: f64, v: f64, deg: i32, refused: &mut usize) -> Option<Family> {
+    family(r2, v, f64::from(deg))
+        .inspect_err(|e| {
+            *refused += 1;
+            eprintln!("R2/R1 {r2} V/R^3 {v:e} {deg}°: {e}");
+        })
+        .ok()
+}
+
 /// Relative second differences above `tolerance` in a sequence over equally spaced angles
 /// (refused families break the sequence).
 fn kinks(values: &[Option<f64>], tolerance: f64) -> usize {
@@ -44,15 +54,9 @@ fn scans_of_the_domain() {
             let folds: Vec<Option<f64>> = (0..=80)
                 .map(|k| {
                     n += 1;
-                    match family(r2, v, f64::from(k)) {
-                        // A fold the trace did not reach (beyond a branch point) is no fold.
-                        Ok(f) => f.fold_located.then_some(f.fold.gap),
-                        Err(e) => {
-                            refused += 1;
-                            eprintln!("R2/R1 {r2} V/R^3 {v:e} {k}°: {e}");
-                            None
-                        }
-                    }
+                    // A fold the trace did not reach (beyond a branch point) is no fold.
+                    solved(r2, v, k, &mut refused)
+                        .and_then(|f| f.fold_located.then_some(f.fold.gap))
                 })
                 .collect();
             fold_kinks += kinks(&folds, 3e-3);
@@ -67,20 +71,12 @@ fn scans_of_the_domain() {
         let bps: Vec<Option<f64>> = (35..=120)
             .map(|k| {
                 n += 1;
-                match family(1.0, v, f64::from(k)) {
-                    Ok(f) => {
-                        if f.branch_point.is_none() {
-                            unlocated += 1;
-                            eprintln!("equal spheres V/R^3 {v:e} {k}°: no branch point");
-                        }
-                        f.branch_point.map(|b| b.gap)
-                    }
-                    Err(e) => {
-                        refused += 1;
-                        eprintln!("equal spheres V/R^3 {v:e} {k}°: {e}");
-                        None
-                    }
+                let f = solved(1.0, v, k, &mut refused)?;
+                if f.branch_point.is_none() {
+                    unlocated += 1;
+                    eprintln!("equal spheres V/R^3 {v:e} {k}°: no branch point");
                 }
+                f.branch_point.map(|b| b.gap)
             })
             .collect();
         bp_kinks += kinks(&bps, 1e-3);
@@ -97,13 +93,7 @@ fn scans_of_the_domain() {
             let folds: Vec<Option<f64>> = (80..=100)
                 .map(|k| {
                     n += 1;
-                    family(r2, v, f64::from(k))
-                        .inspect_err(|e| {
-                            refused += 1;
-                            eprintln!("R2/R1 {r2} V/R^3 {v:e} {k}°: {e}");
-                        })
-                        .ok()
-                        .map(|f| f.fold.gap)
+                    solved(r2, v, k, &mut refused).map(|f| f.fold.gap)
                 })
                 .collect();
             fold_kinks += kinks(&folds, 1e-3);

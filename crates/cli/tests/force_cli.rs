@@ -15,6 +15,16 @@ fn stderr(o: &Output) -> String {
     common::text(&o.stderr)
 }
 
+/// `force capillary` on a CSV batch from stdin, CSV out: the output lines (the run must succeed).
+fn capillary_batch(input: &str) -> Vec<String> {
+    let o = cohesion(
+        &["force", "capillary", "--input", "-", "--format", "csv"],
+        Some(input),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    stdout(&o).lines().map(str::to_owned).collect()
+}
+
 const POINT: &[&str] = &[
     "force",
     "capillary",
@@ -68,13 +78,7 @@ fn batch_csv_keeps_row_order_and_gives_zero_beyond_rupture() {
                  sphere-sphere,25e-6,25e-6,1e-18,10,0.03,0\n\
                  sphere-plane,25e-6,,1e-18,10,0.03,1e-7\n\
                  sphere-sphere,25e-6,5e-6,1e-18,10,0.03,1e-3\n";
-    let o = cohesion(
-        &["force", "capillary", "--input", "-", "--format", "csv"],
-        Some(input),
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
-    let lines: Vec<&str> = out.lines().collect();
+    let lines = capillary_batch(input);
     assert_eq!(
         lines[0],
         "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m,force_n,half_filling_angle_rad,rupture_distance_m,model"
@@ -374,13 +378,7 @@ fn a_contact_angle_per_solid_from_a_flag_or_a_column_goes_to_the_exact_solver() 
     let input = "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,contact_angle_2_deg,surface_tension_n_m,separation_m\n\
                  sphere-plane,1e-5,,1e-18,20,60,0.03,1e-7\n\
                  sphere-plane,1e-5,,1e-18,20,,0.03,1e-7\n";
-    let o = cohesion(
-        &["force", "capillary", "--input", "-", "--format", "csv"],
-        Some(input),
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
-    let lines: Vec<&str> = out.lines().collect();
+    let lines = capillary_batch(input);
     // The optional input column is echoed in its place.
     assert_eq!(
         lines[0],
@@ -416,7 +414,7 @@ fn a_contact_angle_per_solid_from_a_flag_or_a_column_goes_to_the_exact_solver() 
         None,
     );
     assert!(flag.status.success(), "{}", stderr(&flag));
-    assert_eq!(stdout(&flag).lines().nth(1), Some(lines[1]));
+    assert_eq!(stdout(&flag).lines().nth(1), Some(lines[1].as_str()));
     // A closed form refuses, naming both angles; an angle out of range names the column.
     let closed = cohesion(
         &["force", "capillary", "--input", "-", "--model", "willett"],

@@ -51,7 +51,8 @@ impl MixtureModel {
             .ok_or_else(|| PackingError::Invalid {
                 parameter: "model",
                 reason: format!(
-                    "unknown mixture model '{name}'; expected shell-area, surface-area or number"
+                    "unknown mixture model '{name}'; expected one of {}",
+                    Self::ALL.map(Self::name).join(", ")
                 ),
             })
     }
