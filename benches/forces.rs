@@ -10,6 +10,7 @@ use cohesion::forces::capillary::energy_route::{
 use cohesion::forces::capillary::kelvin_meniscus::kelvin_meniscus_force_n;
 use cohesion::forces::capillary::model::CapillaryModelKind;
 use cohesion::forces::capillary::work::work_of_separation;
+use cohesion::forces::capillary::young_laplace::TracedFamily;
 use cohesion::forces::capillary::young_laplace_pressure::ConstantPressureFamily;
 use cohesion::forces::vdw::cylinders::{crossed_cylinders, parallel_cylinders};
 use cohesion::forces::vdw::hamaker::{Dielectric, hamaker_tabor_winterton_j};
@@ -131,7 +132,7 @@ fn capillary(c: &mut Criterion) {
     g.bench_function("young_laplace_point_cold", |b| {
         let mut v = 1e-18;
         b.iter(|| {
-            // A new bridge each time: the whole family is traced.
+            // A new bridge each time: solved at the gap from the seed table, no trace.
             v *= 1.000001;
             let fresh = Bridge::new(
                 Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
@@ -143,8 +144,26 @@ fn capillary(c: &mut Criterion) {
             exact.force(black_box(&fresh), 1e-8)
         })
     });
+    g.bench_function("young_laplace_family_trace", |b| {
+        // The full trace of a new bridge (contact, fold, branch point): what a point costs
+        // where the seed table does not serve it.
+        let mut v = 1e-18;
+        b.iter(|| {
+            v *= 1.000001;
+            let fresh = Bridge::new(
+                Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
+                v,
+                theta,
+                0.03,
+            )
+            .unwrap();
+            TracedFamily::new(black_box(&fresh)).map(|t| t.rupture_distance_m())
+        })
+    });
     g.bench_function("young_laplace_point_along_profile", |b| {
-        b.iter(|| exact.force(black_box(&bridge), next()))
+        // A profile: the family traced once, then one gap after another.
+        let traced = TracedFamily::new(&bridge).unwrap();
+        b.iter(|| traced.force_n(0.03, next()))
     });
     g.bench_function("kelvin_family_cold", |b| {
         // The exact constant-pressure family of a water meniscus (|r_K| ≈ 0.8 nm), new each time.

@@ -6,10 +6,12 @@ use cohesion::forces::capillary::model::CapillaryModelKind;
 use cohesion::forces::capillary::rupture::lian_rupture_distance_m;
 use cohesion::forces::capillary::young_laplace::{
     TracedFamily, YoungLaplaceState, solve_at_gap, solve_family, solve_family_with_order,
+    solve_seeded_at_gap,
 };
 use cohesion::forces::capillary::young_laplace_pressure::{
     ConstantPressureFamily, ConstantPressureState,
 };
+use cohesion::forces::capillary::young_laplace_seeds::SeedTable;
 use cohesion::forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -1048,4 +1050,126 @@ fn obtuse_contact_angles_satisfy_the_ode_and_the_limits() {
             near.fold.gap
         );
     }
+}
+
+/// The committed seed table is what the solver traces now (a stale table would only cost time,
+/// but it should be regenerated with the solver: the command is in its header).
+#[test]
+fn the_committed_seed_table_is_the_solvers_own() {
+    let table = SeedTable::committed().expect("the committed table parses");
+    let nodes = [
+        (0.0, -9.0, 0.0),
+        (0.0, -4.0, 85.0),
+        (0.01, -7.5, 40.0),
+        (0.1, -5.0, 30.0),
+        (0.5, -3.0, 45.0),
+        (0.9, -1.0, 20.0),
+        (0.2, -0.5, 70.0),
+        (1.0, -6.0, 10.0),
+        (1.0, -2.0, 50.0),
+        (1.0, -9.0, 90.0),
+    ];
+    for (w, lv, deg) in nodes {
+        let stored = table.node_values(w, lv, deg).unwrap();
+        match SeedTable::trace_node_values(w, lv, deg) {
+            None => assert_eq!(stored[0], 0.0, "node ({w}, {lv}, {deg}) no longer traces"),
+            Some(now) => {
+                for (k, (a, b)) in stored.iter().zip(&now).enumerate() {
+                    assert!(
+                        (a - b).abs() <= 1e-5 * a.abs().max(b.abs()) + 1e-9,
+                        "node ({w}, {lv}, {deg}) value {k}: stored {a}, traced {b}"
+                    );
+                }
+            }
+        }
+    }
+    assert!(table.node_values(0.3, -3.0, 10.0).is_none());
+}
+
+/// Independent points solved from the seed table agree with the traced families to 1e-9, are
+/// never a bridge beyond rupture, and serve most of the domain (random points over the issue's
+/// domain: plane, equal and unequal spheres R₂/R₁ 1.1–1000, V/R³ 1e-9 … 0.3, θ 0–80°, H from 0
+/// to 1.1 H_rup).
+#[test]
+fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut uniform = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut below, mut served) = (0, 0);
+    for _ in 0..300 {
+        let g = uniform();
+        let r2 = if g < 0.2 {
+            f64::INFINITY
+        } else if g < 0.45 {
+            1.0
+        } else {
+            10f64.powf(0.05 + 2.95 * uniform())
+        };
+        let geometry = geometry(r2);
+        let v = 10f64.powf(-9.0 + 8.5 * uniform());
+        let b = Bridge::new(geometry, v, angle(80.0 * uniform()), 1.0).unwrap();
+        let Ok(traced) = TracedFamily::new(&b) else {
+            continue;
+        };
+        let fraction = 1.1 * uniform();
+        let h = fraction * traced.rupture_distance_m();
+        let seeded = solve_seeded_at_gap(&b, h, 0.95).unwrap();
+        let exact = traced.at_gap(h).unwrap();
+        if fraction < 0.9 {
+            below += 1;
+        }
+        match (seeded, exact) {
+            (Some(s), Some(e)) => {
+                served += usize::from(fraction < 0.9);
+                assert!(
+                    (s.first_integral / e.first_integral - 1.0).abs() < 1e-9,
+                    "{b:?} at {fraction} H_rup: seeded {s:?}, traced {e:?}"
+                );
+                assert!((s.beta1_rad / e.beta1_rad - 1.0).abs() < 1e-7);
+            }
+            (Some(s), None) => panic!("{b:?} at {fraction} H_rup: seeded {s:?} beyond rupture"),
+            (None, _) => {}
+        }
+    }
+    // Measured: 245 of 251 (the rest: equal spheres whose stable bridges pass the exact
+    // cylinder, and nodes next to a family that does not trace).
+    assert!(served * 100 >= 85 * below, "served {served} of {below}");
+}
+
+/// The model solves a point from the seed table where it can and from the trace elsewhere
+/// (near rupture); both give the traced family's force, and a repeated call the same bits.
+#[test]
+fn the_exact_model_seeds_points_and_traces_near_rupture() {
+    let model = CapillaryModelKind::YoungLaplace;
+    let b = Bridge::new(geometry(3.0), 2e-4, angle(35.0), 0.07).unwrap();
+    let traced = TracedFamily::new(&b).unwrap();
+    let rupture = traced.rupture_distance_m();
+    assert!(
+        solve_seeded_at_gap(&b, 0.4 * rupture, 0.95)
+            .unwrap()
+            .is_some()
+    );
+    for fraction in [0.4, 0.0, 0.7, 0.97, 1.01] {
+        let h = fraction * rupture;
+        let f = model.force(&b, h).unwrap();
+        assert_eq!(model.force(&b, h).unwrap(), f);
+        let exact = traced.force_n(0.07, h).unwrap();
+        if fraction > 1.0 {
+            assert!(f.ruptured && f.force_n == 0.0);
+        } else {
+            assert!(
+                (f.force_n / exact - 1.0).abs() < 1e-10,
+                "{fraction}: {f:?} vs {exact}"
+            );
+        }
+    }
+    // A new bridge beyond rupture: declined by the seeded solver, ruptured by the trace.
+    let other = Bridge::new(geometry(3.0), 3e-4, angle(35.0), 0.07).unwrap();
+    let beyond = 1.05 * TracedFamily::new(&other).unwrap().rupture_distance_m();
+    assert!(solve_seeded_at_gap(&other, beyond, 0.95).unwrap().is_none());
+    assert!(model.force(&other, beyond).unwrap().ruptured);
 }

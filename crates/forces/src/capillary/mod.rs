@@ -24,6 +24,7 @@ pub mod willett;
 pub mod work;
 pub mod young_laplace;
 pub mod young_laplace_pressure;
+pub mod young_laplace_seeds;
 
 use crate::angle::ContactAngle;
 use crate::error::{ForceError, Result, check};

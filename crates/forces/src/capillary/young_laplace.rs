@@ -1603,6 +1603,9 @@ fn gap_on_step(
 
 /// A traced fixed-volume family, reusable for many gaps (profiles, accuracy maps).
 pub struct TracedFamily {
+    /// Whether the symmetric curve's determinant S is positive at contact (see
+    /// [`solve_seeded`]).
+    regular_contact: bool,
     problem: Problem,
     family: Family,
     points: Vec<TracePoint>,
@@ -1644,12 +1647,21 @@ impl TracedFamily {
 
     fn from_problem(problem: Problem) -> Result<Self> {
         let (family, points, scale) = trace(&problem, GaussLegendre::order_20())?;
+        let (_, _, s) = stability_signs(scale, &points[0].jacobian);
         Ok(Self {
+            regular_contact: s > 0.0,
             problem,
             family,
             points,
             scale,
         })
+    }
+
+    /// Whether the certificate of the seeded solver applies to this family's stable part:
+    /// the symmetric curve's determinant is positive at contact (equal spheres whose stable
+    /// bridges do not pass the exact cylinder; always true of the other geometries' use).
+    pub(crate) fn contact_orientation_is_regular(&self) -> bool {
+        self.regular_contact
     }
 
     /// The contact solution and the fold.
@@ -1727,6 +1739,20 @@ pub fn solve_at_gap(
     Ok((traced.family, s))
 }
 
+/// The largest fraction of the table's estimated rupture gap served without a trace. Measured
+/// (random points over the table, 30 000 of them between 0.85 and 1.1 of the true rupture gap):
+/// with 1.0 the seeded solver met 4 solutions at 0.997–0.999 of rupture that pass the
+/// certificate but are not the traced bridge (a second fold just beyond the first, θ ≈ 30–37°,
+/// V/R₁³ ≤ 3e-7); with 0.98, none; 0.95 keeps a margin.
+const SEEDED_MAX_FRACTION: f64 = 0.95;
+
+/// The seeded solution (R₁ and the state) at gap `h` (m), `None` where the seeded solver
+/// declines.
+fn seeded_point(bridge: &Bridge, h: f64) -> Result<Option<(f64, YoungLaplaceState)>> {
+    let problem = Problem::new(bridge)?;
+    Ok(fast_point(&problem, h / problem.r1_m, SEEDED_MAX_FRACTION).map(|s| (problem.r1_m, s)))
+}
+
 /// Runs `f` on the traced family of `bridge`, reusing the last one traced on this thread.
 fn with_family<T>(bridge: &Bridge, f: impl FnOnce(&TracedFamily) -> Result<T>) -> Result<T> {
     thread_local! {
@@ -1745,18 +1771,221 @@ impl CapillaryModel for YoungLaplace {
         with_family(bridge, |t| Ok(t.rupture_distance_m()))
     }
 
+    /// The force at one gap: solved at that gap from the seed table without a trace where the
+    /// table covers the bridge and the gap is below 0.95 of its estimated rupture gap
+    /// ([`solve_seeded_at_gap`]); elsewhere (or where the seeded solution fails its
+    /// certificate) from the bridge's traced family, kept for the next call. The route depends
+    /// only on (bridge, gap), never on earlier calls, so the same inputs give the same bits (the
+    /// two routes agree to ~1e-11; a profile of many gaps is cheaper through
+    /// [`TracedFamily::force_n`]).
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
         let h = check_separation(separation_m)?;
-        with_family(bridge, |t| match t.at_gap(h)? {
-            None => Ok(CapillaryForce::RUPTURED),
-            Some(s) => Ok(CapillaryForce {
+        let to_force = |r1_m: f64, s: YoungLaplaceState| {
+            Ok(CapillaryForce {
                 force_n: crate::error::check::finite_result(
                     "young-laplace",
-                    2.0 * PI * bridge.surface_tension_n_m() * t.family().r1_m * s.first_integral,
+                    2.0 * PI * bridge.surface_tension_n_m() * r1_m * s.first_integral,
                 )?,
                 half_filling_angle_rad: s.beta1_rad,
                 ruptured: false,
-            }),
+            })
+        };
+        if let Some((r1_m, s)) = seeded_point(bridge, h)? {
+            return to_force(r1_m, s);
+        }
+        with_family(bridge, |t| match t.at_gap(h)? {
+            None => Ok(CapillaryForce::RUPTURED),
+            Some(s) => to_force(t.family().r1_m, s),
         })
+    }
+}
+
+/// (D, λ, S) in unscaled variables from a scaled Jacobian: D = (∇f₁ × ∇f₂)·∇H, λ = the raw
+/// tangent along the symmetric direction, S = the symmetric direction along ∇H.
+fn stability_signs(scale: [f64; 3], jy: &[[f64; 3]; 3]) -> (f64, f64, f64) {
+    let mut j = [[0.0; 3]; 3];
+    for r in 0..3 {
+        for k in 0..3 {
+            j[r][k] = jy[r][k] / scale[k];
+        }
+    }
+    let raw = cross(j[0], j[1]);
+    let d = dot(raw, j[2]);
+    let (g_beta, g_p) = (j[1][0] + j[1][1], j[1][2]);
+    let ts = [-g_p, -g_p, g_beta];
+    (d, dot(raw, ts), dot(ts, j[2]))
+}
+
+/// The stable bridge at gap `target` (over R₁) by Newton's method from a seed, without a
+/// trace: `None` unless it converges and the solution passes the local stability certificate.
+///
+/// The certificate: the fixed-gap Jacobian's determinant D = (∇f₁ × ∇f₂)·∇H changes sign
+/// exactly where the family folds (or, for equal spheres, where the asymmetric branch
+/// crosses), and is negative at contact for every family of the table (in the unscaled
+/// variables). For equal spheres D < 0 also holds beyond both the branch point and the fold, so
+/// the symmetric curve's own determinant S = (∂(g, H)/∂(β, P), g the volume residual with
+/// β₂ = β₁) and λ (the raw tangent along the symmetric direction, which changes sign at the
+/// branch point) must keep their contact signs too (S > 0, λ < 0: the families whose stable
+/// part does not pass the exact-cylinder bridge, the only ones the table seeds).
+fn solve_seeded(problem: &Problem, target: f64, seed: [f64; 3]) -> Option<YoungLaplaceState> {
+    let (found, (d, lambda, s)) = newton_at_gap(problem, target, seed)?;
+    let stable = d < 0.0 && (!problem.symmetric() || (s > 0.0 && lambda < 0.0));
+    stable.then_some(found)
+}
+
+/// Newton's method at gap `target` from `seed` (no certificate): the converged state and its
+/// (D, λ, S) of [`stability_signs`].
+fn newton_at_gap(
+    problem: &Problem,
+    target: f64,
+    seed: [f64; 3],
+) -> Option<(YoungLaplaceState, (f64, f64, f64))> {
+    let p_scale = if seed[2].abs() > 1e-6 { seed[2] } else { 1e-6 };
+    let scale = [seed[0].max(1e-12), seed[1].max(1e-12), p_scale];
+    let tr = Tracer {
+        problem,
+        gl: GaussLegendre::order_20(),
+        scale,
+    };
+    let gap_scale = scale[0] * scale[0];
+    let at_target = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
+        let (r, grad) = contact_residual(gap_scale, e, j);
+        (r - target / gap_scale, grad)
+    };
+    let (y, e) = tr.correct([1.0, 1.0, 1.0], &at_target).ok()?;
+    if !((e.gap - target).abs() <= 1e-12 * target.max(gap_scale)
+        && e.volres.abs() <= 1e-10
+        && e.c.is_finite())
+    {
+        return None;
+    }
+    let j = tr.jacobian_from(y, &e).ok()?;
+    Some((state(tr.x(y), &e), stability_signs(scale, &j)))
+}
+
+/// The stable bridge at a gap (m) solved without a trace, from the committed seed table
+/// ([`young_laplace_seeds`](super::young_laplace_seeds)): `Ok(None)` where the table does not
+/// serve the point (different angles on the two solids, R₁/R₂ in (0.9, 1), V/R₁³ outside
+/// 1e-9 … 10^−0.5, θ above 90°, a node whose family did not trace, equal spheres whose stable
+/// bridges pass the exact cylinder, a gap beyond `max_fraction` of the estimated rupture gap)
+/// or where the solution does not pass the stability certificate; the caller then traces
+/// ([`TracedFamily`]). [`YoungLaplace`] does this at every point, with `max_fraction` = 0.95.
+///
+/// # Formula
+/// Newton's method on [f₁ = C₂ − C₁, f₂ = volume residual, H(β₁, t₂, P) = target] from the
+/// table's seed; the solution is kept if it converged (gap to 1e-12, volume to 1e-10) and the
+/// fixed-gap determinant D = (∇f₁ × ∇f₂)·∇H has its contact sign (for equal spheres also the
+/// symmetric curve's determinant and the symmetry indicator λ), i.e. no fold or branch point
+/// lies between it and contact (the stable, thick-neck bridge).
+///
+/// # References
+/// Physics.md §2.7; measured against the traced families (tests/young_laplace.rs).
+///
+/// ```
+/// # use cohesion_forces::{Bridge, ContactAngle, Geometry};
+/// # use cohesion_forces::capillary::young_laplace::{TracedFamily, solve_seeded_at_gap};
+/// let b = Bridge::new(Geometry::sphere_sphere(1.0, 3.0)?, 1e-3, ContactAngle::from_degrees(25.0)?, 1.0)?;
+/// let traced = TracedFamily::new(&b)?;
+/// let h = 0.5 * traced.rupture_distance_m();
+/// let seeded = solve_seeded_at_gap(&b, h, 0.95)?.expect("inside the table");
+/// let exact = traced.at_gap(h)?.expect("below rupture");
+/// assert!((seeded.first_integral / exact.first_integral - 1.0).abs() < 1e-10);
+/// # Ok::<(), cohesion_forces::ForceError>(())
+/// ```
+pub fn solve_seeded_at_gap(
+    bridge: &Bridge,
+    separation_m: f64,
+    max_fraction: f64,
+) -> Result<Option<YoungLaplaceState>> {
+    let h = check_separation(separation_m)?;
+    let problem = Problem::new(bridge)?;
+    Ok(fast_point(&problem, h / problem.r1_m, max_fraction))
+}
+
+/// The seeded solution at `target` (gap over R₁): the table's seed, Newton, the certificate.
+fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<YoungLaplaceState> {
+    if problem.theta != problem.theta2 {
+        return None;
+    }
+    let table = super::young_laplace_seeds::SeedTable::committed()?;
+    let w = if problem.plane() {
+        0.0
+    } else {
+        1.0 / problem.rho
+    };
+    let seed = table.seed(
+        w,
+        problem.volume,
+        problem.theta.degrees(),
+        target,
+        max_fraction,
+    )?;
+    solve_seeded(problem, target, seed.state)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn traced(r2: f64, volume: f64, deg: f64) -> (Problem, TracedFamily) {
+        let b = Bridge::new(
+            Geometry::sphere_sphere(1.0, r2).unwrap(),
+            volume,
+            ContactAngle::from_degrees(deg).unwrap(),
+            1.0,
+        )
+        .unwrap();
+        (Problem::new(&b).unwrap(), TracedFamily::new(&b).unwrap())
+    }
+
+    fn unknowns(s: &YoungLaplaceState) -> [f64; 3] {
+        [s.beta1_rad, s.second, s.pressure]
+    }
+
+    /// The certificate tells the traced (stable) bridge from the other solutions at the same
+    /// gap that Newton's method converges to: the thin-neck bridge beyond the fold, and the
+    /// symmetric bridge between the branch point and the fold.
+    #[test]
+    fn the_certificate_refuses_the_thin_neck_and_the_symmetric_bridge_beyond_the_branch_point() {
+        // Unequal spheres: the thin-neck bridge at 0.95 of the fold, seeded by reflecting the
+        // thick-neck one through the fold.
+        let (problem, family) = traced(2.0, 1e-3, 20.0);
+        let fold = family.family().fold;
+        let gap = 0.95 * fold.gap;
+        let thick = family.at_gap(gap).unwrap().unwrap();
+        let mirror = [0, 1, 2].map(|k| 2.0 * unknowns(&fold)[k] - unknowns(&thick)[k]);
+        let (thin, (d_thin, _, _)) = newton_at_gap(&problem, gap, mirror).unwrap();
+        assert!(
+            thin.first_integral < 0.99 * thick.first_integral,
+            "{thin:?}"
+        );
+        assert!(d_thin > 0.0);
+        assert!(solve_seeded(&problem, gap, mirror).is_none());
+        let kept = solve_seeded(&problem, gap, unknowns(&thick)).unwrap();
+        assert!((kept.first_integral / thick.first_integral - 1.0).abs() < 1e-10);
+
+        // Equal spheres at 60°: the symmetric bridge half way between branch point and fold.
+        let (problem, family) = traced(1.0, 1e-3, 60.0);
+        let (bp, fold) = (family.family().branch_point.unwrap(), family.family().fold);
+        let gap = 0.5 * (bp.gap + fold.gap);
+        let (beyond, (d, _, _)) = newton_at_gap(&problem, gap, unknowns(&bp)).unwrap();
+        assert!(
+            (beyond.second / beyond.beta1_rad - 1.0).abs() < 1e-6,
+            "{beyond:?}"
+        );
+        assert!(d > 0.0);
+        assert!(solve_seeded(&problem, gap, unknowns(&bp)).is_none());
+        // Seeded from the fold, Newton finds the thin-neck symmetric bridge beyond it: D has
+        // the stable sign again (two unstable modes), the symmetric tests refuse it.
+        let (thin, (d_thin, lambda, s)) = newton_at_gap(&problem, gap, unknowns(&fold)).unwrap();
+        assert!(
+            thin.first_integral < 0.95 * beyond.first_integral,
+            "{thin:?}"
+        );
+        assert!(d_thin < 0.0 && !(s > 0.0 && lambda < 0.0));
+        assert!(solve_seeded(&problem, gap, unknowns(&fold)).is_none());
+        let below = family.at_gap(0.9 * bp.gap).unwrap().unwrap();
+        let kept = solve_seeded(&problem, 0.9 * bp.gap, unknowns(&bp)).unwrap();
+        assert!((kept.first_integral / below.first_integral - 1.0).abs() < 1e-10);
     }
 }
