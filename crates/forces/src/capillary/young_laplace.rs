@@ -1866,7 +1866,7 @@ fn newton_at_gap(
 /// The stable bridge at a gap (m) solved without a trace, from the committed seed table
 /// ([`young_laplace_seeds`](super::young_laplace_seeds)): `Ok(None)` where the table does not
 /// serve the point (different angles on the two solids, R₁/R₂ in (0.9, 1), V/R₁³ outside
-/// 1e-9 … 10^−0.5, θ above 90°, a node whose family did not trace, equal spheres whose stable
+/// 1e-9 … 1, θ above 90°, a node whose family did not trace, equal spheres whose stable
 /// bridges pass the exact cylinder, a gap beyond `max_fraction` of the estimated rupture gap)
 /// or where the solution does not pass the stability certificate; the caller then traces
 /// ([`TracedFamily`]). [`YoungLaplace`] does this at every point, with `max_fraction` = 0.95.

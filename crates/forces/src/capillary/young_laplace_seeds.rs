@@ -3,7 +3,7 @@
 //!
 //! # Formula
 //! Nodes: w = R₁/R₂ ∈ {0 (plane), 0.01, 0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8, 0.9} and w = 1
-//! (equal spheres, a separate slab), log₁₀(V/R₁³) = −9 … −0.5 in steps of 0.5, θ = 0 … 90° in
+//! (equal spheres, a separate slab), log₁₀(V/R₁³) = −9 … 0 in steps of 0.5, θ = 0 … 90° in
 //! steps of 5° (the same angle on both solids). Each node holds the rupture gap and the state at
 //! u = √(1 − H/H_rup) ∈ {1 (contact), 0.9, 0.8, 0.65, 0.5, 0.35, 0.2} (the state is smooth in u
 //! through a fold, where H − H_rup ∝ −(s − s*)²), in similarity variables that are O(1) over the
@@ -29,10 +29,10 @@ use std::sync::OnceLock;
 
 /// R₁/R₂ nodes of the unequal-sphere (and plane, w = 0) part of the table.
 const W_NODES: [f64; 10] = [0.0, 0.01, 0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8, 0.9];
-/// log₁₀(V/R₁³) nodes: −9 … −0.5.
+/// log₁₀(V/R₁³) nodes: −9 … 0.
 const LOG_V_FIRST: f64 = -9.0;
 const LOG_V_STEP: f64 = 0.5;
-const LOG_V_COUNT: usize = 18;
+const LOG_V_COUNT: usize = 19;
 /// Contact-angle nodes (degrees): 0 … 90.
 const THETA_STEP_DEG: f64 = 5.0;
 const THETA_COUNT: usize = 19;
@@ -216,7 +216,7 @@ impl SeedTable {
     }
 
     /// The seed at (w = R₁/R₂, V/R₁³, θ, H/R₁): `None` outside the table (w in (0.9, 1),
-    /// V/R₁³ outside 1e-9 … 10^−0.5, θ above 90°), next to a node whose family did not trace,
+    /// V/R₁³ outside 1e-9 … 1, θ above 90°), next to a node whose family did not trace,
     /// for equal spheres whose family passes the exact-cylinder bridge, or beyond
     /// `max_fraction` of the estimated rupture gap.
     pub fn seed(
