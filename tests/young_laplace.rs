@@ -5,8 +5,8 @@
 use cohesion::forces::capillary::model::CapillaryModelKind;
 use cohesion::forces::capillary::rupture::lian_rupture_distance_m;
 use cohesion::forces::capillary::young_laplace::{
-    TracedFamily, YoungLaplaceState, solve_at_gap, solve_family, solve_family_with_order,
-    solve_seeded_at_gap,
+    SeededPoint, TracedFamily, YoungLaplaceState, solve_at_gap, solve_family,
+    solve_family_with_order, solve_seeded_at_gap,
 };
 use cohesion::forces::capillary::young_laplace_pressure::{
     ConstantPressureFamily, ConstantPressureState,
@@ -1099,7 +1099,7 @@ fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
         state ^= state << 17;
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
-    let (mut below, mut served) = (0, 0);
+    let (mut total, mut served) = (0, 0);
     for _ in 0..300 {
         let g = uniform();
         let r2 = if g < 0.2 {
@@ -1119,25 +1119,34 @@ fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
         let h = fraction * traced.rupture_distance_m();
         let seeded = solve_seeded_at_gap(&b, h, 0.95).unwrap();
         let exact = traced.at_gap(h).unwrap();
-        if fraction < 0.9 {
-            below += 1;
-        }
+        total += 1;
         match (seeded, exact) {
-            (Some(s), Some(e)) => {
-                served += usize::from(fraction < 0.9);
+            (Some(SeededPoint::Stable(s)), Some(e)) => {
+                served += 1;
                 assert!(
                     (s.first_integral / e.first_integral - 1.0).abs() < 1e-9,
                     "{b:?} at {fraction} H_rup: seeded {s:?}, traced {e:?}"
                 );
                 assert!((s.beta1_rad / e.beta1_rad - 1.0).abs() < 1e-7);
             }
-            (Some(s), None) => panic!("{b:?} at {fraction} H_rup: seeded {s:?} beyond rupture"),
+            (Some(SeededPoint::Stable(s)), None) => {
+                panic!("{b:?} at {fraction} H_rup: seeded {s:?} beyond rupture")
+            }
+            (Some(SeededPoint::Ruptured { rupture_gap }), None) => {
+                served += 1;
+                let traced_gap = traced.family().rupture_gap();
+                assert!((rupture_gap / traced_gap - 1.0).abs() < 1e-9, "{b:?}");
+            }
+            (Some(SeededPoint::Ruptured { .. }), Some(e)) => {
+                panic!("{b:?} at {fraction} H_rup: called ruptured, traced {e:?}")
+            }
             (None, _) => {}
         }
     }
-    // Measured: 245 of 251 (the rest: equal spheres whose stable bridges pass the exact
-    // cylinder, and nodes next to a family that does not trace).
-    assert!(served * 100 >= 85 * below, "served {served} of {below}");
+    // Measured: 282 of 300 (the rest: equal spheres whose stable bridges pass the exact
+    // cylinder or that rupture at a branch point near the point, and nodes next to a family
+    // that does not trace).
+    assert!(served * 100 >= 85 * total, "served {served} of {total}");
 }
 
 /// The model solves a point from the seed table where it can and from the trace elsewhere
@@ -1167,8 +1176,9 @@ fn the_exact_model_seeds_points_and_traces_near_rupture() {
             );
         }
     }
-    // A new bridge beyond rupture: declined by the seeded solver, ruptured by the trace.
-    let other = Bridge::new(geometry(3.0), 3e-4, angle(35.0), 0.07).unwrap();
+    // Equal spheres beyond their branch point: declined by the seeded solver (it locates
+    // folds only), ruptured by the trace.
+    let other = Bridge::new(geometry(1.0), 3e-4, angle(50.0), 0.07).unwrap();
     let beyond = 1.05 * TracedFamily::new(&other).unwrap().rupture_distance_m();
     assert!(solve_seeded_at_gap(&other, beyond, 0.95).unwrap().is_none());
     assert!(model.force(&other, beyond).unwrap().ruptured);

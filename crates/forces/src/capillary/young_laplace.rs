@@ -1746,9 +1746,9 @@ pub fn solve_at_gap(
 /// V/R₁³ ≤ 3e-7); with 0.98, none; 0.95 keeps a margin.
 const SEEDED_MAX_FRACTION: f64 = 0.95;
 
-/// The seeded solution (R₁ and the state) at gap `h` (m), `None` where the seeded solver
+/// The seeded outcome (R₁ and the outcome) at gap `h` (m), `None` where the seeded solver
 /// declines.
-fn seeded_point(bridge: &Bridge, h: f64) -> Result<Option<(f64, YoungLaplaceState)>> {
+fn seeded_point(bridge: &Bridge, h: f64) -> Result<Option<(f64, SeededPoint)>> {
     let problem = Problem::new(bridge)?;
     Ok(fast_point(&problem, h / problem.r1_m, SEEDED_MAX_FRACTION).map(|s| (problem.r1_m, s)))
 }
@@ -1790,8 +1790,10 @@ impl CapillaryModel for YoungLaplace {
                 ruptured: false,
             })
         };
-        if let Some((r1_m, s)) = seeded_point(bridge, h)? {
-            return to_force(r1_m, s);
+        match seeded_point(bridge, h)? {
+            Some((r1_m, SeededPoint::Stable(s))) => return to_force(r1_m, s),
+            Some((_, SeededPoint::Ruptured { .. })) => return Ok(CapillaryForce::RUPTURED),
+            None => {}
         }
         with_family(bridge, |t| match t.at_gap(h)? {
             None => Ok(CapillaryForce::RUPTURED),
@@ -1883,27 +1885,47 @@ fn newton_at_gap(
 ///
 /// ```
 /// # use cohesion_forces::{Bridge, ContactAngle, Geometry};
-/// # use cohesion_forces::capillary::young_laplace::{TracedFamily, solve_seeded_at_gap};
+/// # use cohesion_forces::capillary::young_laplace::{SeededPoint, TracedFamily, solve_seeded_at_gap};
 /// let b = Bridge::new(Geometry::sphere_sphere(1.0, 3.0)?, 1e-3, ContactAngle::from_degrees(25.0)?, 1.0)?;
 /// let traced = TracedFamily::new(&b)?;
 /// let h = 0.5 * traced.rupture_distance_m();
-/// let seeded = solve_seeded_at_gap(&b, h, 0.95)?.expect("inside the table");
+/// let Some(SeededPoint::Stable(seeded)) = solve_seeded_at_gap(&b, h, 0.95)? else { panic!() };
 /// let exact = traced.at_gap(h)?.expect("below rupture");
 /// assert!((seeded.first_integral / exact.first_integral - 1.0).abs() < 1e-10);
+/// // Beyond 0.95 of the estimated rupture gap the fold is located first.
+/// let beyond = 1.001 * traced.rupture_distance_m();
+/// let Some(SeededPoint::Ruptured { rupture_gap }) = solve_seeded_at_gap(&b, beyond, 0.95)? else {
+///     panic!()
+/// };
+/// assert!((rupture_gap / traced.family().rupture_gap() - 1.0).abs() < 1e-9);
 /// # Ok::<(), cohesion_forces::ForceError>(())
 /// ```
 pub fn solve_seeded_at_gap(
     bridge: &Bridge,
     separation_m: f64,
     max_fraction: f64,
-) -> Result<Option<YoungLaplaceState>> {
+) -> Result<Option<SeededPoint>> {
     let h = check_separation(separation_m)?;
     let problem = Problem::new(bridge)?;
     Ok(fast_point(&problem, h / problem.r1_m, max_fraction))
 }
 
-/// The seeded solution at `target` (gap over R₁): the table's seed, Newton, the certificate.
-fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<YoungLaplaceState> {
+/// What the seeded solver says about a point it serves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SeededPoint {
+    /// The stable bridge at the gap.
+    Stable(YoungLaplaceState),
+    /// The gap is beyond the located fold: no stable bridge (the force is 0).
+    Ruptured {
+        /// The fold (rupture) gap over R₁.
+        rupture_gap: f64,
+    },
+}
+
+/// The seeded outcome at `target` (gap over R₁): the table's seed, Newton, the certificate;
+/// beyond `max_fraction` of the estimated rupture gap, for families that rupture at their
+/// fold, the fold is located first ([`locate_fold`]) and decides.
+fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<SeededPoint> {
     if problem.theta != problem.theta2 {
         return None;
     }
@@ -1913,14 +1935,107 @@ fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<Young
     } else {
         1.0 / problem.rho
     };
-    let seed = table.seed(
-        w,
-        problem.volume,
-        problem.theta.degrees(),
-        target,
-        max_fraction,
-    )?;
-    solve_seeded(problem, target, seed.state)
+    let seed = table.seed(w, problem.volume, problem.theta.degrees())?;
+    if problem.symmetric() && !seed.regular {
+        return None;
+    }
+    let fraction = target / seed.rupture_gap;
+    if fraction <= max_fraction {
+        return solve_seeded(problem, target, seed.state_at(fraction)).map(SeededPoint::Stable);
+    }
+    if !seed.ruptures_at_fold {
+        return None;
+    }
+    let fold = locate_fold(problem, seed.state_at(1.0), seed.rupture_gap)?;
+    if target > fold.gap {
+        return Some(SeededPoint::Ruptured {
+            rupture_gap: fold.gap,
+        });
+    }
+    if target == fold.gap {
+        return Some(SeededPoint::Stable(fold));
+    }
+    solve_seeded(problem, target, seed.state_at(target / fold.gap)).map(SeededPoint::Stable)
+}
+
+/// The fold of the fixed-volume family nearest to `seed`, by Newton's method on the extended
+/// system [f₁, f₂, D̂] (D̂ the fixed-gap determinant over |∇f₁ × ∇f₂||∇H|: the cosine between
+/// the curve's tangent and ∇H), with Broyden updates after a first finite-difference Jacobian.
+/// `None` unless it converges to a maximum of the gap along the curve (D goes from − to + in
+/// the direction of travel) within 10 % of `estimate`.
+fn locate_fold(problem: &Problem, seed: [f64; 3], estimate: f64) -> Option<YoungLaplaceState> {
+    let p_scale = if seed[2].abs() > 1e-6 { seed[2] } else { 1e-6 };
+    let scale = [seed[0].max(1e-12), seed[1].max(1e-12), p_scale];
+    let tr = Tracer {
+        problem,
+        gl: GaussLegendre::order_20(),
+        scale,
+    };
+    // G(y) = (f₁, f₂, D̂), with the evaluation and Jacobian at y.
+    let g = |y: [f64; 3]| -> Option<([f64; 3], Eval, [[f64; 3]; 3])> {
+        let e = tr.eval(y).ok()?;
+        let j = tr.jacobian_from(y, &e).ok()?;
+        let raw = raw_tangent(&j);
+        let norm = dot(raw, raw).sqrt() * dot(j[2], j[2]).sqrt();
+        (norm > 0.0).then(|| ([e.f[0], e.f[1], dot(raw, j[2]) / norm], e, j))
+    };
+    let mut y = [1.0; 3];
+    let (mut gy, mut e, mut j) = g(y)?;
+    // The Jacobian of G by forward differences.
+    let mut jg = [[0.0; 3]; 3];
+    for k in 0..3 {
+        let h = 1e-5 * y[k].abs().max(1e-3);
+        let mut yp = y;
+        yp[k] += h;
+        let (gp, _, _) = g(yp)?;
+        for r in 0..3 {
+            jg[r][k] = (gp[r] - gy[r]) / h;
+        }
+    }
+    let mut converged = false;
+    for _ in 0..20 {
+        let norm = gy[0].abs() + gy[1].abs();
+        if norm < 1e-13 && gy[2].abs() < 1e-9 {
+            converged = true;
+            break;
+        }
+        let step = solve3(jg, gy)?;
+        let yn = [y[0] - step[0], y[1] - step[1], y[2] - step[2]];
+        let (gn, en, jn) = g(yn)?;
+        // Broyden's update of the rows after the step s = yn − y.
+        let sv = [-step[0], -step[1], -step[2]];
+        let ss = dot(sv, sv);
+        for r in 0..3 {
+            let c = (gn[r] - gy[r] - dot(jg[r], sv)) / ss;
+            for k in 0..3 {
+                jg[r][k] += c * sv[k];
+            }
+        }
+        (y, gy, e, j) = (yn, gn, en, jn);
+    }
+    if !converged || !((e.gap / estimate - 1.0).abs() < 0.1) || e.volres.abs() > 1e-10 {
+        return None;
+    }
+    // A maximum of the gap: D (unscaled) from − (the stable side) to + along the direction of
+    // travel, which is −(∇f₁ × ∇f₂) in the unscaled variables (D < 0 at every contact).
+    let raw_x = {
+        let mut jx = j;
+        for row in &mut jx {
+            for k in 0..3 {
+                row[k] /= scale[k];
+            }
+        }
+        raw_tangent(&jx)
+    };
+    let travel = [0, 1, 2].map(|k| -raw_x[k] / scale[k]);
+    let n = dot(travel, travel).sqrt();
+    let d_at = |sign: f64| -> Option<f64> {
+        let yt = [0, 1, 2].map(|k| y[k] + sign * 1e-4 * travel[k] / n);
+        let et = tr.eval(yt).ok()?;
+        let jt = tr.jacobian_from(yt, &et).ok()?;
+        Some(stability_signs(scale, &jt).0)
+    };
+    (d_at(-1.0)? < 0.0 && d_at(1.0)? > 0.0).then(|| state(tr.x(y), &e))
 }
 
 #[cfg(test)]
@@ -1987,5 +2102,27 @@ mod tests {
         let below = family.at_gap(0.9 * bp.gap).unwrap().unwrap();
         let kept = solve_seeded(&problem, 0.9 * bp.gap, unknowns(&bp)).unwrap();
         assert!((kept.first_integral / below.first_integral - 1.0).abs() < 1e-10);
+    }
+
+    /// The extended system finds the traced fold from a seed 1 % off, and refuses a fold far
+    /// from the estimate: from 3 % off, the family R₂/R₁ = 10, V/R³ = 1e-6, 45° has Newton
+    /// converge to another fold of the curve (at 0.67 of the rupture gap).
+    #[test]
+    fn the_fold_is_located_from_a_nearby_seed() {
+        for (r2, v, deg) in [(2.0, 1e-3, 20.0), (10.0, 1e-6, 45.0), (1.0, 1e-4, 10.0)] {
+            let (problem, family) = traced(r2, v, deg);
+            let fold = family.family().fold;
+            let seed = unknowns(&fold).map(|x| 1.01 * x);
+            let found = locate_fold(&problem, seed, fold.gap).unwrap();
+            assert!(
+                (found.gap / fold.gap - 1.0).abs() < 1e-10,
+                "{found:?} vs {fold:?}"
+            );
+            assert!((found.first_integral / fold.first_integral - 1.0).abs() < 1e-5);
+            assert!(locate_fold(&problem, seed, 1.5 * fold.gap).is_none());
+        }
+        let (problem, family) = traced(10.0, 1e-6, 45.0);
+        let fold = family.family().fold;
+        assert!(locate_fold(&problem, unknowns(&fold).map(|x| 1.03 * x), fold.gap).is_none());
     }
 }

@@ -36,10 +36,13 @@ const LOG_V_COUNT: usize = 19;
 /// Contact-angle nodes (degrees): 0 … 90.
 const THETA_STEP_DEG: f64 = 5.0;
 const THETA_COUNT: usize = 19;
-/// u = √(1 − H/H_rup) nodes, from contact towards rupture.
-const U_NODES: [f64; 7] = [1.0, 0.9, 0.8, 0.65, 0.5, 0.35, 0.2];
-/// Values per node: ok, stable-orientation flag, H_rup V^(−1/3), then (β₁, r₂, P) per u.
-const NODE_LEN: usize = 3 + 3 * U_NODES.len();
+/// u = √(1 − H/H_rup) nodes, from contact to rupture.
+const U_NODES: [f64; 8] = [1.0, 0.9, 0.8, 0.65, 0.5, 0.35, 0.2, 0.0];
+/// Values per node: ok, regular-contact flag, rupture-is-the-fold flag, H_rup V^(−1/3), then
+/// (β₁, r₂, P) per u.
+const NODE_LEN: usize = 4 + 3 * U_NODES.len();
+/// Index of the first state value of a node.
+const STATES: usize = 4;
 
 /// One node of the table.
 #[derive(Debug, Clone, Copy)]
@@ -57,14 +60,47 @@ pub struct SeedTable {
     equal: Vec<Node>,
 }
 
-/// A seed for the exact solver at one point: the estimated rupture gap (over R₁) and the state
-/// (β₁, second unknown, P) there.
+/// The table interpolated at one bridge: the estimated rupture gap (over R₁) and the states
+/// along its family.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Seed {
     /// Estimated H_rup/R₁.
     pub rupture_gap: f64,
-    /// (β₁, β₂ or the contact radius on a plane over R₁, P).
-    pub state: [f64; 3],
+    /// Whether every node it comes from has a regular contact (see [`SeedTable::seed`]).
+    pub regular: bool,
+    /// Whether every node it comes from ruptures at its fold (not at a branch point).
+    pub ruptures_at_fold: bool,
+    /// The blended node.
+    node: [f64; NODE_LEN],
+    /// R₁/R₂ (0: plane) and V/R₁³.
+    w: f64,
+    volume: f64,
+}
+
+impl Seed {
+    /// The seed state (β₁, β₂ or the contact radius on a plane over R₁, P) at `fraction` of
+    /// the way from contact to rupture (in gap; clamped to [0, 1]).
+    pub fn state_at(&self, fraction: f64) -> [f64; 3] {
+        let u = (1.0 - fraction.clamp(0.0, 1.0)).sqrt();
+        // The u segment (nodes descend from 1 to 0).
+        let m = U_NODES
+            .iter()
+            .rposition(|&n| n >= u)
+            .unwrap_or(0)
+            .min(U_NODES.len() - 2);
+        let t = (U_NODES[m] - u) / (U_NODES[m] - U_NODES[m + 1]);
+        let at = |q: usize| {
+            (1.0 - t) * self.node[STATES + 3 * m + q] + t * self.node[STATES + 3 * (m + 1) + q]
+        };
+        let (v14, v12) = (self.volume.powf(0.25), self.volume.sqrt());
+        let r2 = at(1) * v14;
+        let second = if self.w == 0.0 {
+            r2
+        } else {
+            (r2 * self.w).clamp(-1.0, 1.0).asin()
+        };
+        [at(0) * v14, second, at(2) / v12]
+    }
 }
 
 /// The node's family traced at unit R₁; `None` where the trace fails or a gap is refused.
@@ -82,22 +118,23 @@ fn trace_node(w: f64, log_v: f64, theta_deg: f64) -> Option<Node> {
     let rupture = family.family().rupture_gap();
     let mut node = [0.0; NODE_LEN];
     node[0] = 1.0;
-    node[1] = if family.contact_orientation_is_regular() {
-        1.0
-    } else {
-        0.0
-    };
-    node[2] = rupture * volume.powf(-1.0 / 3.0);
+    node[1] = f64::from(u8::from(family.contact_orientation_is_regular()));
+    node[2] = f64::from(u8::from(family.family().branch_point.is_none()));
+    node[3] = rupture * volume.powf(-1.0 / 3.0);
     for (k, u) in U_NODES.iter().enumerate() {
-        let s = family.at_gap((1.0 - u * u) * rupture).ok()??;
+        let s = if *u == 0.0 {
+            family.family().branch_point.unwrap_or(family.family().fold)
+        } else {
+            family.at_gap((1.0 - u * u) * rupture).ok()??
+        };
         let r2 = if w == 0.0 {
             s.second
         } else {
             s.second.sin() / w
         };
-        node[3 + 3 * k] = s.beta1_rad * volume.powf(-0.25);
-        node[4 + 3 * k] = r2 * volume.powf(-0.25);
-        node[5 + 3 * k] = s.pressure * volume.sqrt();
+        node[STATES + 3 * k] = s.beta1_rad * volume.powf(-0.25);
+        node[STATES + 1 + 3 * k] = r2 * volume.powf(-0.25);
+        node[STATES + 2 + 3 * k] = s.pressure * volume.sqrt();
     }
     Some(Node(node))
 }
@@ -131,7 +168,7 @@ impl SeedTable {
         let mut out = String::from(
             "# Seed table of the exact Young-Laplace solver (crates/forces/src/capillary/young_laplace_seeds.rs).\n\
              # Regenerate: cargo run --release -p cohesion-forces --example young_laplace_seed_table > crates/forces/data/young_laplace_seeds.csv\n\
-             # w,log10_v,theta_deg,ok,regular,hrup_v13,(beta1_v14,r2_v14,p_v12) at u=1,0.9,0.8,0.65,0.5,0.35,0.2\n",
+             # w,log10_v,theta_deg,ok,regular,ruptures_at_fold,hrup_v13,(beta1_v14,r2_v14,p_v12) at u=1,0.9,0.8,0.65,0.5,0.35,0.2,0\n",
         );
         let mut row = |w: f64, i: usize, k: usize, node: &Node| {
             let lv = LOG_V_FIRST + LOG_V_STEP * i as f64;
@@ -215,18 +252,10 @@ impl SeedTable {
         trace_node(w, log_v, theta_deg).map(|n| n.0.to_vec())
     }
 
-    /// The seed at (w = R₁/R₂, V/R₁³, θ, H/R₁): `None` outside the table (w in (0.9, 1),
-    /// V/R₁³ outside 1e-9 … 1, θ above 90°), next to a node whose family did not trace,
-    /// for equal spheres whose family passes the exact-cylinder bridge, or beyond
-    /// `max_fraction` of the estimated rupture gap.
-    pub fn seed(
-        &self,
-        w: f64,
-        volume: f64,
-        theta_deg: f64,
-        gap: f64,
-        max_fraction: f64,
-    ) -> Option<Seed> {
+    /// The table at (w = R₁/R₂, V/R₁³, θ): `None` outside it (w in (0.9, 1), V/R₁³ outside
+    /// 1e-9 … 1, θ above 90°) or next to a node whose family did not trace. Multilinear in
+    /// (w, log V, θ); equal spheres (w = 1) from their own slab, bilinear in (log V, θ).
+    pub fn seed(&self, w: f64, volume: f64, theta_deg: f64) -> Option<Seed> {
         let lv = volume.log10();
         let (i, fi) = cell(lv, LOG_V_FIRST, LOG_V_STEP, LOG_V_COUNT)?;
         let (k, fk) = cell(theta_deg, 0.0, THETA_STEP_DEG, THETA_COUNT)?;
@@ -245,7 +274,8 @@ impl SeedTable {
             )
         };
         let index = |a: usize, i: usize, k: usize| (a * LOG_V_COUNT + i) * THETA_COUNT + k;
-        let mut picked: Vec<(f64, &Node)> = Vec::with_capacity(8);
+        let mut node = [0.0; NODE_LEN];
+        let (mut regular, mut ruptures_at_fold) = (true, true);
         for (da, wa) in [(0, 1.0 - fa), (1, fa)] {
             if symmetric && da == 1 {
                 continue;
@@ -256,39 +286,25 @@ impl SeedTable {
                     if weight == 0.0 {
                         continue;
                     }
-                    let node = slab.get(index(a + da, i + di, k + dk))?;
-                    if !node.ok() || (symmetric && node.0[1] != 1.0) {
+                    let corner = slab.get(index(a + da, i + di, k + dk))?;
+                    if !corner.ok() {
                         return None;
                     }
-                    picked.push((weight, node));
+                    regular &= corner.0[1] == 1.0;
+                    ruptures_at_fold &= corner.0[2] == 1.0;
+                    for (n, c) in node.iter_mut().zip(corner.0) {
+                        *n += weight * c;
+                    }
                 }
             }
         }
-        let blend = |j: usize| picked.iter().map(|(wt, n)| wt * n.0[j]).sum::<f64>();
-        let rupture_gap = blend(2) * volume.cbrt();
-        let fraction = gap / rupture_gap;
-        if !(0.0..=max_fraction).contains(&fraction) {
-            return None;
-        }
-        let u = (1.0 - fraction).sqrt();
-        // The u segment (nodes descend from 1).
-        let m = U_NODES
-            .iter()
-            .rposition(|&n| n >= u)?
-            .min(U_NODES.len() - 2);
-        let t = (U_NODES[m] - u) / (U_NODES[m] - U_NODES[m + 1]);
-        let at = |q: usize| (1.0 - t) * blend(3 + 3 * m + q) + t * blend(3 + 3 * (m + 1) + q);
-        let (v14, v12) = (volume.powf(0.25), volume.sqrt());
-        let beta1 = at(0) * v14;
-        let r2 = at(1) * v14;
-        let second = if w == 0.0 {
-            r2
-        } else {
-            (r2 * w).clamp(-1.0, 1.0).asin()
-        };
         Some(Seed {
-            rupture_gap,
-            state: [beta1, second, at(2) / v12],
+            rupture_gap: node[3] * volume.cbrt(),
+            regular,
+            ruptures_at_fold,
+            node,
+            w,
+            volume,
         })
     }
 }
