@@ -144,6 +144,30 @@ fn capillary(c: &mut Criterion) {
             exact.force(black_box(&fresh), 1e-8)
         })
     });
+    g.bench_function("young_laplace_point_near_rupture_cold", |b| {
+        // New bridges at 0.98 of their rupture gap: the fold is located (extended Newton from
+        // the seed table), then the bridge solved at the gap.
+        let base = Bridge::new(
+            Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
+            1e-18,
+            theta,
+            0.03,
+        )
+        .unwrap();
+        let h = 0.98 * exact.rupture_distance_m(&base).unwrap();
+        let mut i = 0u32;
+        b.iter(|| {
+            i = (i + 1) % 1000;
+            let fresh = Bridge::new(
+                Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
+                1e-18 * (1.0 + 1e-6 * f64::from(i)),
+                theta,
+                0.03,
+            )
+            .unwrap();
+            exact.force(black_box(&fresh), h)
+        })
+    });
     g.bench_function("young_laplace_family_trace", |b| {
         // The full trace of a new bridge (contact, fold, branch point): what a point costs
         // where the seed table does not serve it.

@@ -1995,7 +1995,9 @@ fn locate_fold(problem: &Problem, seed: [f64; 3], estimate: f64) -> Option<Young
     let mut converged = false;
     for _ in 0..20 {
         let norm = gy[0].abs() + gy[1].abs();
-        if norm < 1e-13 && gy[2].abs() < 1e-9 {
+        // |D̂| = 1e-7 leaves the gap within ~1e-14 of the fold's (it is quadratic there), and is
+        // above D̂'s rounding noise from the finite-difference Jacobian (up to ~1e-8).
+        if norm < 1e-13 && gy[2].abs() < 1e-7 {
             converged = true;
             break;
         }
