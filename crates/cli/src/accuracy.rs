@@ -386,7 +386,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
             }
             writeln!(
                 w,
-                "| young-laplace (exact, family traced per call) | {:.0} µs |",
+                "| young-laplace (exact, a new bridge per call: seeded, traced where the seed table does not serve it) | {:.0} µs |",
                 exact_ns / 1000.0
             )
             .map_err(io)?;
