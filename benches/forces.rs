@@ -129,43 +129,32 @@ fn capillary(c: &mut Criterion) {
         });
     }
     let exact = CapillaryModelKind::YoungLaplace;
+    // A bridge of volume v (m³) between 25 µm spheres: a new one for each evaluation.
+    let fresh = |v: f64| {
+        Bridge::new(
+            Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
+            v,
+            theta,
+            0.03,
+        )
+        .unwrap()
+    };
     g.bench_function("young_laplace_point_cold", |b| {
+        // A new bridge each time: solved at the gap from the seed table, no trace.
         let mut v = 1e-18;
         b.iter(|| {
-            // A new bridge each time: solved at the gap from the seed table, no trace.
             v *= 1.000001;
-            let fresh = Bridge::new(
-                Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
-                v,
-                theta,
-                0.03,
-            )
-            .unwrap();
-            exact.force(black_box(&fresh), 1e-8)
+            exact.force(black_box(&fresh(v)), 1e-8)
         })
     });
     g.bench_function("young_laplace_point_near_rupture_cold", |b| {
         // New bridges at 0.98 of their rupture gap: the fold is located (extended Newton from
         // the seed table), then the bridge solved at the gap.
-        let base = Bridge::new(
-            Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
-            1e-18,
-            theta,
-            0.03,
-        )
-        .unwrap();
-        let h = 0.98 * exact.rupture_distance_m(&base).unwrap();
+        let h = 0.98 * exact.rupture_distance_m(&fresh(1e-18)).unwrap();
         let mut i = 0u32;
         b.iter(|| {
             i = (i + 1) % 1000;
-            let fresh = Bridge::new(
-                Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
-                1e-18 * (1.0 + 1e-6 * f64::from(i)),
-                theta,
-                0.03,
-            )
-            .unwrap();
-            exact.force(black_box(&fresh), h)
+            exact.force(black_box(&fresh(1e-18 * (1.0 + 1e-6 * f64::from(i)))), h)
         })
     });
     g.bench_function("young_laplace_family_trace", |b| {
@@ -174,14 +163,7 @@ fn capillary(c: &mut Criterion) {
         let mut v = 1e-18;
         b.iter(|| {
             v *= 1.000001;
-            let fresh = Bridge::new(
-                Geometry::sphere_sphere(25e-6, 25e-6).unwrap(),
-                v,
-                theta,
-                0.03,
-            )
-            .unwrap();
-            TracedFamily::new(black_box(&fresh)).map(|t| t.rupture_distance_m())
+            TracedFamily::new(black_box(&fresh(v))).map(|t| t.rupture_distance_m())
         })
     });
     g.bench_function("young_laplace_point_along_profile", |b| {

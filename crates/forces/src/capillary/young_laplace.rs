@@ -1842,6 +1842,17 @@ fn solve_seeded(problem: &Problem, target: f64, seed: [f64; 3]) -> Option<YoungL
     stable.then_some(found)
 }
 
+/// The 20-point tracer scaled so that `seed` is y = (1, 1, 1) (signed pressure scale, as at
+/// contact).
+fn seeded_tracer<'a>(problem: &'a Problem, seed: [f64; 3]) -> Tracer<'a> {
+    let p_scale = if seed[2].abs() > 1e-6 { seed[2] } else { 1e-6 };
+    Tracer {
+        problem,
+        gl: GaussLegendre::order_20(),
+        scale: [seed[0].max(1e-12), seed[1].max(1e-12), p_scale],
+    }
+}
+
 /// Newton's method at gap `target` from `seed` (no certificate): the converged state and its
 /// (D, λ, S) of [`stability_signs`].
 fn newton_at_gap(
@@ -1849,13 +1860,8 @@ fn newton_at_gap(
     target: f64,
     seed: [f64; 3],
 ) -> Option<(YoungLaplaceState, (f64, f64, f64))> {
-    let p_scale = if seed[2].abs() > 1e-6 { seed[2] } else { 1e-6 };
-    let scale = [seed[0].max(1e-12), seed[1].max(1e-12), p_scale];
-    let tr = Tracer {
-        problem,
-        gl: GaussLegendre::order_20(),
-        scale,
-    };
+    let tr = seeded_tracer(problem, seed);
+    let scale = tr.scale;
     let gap_scale = scale[0] * scale[0];
     let at_target = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
         let (r, grad) = contact_residual(gap_scale, e, j);
@@ -1971,13 +1977,8 @@ fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<Seede
 /// `None` unless it converges to a maximum of the gap along the curve (D goes from − to + in
 /// the direction of travel) within 10 % of `estimate`.
 fn locate_fold(problem: &Problem, seed: [f64; 3], estimate: f64) -> Option<YoungLaplaceState> {
-    let p_scale = if seed[2].abs() > 1e-6 { seed[2] } else { 1e-6 };
-    let scale = [seed[0].max(1e-12), seed[1].max(1e-12), p_scale];
-    let tr = Tracer {
-        problem,
-        gl: GaussLegendre::order_20(),
-        scale,
-    };
+    let tr = seeded_tracer(problem, seed);
+    let scale = tr.scale;
     // G(y) = (f₁, f₂, D̂), with the evaluation and Jacobian at y.
     let g = |y: [f64; 3]| -> Option<([f64; 3], Eval, [[f64; 3]; 3])> {
         let e = tr.eval(y).ok()?;
