@@ -1878,12 +1878,13 @@ fn newton_at_gap(
     Some((state(tr.x(y), &e), stability_signs(scale, &j)))
 }
 
-/// The stable bridge at a gap (m) solved without a trace, from the committed seed table
-/// ([`young_laplace_seeds`](super::young_laplace_seeds)): `Ok(None)` where the table does not
-/// serve the point (different angles on the two solids, R₁/R₂ in (0.9, 1), V/R₁³ outside
-/// 1e-9 … 1, θ above 90°, a node whose family did not trace, equal spheres whose stable
-/// bridges pass the exact cylinder, a gap beyond `max_fraction` of the estimated rupture gap)
-/// or where the solution does not pass the stability certificate; the caller then traces
+/// The bridge at a gap (m) solved without a trace, from the committed seed table
+/// ([`young_laplace_seeds`](super::young_laplace_seeds)): the stable bridge, or "ruptured" with
+/// the located rupture gap. `Ok(None)` where the table does not serve the point (different
+/// angles on the two solids, R₁/R₂ in (0.9, 1), V/R₁³ outside 1e-9 … 1, θ above 90°, a node
+/// whose family did not trace, equal spheres whose stable bridges pass the exact cylinder, a
+/// gap beyond `max_fraction` of the estimated rupture gap of a family that ruptures at a branch
+/// point) or where a solution does not pass its certificate; the caller then traces
 /// ([`TracedFamily`]). [`YoungLaplace`] does this at every point, with `max_fraction` = 0.95.
 ///
 /// # Formula
@@ -1891,7 +1892,10 @@ fn newton_at_gap(
 /// table's seed; the solution is kept if it converged (gap to 1e-12, volume to 1e-10) and the
 /// fixed-gap determinant D = (∇f₁ × ∇f₂)·∇H has its contact sign (for equal spheres also the
 /// symmetric curve's determinant and the symmetry indicator λ), i.e. no fold or branch point
-/// lies between it and contact (the stable, thick-neck bridge).
+/// lies between it and contact (the stable, thick-neck bridge). Beyond `max_fraction` of the
+/// estimated rupture gap the fold is located first by Newton on [f₁, f₂, D/(|∇f₁ × ∇f₂||∇H|)]
+/// (kept if it is a maximum of the gap along the curve within 10 % of the estimate): a gap
+/// beyond it is ruptured, one below it is solved as above from the seed at the exact fraction.
 ///
 /// # References
 /// Physics.md §2.7; measured against the traced families (tests/young_laplace.rs).
