@@ -706,7 +706,8 @@ fn equal_spheres_at_large_angles_rupture_at_the_symmetry_breaking_point() {
         assert!(bp.volume_residual.abs() < 1e-9);
         // It is the rupture: a force just before it, none just after.
         let m = CapillaryModelKind::YoungLaplace;
-        assert_eq!(m.rupture_distance_m(&b).unwrap(), bp.gap);
+        // (The model locates it from the seed table: the same point to the noise of λ.)
+        assert!((m.rupture_distance_m(&b).unwrap() / bp.gap - 1.0).abs() < 1e-9);
         assert!(m.force(&b, 0.999 * bp.gap).unwrap().force_n > 0.0);
         assert!(m.force(&b, 1.001 * bp.gap).unwrap().ruptured);
         // Independent check: a slightly unequal pair (the unfolded pitchfork) folds there.
@@ -1176,10 +1177,26 @@ fn the_exact_model_seeds_points_and_traces_near_rupture() {
             );
         }
     }
-    // Equal spheres beyond their branch point: declined by the seeded solver (it locates
-    // folds only), ruptured by the trace.
-    let other = Bridge::new(geometry(1.0), 3e-4, angle(50.0), 0.07).unwrap();
-    let beyond = 1.05 * TracedFamily::new(&other).unwrap().rupture_distance_m();
-    assert!(solve_seeded_at_gap(&other, beyond, 0.95).unwrap().is_none());
-    assert!(model.force(&other, beyond).unwrap().ruptured);
+    // Equal spheres beyond their branch point: the seeded solver locates it.
+    let equal = Bridge::new(geometry(1.0), 3e-4, angle(50.0), 0.07).unwrap();
+    let traced = TracedFamily::new(&equal).unwrap();
+    let bp = traced.family().branch_point.unwrap().gap;
+    let Some(SeededPoint::Ruptured { rupture_gap }) =
+        solve_seeded_at_gap(&equal, 1.02 * bp, 0.95).unwrap()
+    else {
+        panic!("not located");
+    };
+    assert!((rupture_gap / bp - 1.0).abs() < 1e-9);
+    assert!(model.force(&equal, 1.02 * bp).unwrap().ruptured);
+    let r = model.rupture_distance_m(&equal).unwrap();
+    assert!(model.force(&equal, r).unwrap().force_n > 0.0);
+    // Different angles on the two solids: declined, traced.
+    let two = b.with_second_contact_angle(angle(50.0));
+    let traced = TracedFamily::with_second_angle(&b, angle(50.0)).unwrap();
+    let h = 0.5 * traced.rupture_distance_m();
+    assert!(solve_seeded_at_gap(&two, h, 0.95).unwrap().is_none());
+    assert_eq!(
+        model.force(&two, h).unwrap().force_n,
+        traced.force_n(0.07, h).unwrap()
+    );
 }

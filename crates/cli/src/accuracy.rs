@@ -289,7 +289,9 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
             median,
         ));
     }
-    let exact_ns = time_per_evaluation_ns(CapillaryModelKind::YoungLaplace, &exact_subset, 1);
+    // Best of 3: the first pass also parses the exact solver's seed table (~5 ms, once per
+    // process).
+    let exact_ns = time_per_evaluation_ns(CapillaryModelKind::YoungLaplace, &exact_subset, 3);
     let constant_radius = constant_radius_rows(&grid, &pool);
     rows.extend(constant_radius.rows);
     failed.extend(constant_radius.failed);

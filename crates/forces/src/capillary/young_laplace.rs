@@ -68,8 +68,8 @@
 //! ([`solve_seeded_at_gap`], [`young_laplace_seeds`](super::young_laplace_seeds)): Newton at
 //! the gap from the table's seed, kept only if the fixed-gap determinant (and, for equal spheres,
 //! the symmetric determinant and λ) certify the stable bridge; beyond 0.95 of the estimated
-//! rupture gap the fold is located first. Measured over 20 000 random points: 96 % served, none
-//! different from the trace by more than 1e-12.
+//! rupture gap the fold (or the equal spheres' branch point) is located first. Measured over
+//! 20 000 random points: 97 % served, forces within 5e-13 of the trace, ruptures within 3e-10.
 //!
 //! # References
 //! Physics.md §2.7; F. M. Orr, L. E. Scriven, A. P. Rivas, J. Fluid Mech. 67 (1975) 723;
@@ -1774,7 +1774,14 @@ impl CapillaryModel for YoungLaplace {
         "young-laplace"
     }
 
+    /// The rupture distance: located from the seed table where it serves the bridge (the same
+    /// fold or branch point that [`Self::force`] uses, so a force at this distance is that of
+    /// the last stable bridge), else from the traced family.
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
+        let problem = Problem::new(bridge)?;
+        if let Some(r) = table_seed(&problem).and_then(|seed| seeded_rupture(&problem, &seed)) {
+            return Ok(r.gap * problem.r1_m);
+        }
         with_family(bridge, |t| Ok(t.rupture_distance_m()))
     }
 
@@ -1883,8 +1890,8 @@ fn newton_at_gap(
 /// the located rupture gap. `Ok(None)` where the table does not serve the point (different
 /// angles on the two solids, R₁/R₂ in (0.9, 1), V/R₁³ outside 1e-9 … 1, θ above 90°, a node
 /// whose family did not trace, equal spheres whose stable bridges pass the exact cylinder, a
-/// gap beyond `max_fraction` of the estimated rupture gap of a family that ruptures at a branch
-/// point) or where a solution does not pass its certificate; the caller then traces
+/// gap beyond `max_fraction` of the estimated rupture gap where the table's nodes disagree on
+/// whether it is a fold or a branch point) or where a solution does not pass its certificate; the caller then traces
 /// ([`TracedFamily`]). [`YoungLaplace`] does this at every point, with `max_fraction` = 0.95.
 ///
 /// # Formula
@@ -1893,9 +1900,11 @@ fn newton_at_gap(
 /// fixed-gap determinant D = (∇f₁ × ∇f₂)·∇H has its contact sign (for equal spheres also the
 /// symmetric curve's determinant and the symmetry indicator λ), i.e. no fold or branch point
 /// lies between it and contact (the stable, thick-neck bridge). Beyond `max_fraction` of the
-/// estimated rupture gap the fold is located first by Newton on [f₁, f₂, D/(|∇f₁ × ∇f₂||∇H|)]
-/// (kept if it is a maximum of the gap along the curve within 10 % of the estimate): a gap
-/// beyond it is ruptured, one below it is solved as above from the seed at the exact fraction.
+/// estimated rupture gap the rupture is located first: a fold by Newton on
+/// [f₁, f₂, D/(|∇f₁ × ∇f₂||∇H|)] (kept if it is a maximum of the gap along the curve within 10 %
+/// of the estimate), the branch point of equal spheres by Newton on the symmetric curve for
+/// [volume, λ/|∇f₂|] (kept if subcritical and the bridge at 0.99 of its gap is certified
+/// stable); a gap beyond it is ruptured, one below it is solved as above.
 ///
 /// # References
 /// Physics.md §2.7; measured against the traced families (tests/young_laplace.rs).
@@ -1943,6 +1952,29 @@ pub enum SeededPoint {
 /// beyond `max_fraction` of the estimated rupture gap, for families that rupture at their
 /// fold, the fold is located first ([`locate_fold`]) and decides.
 fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<SeededPoint> {
+    let seed = table_seed(problem)?;
+    let fraction = target / seed.rupture_gap;
+    if fraction <= max_fraction {
+        return solve_seeded(problem, target, seed.state_at(fraction)).map(SeededPoint::Stable);
+    }
+    let rupture = seeded_rupture(problem, &seed)?;
+    // The located rupture is exact to ~1e-12 (folds) or ~1e-10 (branch points); a gap given as
+    // rupture_gap × R₁ and divided by R₁ again is within a few ulps of it.
+    if target > rupture.gap * (1.0 + 1e-14) {
+        return Some(SeededPoint::Ruptured {
+            rupture_gap: rupture.gap,
+        });
+    }
+    if target >= rupture.gap {
+        return Some(SeededPoint::Stable(rupture));
+    }
+    solve_seeded(problem, target, seed.state_at(target / rupture.gap)).map(SeededPoint::Stable)
+}
+
+/// The committed table's seed for `problem`: `None` where the seeded solver does not apply
+/// (different angles on the two solids, outside the table, equal spheres whose stable bridges
+/// pass the exact cylinder).
+fn table_seed(problem: &Problem) -> Option<super::young_laplace_seeds::Seed> {
     if problem.theta != problem.theta2 {
         return None;
     }
@@ -1953,26 +1985,93 @@ fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<Seede
         1.0 / problem.rho
     };
     let seed = table.seed(w, problem.volume, problem.theta.degrees())?;
-    if problem.symmetric() && !seed.regular {
+    (!problem.symmetric() || seed.regular).then_some(seed)
+}
+
+/// The rupture state located from the seed: the fold for families that rupture at their fold,
+/// the branch point for equal spheres that rupture there; `None` otherwise or if the location
+/// fails its checks.
+fn seeded_rupture(
+    problem: &Problem,
+    seed: &super::young_laplace_seeds::Seed,
+) -> Option<YoungLaplaceState> {
+    if seed.ruptures_at_fold {
+        locate_fold(problem, seed.state_at(1.0), seed.rupture_gap)
+    } else if problem.symmetric() && seed.ruptures_at_branch_point {
+        locate_branch_point(problem, seed.state_at(1.0), seed.rupture_gap)
+    } else {
+        None
+    }
+}
+
+/// The symmetry-breaking branch point of equal spheres nearest to `seed`: Newton's method in
+/// (β, P) on the symmetric curve (β₂ = β₁) for [volume residual, λ̂] (λ̂ the symmetry
+/// indicator λ over |∇f₁||∇f₂|, from central differences), with Broyden updates after a first
+/// finite-difference Jacobian. `None` unless it converges within 10 % of `estimate`, is
+/// subcritical (the asymmetric branch bends back to smaller gaps: no stable bridge beyond, as
+/// in the trace) and the bridge at 0.99 of its gap passes the certificate of
+/// [`solve_seeded`] (the stable region ends there).
+fn locate_branch_point(
+    problem: &Problem,
+    seed: [f64; 3],
+    estimate: f64,
+) -> Option<YoungLaplaceState> {
+    let tr = seeded_tracer(problem, seed);
+    let (s0, s1) = (tr.scale[0], tr.scale[1]);
+    let at = |beta: f64, q: f64| [beta / s0, beta / s1, q];
+    // G(β, q) = (f₂, λ̂); f₁ vanishes by symmetry. On the symmetric curve ∇f₁ is
+    // antisymmetric and ∇f₂ symmetric, so |λ| = |∇f₁||∇f₂| and λ vanishes with ∇f₁: λ̂ = λ/|∇f₂|.
+    let g = |beta: f64, q: f64| -> Option<([f64; 2], Eval)> {
+        let y = at(beta, q);
+        let e = tr.eval(y).ok()?;
+        let j = tr.jacobian(y).ok()?;
+        let n = dot(j[1], j[1]).sqrt();
+        (n > 0.0).then(|| ([e.f[1], symmetry_indicator(&tr, &j) / n], e))
+    };
+    let (mut beta, mut q) = (0.5 * (seed[0] + seed[1]), 1.0);
+    let (mut gv, mut e) = g(beta, q)?;
+    let (hb, hq) = (1e-6 * beta, 1e-6);
+    let (gb, _) = g(beta + hb, q)?;
+    let (gq, _) = g(beta, q + hq)?;
+    let mut a = [
+        [(gb[0] - gv[0]) / hb, (gq[0] - gv[0]) / hq],
+        [(gb[1] - gv[1]) / hb, (gq[1] - gv[1]) / hq],
+    ];
+    let mut converged = false;
+    for _ in 0..20 {
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        if !(det.abs() > 0.0 && det.is_finite()) {
+            return None;
+        }
+        let db = (gv[0] * a[1][1] - gv[1] * a[0][1]) / det;
+        let dq = (a[0][0] * gv[1] - a[1][0] * gv[0]) / det;
+        // Converged when the volume holds and the Newton step is at rounding (λ̂ has no
+        // natural scale; its noise from central differences moves the point by ~1e-11).
+        if gv[0].abs() < 1e-13 && db.abs() < 1e-11 * beta && dq.abs() < 1e-11 {
+            converged = true;
+            break;
+        }
+        let (bn, qn) = (beta - db, q - dq);
+        let (gn, en) = g(bn, qn)?;
+        // Broyden's update after the step (−db, −dq).
+        let ss = db * db + dq * dq;
+        for r in 0..2 {
+            let c = (gn[r] - gv[r] + a[r][0] * db + a[r][1] * dq) / ss;
+            a[r][0] -= c * db;
+            a[r][1] -= c * dq;
+        }
+        (beta, q, gv, e) = (bn, qn, gn, en);
+    }
+    if !converged || !((e.gap / estimate - 1.0).abs() < 0.1) || e.volres.abs() > 1e-10 {
         return None;
     }
-    let fraction = target / seed.rupture_gap;
-    if fraction <= max_fraction {
-        return solve_seeded(problem, target, seed.state_at(fraction)).map(SeededPoint::Stable);
-    }
-    if !seed.ruptures_at_fold {
+    let y = at(beta, q);
+    if !subcritical(&tr, y, e.gap).ok()? {
         return None;
     }
-    let fold = locate_fold(problem, seed.state_at(1.0), seed.rupture_gap)?;
-    if target > fold.gap {
-        return Some(SeededPoint::Ruptured {
-            rupture_gap: fold.gap,
-        });
-    }
-    if target == fold.gap {
-        return Some(SeededPoint::Stable(fold));
-    }
-    solve_seeded(problem, target, seed.state_at(target / fold.gap)).map(SeededPoint::Stable)
+    let found = state(tr.x(y), &e);
+    solve_seeded(problem, 0.99 * e.gap, tr.x(y))?;
+    Some(found)
 }
 
 /// The fold of the fixed-volume family nearest to `seed`, by Newton's method on the extended
@@ -2138,5 +2237,29 @@ mod tests {
         let (problem, family) = traced(10.0, 1e-6, 45.0);
         let fold = family.family().fold;
         assert!(locate_fold(&problem, unknowns(&fold).map(|x| 1.03 * x), fold.gap).is_none());
+    }
+
+    /// The symmetric extended system finds the traced branch point (to the noise of λ) from a
+    /// seed 1 % off, for equal spheres from 35° to 80°.
+    #[test]
+    fn the_branch_point_is_located_from_a_nearby_seed() {
+        for (v, deg) in [
+            (1e-6, 35.0),
+            (1e-4, 50.0),
+            (1e-3, 60.0),
+            (1e-2, 60.0),
+            (1e-4, 80.0),
+        ] {
+            let (problem, family) = traced(1.0, v, deg);
+            let bp = family.family().branch_point.unwrap();
+            let seed = unknowns(&bp).map(|x| 1.01 * x);
+            let found = locate_branch_point(&problem, seed, bp.gap).unwrap();
+            assert!(
+                (found.gap / bp.gap - 1.0).abs() < 1e-9,
+                "{found:?} vs {bp:?}"
+            );
+            assert!((found.beta1_rad / found.second - 1.0).abs() < 1e-14);
+            assert!(locate_branch_point(&problem, seed, 1.5 * bp.gap).is_none());
+        }
     }
 }

@@ -72,6 +72,8 @@ pub struct Seed {
     pub regular: bool,
     /// Whether every node it comes from ruptures at its fold (not at a branch point).
     pub ruptures_at_fold: bool,
+    /// Whether every node it comes from ruptures at a symmetry-breaking branch point.
+    pub ruptures_at_branch_point: bool,
     /// The blended node.
     node: [f64; NODE_LEN],
     /// R₁/R₂ (0: plane) and V/R₁³.
@@ -277,7 +279,7 @@ impl SeedTable {
         };
         let index = |a: usize, i: usize, k: usize| (a * LOG_V_COUNT + i) * THETA_COUNT + k;
         let mut node = [0.0; NODE_LEN];
-        let (mut regular, mut ruptures_at_fold) = (true, true);
+        let (mut regular, mut ruptures_at_fold, mut ruptures_at_branch_point) = (true, true, true);
         for (da, wa) in [(0, 1.0 - fa), (1, fa)] {
             if symmetric && da == 1 {
                 continue;
@@ -294,6 +296,7 @@ impl SeedTable {
                     }
                     regular &= corner.0[1] == 1.0;
                     ruptures_at_fold &= corner.0[2] == 1.0;
+                    ruptures_at_branch_point &= corner.0[2] == 0.0;
                     for (n, c) in node.iter_mut().zip(corner.0) {
                         *n += weight * c;
                     }
@@ -304,6 +307,7 @@ impl SeedTable {
             rupture_gap: node[3] * volume.cbrt(),
             regular,
             ruptures_at_fold,
+            ruptures_at_branch_point,
             node,
             w,
             volume,
