@@ -157,6 +157,17 @@ fn capillary(c: &mut Criterion) {
             exact.force(black_box(&fresh(1e-18 * (1.0 + 1e-6 * f64::from(i)))), h)
         })
     });
+    g.bench_function("young_laplace_point_near_rupture_same_bridge", |b| {
+        // One bridge at gaps between 0.96 and 0.999 of rupture (a pair about to separate): the
+        // located fold is kept for the bridge, each gap is one seeded solve.
+        let bridge = fresh(1e-18);
+        let r = exact.rupture_distance_m(&bridge).unwrap();
+        let mut i = 0u32;
+        b.iter(|| {
+            i = (i + 1) % 8;
+            exact.force(black_box(&bridge), r * (0.96 + 0.005 * f64::from(i)))
+        })
+    });
     g.bench_function("young_laplace_family_trace", |b| {
         // The full trace of a new bridge (contact, fold, branch point): what a point costs
         // where the seed table does not serve it.

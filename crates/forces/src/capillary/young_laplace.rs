@@ -1757,7 +1757,10 @@ const SEEDED_MAX_FRACTION: f64 = 0.95;
 /// declines.
 fn seeded_point(bridge: &Bridge, h: f64) -> Result<Option<(f64, SeededPoint)>> {
     let problem = Problem::new(bridge)?;
-    Ok(fast_point(&problem, h / problem.r1_m, SEEDED_MAX_FRACTION).map(|s| (problem.r1_m, s)))
+    Ok(
+        fast_point(bridge, &problem, h / problem.r1_m, SEEDED_MAX_FRACTION)
+            .map(|s| (problem.r1_m, s)),
+    )
 }
 
 /// Runs `f` on the traced family of `bridge`, reusing the last one traced on this thread.
@@ -1779,7 +1782,9 @@ impl CapillaryModel for YoungLaplace {
     /// the last stable bridge), else from the traced family.
     fn rupture_distance_m(&self, bridge: &Bridge) -> Result<f64> {
         let problem = Problem::new(bridge)?;
-        if let Some(r) = table_seed(&problem).and_then(|seed| seeded_rupture(&problem, &seed)) {
+        if let Some(r) =
+            table_seed(&problem).and_then(|seed| kept_seeded_rupture(bridge, &problem, &seed))
+        {
             return Ok(r.gap * problem.r1_m);
         }
         with_family(bridge, |t| Ok(t.rupture_distance_m()))
@@ -1933,7 +1938,7 @@ pub fn solve_seeded_at_gap(
 ) -> Result<Option<SeededPoint>> {
     let h = check_separation(separation_m)?;
     let problem = Problem::new(bridge)?;
-    Ok(fast_point(&problem, h / problem.r1_m, max_fraction))
+    Ok(fast_point(bridge, &problem, h / problem.r1_m, max_fraction))
 }
 
 /// What the seeded solver says about a point it serves.
@@ -1951,13 +1956,18 @@ pub enum SeededPoint {
 /// The seeded outcome at `target` (gap over R₁): the table's seed, Newton, the certificate;
 /// beyond `max_fraction` of the estimated rupture gap, for families that rupture at their
 /// fold, the fold is located first ([`locate_fold`]) and decides.
-fn fast_point(problem: &Problem, target: f64, max_fraction: f64) -> Option<SeededPoint> {
+fn fast_point(
+    bridge: &Bridge,
+    problem: &Problem,
+    target: f64,
+    max_fraction: f64,
+) -> Option<SeededPoint> {
     let seed = table_seed(problem)?;
     let fraction = target / seed.rupture_gap;
     if fraction <= max_fraction {
         return solve_seeded(problem, target, seed.state_at(fraction)).map(SeededPoint::Stable);
     }
-    let rupture = seeded_rupture(problem, &seed)?;
+    let rupture = kept_seeded_rupture(bridge, problem, &seed)?;
     // The located rupture is exact to ~1e-12 (folds) or ~1e-10 (branch points); a gap given as
     // rupture_gap × R₁ and divided by R₁ again is within a few ulps of it.
     if target > rupture.gap * (1.0 + 1e-14) {
@@ -1986,6 +1996,24 @@ fn table_seed(problem: &Problem) -> Option<super::young_laplace_seeds::Seed> {
     };
     let seed = table.seed(w, problem.volume, problem.theta.degrees())?;
     (!problem.symmetric() || seed.regular).then_some(seed)
+}
+
+/// [`seeded_rupture`], kept for the last bridge on this thread (a pair approaching rupture asks
+/// for its force at one gap after another; the location is a function of the bridge alone, so
+/// keeping it changes no bit).
+fn kept_seeded_rupture(
+    bridge: &Bridge,
+    problem: &Problem,
+    seed: &super::young_laplace_seeds::Seed,
+) -> Option<YoungLaplaceState> {
+    thread_local! {
+        static LAST: LastBridge<Option<YoungLaplaceState>> = const { LastBridge::new() };
+    }
+    LAST.with(|last| {
+        last.get_or_solve(bridge, |_| Ok(seeded_rupture(problem, seed)))
+            .ok()
+            .and_then(|kept| *kept)
+    })
 }
 
 /// The rupture state located from the seed: the fold for families that rupture at their fold,
