@@ -1200,3 +1200,34 @@ fn the_exact_model_seeds_points_and_traces_near_rupture() {
         traced.force_n(0.07, h).unwrap()
     );
 }
+
+/// Two families whose trace is refused (a stalled continuation at R₂/R₁ = 2, V/R³ = 1e-3, 79°;
+/// a failed corrector at R₂/R₁ = 4, V/R³ = 1e-5, 88°) are solved from the seed table: the model's
+/// rupture distance is located, the force falls to it, and every bridge satisfies the ODE.
+#[test]
+fn families_the_trace_refuses_are_solved_from_the_seed_table() {
+    let model = CapillaryModelKind::YoungLaplace;
+    for (r2, v, deg) in [(2.0, 1e-3, 79.0), (4.0, 1e-5, 88.0)] {
+        let b = bridge(r2, v, deg);
+        assert!(
+            TracedFamily::new(&b).is_err(),
+            "the trace now solves {r2} {v} {deg}"
+        );
+        let rupture = model.rupture_distance_m(&b).unwrap();
+        let mut last = f64::INFINITY;
+        for k in 0..=10 {
+            let h = rupture * f64::from(k) / 10.0;
+            let Some(SeededPoint::Stable(s)) = solve_seeded_at_gap(&b, h, 0.95).unwrap() else {
+                panic!("{r2} {v} {deg} at {k}/10 of rupture: not served");
+            };
+            assert_on_the_ode(&s, r2, v, deg, deg);
+            let f = model.force(&b, h).unwrap().force_n;
+            assert!(
+                f > 0.0 && f < last,
+                "{r2} {v} {deg}: force must fall with the gap"
+            );
+            last = f;
+        }
+        assert!(model.force(&b, 1.001 * rupture).unwrap().ruptured);
+    }
+}
