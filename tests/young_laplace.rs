@@ -1088,9 +1088,9 @@ fn the_committed_seed_table_is_the_solvers_own() {
 }
 
 /// Independent points solved from the seed table agree with the traced families to 1e-9, are
-/// never a bridge beyond rupture, and serve most of the domain (random points over the issue's
-/// domain: plane, equal and unequal spheres R₂/R₁ 1.1–1000, V/R³ 1e-9 … 0.3, θ 0–80°, H from 0
-/// to 1.1 H_rup).
+/// never a bridge beyond rupture nor ruptured below it, and serve most of the domain (random
+/// points: plane, equal spheres, near-equal R₂/R₁ 1–1.11 up to 25°, unequal spheres R₂/R₁
+/// 1.12–1000, V/R³ 1e-9 … 1, θ 0–80°, H from 0 to 1.1 H_rup).
 #[test]
 fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
     let mut state = 0x9e37_79b9_7f4a_7c15_u64;
@@ -1103,16 +1103,20 @@ fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
     let (mut total, mut served) = (0, 0);
     for _ in 0..300 {
         let g = uniform();
-        let r2 = if g < 0.2 {
-            f64::INFINITY
+        let (r2, max_deg) = if g < 0.2 {
+            (f64::INFINITY, 80.0)
         } else if g < 0.45 {
-            1.0
+            (1.0, 80.0)
+        } else if g < 0.55 {
+            // Near-equal pairs: seeded below 25° (between the last unequal node and equal
+            // spheres), where equal spheres have no branch point.
+            (1.0 + 0.11 * uniform(), 25.0)
         } else {
-            10f64.powf(0.05 + 2.95 * uniform())
+            (10f64.powf(0.05 + 2.95 * uniform()), 80.0)
         };
         let geometry = geometry(r2);
-        let v = 10f64.powf(-9.0 + 8.5 * uniform());
-        let b = Bridge::new(geometry, v, angle(80.0 * uniform()), 1.0).unwrap();
+        let v = 10f64.powf(-9.0 + 9.0 * uniform());
+        let b = Bridge::new(geometry, v, angle(max_deg * uniform()), 1.0).unwrap();
         let Ok(traced) = TracedFamily::new(&b) else {
             continue;
         };
@@ -1147,6 +1151,7 @@ fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
     // Measured: 282 of 300 (the rest: equal spheres whose stable bridges pass the exact
     // cylinder or that rupture at a branch point near the point, and nodes next to a family
     // that does not trace).
+    eprintln!("served {served} of {total}");
     assert!(served * 100 >= 85 * total, "served {served} of {total}");
 }
 

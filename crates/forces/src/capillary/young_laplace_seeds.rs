@@ -35,6 +35,9 @@ const W_NODES: [f64; 10] = [0.0, 0.01, 0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8, 0.9
 const LOG_V_FIRST: f64 = -9.0;
 const LOG_V_STEP: f64 = 0.5;
 const LOG_V_COUNT: usize = 19;
+/// Near-equal pairs (R₁/R₂ between 0.9 and 1) are seeded up to this angle (equal spheres have
+/// no branch point below 30°).
+const NEAR_EQUAL_MAX_THETA_DEG: f64 = 25.0;
 /// Contact-angle nodes (degrees): 0 … 90.
 const THETA_STEP_DEG: f64 = 5.0;
 const THETA_COUNT: usize = 19;
@@ -256,28 +259,37 @@ impl SeedTable {
         trace_node(w, log_v, theta_deg).map(|n| n.0.to_vec())
     }
 
-    /// The table at (w = R₁/R₂, V/R₁³, θ): `None` outside it (w in (0.9, 1), V/R₁³ outside
-    /// 1e-9 … 1, θ above 90°) or next to a node whose family did not trace. Multilinear in
-    /// (w, log V, θ); equal spheres (w = 1) from their own slab, bilinear in (log V, θ).
+    /// The table at (w = R₁/R₂, V/R₁³, θ): `None` outside it (w in (0.9, 1) above 25°, V/R₁³
+    /// outside 1e-9 … 1, θ above 90°) or next to a node whose family did not trace. Multilinear
+    /// in (w, log V, θ), near-equal pairs between w = 0.9 and the equal-sphere slab; equal
+    /// spheres (w = 1) from their own slab, bilinear in (log V, θ).
     pub fn seed(&self, w: f64, volume: f64, theta_deg: f64) -> Option<Seed> {
         let lv = volume.log10();
         let (i, fi) = cell(lv, LOG_V_FIRST, LOG_V_STEP, LOG_V_COUNT)?;
         let (k, fk) = cell(theta_deg, 0.0, THETA_STEP_DEG, THETA_COUNT)?;
         let symmetric = w == 1.0;
-        let (slab, a, fa): (&[Node], usize, f64) = if symmetric {
-            (&self.equal, 0, 0.0)
-        } else {
-            let a = W_NODES.iter().rposition(|&n| n <= w)?;
-            if a + 1 >= W_NODES.len() {
+        // Node a along w: W_NODES[a] for a < W_NODES.len(), then the equal-sphere slab (w = 1).
+        let n_w = W_NODES.len();
+        let (a, fa) = if symmetric {
+            (n_w, 0.0)
+        } else if w > W_NODES[n_w - 1] {
+            // Near-equal pairs, between the last unequal node and equal spheres, only below
+            // the angles where equal spheres have a branch point (the unfolded pitchfork).
+            if !(w < 1.0 && theta_deg <= NEAR_EQUAL_MAX_THETA_DEG) {
                 return None;
             }
-            (
-                &self.unequal,
-                a,
-                (w - W_NODES[a]) / (W_NODES[a + 1] - W_NODES[a]),
-            )
+            (n_w - 1, (w - W_NODES[n_w - 1]) / (1.0 - W_NODES[n_w - 1]))
+        } else {
+            let a = W_NODES.iter().rposition(|&n| n <= w)?;
+            (a, (w - W_NODES[a]) / (W_NODES[a + 1] - W_NODES[a]))
         };
-        let index = |a: usize, i: usize, k: usize| (a * LOG_V_COUNT + i) * THETA_COUNT + k;
+        let node_at = |a: usize, i: usize, k: usize| -> Option<&Node> {
+            if a < n_w {
+                self.unequal.get((a * LOG_V_COUNT + i) * THETA_COUNT + k)
+            } else {
+                self.equal.get(i * THETA_COUNT + k)
+            }
+        };
         let mut node = [0.0; NODE_LEN];
         let (mut regular, mut ruptures_at_fold, mut ruptures_at_branch_point) = (true, true, true);
         for (da, wa) in [(0, 1.0 - fa), (1, fa)] {
@@ -290,7 +302,7 @@ impl SeedTable {
                     if weight == 0.0 {
                         continue;
                     }
-                    let corner = slab.get(index(a + da, i + di, k + dk))?;
+                    let corner = node_at(a + da, i + di, k + dk)?;
                     if !corner.ok() {
                         return None;
                     }
