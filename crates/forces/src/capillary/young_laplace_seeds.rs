@@ -329,10 +329,12 @@ impl SeedTable {
 
 /// The node below `x` and the fraction towards the next one; `None` outside the nodes.
 fn cell(x: f64, first: f64, step: f64, count: usize) -> Option<(usize, f64)> {
-    let s = (x - first) / step;
-    if !(0.0..=(count - 1) as f64).contains(&s) {
+    // The end nodes themselves (V/R³ = 1e-9 gives log₁₀ a rounding below −9) are inside.
+    let (s, last) = ((x - first) / step, (count - 1) as f64);
+    if !(-1e-9..=last + 1e-9).contains(&s) {
         return None;
     }
+    let s = s.clamp(0.0, last);
     let i = (s.floor() as usize).min(count - 2);
     Some((i, s - i as f64))
 }
