@@ -1148,17 +1148,17 @@ fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
             (None, _) => {}
         }
     }
-    // Measured: 282 of 300 (the rest: equal spheres whose stable bridges pass the exact
-    // cylinder or that rupture at a branch point near the point, and nodes next to a family
-    // that does not trace).
-    eprintln!("served {served} of {total}");
+    // Measured: 289 of 300 (the rest: equal spheres whose stable bridges pass the exact
+    // cylinder, and nodes next to a family that does not trace).
     assert!(served * 100 >= 85 * total, "served {served} of {total}");
 }
 
-/// The model solves a point from the seed table where it can and from the trace elsewhere
-/// (near rupture); both give the traced family's force, and a repeated call the same bits.
+/// The model solves a point from the seed table where it can (near rupture after locating the
+/// fold or branch point) and from the trace elsewhere; both give the traced family's force, a
+/// repeated call gives the same bits, and the force at the model's rupture distance is that of
+/// the last stable bridge.
 #[test]
-fn the_exact_model_seeds_points_and_traces_near_rupture() {
+fn the_exact_model_seeds_points_and_locates_their_rupture() {
     let model = CapillaryModelKind::YoungLaplace;
     let b = Bridge::new(geometry(3.0), 2e-4, angle(35.0), 0.07).unwrap();
     let traced = TracedFamily::new(&b).unwrap();
