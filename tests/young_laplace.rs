@@ -1236,3 +1236,37 @@ fn families_the_trace_refuses_are_solved_from_the_seed_table() {
         assert!(model.force(&b, 1.001 * rupture).unwrap().ruptured);
     }
 }
+
+/// The hard case "H up to 0.9999 of rupture": the seeded solver serves the bridge at 0.999,
+/// 0.9999 and 0.99999 of the rupture gap (after locating the fold or branch point, with the seed
+/// anchored there) and agrees with the traced family.
+#[test]
+fn seeded_bridges_at_the_edge_of_rupture_agree_with_the_trace() {
+    // (The last four were declined at 0.99999 in a random scan before the seed was anchored at
+    // the located rupture — the table's seed alone is too far from the nearly folded bridge —
+    // and the fourth still is without the anchoring; values rounded here.)
+    for (r2, v, deg) in [
+        (4.0, 1e-2, 40.0),
+        (1000.0, 1e-8, 0.0),
+        (1.0, 1e-3, 50.0),
+        (f64::INFINITY, 1.36e-9, 38.3),
+        (3.19, 0.173, 20.4),
+        (1.0, 0.0252, 14.2),
+        (f64::INFINITY, 0.0074, 42.65),
+    ] {
+        let b = bridge(r2, v, deg);
+        let traced = TracedFamily::new(&b).unwrap();
+        let rupture = traced.rupture_distance_m();
+        for fraction in [0.999, 0.9999, 0.99999] {
+            let h = fraction * rupture;
+            let Some(SeededPoint::Stable(s)) = solve_seeded_at_gap(&b, h, 0.95).unwrap() else {
+                panic!("{r2} {v} {deg} at {fraction} of rupture: not served");
+            };
+            let e = traced.at_gap(h).unwrap().unwrap();
+            assert!(
+                (s.first_integral / e.first_integral - 1.0).abs() < 1e-9,
+                "{r2} {v} {deg} at {fraction}: {s:?} vs {e:?}"
+            );
+        }
+    }
+}

@@ -1979,7 +1979,12 @@ fn fast_point(
     if target >= rupture.gap {
         return Some(SeededPoint::Stable(rupture));
     }
-    solve_seeded(problem, target, seed.state_at(target / rupture.gap)).map(SeededPoint::Stable)
+    // The table's states near rupture, shifted so that they end at the located rupture state
+    // (the seed is then exact as the gap approaches it).
+    let (near, end) = (seed.state_at(target / rupture.gap), seed.state_at(1.0));
+    let located = [rupture.beta1_rad, rupture.second, rupture.pressure];
+    let start = [0, 1, 2].map(|k| near[k] + located[k] - end[k]);
+    solve_seeded(problem, target, start).map(SeededPoint::Stable)
 }
 
 /// The committed table's seed for `problem`: `None` where the seeded solver does not apply
