@@ -170,7 +170,8 @@ impl SeedTable {
         Self { unequal, equal }
     }
 
-    /// The table as CSV text (one node per line: slab, w, log₁₀V, θ, then the node's values).
+    /// The table as CSV text (one node per line: w (1: the equal-sphere slab), log₁₀V, θ, then
+    /// the node's values).
     pub fn to_csv(&self) -> String {
         let mut out = String::from(
             "# Seed table of the exact Young-Laplace solver (crates/forces/src/capillary/young_laplace_seeds.rs).\n\
