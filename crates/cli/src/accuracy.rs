@@ -289,8 +289,8 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
             median,
         ));
     }
-    // Best of 3: the first pass also parses the exact solver's seed table (~5 ms, once per
-    // process).
+    // Best of 3: the first pass also reads the exact solver's seed table (its rows, and each
+    // node at first use).
     let exact_ns = time_per_evaluation_ns(CapillaryModelKind::YoungLaplace, &exact_subset, 3);
     let constant_radius = constant_radius_rows(&grid, &pool);
     rows.extend(constant_radius.rows);

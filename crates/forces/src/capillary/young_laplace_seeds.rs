@@ -59,10 +59,52 @@ impl Node {
     }
 }
 
+/// A node of no traced family (what a failed trace is stored as).
+const UNTRACED: Node = Node([0.0; NODE_LEN]);
+
+/// A node, parsed from its CSV row at first use (the committed table is about 4 000 rows: parsing
+/// them all would cost a first call ~5 ms; a query needs at most eight).
+struct Slot {
+    row: &'static str,
+    node: OnceLock<Option<Node>>,
+}
+
+impl Slot {
+    fn parsed(node: Node) -> Self {
+        Self {
+            row: "",
+            node: OnceLock::from(Some(node)),
+        }
+    }
+
+    fn lazy(row: &'static str) -> Self {
+        Self {
+            row,
+            node: OnceLock::new(),
+        }
+    }
+
+    /// The node; `None` if its row does not parse.
+    fn get(&self) -> Option<&Node> {
+        self.node.get_or_init(|| parse_row(self.row)).as_ref()
+    }
+}
+
+/// A CSV row's node values (after the w, log₁₀V, θ columns); `None` unless exactly
+/// [`NODE_LEN`] numbers follow.
+fn parse_row(row: &str) -> Option<Node> {
+    let mut node = [0.0; NODE_LEN];
+    let mut fields = row.split(',').skip(3);
+    for value in &mut node {
+        *value = fields.next()?.trim().parse().ok()?;
+    }
+    fields.next().is_none().then_some(Node(node))
+}
+
 /// The seed table: the unequal slab (w × log V × θ) and the equal-sphere slab (log V × θ).
 pub struct SeedTable {
-    unequal: Vec<Node>,
-    equal: Vec<Node>,
+    unequal: Vec<Slot>,
+    equal: Vec<Slot>,
 }
 
 /// The table interpolated at one bridge: the estimated rupture gap (over R₁) and the states
@@ -155,7 +197,7 @@ impl SeedTable {
                 for k in 0..THETA_COUNT {
                     let lv = LOG_V_FIRST + LOG_V_STEP * i as f64;
                     let th = THETA_STEP_DEG * k as f64;
-                    unequal.push(trace_node(w, lv, th).unwrap_or(Node([0.0; NODE_LEN])));
+                    unequal.push(Slot::parsed(trace_node(w, lv, th).unwrap_or(UNTRACED)));
                 }
             }
         }
@@ -164,7 +206,7 @@ impl SeedTable {
             for k in 0..THETA_COUNT {
                 let lv = LOG_V_FIRST + LOG_V_STEP * i as f64;
                 let th = THETA_STEP_DEG * k as f64;
-                equal.push(trace_node(1.0, lv, th).unwrap_or(Node([0.0; NODE_LEN])));
+                equal.push(Slot::parsed(trace_node(1.0, lv, th).unwrap_or(UNTRACED)));
             }
         }
         Self { unequal, equal }
@@ -194,14 +236,21 @@ impl SeedTable {
                         w,
                         i,
                         k,
-                        &self.unequal[(a * LOG_V_COUNT + i) * THETA_COUNT + k],
+                        self.unequal[(a * LOG_V_COUNT + i) * THETA_COUNT + k]
+                            .get()
+                            .unwrap_or(&UNTRACED),
                     );
                 }
             }
         }
         for i in 0..LOG_V_COUNT {
             for k in 0..THETA_COUNT {
-                row(1.0, i, k, &self.equal[i * THETA_COUNT + k]);
+                row(
+                    1.0,
+                    i,
+                    k,
+                    self.equal[i * THETA_COUNT + k].get().unwrap_or(&UNTRACED),
+                );
             }
         }
         out
@@ -209,34 +258,41 @@ impl SeedTable {
 
     /// Parses [`Self::to_csv`]'s text; `None` if it does not have the table's shape.
     pub fn from_csv(text: &str) -> Option<Self> {
-        let mut nodes = Vec::new();
-        for line in text
-            .lines()
+        let slots = Self::rows(text)
+            .map(|row| parse_row(row).map(Slot::parsed))
+            .collect::<Option<Vec<_>>>()?;
+        Self::from_slots(slots)
+    }
+
+    /// The data rows of the CSV text.
+    fn rows(text: &str) -> impl Iterator<Item = &str> {
+        text.lines()
             .filter(|l| !l.starts_with('#') && !l.is_empty())
-        {
-            let values: Vec<f64> = line
-                .split(',')
-                .skip(3)
-                .map(|v| v.trim().parse().ok())
-                .collect::<Option<_>>()?;
-            nodes.push(Node(values.try_into().ok()?));
-        }
+    }
+
+    /// The table from its rows in [`Self::to_csv`]'s order; `None` if their number is not the
+    /// table's.
+    fn from_slots(mut slots: Vec<Slot>) -> Option<Self> {
         let n_unequal = W_NODES.len() * LOG_V_COUNT * THETA_COUNT;
-        if nodes.len() != n_unequal + LOG_V_COUNT * THETA_COUNT {
+        if slots.len() != n_unequal + LOG_V_COUNT * THETA_COUNT {
             return None;
         }
-        let equal = nodes.split_off(n_unequal);
+        let equal = slots.split_off(n_unequal);
         Some(Self {
-            unequal: nodes,
+            unequal: slots,
             equal,
         })
     }
 
-    /// The committed table (parsed once).
+    /// The committed table (its rows are split once; each node is parsed when first used, and a
+    /// row that does not parse is a node the seeded solver does not use).
     pub fn committed() -> Option<&'static Self> {
         static TABLE: OnceLock<Option<SeedTable>> = OnceLock::new();
         TABLE
-            .get_or_init(|| Self::from_csv(include_str!("../../data/young_laplace_seeds.csv")))
+            .get_or_init(|| {
+                let text: &'static str = include_str!("../../data/young_laplace_seeds.csv");
+                Self::from_slots(Self::rows(text).map(Slot::lazy).collect())
+            })
             .as_ref()
     }
 
@@ -245,13 +301,13 @@ impl SeedTable {
     pub fn node_values(&self, w: f64, log_v: f64, theta_deg: f64) -> Option<&[f64]> {
         let i = exact_index(log_v, LOG_V_FIRST, LOG_V_STEP, LOG_V_COUNT)?;
         let k = exact_index(theta_deg, 0.0, THETA_STEP_DEG, THETA_COUNT)?;
-        let node = if w == 1.0 {
+        let slot = if w == 1.0 {
             self.equal.get(i * THETA_COUNT + k)?
         } else {
             let a = W_NODES.iter().position(|&n| n == w)?;
             self.unequal.get((a * LOG_V_COUNT + i) * THETA_COUNT + k)?
         };
-        Some(&node.0)
+        Some(&slot.get()?.0)
     }
 
     /// The values of the node at (w, log₁₀V, θ) traced now (what [`Self::build`] stores),
@@ -286,9 +342,11 @@ impl SeedTable {
         };
         let node_at = |a: usize, i: usize, k: usize| -> Option<&Node> {
             if a < n_w {
-                self.unequal.get((a * LOG_V_COUNT + i) * THETA_COUNT + k)
+                self.unequal
+                    .get((a * LOG_V_COUNT + i) * THETA_COUNT + k)?
+                    .get()
             } else {
-                self.equal.get(i * THETA_COUNT + k)
+                self.equal.get(i * THETA_COUNT + k)?.get()
             }
         };
         let mut node = [0.0; NODE_LEN];
@@ -345,4 +403,28 @@ fn exact_index(x: f64, first: f64, step: f64, count: usize) -> Option<usize> {
     let s = (x - first) / step;
     let i = s.round();
     ((s - i).abs() < 1e-9 && i >= 0.0 && i < count as f64).then_some(i as usize)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The committed table read lazily holds what an eager parse of the same text holds, and
+    /// text that is not the table's shape is refused.
+    #[test]
+    fn the_lazy_table_is_the_parsed_table_and_bad_text_is_refused() {
+        let text = include_str!("../../data/young_laplace_seeds.csv");
+        let eager = SeedTable::from_csv(text).unwrap();
+        let lazy = SeedTable::committed().unwrap();
+        for (w, lv, deg) in [(0.0, -9.0, 0.0), (0.35, -2.5, 45.0), (1.0, 0.0, 90.0)] {
+            assert_eq!(eager.node_values(w, lv, deg), lazy.node_values(w, lv, deg));
+        }
+        assert!(SeedTable::from_csv("# nothing\n").is_none());
+        let row = text.lines().find(|l| !l.starts_with('#')).unwrap();
+        assert!(parse_row(row).is_some());
+        assert!(parse_row(&format!("{row},1.0")).is_none());
+        assert!(parse_row(&row.replacen("1.000000e0", "x", 1)).is_none());
+        let short: String = text.lines().take(10).collect::<Vec<_>>().join("\n");
+        assert!(SeedTable::from_csv(&short).is_none());
+    }
 }
