@@ -1750,7 +1750,7 @@ pub fn solve_at_gap(
 /// (random points over the table, 30 000 of them between 0.85 and 1.1 of the true rupture gap):
 /// with 1.0 the seeded solver met 4 solutions at 0.997–0.999 of rupture that pass the
 /// certificate but are not the traced bridge (a second fold just beyond the first, θ ≈ 30–37°,
-/// V/R₁³ ≤ 3e-7); with 0.98, none; 0.95 keeps a margin.
+/// V/R₁³ ≤ 3e-7); with 0.98, none; 0.95 keeps a margin. Beyond it the rupture is located first.
 const SEEDED_MAX_FRACTION: f64 = 0.95;
 
 /// The seeded outcome (R₁ and the outcome) at gap `h` (m), `None` where the seeded solver
@@ -1791,9 +1791,10 @@ impl CapillaryModel for YoungLaplace {
     }
 
     /// The force at one gap: solved at that gap from the seed table without a trace where the
-    /// table covers the bridge and the gap is below 0.95 of its estimated rupture gap
-    /// ([`solve_seeded_at_gap`]); elsewhere (or where the seeded solution fails its
-    /// certificate) from the bridge's traced family, kept for the next call. The route depends
+    /// table covers the bridge ([`solve_seeded_at_gap`]; beyond 0.95 of the estimated rupture
+    /// gap after locating the fold or branch point, the one [`Self::rupture_distance_m`]
+    /// returns); elsewhere (or where a seeded solution fails its certificate) from the bridge's
+    /// traced family, kept for the next call. The route depends
     /// only on (bridge, gap), never on earlier calls, so the same inputs give the same bits (the
     /// two routes agree to ~1e-11; a profile of many gaps is cheaper through
     /// [`TracedFamily::force_n`]).
