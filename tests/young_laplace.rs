@@ -1069,6 +1069,8 @@ fn the_committed_seed_table_is_the_solvers_own() {
         (1.0, -6.0, 10.0),
         (1.0, -2.0, 50.0),
         (1.0, -9.0, 90.0),
+        (0.0, -3.0, 120.0),
+        (0.5, -6.0, 150.0),
     ];
     for (w, lv, deg) in nodes {
         let stored = table.node_values(w, lv, deg).unwrap();
@@ -1150,6 +1152,56 @@ fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
     }
     // Measured: 289 of 300 (the rest: equal spheres whose stable bridges pass the exact
     // cylinder, and nodes next to a family that does not trace).
+    assert!(served * 100 >= 85 * total, "served {served} of {total}");
+}
+
+/// Hydrophobic solids (θ 90–150°): plane and unequal spheres are seeded too (the bridge
+/// bulges, and pushes at contact), in agreement with the trace.
+#[test]
+fn seeded_points_at_hydrophobic_angles_agree_with_the_trace() {
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut uniform = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut total, mut served) = (0, 0);
+    for _ in 0..80 {
+        let r2 = if uniform() < 0.4 {
+            f64::INFINITY
+        } else {
+            10f64.powf(0.05 + 2.95 * uniform())
+        };
+        let v = 10f64.powf(-9.0 + 9.0 * uniform());
+        let b = Bridge::new(geometry(r2), v, angle(90.0 + 60.0 * uniform()), 1.0).unwrap();
+        let Ok(traced) = TracedFamily::new(&b) else {
+            continue;
+        };
+        let fraction = 1.1 * uniform();
+        let h = fraction * traced.rupture_distance_m();
+        total += 1;
+        match (
+            solve_seeded_at_gap(&b, h, 0.95).unwrap(),
+            traced.at_gap(h).unwrap(),
+        ) {
+            (Some(SeededPoint::Stable(s)), Some(e)) => {
+                served += 1;
+                assert!(
+                    (s.first_integral - e.first_integral).abs()
+                        < 1e-9 * e.first_integral.abs().max(1e-3),
+                    "{b:?} at {fraction}: {s:?} vs {e:?}"
+                );
+            }
+            (Some(SeededPoint::Ruptured { rupture_gap }), None) => {
+                served += 1;
+                assert!((rupture_gap / traced.family().rupture_gap() - 1.0).abs() < 1e-9);
+            }
+            (None, _) => {}
+            (seeded, exact) => panic!("{b:?} at {fraction}: {seeded:?} vs {exact:?}"),
+        }
+    }
+    // Measured: 79 of 80.
     assert!(served * 100 >= 85 * total, "served {served} of {total}");
 }
 

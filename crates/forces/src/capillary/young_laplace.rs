@@ -1894,7 +1894,7 @@ fn newton_at_gap(
 /// The bridge at a gap (m) solved without a trace, from the committed seed table
 /// ([`young_laplace_seeds`](super::young_laplace_seeds)): the stable bridge, or "ruptured" with
 /// the located rupture gap. `Ok(None)` where the table does not serve the point (different
-/// angles on the two solids, R₁/R₂ in (0.9, 1) above 25°, V/R₁³ outside 1e-9 … 1, θ above 90°,
+/// angles on the two solids, R₁/R₂ in (0.9, 1) above 25°, V/R₁³ outside 1e-9 … 1,
 /// a node whose family did not trace, equal spheres whose stable bridges pass the exact
 /// cylinder, a gap beyond `max_fraction` of the estimated rupture gap where the table's nodes
 /// disagree on whether it is a fold or a branch point) or where a solution does not pass its

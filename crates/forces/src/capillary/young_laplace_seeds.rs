@@ -3,7 +3,7 @@
 //!
 //! # Formula
 //! Nodes: w = R₁/R₂ ∈ {0 (plane), 0.01, 0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8, 0.9} and w = 1
-//! (equal spheres, a separate slab), log₁₀(V/R₁³) = −9 … 0 in steps of 0.5, θ = 0 … 90° in
+//! (equal spheres, a separate slab), log₁₀(V/R₁³) = −9 … 0 in steps of 0.5, θ = 0 … 150° in
 //! steps of 5° (the same angle on both solids). Each node holds whether its family traced,
 //! whether its contact is regular (for equal spheres: the symmetric determinant positive at
 //! contact), whether it ruptures at its fold (not at a branch point), the rupture gap, and the
@@ -38,9 +38,9 @@ const LOG_V_COUNT: usize = 19;
 /// Near-equal pairs (R₁/R₂ between 0.9 and 1) are seeded up to this angle (equal spheres have
 /// no branch point below 30°).
 const NEAR_EQUAL_MAX_THETA_DEG: f64 = 25.0;
-/// Contact-angle nodes (degrees): 0 … 90.
+/// Contact-angle nodes (degrees): 0 … 150 (the solver's range).
 const THETA_STEP_DEG: f64 = 5.0;
-const THETA_COUNT: usize = 19;
+const THETA_COUNT: usize = 31;
 /// u = √(1 − H/H_rup) nodes, from contact to rupture.
 const U_NODES: [f64; 8] = [1.0, 0.9, 0.8, 0.65, 0.5, 0.35, 0.2, 0.0];
 /// Values per node: ok, regular-contact flag, rupture-is-the-fold flag, H_rup V^(−1/3), then
@@ -317,7 +317,7 @@ impl SeedTable {
     }
 
     /// The table at (w = R₁/R₂, V/R₁³, θ): `None` outside it (w in (0.9, 1) above 25°, V/R₁³
-    /// outside 1e-9 … 1, θ above 90°) or next to a node whose family did not trace. Multilinear
+    /// outside 1e-9 … 1) or next to a node whose family did not trace. Multilinear
     /// in (w, log V, θ), near-equal pairs between w = 0.9 and the equal-sphere slab; equal
     /// spheres (w = 1) from their own slab, bilinear in (log V, θ).
     pub fn seed(&self, w: f64, volume: f64, theta_deg: f64) -> Option<Seed> {
