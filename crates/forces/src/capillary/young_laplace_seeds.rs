@@ -336,6 +336,9 @@ impl SeedTable {
                 return None;
             }
             (n_w - 1, (w - W_NODES[n_w - 1]) / (1.0 - W_NODES[n_w - 1]))
+        } else if w == W_NODES[n_w - 1] {
+            // On the last unequal node (its neighbour gets no weight).
+            (n_w - 1, 0.0)
         } else {
             let a = W_NODES.iter().rposition(|&n| n <= w)?;
             (a, (w - W_NODES[a]) / (W_NODES[a + 1] - W_NODES[a]))
@@ -426,5 +429,37 @@ mod tests {
         assert!(parse_row(&row.replacen("1.000000e0", "x", 1)).is_none());
         let short: String = text.lines().take(10).collect::<Vec<_>>().join("\n");
         assert!(SeedTable::from_csv(&short).is_none());
+    }
+
+    /// Every node of w, V and θ is a valid query, the ends included (w = 0.9 once indexed past
+    /// the last unequal node), and queries outside the table are refused, never a panic.
+    #[test]
+    fn every_node_and_the_table_edges_are_valid_queries() {
+        let table = SeedTable::committed().unwrap();
+        for &w in W_NODES.iter().chain(&[1.0]) {
+            for lv in [-9.0, -4.5, 0.0] {
+                for deg in [0.0, 20.0, 25.0, 90.0, 150.0] {
+                    let seed = table.seed(w, 10f64.powf(lv), deg);
+                    let node = table.node_values(w, lv, deg).unwrap();
+                    assert_eq!(seed.is_some(), node[0] == 1.0, "({w}, {lv}, {deg})");
+                }
+            }
+        }
+        for (w, v, deg) in [
+            (0.95, 1e-3, 20.0),
+            (0.95, 1e-3, 30.0),
+            (0.3, 1e-10, 10.0),
+            (0.3, 2.0, 10.0),
+            (0.3, 1e-3, 151.0),
+            (0.3, f64::NAN, 10.0),
+            (f64::NAN, 1e-3, 10.0),
+        ] {
+            let seed = table.seed(w, v, deg);
+            assert_eq!(
+                seed.is_some(),
+                w == 0.95 && deg <= 25.0,
+                "({w}, {v}, {deg})"
+            );
+        }
     }
 }
