@@ -103,7 +103,8 @@ fn pair_geometry(pair: &PairArgs) -> Result<Geometry, CliError> {
     }
 }
 
-/// One profile column, evaluated point by point.
+/// One profile column, evaluated point by point: a model's force at each gap, or the exact
+/// solver's traced family.
 enum Column {
     Closed(CapillaryModelKind),
     Exact(Box<TracedFamily>),
@@ -151,9 +152,21 @@ fn capillary(a: CapillaryProfileArgs) -> Result<(), CliError> {
         let kind = CapillaryModelKind::from_name(name)
             .map_err(|e| CliError::input(format!("--model: {e}")))?;
         let col = if kind == CapillaryModelKind::YoungLaplace {
-            let t = TracedFamily::new(&bridge)?;
-            max_rupture = max_rupture.max(t.rupture_distance_m());
-            Column::Exact(Box::new(t))
+            match TracedFamily::new(&bridge) {
+                Ok(t) => {
+                    max_rupture = max_rupture.max(t.rupture_distance_m());
+                    Column::Exact(Box::new(t))
+                }
+                // Where the trace is refused the seeded solver may still serve the family
+                // (its rupture located from the seed table), point by point.
+                Err(refused) => match kind.rupture_distance_m(&bridge) {
+                    Ok(r) => {
+                        max_rupture = max_rupture.max(r);
+                        Column::Closed(kind)
+                    }
+                    Err(_) => return Err(refused.into()),
+                },
+            }
         } else {
             match kind.rupture_distance_m(&bridge) {
                 Ok(r) => max_rupture = max_rupture.max(r),

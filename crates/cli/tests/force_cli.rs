@@ -373,6 +373,49 @@ fn profiles_of_capillary_and_vdw_forces() {
     assert!(v[0]["force_n_full"].as_f64().unwrap() < v[0]["force_n_derjaguin"].as_f64().unwrap());
 }
 
+/// A family whose trace is refused (R₂/R₁ = 2, V/R₁³ = 1e-3, 79°) still has an exact profile:
+/// the seeded solver serves every gap, and the force falls to 0 beyond the located rupture.
+#[test]
+fn an_exact_profile_where_the_trace_is_refused_comes_from_the_seed_table() {
+    let o = cohesion(
+        &[
+            "profile",
+            "capillary",
+            "--geometry",
+            "sphere-sphere",
+            "--r1-m",
+            "1e-5",
+            "--r2-m",
+            "2e-5",
+            "--volume-m3",
+            "1e-18",
+            "--contact-angle-deg",
+            "79",
+            "--surface-tension-n-m",
+            "0.072",
+            "--model",
+            "young-laplace",
+            "--points",
+            "22",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let forces: Vec<f64> = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(forces.len(), 22);
+    // The range ends at 1.05 x the rupture distance: the last point is beyond it.
+    assert_eq!(forces[21], 0.0);
+    assert!(
+        forces[..20].windows(2).all(|p| p[0] > p[1] && p[1] > 0.0),
+        "{forces:?}"
+    );
+}
+
 #[test]
 fn a_contact_angle_per_solid_from_a_flag_or_a_column_goes_to_the_exact_solver() {
     let input = "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,contact_angle_2_deg,surface_tension_n_m,separation_m\n\
