@@ -1095,13 +1095,7 @@ fn the_committed_seed_table_is_the_solvers_own() {
 /// 1.12–1000, V/R³ 1e-9 … 1, θ 0–80°, H from 0 to 1.1 H_rup).
 #[test]
 fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
-    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut uniform = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut uniform = uniform_from(0x9e37_79b9_7f4a_7c15);
     let (mut total, mut served) = (0, 0);
     for _ in 0..300 {
         let g = uniform();
@@ -1122,50 +1116,62 @@ fn seeded_points_agree_with_the_traced_families_and_never_outlive_rupture() {
         let Ok(traced) = TracedFamily::new(&b) else {
             continue;
         };
-        let fraction = 1.1 * uniform();
-        let h = fraction * traced.rupture_distance_m();
-        let seeded = solve_seeded_at_gap(&b, h, 0.95).unwrap();
-        let exact = traced.at_gap(h).unwrap();
         total += 1;
-        match (seeded, exact) {
-            (Some(SeededPoint::Stable(s)), Some(e)) => {
-                served += 1;
-                assert!(
-                    (s.first_integral / e.first_integral - 1.0).abs() < 1e-9,
-                    "{b:?} at {fraction} H_rup: seeded {s:?}, traced {e:?}"
-                );
-                assert!((s.beta1_rad / e.beta1_rad - 1.0).abs() < 1e-7);
-            }
-            (Some(SeededPoint::Stable(s)), None) => {
-                panic!("{b:?} at {fraction} H_rup: seeded {s:?} beyond rupture")
-            }
-            (Some(SeededPoint::Ruptured { rupture_gap }), None) => {
-                served += 1;
-                let traced_gap = traced.family().rupture_gap();
-                assert!((rupture_gap / traced_gap - 1.0).abs() < 1e-9, "{b:?}");
-            }
-            (Some(SeededPoint::Ruptured { .. }), Some(e)) => {
-                panic!("{b:?} at {fraction} H_rup: called ruptured, traced {e:?}")
-            }
-            (None, _) => {}
-        }
+        served += usize::from(seeded_agrees_with_trace(&b, &traced, 1.1 * uniform(), 0.0));
     }
     // Measured: 289 of 300 (the rest: equal spheres whose stable bridges pass the exact
     // cylinder, and nodes next to a family that does not trace).
     assert!(served * 100 >= 85 * total, "served {served} of {total}");
 }
 
-/// Hydrophobic solids (θ 90–150°): plane and unequal spheres are seeded too (the bridge
-/// bulges, and pushes at contact), in agreement with the trace.
-#[test]
-fn seeded_points_at_hydrophobic_angles_agree_with_the_trace() {
-    let mut state = 0x2545_f491_4f6c_dd1d_u64;
-    let mut uniform = move || {
+/// A uniform generator on [0, 1) (xorshift64) from `seed`.
+fn uniform_from(mut state: u64) -> impl FnMut() -> f64 {
+    move || {
         state ^= state << 13;
         state ^= state >> 7;
         state ^= state << 17;
         (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    }
+}
+
+/// Compares the seeded solver with the traced family at `fraction` of the rupture gap: the
+/// force to 1e-9 (relative, with |C| floored at `c_floor`), β₁ to 1e-7, a located rupture to
+/// 1e-9; never stable beyond rupture nor ruptured below it. Whether the point was served.
+fn seeded_agrees_with_trace(
+    b: &Bridge,
+    traced: &TracedFamily,
+    fraction: f64,
+    c_floor: f64,
+) -> bool {
+    let h = fraction * traced.rupture_distance_m();
+    match (
+        solve_seeded_at_gap(b, h, 0.95).unwrap(),
+        traced.at_gap(h).unwrap(),
+    ) {
+        (Some(SeededPoint::Stable(s)), Some(e)) => {
+            assert!(
+                (s.first_integral - e.first_integral).abs()
+                    < 1e-9 * e.first_integral.abs().max(c_floor),
+                "{b:?} at {fraction} H_rup: seeded {s:?}, traced {e:?}"
+            );
+            assert!((s.beta1_rad / e.beta1_rad - 1.0).abs() < 1e-7);
+            true
+        }
+        (Some(SeededPoint::Ruptured { rupture_gap }), None) => {
+            let traced_gap = traced.family().rupture_gap();
+            assert!((rupture_gap / traced_gap - 1.0).abs() < 1e-9, "{b:?}");
+            true
+        }
+        (None, _) => false,
+        (seeded, exact) => panic!("{b:?} at {fraction} H_rup: seeded {seeded:?}, traced {exact:?}"),
+    }
+}
+
+/// Hydrophobic solids (θ 90–150°): plane and unequal spheres are seeded too (the bridge
+/// bulges, and pushes at contact), in agreement with the trace.
+#[test]
+fn seeded_points_at_hydrophobic_angles_agree_with_the_trace() {
+    let mut uniform = uniform_from(0x2545_f491_4f6c_dd1d);
     let (mut total, mut served) = (0, 0);
     for _ in 0..80 {
         let r2 = if uniform() < 0.4 {
@@ -1178,28 +1184,10 @@ fn seeded_points_at_hydrophobic_angles_agree_with_the_trace() {
         let Ok(traced) = TracedFamily::new(&b) else {
             continue;
         };
-        let fraction = 1.1 * uniform();
-        let h = fraction * traced.rupture_distance_m();
         total += 1;
-        match (
-            solve_seeded_at_gap(&b, h, 0.95).unwrap(),
-            traced.at_gap(h).unwrap(),
-        ) {
-            (Some(SeededPoint::Stable(s)), Some(e)) => {
-                served += 1;
-                assert!(
-                    (s.first_integral - e.first_integral).abs()
-                        < 1e-9 * e.first_integral.abs().max(1e-3),
-                    "{b:?} at {fraction}: {s:?} vs {e:?}"
-                );
-            }
-            (Some(SeededPoint::Ruptured { rupture_gap }), None) => {
-                served += 1;
-                assert!((rupture_gap / traced.family().rupture_gap() - 1.0).abs() < 1e-9);
-            }
-            (None, _) => {}
-            (seeded, exact) => panic!("{b:?} at {fraction}: {seeded:?} vs {exact:?}"),
-        }
+        // The first integral changes sign at these angles: its error is taken relative to at
+        // least 1e-3.
+        served += usize::from(seeded_agrees_with_trace(&b, &traced, 1.1 * uniform(), 1e-3));
     }
     // Measured: 79 of 80.
     assert!(served * 100 >= 85 * total, "served {served} of {total}");
