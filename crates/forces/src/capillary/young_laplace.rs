@@ -817,16 +817,7 @@ impl Tracer<'_> {
         let mut refreshed = usize::from(fresh);
         // Broyden's rank-one update of the rows (f₁, f₂, gap) after a step s = y' − y.
         let broyden = |j: &mut [[f64; 3]; 3], s: [f64; 3], e: &Eval, et: &Eval| {
-            let ss = dot(s, s);
-            if ss > 0.0 {
-                let d = [et.f[0] - e.f[0], et.f[1] - e.f[1], et.gap - e.gap];
-                for (row, dr) in j.iter_mut().zip(d) {
-                    let c = (dr - dot(*row, s)) / ss;
-                    for (a, sk) in row.iter_mut().zip(s) {
-                        *a += c * sk;
-                    }
-                }
-            }
+            broyden_update(j, s, [et.f[0] - e.f[0], et.f[1] - e.f[1], et.gap - e.gap]);
         };
         for _ in 0..60 {
             let (g, dg) = extra(y, &e, &j);
@@ -913,6 +904,20 @@ impl Tracer<'_> {
             what: "young-laplace corrector",
             estimated_error: norm,
         })
+    }
+}
+
+/// Broyden's rank-one update of a Jacobian `j` after a step `s` that changed the residuals by
+/// `change`: j += (change − j s) sᵀ/(sᵀs) (nothing for a zero step).
+fn broyden_update(j: &mut [[f64; 3]; 3], s: [f64; 3], change: [f64; 3]) {
+    let ss = dot(s, s);
+    if ss > 0.0 {
+        for (row, dr) in j.iter_mut().zip(change) {
+            let c = (dr - dot(*row, s)) / ss;
+            for (a, sk) in row.iter_mut().zip(s) {
+                *a += c * sk;
+            }
+        }
     }
 }
 
@@ -1610,9 +1615,6 @@ fn gap_on_step(
 
 /// A traced fixed-volume family, reusable for many gaps (profiles, accuracy maps).
 pub struct TracedFamily {
-    /// Whether the symmetric curve's determinant S is positive at contact (see
-    /// [`solve_seeded`]).
-    regular_contact: bool,
     problem: Problem,
     family: Family,
     points: Vec<TracePoint>,
@@ -1654,9 +1656,7 @@ impl TracedFamily {
 
     fn from_problem(problem: Problem) -> Result<Self> {
         let (family, points, scale) = trace(&problem, GaussLegendre::order_20())?;
-        let (_, _, s) = stability_signs(scale, &points[0].jacobian);
         Ok(Self {
-            regular_contact: s > 0.0,
             problem,
             family,
             points,
@@ -1668,7 +1668,8 @@ impl TracedFamily {
     /// the symmetric curve's determinant is positive at contact (equal spheres whose stable
     /// bridges do not pass the exact cylinder; always true of the other geometries' use).
     pub(crate) fn contact_orientation_is_regular(&self) -> bool {
-        self.regular_contact
+        let (_, _, s) = stability_signs(self.scale, &self.points[0].jacobian);
+        s > 0.0
     }
 
     /// The contact solution and the fold.
@@ -1822,15 +1823,15 @@ impl CapillaryModel for YoungLaplace {
     }
 }
 
+/// ∂(f₁, f₂, gap)/∂x from ∂(f₁, f₂, gap)/∂y, x = scale · y.
+fn unscaled(scale: [f64; 3], jy: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    jy.map(|row| [row[0] / scale[0], row[1] / scale[1], row[2] / scale[2]])
+}
+
 /// (D, λ, S) in unscaled variables from a scaled Jacobian: D = (∇f₁ × ∇f₂)·∇H, λ = the raw
 /// tangent along the symmetric direction, S = the symmetric direction along ∇H.
 fn stability_signs(scale: [f64; 3], jy: &[[f64; 3]; 3]) -> (f64, f64, f64) {
-    let mut j = [[0.0; 3]; 3];
-    for r in 0..3 {
-        for k in 0..3 {
-            j[r][k] = jy[r][k] / scale[k];
-        }
-    }
+    let j = unscaled(scale, jy);
     let raw = cross(j[0], j[1]);
     let d = dot(raw, j[2]);
     let (g_beta, g_p) = (j[1][0] + j[1][1], j[1][2]);
@@ -2150,15 +2151,8 @@ fn locate_fold(problem: &Problem, seed: [f64; 3], estimate: f64) -> Option<Young
         let step = solve3(jg, gy)?;
         let yn = [y[0] - step[0], y[1] - step[1], y[2] - step[2]];
         let (gn, en, jn) = g(yn)?;
-        // Broyden's update of the rows after the step s = yn − y.
-        let sv = [-step[0], -step[1], -step[2]];
-        let ss = dot(sv, sv);
-        for r in 0..3 {
-            let c = (gn[r] - gy[r] - dot(jg[r], sv)) / ss;
-            for k in 0..3 {
-                jg[r][k] += c * sv[k];
-            }
-        }
+        let change = [gn[0] - gy[0], gn[1] - gy[1], gn[2] - gy[2]];
+        broyden_update(&mut jg, [-step[0], -step[1], -step[2]], change);
         (y, gy, e, j) = (yn, gn, en, jn);
     }
     if !converged || !((e.gap / estimate - 1.0).abs() < 0.1) || e.volres.abs() > 1e-10 {
@@ -2166,15 +2160,7 @@ fn locate_fold(problem: &Problem, seed: [f64; 3], estimate: f64) -> Option<Young
     }
     // A maximum of the gap: D (unscaled) from − (the stable side) to + along the direction of
     // travel, which is −(∇f₁ × ∇f₂) in the unscaled variables (D < 0 at every contact).
-    let raw_x = {
-        let mut jx = j;
-        for row in &mut jx {
-            for k in 0..3 {
-                row[k] /= scale[k];
-            }
-        }
-        raw_tangent(&jx)
-    };
+    let raw_x = raw_tangent(&unscaled(scale, &j));
     let travel = [0, 1, 2].map(|k| -raw_x[k] / scale[k]);
     let n = dot(travel, travel).sqrt();
     let d_at = |sign: f64| -> Option<f64> {
