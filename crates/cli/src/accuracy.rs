@@ -325,19 +325,36 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
             write_json_pretty(w, &v)?;
         }
         Format::Csv => {
-            writeln!(
-                w,
-                "model,regime,points,refused,median_relative_error,max_relative_error,reference"
-            )
-            .map_err(io)?;
+            use crate::output::{RecordWriter, Value};
+            let columns = [
+                "model",
+                "regime",
+                "points",
+                "refused",
+                "median_relative_error",
+                "max_relative_error",
+                "reference",
+            ];
+            let finite = |x: f64| {
+                if x.is_finite() {
+                    Value::Num(x)
+                } else {
+                    Value::Missing
+                }
+            };
+            let mut out = RecordWriter::new(&mut *w, Format::Csv, columns, false)?;
             for r in &rows {
-                writeln!(
-                    w,
-                    "{},{},{},{},{:?},{:?},{}",
-                    r.model, r.regime, r.answered, r.refused, r.median, r.max, r.reference
-                )
-                .map_err(io)?;
+                out.write(&[
+                    Value::Str(r.model.to_string()),
+                    Value::Str(r.regime.to_string()),
+                    Value::Int(r.answered as i64),
+                    Value::Int(r.refused as i64),
+                    finite(r.median),
+                    finite(r.max),
+                    Value::Str(r.reference.to_string()),
+                ])?;
             }
+            out.finish()?;
         }
         Format::Text => {
             let fixed_volume_failures = failed

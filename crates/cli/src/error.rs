@@ -7,6 +7,9 @@ use std::fmt;
 pub enum CliError {
     /// Bad flag, bad value, bad file content: exit code 2.
     Input(String),
+    /// A command line clap refused, with its explanation (suggestions, possible values, usage),
+    /// possibly on several lines: exit code 2.
+    Usage(String),
     /// I/O and other failures: exit code 1.
     Failure(String),
     /// The reader of stdout went away (e.g. `| head`): stop quietly with success.
@@ -17,7 +20,7 @@ impl CliError {
     /// The process exit code for this error.
     pub fn exit_code(&self) -> i32 {
         match self {
-            Self::Input(_) => 2,
+            Self::Input(_) | Self::Usage(_) => 2,
             Self::Failure(_) => 1,
             Self::BrokenPipe => 0,
         }
@@ -74,7 +77,7 @@ pub fn read_utf8_file(path: &std::path::Path, what: &str) -> Result<String, CliE
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Input(m) | Self::Failure(m) => f.write_str(m),
+            Self::Input(m) | Self::Usage(m) | Self::Failure(m) => f.write_str(m),
             Self::BrokenPipe => f.write_str("broken pipe"),
         }
     }

@@ -1,9 +1,10 @@
 //! `cohesion fit perc`: calibrate n_l against measured strengths.
 
 use crate::error::CliError;
-use crate::output::{Format, Sink, write_json_pretty};
-use crate::rows::for_each_csv_row;
+use crate::input::{Schema, for_each_csv_row};
+use crate::output::{Format, RecordWriter, Sink, Value, write_json_pretty};
 use crate::scene_file::{load_scene, scene_error};
+use crate::shear_test::SHEAR_TEST_OUT;
 use clap::{Args, Subcommand};
 use cohesion_perc::calibrate::{Weighting, fit_shear_layers};
 use cohesion_perc::scene::Scene;
@@ -82,7 +83,11 @@ fn fit_afm(a: FitAfmArgs) -> Result<(), CliError> {
     let model = CapillaryModelKind::from_name(&a.model)
         .map_err(|e| CliError::input(format!("--model: {e}")))?;
     let mut points = Vec::new();
-    for_each_csv_row(&a.curve, &["separation_m", "force_n"], |row| {
+    let schema = Schema {
+        required: &["separation_m", "force_n"],
+        optional: &[],
+    };
+    for_each_csv_row(&a.curve, &schema, |row| {
         points.push((row.number("separation_m")?, row.number("force_n")?));
         Ok(())
     })?;
@@ -100,21 +105,30 @@ fn fit_afm(a: FitAfmArgs) -> Result<(), CliError> {
     match a.format {
         Format::Json => write_json_pretty(w, &fit)?,
         Format::Csv => {
-            writeln!(w, "model,volume_m3,volume_ci_low_m3,volume_ci_high_m3,surface_tension_n_m,surface_tension_ci_low_n_m,surface_tension_ci_high_n_m,rms_residual_n,points").map_err(io)?;
-            writeln!(
-                w,
-                "{},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{}",
-                fit.model,
-                fit.volume_m3,
-                fit.volume_ci_m3[0],
-                fit.volume_ci_m3[1],
-                fit.surface_tension_n_m,
-                fit.surface_tension_ci_n_m[0],
-                fit.surface_tension_ci_n_m[1],
-                fit.rms_residual_n,
-                fit.points
-            )
-            .map_err(io)?;
+            let columns = [
+                "model",
+                "volume_m3",
+                "volume_ci_low_m3",
+                "volume_ci_high_m3",
+                "surface_tension_n_m",
+                "surface_tension_ci_low_n_m",
+                "surface_tension_ci_high_n_m",
+                "rms_residual_n",
+                "points",
+            ];
+            let mut out = RecordWriter::new(&mut *w, Format::Csv, columns, true)?;
+            out.write(&[
+                Value::Str(fit.model.to_string()),
+                Value::Num(fit.volume_m3),
+                Value::Num(fit.volume_ci_m3[0]),
+                Value::Num(fit.volume_ci_m3[1]),
+                Value::Num(fit.surface_tension_n_m),
+                Value::Num(fit.surface_tension_ci_n_m[0]),
+                Value::Num(fit.surface_tension_ci_n_m[1]),
+                Value::Num(fit.rms_residual_n),
+                Value::Int(fit.points as i64),
+            ])?;
+            out.finish()?;
         }
         Format::Text => {
             writeln!(
@@ -187,40 +201,40 @@ pub fn run(command: FitCommand) -> Result<(), CliError> {
     };
     let scene = load_scene(a.scene.as_deref())?;
     let mut points: Vec<(Vec<(String, f64)>, f64)> = Vec::new();
-    let mut header_checked = false;
-    for_each_csv_row(&a.data, &["fc_pa"], |row| {
-        // `cohesion shear-test --format csv` output: each consolidation is a point whose yield
-        // locus angle and σ₁ set the scene's stress state.
-        let shear_test = row.header().iter().any(|h| h == "consolidation_id");
-        let keys: Vec<String> = row
-            .header()
-            .iter()
-            .filter(|h| h.as_str() != "fc_pa")
-            .filter(|h| !shear_test || SHEAR_TEST_KEYS.iter().any(|(col, _)| col == h))
-            .cloned()
-            .collect();
-        if !header_checked && !shear_test {
-            for k in &keys {
-                if !(Scene::NUMERIC_KEYS.contains(&k.as_str())
-                    || k == "particles.fines_mass_fraction")
-                {
-                    return Err(CliError::input(format!(
-                        "{}: line 1: column '{k}' is not a numeric scene key (or fc_pa)",
-                        a.data.display()
-                    )));
+    // Either measured points (numeric scene keys and fc_pa) or `shear-test --format csv`
+    // output, whose yield locus angle and σ₁ set each consolidation's stress state.
+    let mut scene_keys: Vec<&str> = Scene::NUMERIC_KEYS.to_vec();
+    scene_keys.push("particles.fines_mass_fraction");
+    let mut optional = scene_keys.clone();
+    optional.extend(SHEAR_TEST_OUT.iter().filter(|c| **c != "fc_pa"));
+    let schema = Schema {
+        required: &["fc_pa"],
+        optional: &optional,
+    };
+    for_each_csv_row(&a.data, &schema, |row| {
+        let shear_test = row.has_column("consolidation_id");
+        let mut values = Vec::new();
+        for column in row.header().names().filter(|c| *c != "fc_pa") {
+            let key = if shear_test {
+                match SHEAR_TEST_KEYS.iter().find(|(col, _)| *col == column) {
+                    Some((_, key)) => *key,
+                    None if SHEAR_TEST_OUT.contains(&column) => continue,
+                    None => {
+                        return Err(CliError::input(format!(
+                            "{}: column {column} cannot be mixed with shear-test output columns (consolidation_id, ...)",
+                            a.data.display()
+                        )));
+                    }
                 }
-            }
-            header_checked = true;
-        }
-        let mut values = Vec::with_capacity(keys.len());
-        for k in keys {
-            let v = row.number(&k)?;
-            let key = SHEAR_TEST_KEYS
-                .iter()
-                .find(|(col, _)| *col == k)
-                .filter(|_| shear_test)
-                .map_or(k.clone(), |(_, key)| (*key).to_owned());
-            values.push((key, v));
+            } else if scene_keys.contains(&column) {
+                column
+            } else {
+                return Err(CliError::input(format!(
+                    "{}: column {column} is shear-test output, but the file has no consolidation_id column",
+                    a.data.display()
+                )));
+            };
+            values.push((key.to_owned(), row.number(column)?));
         }
         points.push((values, row.number("fc_pa")?));
         Ok(())
@@ -237,20 +251,28 @@ pub fn run(command: FitCommand) -> Result<(), CliError> {
     match a.format {
         Format::Json => write_json_pretty(w, &fit)?,
         Format::Csv => {
-            writeln!(w, "shear_layers,standard_error,ci_low,ci_high,confidence,rupture_probability,points,r_squared").map_err(io)?;
-            writeln!(
-                w,
-                "{:?},{:?},{:?},{:?},{:?},{:?},{},{:?}",
-                fit.shear_layers,
-                fit.standard_error,
-                fit.ci_low,
-                fit.ci_high,
-                fit.confidence,
-                fit.rupture_probability,
-                fit.points,
-                fit.r_squared
-            )
-            .map_err(io)?;
+            let columns = [
+                "shear_layers",
+                "standard_error",
+                "ci_low",
+                "ci_high",
+                "confidence",
+                "rupture_probability",
+                "points",
+                "r_squared",
+            ];
+            let mut out = RecordWriter::new(&mut *w, Format::Csv, columns, true)?;
+            out.write(&[
+                Value::Num(fit.shear_layers),
+                Value::Num(fit.standard_error),
+                Value::Num(fit.ci_low),
+                Value::Num(fit.ci_high),
+                Value::Num(fit.confidence),
+                Value::Num(fit.rupture_probability),
+                Value::Int(fit.points as i64),
+                Value::Num(fit.r_squared),
+            ])?;
+            out.finish()?;
         }
         Format::Text => {
             writeln!(

@@ -1,8 +1,8 @@
 //! `cohesion force capillary|vdw|viscous`: one contact, from flags or a streamed CSV batch.
 
 use crate::error::CliError;
+use crate::input::{Fields, Header, Row, Schema, for_each_csv_row_with};
 use crate::output::{Format, RecordWriter, Sink, Value};
-use crate::rows::{Row, for_each_csv_row_with};
 use clap::{Args, Subcommand};
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::vdw::roughness::{Roughness, rabinovich_rough_sphere_plane};
@@ -139,7 +139,7 @@ pub struct ViscousArgs {
     #[arg(long = "viscosity-pa-s")]
     pub viscosity_pa_s: Option<f64>,
     /// Relative speed along the line of centres (m/s), > 0 separating.
-    #[arg(long = "speed-m-s", allow_hyphen_values = true)]
+    #[arg(long = "speed-m-s")]
     pub speed_m_s: Option<f64>,
     /// Surface-to-surface separation (m), > 0.
     #[arg(long = "separation-m")]
@@ -163,9 +163,13 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
             if a.contact_angle_2_deg.is_some() {
                 flags.push(number_field("contact_angle_2_deg", a.contact_angle_2_deg));
             }
-            drive(&a.common, &flags, &capillary_columns, |row| {
-                capillary_row(row, model)
-            })
+            drive(
+                &a.common,
+                &flags,
+                &CAPILLARY_IN,
+                &capillary_columns,
+                |row| capillary_row(row, model),
+            )
         }
         ForceCommand::Vdw(a) => {
             let form = match a.form {
@@ -178,8 +182,22 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 number_field("separation_m", a.separation_m),
             ]);
             let defaults = (a.roughness_rms_m, a.asperity_spacing_m);
-            drive(&a.common, &flags, &|_| VDW_OUT.to_vec(), |row| {
-                vdw_row(row, form, defaults)
+            // A single point shows the quantities of its geometry; a batch (which may mix
+            // geometries) has every quantity column, empty where it does not apply.
+            let single = if a.common.input.is_none() {
+                a.pair.geometry.clone()
+            } else {
+                None
+            };
+            let wanted = vdw_columns(single.as_deref());
+            drive(&a.common, &flags, &VDW_IN, &|_| wanted.clone(), |row| {
+                let values = vdw_row(row, form, defaults)?;
+                Ok(VDW_OUT
+                    .iter()
+                    .zip(values)
+                    .filter(|(c, _)| wanted.contains(c))
+                    .map(|(_, v)| v)
+                    .collect())
             })
         }
         ForceCommand::Viscous(a) => {
@@ -189,7 +207,13 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 number_field("speed_m_s", a.speed_m_s),
                 number_field("separation_m", a.separation_m),
             ]);
-            drive(&a.common, &flags, &|_| VISCOUS_OUT.to_vec(), viscous_row)
+            drive(
+                &a.common,
+                &flags,
+                &VISCOUS_IN,
+                &|_| VISCOUS_OUT.to_vec(),
+                viscous_row,
+            )
         }
     }
 }
@@ -209,9 +233,9 @@ const CAPILLARY_OUT: [&str; 11] = [
 ];
 /// The capillary output columns: [`CAPILLARY_OUT`], with `contact_angle_2_deg` after
 /// `contact_angle_deg` when the input has that column (or the flag).
-fn capillary_columns(header: &[String]) -> Vec<&'static str> {
+fn capillary_columns(header: &Header) -> Vec<&'static str> {
     let mut columns = CAPILLARY_OUT.to_vec();
-    if header.iter().any(|h| h == SECOND_ANGLE) {
+    if header.has(SECOND_ANGLE) {
         columns.insert(SECOND_ANGLE_AT, SECOND_ANGLE);
     }
     columns
@@ -222,15 +246,82 @@ const SECOND_ANGLE: &str = "contact_angle_2_deg";
 /// Its place in the output: right after `contact_angle_deg` (index 4 of [`CAPILLARY_OUT`]).
 const SECOND_ANGLE_AT: usize = 5;
 
-const VDW_OUT: [&str; 7] = [
+/// The input columns of `force capillary --input`.
+const CAPILLARY_IN: Schema<'static> = Schema {
+    required: &[
+        "geometry",
+        "r1_m",
+        "volume_m3",
+        "contact_angle_deg",
+        "surface_tension_n_m",
+        "separation_m",
+    ],
+    optional: &["r2_m", SECOND_ANGLE],
+};
+/// The input columns of `force vdw --input`.
+const VDW_IN: Schema<'static> = Schema {
+    required: &["geometry", "hamaker_j", "separation_m"],
+    optional: &["r1_m", "r2_m", "roughness_rms_m", "asperity_spacing_m"],
+};
+/// The input columns of `force viscous --input`.
+const VISCOUS_IN: Schema<'static> = Schema {
+    required: &[
+        "geometry",
+        "r1_m",
+        "viscosity_pa_s",
+        "speed_m_s",
+        "separation_m",
+    ],
+    optional: &["r2_m"],
+};
+
+/// Every output column of `force vdw`; the quantities are named by what they are for each
+/// geometry: a force and energy between bodies, per area between plates, per length between
+/// parallel cylinders.
+const VDW_OUT: [&str; 14] = [
     "geometry",
+    "form",
     "r1_m",
     "r2_m",
     "hamaker_j",
     "separation_m",
+    "roughness_rms_m",
+    "asperity_spacing_m",
     "force_n",
     "energy_j",
+    "pressure_pa",
+    "energy_per_area_j_m2",
+    "force_per_length_n_m",
+    "energy_per_length_j_m",
 ];
+/// Where the quantities start in [`VDW_OUT`].
+const VDW_QUANTITIES_AT: usize = 8;
+
+/// The quantity columns (force, energy) of a geometry.
+fn vdw_quantities(geometry: &str) -> [&'static str; 2] {
+    match geometry {
+        "plate-plate" => ["pressure_pa", "energy_per_area_j_m2"],
+        "parallel-cylinders" => ["force_per_length_n_m", "energy_per_length_j_m"],
+        _ => ["force_n", "energy_j"],
+    }
+}
+
+/// The output columns: all of [`VDW_OUT`] for a batch, the geometry's own quantities (and
+/// roughness inputs only when given) for a single point.
+fn vdw_columns(single: Option<&str>) -> Vec<&'static str> {
+    match single {
+        None => VDW_OUT.to_vec(),
+        Some(g) => {
+            let own = vdw_quantities(g);
+            VDW_OUT
+                .iter()
+                .enumerate()
+                .filter(|(i, c)| *i < VDW_QUANTITIES_AT || own.contains(c))
+                .map(|(_, c)| *c)
+                .collect()
+        }
+    }
+}
 const VISCOUS_OUT: [&str; 7] = [
     "geometry",
     "r1_m",
@@ -246,10 +337,10 @@ const VISCOUS_OUT: [&str; 7] = [
 fn drive(
     common: &Common,
     flags: &[(&'static str, Option<String>)],
-    columns: &dyn Fn(&[String]) -> Vec<&'static str>,
+    schema: &Schema<'_>,
+    columns: &dyn Fn(&Header) -> Vec<&'static str>,
     eval: impl Fn(&Row<'_>) -> Result<Vec<Value>, CliError>,
 ) -> Result<(), CliError> {
-    let input_columns: Vec<&str> = flags.iter().map(|(n, _)| *n).collect();
     if common.input.is_some()
         && let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some())
     {
@@ -262,35 +353,25 @@ fn drive(
     {
         let out = match &common.input {
             None => {
-                let header: Vec<String> = flags.iter().map(|(n, _)| (*n).to_owned()).collect();
-                let record: csv::StringRecord = flags
-                    .iter()
-                    .map(|(_, v)| v.clone().unwrap_or_default())
-                    .collect();
+                let names: Vec<&str> = flags.iter().map(|(n, _)| *n).collect();
+                let header = Header::canonical(&names);
+                let fields =
+                    Fields::from_texts(flags.iter().map(|(_, v)| v.as_deref().unwrap_or("")));
                 let mut out =
                     RecordWriter::new(sink.writer(), common.format, columns(&header), true)?;
-                let row = Row::new(&header, &record, None);
+                let row = Row::new(&header, &fields, None);
                 out.write(&eval(&row)?)?;
                 out
             }
-            Some(path) => {
-                let required: Vec<&str> = input_columns
-                    .iter()
-                    .copied()
-                    .filter(|c| *c != "r2_m" && *c != "r1_m")
-                    .collect();
-                for_each_csv_row_with(
-                    path,
-                    &required,
-                    |header| {
-                        RecordWriter::new(sink.writer(), common.format, columns(header), false)
-                    },
-                    |out, row| {
-                        let values = eval(row)?;
-                        out.write(&values)
-                    },
-                )?
-            }
+            Some(path) => for_each_csv_row_with(
+                path,
+                schema,
+                |header| RecordWriter::new(sink.writer(), common.format, columns(header), false),
+                |out, row| {
+                    let values = eval(row)?;
+                    out.write(&values)
+                },
+            )?,
         };
         out.finish()?;
     }
@@ -462,6 +543,12 @@ fn vdw_row(
         .optional_number("asperity_spacing_m")?
         .or(spacing_default);
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
+    let form_name = match (geometry, form, rms) {
+        (_, _, Some(_)) => "rabinovich-rough",
+        (VdwGeometry::PlatePlate, _, None) => "exact",
+        (_, VdwForm::Full, None) => "full",
+        (_, VdwForm::Derjaguin, None) => "derjaguin",
+    };
     let interaction = match (rms, spacing) {
         (None, None) => evaluate_vdw(geometry, form, a, h).map_err(ctx)?,
         (Some(rms), Some(spacing)) => match geometry {
@@ -487,15 +574,33 @@ fn vdw_row(
             )));
         }
     };
-    Ok(vec![
+    // Radii a geometry does not use are not echoed (plate-plate has none, sphere-plane one).
+    let (r1, r2) = match geometry {
+        VdwGeometry::PlatePlate => (None, None),
+        VdwGeometry::SpherePlane { .. } => (r1, None),
+        _ => (r1, r2),
+    };
+    let mut values = vec![
         Value::Str(name.into()),
+        Value::Str(form_name.into()),
         opt_num(r1),
         opt_num(r2),
         num(a),
         num(h),
-        num(interaction.force_n),
-        num(interaction.energy_j),
-    ])
+        opt_num(rms),
+        opt_num(spacing),
+    ];
+    let own = vdw_quantities(name);
+    for column in &VDW_OUT[VDW_QUANTITIES_AT..] {
+        values.push(if *column == own[0] {
+            num(interaction.force_n)
+        } else if *column == own[1] {
+            num(interaction.energy_j)
+        } else {
+            Value::Missing
+        });
+    }
+    Ok(values)
 }
 
 fn viscous_row(row: &Row<'_>) -> Result<Vec<Value>, CliError> {

@@ -103,6 +103,9 @@ fn run_checked(scratch: &Path, args: &[&str]) -> Result<(), String> {
             Err(format!("{args:?}: the error is not one line: {m:?}"))
         }
         Err(CliError::Input(_)) => Ok(()),
+        Err(CliError::Usage(m)) => Err(format!(
+            "{args:?}: the target's command line was refused: {m}"
+        )),
         Err(CliError::Failure(m)) => Err(format!(
             "{args:?}: an I/O-class failure (exit 1) on readable scratch files: {m}"
         )),

@@ -11,11 +11,11 @@ mod fit;
 mod force;
 #[doc(hidden)]
 pub mod fuzzing;
+mod input;
 mod output;
 mod packing_cmd;
 mod plot;
 mod profile;
-mod rows;
 mod scene_file;
 mod shear_test;
 mod strength;
@@ -79,20 +79,40 @@ fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
-/// The command line with negative numbers accepted as values everywhere (`--speed-m-s -1e-4`,
-/// and `--r1-m -1` reaching the range check that names the parameter).
+/// The command line.
 fn command() -> clap::Command {
-    fn walk(c: clap::Command) -> clap::Command {
-        c.mut_args(|a| {
-            if a.get_action().takes_values() {
-                a.allow_negative_numbers(true)
-            } else {
-                a
+    Cli::command()
+}
+
+/// Whether `s` is a value that starts with a minus sign and a digit or a dot: a negative number
+/// in any notation (`-6.5e-20`, `-.5`, `-1E-5`), or a `--class` value with a negative diameter
+/// (`-45e-6:0.6`). clap takes such a token for a short flag unless it is a plain decimal.
+fn is_negative_value(s: &std::ffi::OsStr) -> bool {
+    let b = s.as_encoded_bytes();
+    b.len() >= 2 && b[0] == b'-' && (b[1].is_ascii_digit() || b[1] == b'.')
+}
+
+/// `args` with every `--name VALUE` whose VALUE is negative joined into `--name=VALUE`, so
+/// negative numbers reach the value parser and then the range check that names the parameter.
+/// Nothing in this command line takes a short flag made of digits, so no meaning is lost.
+fn join_negative_values(args: Vec<std::ffi::OsString>) -> Vec<std::ffi::OsString> {
+    let mut out: Vec<std::ffi::OsString> = Vec::with_capacity(args.len());
+    let mut iter = args.into_iter().peekable();
+    while let Some(a) = iter.next() {
+        let b = a.as_encoded_bytes();
+        let long_without_value = b.starts_with(b"--") && b.len() > 2 && !b.contains(&b'=');
+        if long_without_value && iter.peek().is_some_and(|v| is_negative_value(v)) {
+            let mut joined = a;
+            joined.push("=");
+            if let Some(v) = iter.next() {
+                joined.push(v);
             }
-        })
-        .mut_subcommands(walk)
+            out.push(joined);
+        } else {
+            out.push(a);
+        }
     }
-    walk(Cli::command())
+    out
 }
 
 /// Parses `args` (the program name first, as in [`std::env::args_os`]), runs the command and
@@ -114,13 +134,14 @@ where
 }
 
 /// Parses `args` and runs the command, returning its error instead of printing it (help and
-/// version requests print and return `Ok`; other argument errors are [`CliError::Input`] with
-/// clap's first line).
+/// version requests print and return `Ok`; other argument errors are [`CliError::Usage`] with
+/// clap's explanation).
 pub fn run_args<I, T>(args: I) -> Result<(), CliError>
 where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
 {
+    let args = join_negative_values(args.into_iter().map(Into::into).collect());
     let parsed = command()
         .try_get_matches_from(args)
         .and_then(|m| Cli::from_arg_matches(&m));
@@ -137,13 +158,19 @@ where
                     Err(CliError::input("a subcommand is required (see --help)"))
                 }
                 _ => {
+                    // clap's whole explanation: the error, its "did you mean" tip or the possible
+                    // values, and the usage line (blank lines dropped).
                     let text = e.render().to_string();
-                    let first = text
+                    let lines: Vec<&str> = text
                         .lines()
-                        .find(|l| !l.trim().is_empty())
-                        .unwrap_or("invalid arguments")
-                        .trim_start_matches("error: ");
-                    Err(CliError::input(format!("{first} (see --help)")))
+                        .filter(|l| !l.trim().is_empty())
+                        .map(|l| l.trim_start_matches("error: "))
+                        .collect();
+                    Err(CliError::Usage(if lines.is_empty() {
+                        "invalid arguments (see --help)".to_owned()
+                    } else {
+                        lines.join("\n")
+                    }))
                 }
             };
         }

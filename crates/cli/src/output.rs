@@ -58,6 +58,8 @@ pub enum Format {
 pub enum Value {
     /// A number (always finite by construction of the libraries).
     Num(f64),
+    /// A count or index, written without a decimal point.
+    Int(i64),
     /// A string.
     Str(String),
     /// An absent optional value (empty in CSV, `null` in JSON).
@@ -219,17 +221,10 @@ pub fn write_json_pretty<T: serde::Serialize + ?Sized>(
     writeln!(w, "{text}").map_err(|e| CliError::io("output", e))
 }
 
-fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_owned()
-    }
-}
-
 fn plain(v: &Value) -> String {
     match v {
         Value::Num(x) => format!("{x:?}"),
+        Value::Int(i) => i.to_string(),
         Value::Str(s) => s.clone(),
         Value::Missing => String::new(),
     }
@@ -240,8 +235,33 @@ fn json(v: &Value) -> serde_json::Value {
         Value::Num(x) => serde_json::Number::from_f64(*x)
             .map(serde_json::Value::Number)
             .unwrap_or(serde_json::Value::Null),
+        Value::Int(i) => serde_json::Value::Number((*i).into()),
         Value::Str(s) => serde_json::Value::String(s.clone()),
         Value::Missing => serde_json::Value::Null,
+    }
+}
+
+/// Where a [`RecordWriter`] writes: through the csv crate (quoting, field counts) for CSV,
+/// directly otherwise.
+enum Out<'a> {
+    Csv(Box<csv::Writer<&'a mut dyn Write>>),
+    Plain(&'a mut dyn Write),
+}
+
+/// A CSV writer over `sink`: quoted where needed, `\n` line ends, every record as long as the
+/// header (a record of another length is an error, not a ragged file).
+fn csv_writer(sink: &mut dyn Write) -> csv::Writer<&mut dyn Write> {
+    csv::WriterBuilder::new()
+        .has_headers(false)
+        .flexible(false)
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_writer(sink)
+}
+
+fn csv_failure(e: csv::Error) -> CliError {
+    match e.into_kind() {
+        csv::ErrorKind::Io(io) => CliError::io("output", io),
+        other => CliError::Failure(format!("csv output: {other:?}")),
     }
 }
 
@@ -251,7 +271,7 @@ pub struct RecordWriter<'a> {
     columns: Vec<String>,
     rows: usize,
     single: bool,
-    sink: &'a mut dyn Write,
+    out: Out<'a>,
 }
 
 impl<'a> RecordWriter<'a> {
@@ -262,17 +282,22 @@ impl<'a> RecordWriter<'a> {
         columns: impl IntoIterator<Item = impl Into<String>>,
         single: bool,
     ) -> Result<Self, CliError> {
+        let out = if format == Format::Csv {
+            Out::Csv(Box::new(csv_writer(sink)))
+        } else {
+            Out::Plain(sink)
+        };
         let mut w = Self {
             format,
             columns: columns.into_iter().map(Into::into).collect(),
             rows: 0,
             single,
-            sink,
+            out,
         };
         match (format, single) {
             (Format::Csv, _) => {
-                let line = w.columns.join(",");
-                w.line(&line)?;
+                let header = w.columns.clone();
+                w.csv_record(header.iter().map(String::as_str))?;
             }
             (Format::Text, false) => {
                 let line = w
@@ -290,9 +315,26 @@ impl<'a> RecordWriter<'a> {
     }
 
     fn raw(&mut self, s: &str) -> Result<(), CliError> {
-        self.sink
-            .write_all(s.as_bytes())
-            .map_err(|e| CliError::io("output", e))
+        match &mut self.out {
+            Out::Plain(w) => w
+                .write_all(s.as_bytes())
+                .map_err(|e| CliError::io("output", e)),
+            Out::Csv(_) => Err(CliError::Failure(
+                "internal: raw text written into a CSV table".into(),
+            )),
+        }
+    }
+
+    fn csv_record<'v>(
+        &mut self,
+        fields: impl IntoIterator<Item = &'v str>,
+    ) -> Result<(), CliError> {
+        match &mut self.out {
+            Out::Csv(w) => w.write_record(fields).map_err(csv_failure),
+            Out::Plain(_) => Err(CliError::Failure(
+                "internal: a CSV record written into a text table".into(),
+            )),
+        }
     }
 
     fn line(&mut self, s: &str) -> Result<(), CliError> {
@@ -305,12 +347,8 @@ impl<'a> RecordWriter<'a> {
         debug_assert_eq!(values.len(), self.columns.len());
         match (self.format, self.single) {
             (Format::Csv, _) => {
-                let line = values
-                    .iter()
-                    .map(|v| csv_field(&plain(v)))
-                    .collect::<Vec<_>>()
-                    .join(",");
-                self.line(&line)?;
+                let fields: Vec<String> = values.iter().map(plain).collect();
+                self.csv_record(fields.iter().map(String::as_str))?;
             }
             (Format::Text, true) => {
                 let width = self.columns.iter().map(|c| c.len()).max().unwrap_or(0);
@@ -361,21 +399,25 @@ impl<'a> RecordWriter<'a> {
             columns: columns.into_iter().map(Into::into).collect(),
             rows: 0,
             single: false,
-            sink,
+            out: Out::Csv(Box::new(csv_writer(sink))),
         }
     }
 
     /// Flushes the underlying writer.
     pub fn flush(&mut self) -> Result<(), CliError> {
-        self.sink.flush().map_err(|e| CliError::io("output", e))
+        match &mut self.out {
+            Out::Csv(w) => w.flush(),
+            Out::Plain(w) => w.flush(),
+        }
+        .map_err(|e| CliError::io("output", e))
     }
 
-    /// Closes the table (the JSON array).
+    /// Closes the table (the JSON array) and flushes what is buffered.
     pub fn finish(mut self) -> Result<(), CliError> {
         if self.format == Format::Json && !self.single {
             let end = if self.rows == 0 { "]\n" } else { "\n]\n" };
             self.raw(end)?;
         }
-        Ok(())
+        self.flush()
     }
 }

@@ -87,24 +87,82 @@ fn write_value(
 ) -> Result<(), CliError> {
     let w = sink.writer();
     match format {
-        Format::Json => return write_json_pretty(w, v),
-        Format::Csv => {
-            // Scalars as one CSV row; nested values as JSON strings.
-            let obj = v.as_object().cloned().unwrap_or_default();
-            let header: Vec<&str> = obj.keys().map(String::as_str).collect();
-            let row: Vec<String> = obj
-                .values()
-                .map(|x| match x {
-                    Value::Number(n) => n.to_string(),
-                    Value::String(s) => s.clone(),
-                    other => format!("\"{}\"", other.to_string().replace('"', "\"\"")),
-                })
-                .collect();
-            writeln!(w, "{}", header.join(",")).and_then(|_| writeln!(w, "{}", row.join(",")))
-        }
-        Format::Text => text(w),
+        Format::Json => write_json_pretty(w, v),
+        Format::Csv => write_long_csv(w, v),
+        Format::Text => text(w).map_err(|e| CliError::io("output", e)),
     }
-    .map_err(|e| CliError::io("output", e))
+}
+
+/// The numbers of a report as a long table, one value per cell: `quantity,i,j,value`, where
+/// `i` (and `j`) index the class (pair) of a per-class (per-pair) quantity and are empty for a
+/// scalar; a histogram's `i` is the contact count. Text notes (the models used) are in the text
+/// and JSON formats only.
+fn write_long_csv(w: &mut dyn Write, v: &Value) -> Result<(), CliError> {
+    use crate::output::{RecordWriter, Value as Cell};
+    let mut out = RecordWriter::new(w, Format::Csv, ["quantity", "i", "j", "value"], false)?;
+    let cell = |x: &Value| match x {
+        Value::Number(n) => match (n.as_i64(), n.as_f64()) {
+            (Some(i), _) => Some(Cell::Int(i)),
+            (None, Some(f)) => Some(Cell::Num(f)),
+            (None, None) => None,
+        },
+        Value::Null => Some(Cell::Missing),
+        _ => None,
+    };
+    let index = |k: usize| Cell::Int(k as i64);
+    for (name, value) in v.as_object().into_iter().flatten() {
+        let q = || Cell::Str(name.clone());
+        match value {
+            Value::Array(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    if let Value::Array(row) = item {
+                        for (j, x) in row.iter().enumerate() {
+                            if let Some(c) = cell(x) {
+                                out.write(&[q(), index(i), index(j), c])?;
+                            }
+                        }
+                    } else if let Value::Object(fields) = item {
+                        // Per-class records (`classes`): `classes.radius_m` at i, a per-class
+                        // histogram at (i, contact count).
+                        for (field, x) in fields {
+                            let fq = || Cell::Str(format!("{name}.{field}"));
+                            match x {
+                                Value::Array(xs) => {
+                                    for (j, x) in xs.iter().enumerate() {
+                                        if let Some(c) = cell(x) {
+                                            out.write(&[fq(), index(i), index(j), c])?;
+                                        }
+                                    }
+                                }
+                                x => {
+                                    if let Some(c) = cell(x) {
+                                        out.write(&[fq(), index(i), Cell::Missing, c])?;
+                                    }
+                                }
+                            }
+                        }
+                    } else if let Some(c) = cell(item) {
+                        out.write(&[q(), index(i), Cell::Missing, c])?;
+                    }
+                }
+            }
+            Value::Object(pairs) => {
+                for (key, x) in pairs {
+                    let (i, j) = key.split_once('-').unwrap_or((key.as_str(), ""));
+                    let parse = |t: &str| t.parse::<i64>().map_or(Cell::Missing, Cell::Int);
+                    if let Some(c) = cell(x) {
+                        out.write(&[q(), parse(i), parse(j), c])?;
+                    }
+                }
+            }
+            scalar => {
+                if let Some(c) = cell(scalar) {
+                    out.write(&[q(), Cell::Missing, Cell::Missing, c])?;
+                }
+            }
+        }
+    }
+    out.finish()
 }
 
 /// Runs `contacts`.

@@ -1,9 +1,9 @@
 //! `cohesion shear-test DATA.csv`: yield loci, Mohr circles, f_c, σ₁, ffc and the flow function.
 
 use crate::error::CliError;
+use crate::input::{Schema, for_each_csv_row};
 use crate::output::{Format, RecordWriter, Sink, Value, write_json_pretty};
 use crate::plot::{AxisSpec, Series, line_plot};
-use crate::rows::for_each_csv_row;
 use clap::Args;
 use cohesion_perc::shear_cell::{ShearPoint, ShearTest, analyse};
 use std::io::Write;
@@ -31,50 +31,20 @@ pub struct ShearTestArgs {
     pub plot_flow_function: Option<PathBuf>,
 }
 
-/// Finds the stress column `base` with its unit: `_pa` (factor 1) or `_kpa` (1000).
-fn stress_column(header: &[String], base: &str, file: &Path) -> Result<(String, f64), CliError> {
-    for (suffix, factor) in [("_pa", 1.0), ("_kpa", 1000.0)] {
-        let name = format!("{base}{suffix}");
-        if header.contains(&name) {
-            return Ok((name, factor));
-        }
-    }
-    let hint = if header.iter().any(|h| h == base) {
-        format!("column {base} has no unit: name it {base}_pa (or {base}_kpa)")
-    } else {
-        format!("missing column {base}_pa")
-    };
-    Err(CliError::input(format!(
-        "{}: line 1: {hint}",
-        file.display()
-    )))
-}
+/// The input columns of a shear-test file (stresses also in kPa: `normal_stress_kpa`, …).
+const SHEAR_TEST_IN: Schema<'static> = Schema {
+    required: &["normal_stress_pa", "shear_stress_pa", "kind"],
+    optional: &["consolidation_id"],
+};
 
 /// Reads one shear-test file into `points` (ids from the file name when it has no id column).
 fn read_points(file: &Path, points: &mut Vec<(String, ShearPoint)>) -> Result<(), CliError> {
-    let mut columns: Option<((String, f64), (String, f64))> = None;
     let stem = file.file_stem().map_or_else(
         || file.display().to_string(),
         |s| s.to_string_lossy().into_owned(),
     );
-    for_each_csv_row(file, &["kind"], |row| {
-        if columns.is_none() {
-            let n = stress_column(row.header(), "normal_stress", file)?;
-            let s = stress_column(row.header(), "shear_stress", file)?;
-            if n.1 != s.1 {
-                return Err(CliError::input(format!(
-                    "{}: line 1: mixed units ({} and {}): give both stresses in Pa or both in kPa",
-                    file.display(),
-                    n.0,
-                    s.0
-                )));
-            }
-            columns = Some((n, s));
-        }
-        let Some(((n_col, factor), (s_col, _))) = &columns else {
-            return Err(CliError::Failure("columns not resolved".into()));
-        };
-        let id = if row.header().iter().any(|h| h == "consolidation_id") {
+    for_each_csv_row(file, &SHEAR_TEST_IN, |row| {
+        let id = if row.has_column("consolidation_id") {
             row.required_text("consolidation_id")?.to_owned()
         } else {
             stem.clone()
@@ -88,8 +58,8 @@ fn read_points(file: &Path, points: &mut Vec<(String, ShearPoint)>) -> Result<()
                 ))));
             }
         };
-        let normal = row.number(n_col)? * factor;
-        let shear = row.number(s_col)? * factor;
+        let normal = row.number("normal_stress_pa")?;
+        let shear = row.number("shear_stress_pa")?;
         let line = row.line().unwrap_or(0);
         points.push((
             id,
@@ -134,23 +104,25 @@ pub fn run(a: ShearTestArgs) -> Result<(), CliError> {
     sink.finish()
 }
 
+/// The columns of `shear-test --format csv` (also read back by `fit perc`).
+pub const SHEAR_TEST_OUT: [&str; 13] = [
+    "consolidation_id",
+    "yield_locus_angle_deg",
+    "cohesion_pa",
+    "tensile_strength_pa",
+    "fc_pa",
+    "fc_ci_low_pa",
+    "fc_ci_high_pa",
+    "sigma1_pa",
+    "sigma2_pa",
+    "effective_angle_deg",
+    "ffc",
+    "flowability",
+    "r_squared",
+];
+
 fn write_csv(w: &mut dyn Write, r: &ShearTest) -> Result<(), CliError> {
-    let columns = [
-        "consolidation_id",
-        "yield_locus_angle_deg",
-        "cohesion_pa",
-        "tensile_strength_pa",
-        "fc_pa",
-        "fc_ci_low_pa",
-        "fc_ci_high_pa",
-        "sigma1_pa",
-        "sigma2_pa",
-        "effective_angle_deg",
-        "ffc",
-        "flowability",
-        "r_squared",
-    ];
-    let mut out = RecordWriter::new(w, Format::Csv, columns, false)?;
+    let mut out = RecordWriter::new(w, Format::Csv, SHEAR_TEST_OUT, false)?;
     for c in &r.consolidations {
         out.write(&[
             Value::Str(c.id.clone()),

@@ -167,7 +167,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
                 let t = row.terms;
                 let mut values = Vec::with_capacity(row.values.len() + 6);
                 if shard.is_some() {
-                    values.push(Value::Num(row.index as f64));
+                    values.push(Value::Int(row.index as i64));
                 }
                 values.extend(row.values.iter().map(|&v| Value::Num(v)));
                 values.extend(

@@ -142,9 +142,15 @@ fn bad_row_exits_2_naming_line_and_parameter() {
         stderr(&o)
     );
 
+    // A flag clap refuses keeps clap's explanation (here the usage line), still exit 2.
     let o = cohesion(&["force", "capillary", "--nonsense"], None);
     assert_eq!(o.status.code(), Some(2));
-    assert_eq!(stderr(&o).lines().count(), 1);
+    assert!(
+        stderr(&o).starts_with("cohesion: unexpected argument '--nonsense'")
+            && stderr(&o).contains("Usage: cohesion force capillary"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]

@@ -253,20 +253,22 @@ fn shear_test_reports_consolidations_and_feeds_fit_perc() {
     let split = text(&cohesion(&args).stdout);
     assert_eq!(split, single);
 
-    // Mixed units and unknown kinds are input errors naming the place.
+    // Each stress column has its own unit (one spelling rule, any case): normal stresses in
+    // kPa and shear stresses in Pa give the same analysis.
+    let mixed = dir.path().join("mixed.csv");
+    let mut lines = vec!["Consolidation_ID,Normal_Stress_kPa,shear_stress_Pa,kind".to_owned()];
+    for l in all.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        let shear_pa = f[2].parse::<f64>().unwrap() * 1000.0;
+        lines.push(format!("{},{},{shear_pa},{}", f[0], f[1], f[3]));
+    }
+    std::fs::write(&mixed, lines.join("\n")).unwrap();
+    let o = cohesion(&["shear-test", mixed.to_str().unwrap(), "--format", "csv"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(text(&o.stdout), single);
+
+    // A stress without a unit and unknown kinds are input errors naming the place.
     let bad = dir.path().join("bad.csv");
-    std::fs::write(
-        &bad,
-        "consolidation_id,normal_stress_kpa,shear_stress_pa,kind\n1,2,1000,preshear\n",
-    )
-    .unwrap();
-    let o = cohesion(&["shear-test", bad.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        text(&o.stderr).contains("mixed units"),
-        "{}",
-        text(&o.stderr)
-    );
     std::fs::write(
         &bad,
         "consolidation_id,normal_stress,shear_stress_pa,kind\n1,2,1000,preshear\n",

@@ -1,0 +1,136 @@
+//! One input record with named fields: a point from flags or a line of a CSV file.
+//!
+//! Both are a [`Row`], so a command evaluates a flag point and a CSV line the same way, and every
+//! error names the field (and, for files, the line). Numbers come back in SI: a `…_kpa` or
+//! `…_um` column (the spelling rule of [`super::header`]) is converted on reading.
+
+use super::header::Header;
+use crate::error::CliError;
+
+/// The fields of one record: trimmed texts in one buffer.
+#[derive(Debug, Default, Clone)]
+pub struct Fields {
+    text: String,
+    ends: Vec<usize>,
+}
+
+impl Fields {
+    /// Fields from separate texts (the flags of a single point).
+    pub fn from_texts<'s>(texts: impl IntoIterator<Item = &'s str>) -> Self {
+        let mut f = Self::default();
+        for t in texts {
+            f.text.push_str(t.trim());
+            f.ends.push(f.text.len());
+        }
+        f
+    }
+
+    /// Replaces the fields with those of `text` split at `ends` (each field trimmed).
+    pub(super) fn set(&mut self, text: &str, ends: &[usize]) {
+        self.text.clear();
+        self.ends.clear();
+        let mut start = 0;
+        for &end in ends {
+            self.text.push_str(text[start..end].trim());
+            self.ends.push(self.text.len());
+            start = end;
+        }
+    }
+
+    /// The number of fields.
+    pub fn len(&self) -> usize {
+        self.ends.len()
+    }
+
+    /// Field `i`, if there is one.
+    pub fn get(&self, i: usize) -> Option<&str> {
+        let end = *self.ends.get(i)?;
+        let start = if i == 0 { 0 } else { self.ends[i - 1] };
+        self.text.get(start..end)
+    }
+}
+
+/// One input record with named fields.
+pub struct Row<'a> {
+    header: &'a Header,
+    fields: &'a Fields,
+    line: Option<u64>,
+}
+
+impl<'a> Row<'a> {
+    /// A row of `fields` under `header`; `line` is the file line (None for flags).
+    pub fn new(header: &'a Header, fields: &'a Fields, line: Option<u64>) -> Self {
+        Self {
+            header,
+            fields,
+            line,
+        }
+    }
+
+    /// The file line of this row (None for flags).
+    pub fn line(&self) -> Option<u64> {
+        self.line
+    }
+
+    /// The resolved header (canonical column names).
+    pub fn header(&self) -> &'a Header {
+        self.header
+    }
+
+    /// Wraps an error with the line number of a file row.
+    pub fn context(&self, e: impl Into<CliError>) -> CliError {
+        match (e.into(), self.line) {
+            (CliError::Input(m), Some(line)) => CliError::input(format!("line {line}: {m}")),
+            (other, _) => other,
+        }
+    }
+
+    /// Whether the input has a column `name` (its value may still be empty).
+    pub fn has_column(&self, name: &str) -> bool {
+        self.header.has(name)
+    }
+
+    /// The trimmed text of `name`, or None if the column is absent or empty.
+    pub fn text(&self, name: &str) -> Option<&'a str> {
+        let (i, _) = self.header.find(name)?;
+        let v = self.fields.get(i)?;
+        if v.is_empty() { None } else { Some(v) }
+    }
+
+    fn missing(&self, name: &str) -> CliError {
+        match self.line {
+            Some(line) => CliError::input(format!("line {line}: missing value for {name}")),
+            None => CliError::input(format!(
+                "missing --{} (required unless --input is given)",
+                name.replace('_', "-")
+            )),
+        }
+    }
+
+    /// A required text field.
+    pub fn required_text(&self, name: &str) -> Result<&'a str, CliError> {
+        self.text(name).ok_or_else(|| self.missing(name))
+    }
+
+    /// A required number, in SI.
+    pub fn number(&self, name: &str) -> Result<f64, CliError> {
+        self.optional_number(name)?
+            .ok_or_else(|| self.missing(name))
+    }
+
+    /// An optional number in SI: None when absent or empty, an error when not a number.
+    pub fn optional_number(&self, name: &str) -> Result<Option<f64>, CliError> {
+        let Some((i, factor)) = self.header.find(name) else {
+            return Ok(None);
+        };
+        match self.fields.get(i).filter(|t| !t.is_empty()) {
+            None => Ok(None),
+            Some(t) => t
+                .parse::<f64>()
+                .map(|v| Some(factor.apply(v)))
+                .map_err(|_| {
+                    self.context(CliError::input(format!("{name} = '{t}' is not a number")))
+                }),
+        }
+    }
+}
