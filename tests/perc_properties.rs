@@ -81,7 +81,7 @@ proptest! {
     /// Basic PERC: f_c ∝ C^{1/2} and ∝ 1/D exactly, and the scene path equals the chain.
     #[test]
     fn basic_model_scales_with_root_c_and_inverse_d(
-        d in log_uniform(1e-6, 1e-3), c in log_uniform(1e-5, 1e-2), k in log_uniform(1.01, 100.0),
+        d in log_uniform(1e-6, 1e-3), c in log_uniform(1e-5, 1e-3), k in log_uniform(1.01, 100.0),
         theta in 0.0..80.0f64, z in 3.0..12.0f64, phi in 0.4..0.7f64, layers in 1.0..30.0f64,
         angle in 10.0..60.0f64,
     ) {
@@ -104,7 +104,7 @@ proptest! {
     /// C^{1/2} in C (the friction part does not depend on C).
     #[test]
     fn extended_wet_model_scalings_hold_within_bounds(
-        d in log_uniform(1e-6, 1e-3), c in log_uniform(1e-5, 1e-2), k in log_uniform(1.01, 100.0),
+        d in log_uniform(1e-6, 1e-3), c in log_uniform(1e-5, 1e-3), k in log_uniform(1.01, 100.0),
         theta in 0.0..80.0f64, angle in 10.0..60.0f64,
     ) {
         let f = |d: f64, c: f64| evaluate_terms(&wet_scene("perc-extended", d, c, theta, 6.0, 0.64, 10.0, angle, true)).unwrap();
@@ -336,7 +336,7 @@ fn scene_errors_name_the_path_and_line() {
         e.contains("binder.contact_angle_deg") && e.contains("[0, 180]"),
         "{e}"
     );
-    let e = Scene::from_toml_str(&DEFAULT_SCENE_TOML.replace("shear_layers = 10", ""))
+    let e = Scene::from_toml_str(&DEFAULT_SCENE_TOML.replace("shear_layers = 3.3", ""))
         .unwrap_err()
         .to_string();
     assert!(e.contains("shear_layers"), "{e}");

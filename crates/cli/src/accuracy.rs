@@ -438,14 +438,8 @@ pub fn run(a: AccuracyArgs) -> Result<(), CliError> {
             "young-laplace (reference; quadrature refinement agrees to 1e-11)",
             vec![(exact_ns, 1e-11)],
         ));
-        let x = AxisSpec {
-            label: "time per evaluation (ns)".into(),
-            log: true,
-        };
-        let y = AxisSpec {
-            label: "median relative error against Young-Laplace".into(),
-            log: true,
-        };
+        let x = AxisSpec::plain("time per evaluation (ns)", true);
+        let y = AxisSpec::plain("median relative error against Young-Laplace", true);
         line_plot(
             path,
             "Capillary models: error against cost",
@@ -533,7 +527,7 @@ fn write_region_map(path: &std::path::Path, pool: &rayon::ThreadPool) -> Result<
             *e = e.max(err);
         }
     }
-    let mut sink = Sink::open(Some(path))?;
+    let mut sink = Sink::open_for("--region-map", Some(path))?;
     let w = sink.writer();
     let io = |e| CliError::io("--region-map", e);
     writeln!(w, "# measured by `cohesion accuracy --region-map` against the exact Young-Laplace solver; do not edit").map_err(io)?;

@@ -311,6 +311,17 @@ pub fn run(command: FitCommand) -> Result<(), CliError> {
                 )
                 .map_err(io)?;
             }
+            if !fit.warnings.is_empty() {
+                writeln!(w, "Warnings:").map_err(io)?;
+                for s in &fit.warnings {
+                    writeln!(w, "  - {s}").map_err(io)?;
+                }
+            }
+        }
+    }
+    if a.format != Format::Text {
+        for s in &fit.warnings {
+            eprintln!("cohesion: warning: {s}");
         }
     }
     sink.finish()

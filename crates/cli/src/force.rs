@@ -3,8 +3,10 @@
 use crate::error::CliError;
 use crate::input::{Fields, Header, Row, Schema, for_each_csv_row_with};
 use crate::output::{Format, RecordWriter, Sink, Value};
+use crate::warn_once::{WarnOnce, bridge_volume_warning};
 use clap::{Args, Subcommand};
 use cohesion_forces::capillary::model::CapillaryModelKind;
+use cohesion_forces::plausible::Quantity;
 use cohesion_forces::vdw::roughness::{Roughness, rabinovich_rough_sphere_plane};
 use cohesion_forces::vdw::{VdwForm, VdwGeometry, evaluate_vdw};
 use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
@@ -86,11 +88,14 @@ pub struct CapillaryArgs {
     /// Surface-to-surface separation (m), 0 at contact.
     #[arg(long = "separation-m")]
     pub separation_m: Option<f64>,
-    /// auto, rabinovich, laplace-constant-volume, laplace-constant-radius, willett, willett-simple, toroidal, toroidal-boundary, young-laplace (exact) or young-laplace-constant-pressure (exact, Laplace pressure fixed at its contact value).
+    /// auto (default: the cheapest model within --tolerance), rabinovich (the seed's energy
+    /// route), laplace-constant-volume, laplace-constant-radius, willett, willett-simple, toroidal,
+    /// toroidal-boundary, young-laplace (exact) or young-laplace-constant-pressure (exact, Laplace
+    /// pressure fixed at its contact value). The `model` output column names the one used.
     #[arg(long, default_value = "auto")]
     pub model: String,
-    /// Relative tolerance for --model auto: per point, the cheapest model whose measured error in
-    /// that region (×2 safety) is within it, else the exact solver.
+    /// Relative tolerance for --model auto (default 1e-3): per point, the cheapest model whose
+    /// measured error in that region (×2 safety) is within it, else the exact solver.
     #[arg(long)]
     pub tolerance: Option<f64>,
     #[command(flatten)]
@@ -150,6 +155,7 @@ pub struct ViscousArgs {
 
 /// Runs one force command.
 pub fn run(command: ForceCommand) -> Result<(), CliError> {
+    let warn = WarnOnce::default();
     match command {
         ForceCommand::Capillary(a) => {
             let model = CapillaryChoice::parse(&a.model, a.tolerance)?;
@@ -168,7 +174,7 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 &flags,
                 &CAPILLARY_IN,
                 &capillary_columns,
-                |row| capillary_row(row, model),
+                |row| capillary_row(row, model, &warn),
             )
         }
         ForceCommand::Vdw(a) => {
@@ -191,7 +197,7 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
             };
             let wanted = vdw_columns(single.as_deref());
             drive(&a.common, &flags, &VDW_IN, &|_| wanted.clone(), |row| {
-                let values = vdw_row(row, form, defaults)?;
+                let values = vdw_row(row, form, defaults, &warn)?;
                 Ok(VDW_OUT
                     .iter()
                     .zip(values)
@@ -212,7 +218,7 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
                 &flags,
                 &VISCOUS_IN,
                 &|_| VISCOUS_OUT.to_vec(),
-                viscous_row,
+                |row| viscous_row(row, &warn),
             )
         }
     }
@@ -363,19 +369,48 @@ fn drive(
                 out.write(&eval(&row)?)?;
                 out
             }
-            Some(path) => for_each_csv_row_with(
-                path,
-                schema,
-                |header| RecordWriter::new(sink.writer(), common.format, columns(header), false),
-                |out, row| {
-                    let values = eval(row)?;
-                    out.write(&values)
-                },
-            )?,
+            Some(path) => {
+                let progress = batch_progress();
+                let out = for_each_csv_row_with(
+                    path,
+                    schema,
+                    |header| {
+                        RecordWriter::new(sink.writer(), common.format, columns(header), false)
+                    },
+                    |out, row| {
+                        let values = eval(row)?;
+                        if let Some(bar) = &progress {
+                            bar.inc(1);
+                        }
+                        out.write(&values)
+                    },
+                )?;
+                if let Some(bar) = progress {
+                    bar.finish_and_clear();
+                }
+                out
+            }
         };
         out.finish()?;
     }
     sink.finish()
+}
+
+/// A row counter on an interactive stderr (a long batch shows that it is working and how
+/// fast); nothing when stderr is a file or a pipe.
+fn batch_progress() -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    std::io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} {human_pos} rows, {per_sec}, {elapsed}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+        );
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+        bar
+    })
 }
 
 fn num(x: f64) -> Value {
@@ -386,14 +421,17 @@ fn opt_num(x: Option<f64>) -> Value {
     x.map_or(Value::Missing, Value::Num)
 }
 
+/// The tolerance of `--model auto` when none is given: 0.1 %, below every closed form's
+/// measured error nearly everywhere, so the default answer is exact unless a closed form is
+/// measured to be that close (docs/accuracy.md).
+pub const DEFAULT_AUTO_TOLERANCE: f64 = 1e-3;
+
 /// The capillary model a command asked for.
 #[derive(Debug, Clone, Copy)]
 enum CapillaryChoice {
     Named(CapillaryModelKind),
-    /// `auto` without a tolerance: the seed's energy route, or the exact solver for a bridge
-    /// with an angle per solid (which no closed form takes).
-    Seed,
-    /// The cheapest model whose measured error in the point's region is within the tolerance.
+    /// The cheapest model whose measured error in the point's region is within the tolerance
+    /// (the exact solver where none is, and for a bridge with an angle per solid).
     Tolerance(f64),
 }
 
@@ -413,9 +451,7 @@ impl CapillaryChoice {
             return Ok(Self::Tolerance(t));
         }
         match name {
-            // Without a tolerance, `auto` is the seed's energy-route model (the fastest); the
-            // output column says so.
-            "auto" => Ok(Self::Seed),
+            "auto" => Ok(Self::Tolerance(DEFAULT_AUTO_TOLERANCE)),
             other => CapillaryModelKind::from_name(other)
                 .map(Self::Named)
                 .map_err(|e| CliError::input(format!("--model: {e}"))),
@@ -425,8 +461,6 @@ impl CapillaryChoice {
     fn model(self, bridge: &Bridge, separation_m: f64) -> CapillaryModelKind {
         match self {
             Self::Named(k) => k,
-            Self::Seed if bridge.has_one_contact_angle() => CapillaryModelKind::Rabinovich,
-            Self::Seed => CapillaryModelKind::YoungLaplace,
             Self::Tolerance(t) => {
                 cohesion_forces::capillary::auto::choose_model(bridge, separation_m, t)
             }
@@ -457,12 +491,35 @@ fn sphere_geometry(row: &Row<'_>) -> Result<(Geometry, &'static str, Option<f64>
     }
 }
 
-fn capillary_row(row: &Row<'_>, choice: CapillaryChoice) -> Result<Vec<Value>, CliError> {
+/// Warns (once per column) about radii that look like unit slips.
+fn check_radii(row: &Row<'_>, r1: f64, r2: Option<f64>, warn: &WarnOnce) {
+    warn.check(Quantity::particle_radius("r1_m"), r1, row.line());
+    if let Some(r2) = r2.filter(|r| r.is_finite()) {
+        warn.check(Quantity::particle_radius("r2_m"), r2, row.line());
+    }
+}
+
+fn capillary_row(
+    row: &Row<'_>,
+    choice: CapillaryChoice,
+    warn: &WarnOnce,
+) -> Result<Vec<Value>, CliError> {
     let (geometry, name, r2) = sphere_geometry(row)?;
     let volume = row.number("volume_m3")?;
     let theta_deg = row.number("contact_angle_deg")?;
     let gamma = row.number("surface_tension_n_m")?;
     let h = row.number("separation_m")?;
+    let line = row.line();
+    check_radii(row, row.number("r1_m")?, r2, warn);
+    warn.check(
+        Quantity::surface_tension("surface_tension_n_m"),
+        gamma,
+        line,
+    );
+    warn.check(Quantity::separation("separation_m"), h, line);
+    if let Some(w) = bridge_volume_warning(volume, geometry.smaller_radius_m()) {
+        warn.say("volume_m3", &w, line);
+    }
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
     let theta = ContactAngle::from_degrees(theta_deg).map_err(ctx)?;
     let mut bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
@@ -501,12 +558,20 @@ fn vdw_row(
     row: &Row<'_>,
     form: VdwForm,
     (rms_default, spacing_default): (Option<f64>, Option<f64>),
+    warn: &WarnOnce,
 ) -> Result<Vec<Value>, CliError> {
     let name = row.required_text("geometry")?;
     let a = row.number("hamaker_j")?;
     let h = row.number("separation_m")?;
     let r1 = row.optional_number("r1_m")?;
     let r2 = row.optional_number("r2_m")?;
+    warn.check(Quantity::hamaker("hamaker_j"), a, row.line());
+    warn.check(Quantity::separation("separation_m"), h, row.line());
+    if name != "plate-plate"
+        && let Some(r1) = r1
+    {
+        check_radii(row, r1, r2.filter(|_| name != "sphere-plane"), warn);
+    }
     let need = |v: Option<f64>, n: &str| {
         v.ok_or_else(|| {
             row.context(CliError::input(format!(
@@ -542,6 +607,16 @@ fn vdw_row(
     let spacing = row
         .optional_number("asperity_spacing_m")?
         .or(spacing_default);
+    for (column, v) in [("roughness_rms_m", rms), ("asperity_spacing_m", spacing)] {
+        if let Some(v) = v {
+            let q = if column == "roughness_rms_m" {
+                Quantity::surface_length("roughness_rms_m")
+            } else {
+                Quantity::surface_length("asperity_spacing_m")
+            };
+            warn.check(q, v, row.line());
+        }
+    }
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
     let form_name = match (geometry, form, rms) {
         (_, _, Some(_)) => "rabinovich-rough",
@@ -603,11 +678,14 @@ fn vdw_row(
     Ok(values)
 }
 
-fn viscous_row(row: &Row<'_>) -> Result<Vec<Value>, CliError> {
+fn viscous_row(row: &Row<'_>, warn: &WarnOnce) -> Result<Vec<Value>, CliError> {
     let (geometry, name, r2) = sphere_geometry(row)?;
     let eta = row.number("viscosity_pa_s")?;
     let v = row.number("speed_m_s")?;
     let h = row.number("separation_m")?;
+    check_radii(row, row.number("r1_m")?, r2, warn);
+    warn.check(Quantity::viscosity("viscosity_pa_s"), eta, row.line());
+    warn.check(Quantity::separation("separation_m"), h, row.line());
     let f = cohesion_forces::viscous::viscous_force_n(geometry, eta, v, h)
         .map_err(|e| row.context(e))?;
     Ok(vec![

@@ -21,6 +21,7 @@ mod shear_test;
 mod strength;
 mod sweep;
 mod threads;
+mod warn_once;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 pub use error::CliError;

@@ -72,20 +72,28 @@ pub struct Sink {
     target: Option<(PathBuf, PathBuf)>,
     /// A resumable partial file is kept when the command stops early.
     keep_partial: bool,
+    /// The option that named the file, for errors (`--output`, `--plot`).
+    flag: String,
 }
 
 impl Sink {
-    /// Opens stdout (`None`) or a temporary file next to `path`.
+    /// Opens stdout (`None`) or a temporary file next to `path` (errors name `--output`).
     pub fn open(path: Option<&Path>) -> Result<Self, CliError> {
+        Self::open_for("--output", path)
+    }
+
+    /// [`Sink::open`] for the file of option `flag` (`--plot`), which errors name.
+    pub fn open_for(flag: &str, path: Option<&Path>) -> Result<Self, CliError> {
         match path {
             None => Ok(Self {
                 writer: BufWriter::with_capacity(1 << 16, Box::new(io::stdout().lock())),
                 target: None,
                 keep_partial: false,
+                flag: flag.to_owned(),
             }),
             Some(p) => {
                 let name = p.file_name().ok_or_else(|| {
-                    CliError::input(format!("--output {}: not a file name", p.display()))
+                    CliError::input(format!("{flag} {}: not a file name", p.display()))
                 })?;
                 let mut tmp_name = std::ffi::OsString::from(".");
                 tmp_name.push(name);
@@ -94,12 +102,13 @@ impl Sink {
                 track(&tmp);
                 let file = File::create(&tmp).map_err(|e| {
                     untrack(&tmp);
-                    CliError::io(&format!("--output {}", p.display()), e)
+                    CliError::io(&format!("{flag} {}", p.display()), e)
                 })?;
                 Ok(Self {
                     writer: BufWriter::with_capacity(1 << 16, Box::new(file)),
                     target: Some((tmp, p.to_path_buf())),
                     keep_partial: false,
+                    flag: flag.to_owned(),
                 })
             }
         }
@@ -170,6 +179,7 @@ impl Sink {
             writer: BufWriter::with_capacity(1 << 16, Box::new(file)),
             target: Some((partial, path.to_path_buf())),
             keep_partial: true,
+            flag: "--output".to_owned(),
         };
         Ok((sink, done))
     }
@@ -189,7 +199,10 @@ impl Sink {
                 if !self.keep_partial {
                     let _ = std::fs::remove_file(&tmp);
                 }
-                return Err(CliError::io(&format!("--output {}", dest.display()), e));
+                return Err(CliError::io(
+                    &format!("{} {}", self.flag, dest.display()),
+                    e,
+                ));
             }
         }
         Ok(())

@@ -213,14 +213,8 @@ fn capillary(a: CapillaryProfileArgs) -> Result<(), CliError> {
         w.finish()?;
     }
     if let Some(p) = &a.out.plot {
-        let x = AxisSpec {
-            label: "separation H (nm)".into(),
-            log: false,
-        };
-        let y = AxisSpec {
-            label: "force / R* (mN/m)".into(),
-            log: false,
-        };
+        let x = AxisSpec::plain("separation H (nm)", false);
+        let y = AxisSpec::plain("force / R* (mN/m)", false);
         line_plot(p, "Capillary force against separation", &x, &y, &series)?;
     }
     sink.finish()
@@ -283,14 +277,8 @@ fn vdw(a: VdwProfileArgs) -> Result<(), CliError> {
         w.finish()?;
     }
     if let Some(p) = &a.out.plot {
-        let x = AxisSpec {
-            label: "separation H (m)".into(),
-            log: true,
-        };
-        let y = AxisSpec {
-            label: "|force| (N, per area or length where defined)".into(),
-            log: true,
-        };
+        let x = AxisSpec::si("separation H", "m", true);
+        let y = AxisSpec::plain("|force| (N, per area or length where defined)", true);
         line_plot(p, "van der Waals force against separation", &x, &y, &series)?;
     }
     sink.finish()

@@ -219,14 +219,8 @@ fn plot_loci(path: &Path, r: &ShearTest, measured: &[(f64, f64)]) -> Result<(), 
         ));
     }
     series.push(Series::markers("measured points", measured.to_vec()));
-    let x = AxisSpec {
-        label: "normal stress σ (Pa)".into(),
-        log: false,
-    };
-    let y = AxisSpec {
-        label: "shear stress τ (Pa)".into(),
-        log: false,
-    };
+    let x = AxisSpec::si("normal stress σ", "Pa", false);
+    let y = AxisSpec::si("shear stress τ", "Pa", false);
     line_plot(path, "Yield loci and Mohr circles", &x, &y, &series)
 }
 
@@ -259,13 +253,7 @@ fn plot_flow_function(path: &Path, r: &ShearTest) -> Result<(), CliError> {
             vec![(0.0, 0.0), (max_s1, max_s1 / ffc)],
         ));
     }
-    let x = AxisSpec {
-        label: "major principal stress σ₁ (Pa)".into(),
-        log: false,
-    };
-    let y = AxisSpec {
-        label: "unconfined yield strength f_c (Pa)".into(),
-        log: false,
-    };
+    let x = AxisSpec::si("major principal stress σ₁", "Pa", false);
+    let y = AxisSpec::si("unconfined yield strength f_c", "Pa", false);
     line_plot(path, "Flow function with Jenike bands", &x, &y, &series)
 }

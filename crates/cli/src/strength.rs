@@ -41,6 +41,7 @@ pub fn run(a: StrengthArgs) -> Result<(), CliError> {
                 "viscous_pa",
                 "ffc",
                 "flowability",
+                "valid",
             ];
             let mut w = RecordWriter::new(sink.writer(), Format::Csv, columns, true)?;
             w.write(&[
@@ -54,6 +55,7 @@ pub fn run(a: StrengthArgs) -> Result<(), CliError> {
                     .flowability
                     .clone()
                     .map_or(Value::Missing, Value::Str),
+                Value::Str(report.invalid.is_empty().to_string()),
             ])?;
             w.finish()?;
         }
@@ -73,7 +75,12 @@ fn write_text(w: &mut dyn Write, name: &str, r: &StrengthReport) -> std::io::Res
         }
     };
     writeln!(w, "Unconfined yield strength of {name}")?;
-    writeln!(w, "  f_c              {:.4e} Pa", r.fc_pa)?;
+    let flag = if r.invalid.is_empty() {
+        ""
+    } else {
+        "  NOT A VALID RESULT (see Invalid below)"
+    };
+    writeln!(w, "  f_c              {:.4e} Pa{flag}", r.fc_pa)?;
     let t = &r.terms;
     for (term, pa) in [
         ("capillary", t.capillary_pa),
@@ -103,6 +110,12 @@ fn write_text(w: &mut dyn Write, name: &str, r: &StrengthReport) -> std::io::Res
             .schubert_fc_pa
             .map_or(String::new(), |s| format!(", Schubert f_c {s:.4e} Pa"))
     )?;
+    if !r.invalid.is_empty() {
+        writeln!(w, "Invalid:")?;
+        for s in &r.invalid {
+            writeln!(w, "  - {s}")?;
+        }
+    }
     writeln!(w, "Models used:")?;
     for m in &r.models_used {
         writeln!(w, "  - {m}")?;

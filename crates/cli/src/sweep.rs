@@ -48,7 +48,72 @@ const TERM_COLUMNS: [&str; 5] = [
     "friction_pa",
     "viscous_pa",
 ];
+/// Columns added when σ₁ is known (the scene's or a varied one).
+const FLOW_COLUMNS: [&str; 3] = ["ffc", "flowability", "valid"];
+const SIGMA1_KEY: &str = "stress.major_principal_stress_pa";
 const CHUNK: usize = 1 << 15;
+
+/// ffc, its class and whether the point is a valid Mohr state (f_c ≤ σ₁), as `strength` gives
+/// them.
+fn flow_values(sigma1_pa: Option<f64>, fc_pa: f64) -> [Value; 3] {
+    use cohesion_perc::comparators::jenike;
+    use cohesion_perc::plan::model_flowability;
+    let Some(s1) = sigma1_pa else {
+        return [Value::Missing, Value::Missing, Value::Missing];
+    };
+    let ffc = jenike::flow_factor(s1, fc_pa);
+    [
+        ffc.map_or(Value::Missing, Value::Num),
+        Value::Str(model_flowability(ffc)),
+        Value::Str(ffc.is_none_or(|f| f >= 1.0).to_string()),
+    ]
+}
+
+/// Warnings on stderr, before the sweep: axis values that look like unit slips, and a varied
+/// key that changes nothing in this scene (same terms at both ends of its axis).
+fn warn_about_axes(scene: &cohesion_perc::scene::Scene, grid: &Grid) {
+    use cohesion_perc::plan::evaluate_terms;
+    use cohesion_perc::plausibility::scene_warnings;
+    let base = scene_warnings(scene);
+    for w in &base {
+        eprintln!("cohesion: warning: {w}");
+    }
+    for axis in &grid.axes {
+        let (Some(&first), Some(&last)) = (axis.values.first(), axis.values.last()) else {
+            continue;
+        };
+        let at = |v: f64| {
+            let mut s = scene.clone();
+            s.set_number(&axis.key, v).ok()?;
+            Some(s)
+        };
+        let (Some(a), Some(b)) = (at(first), at(last)) else {
+            continue;
+        };
+        let mut said = std::collections::HashSet::new();
+        for s in [&a, &b] {
+            for w in scene_warnings(s) {
+                if !base.contains(&w) && said.insert(w.clone()) {
+                    eprintln!("cohesion: warning: --vary {}: {w}", axis.key);
+                }
+            }
+        }
+        if first != last
+            && let (Ok(ta), Ok(tb)) = (evaluate_terms(&a), evaluate_terms(&b))
+            && ta == tb
+        {
+            let why = if axis.key.starts_with("environment.") && scene.binder.is_some() {
+                "the scene has a binder, whose bridges fill the contacts: humidity and temperature enter no model it uses"
+            } else {
+                "the key enters no model this scene uses (`cohesion strength` lists the models used and the skipped terms)"
+            };
+            eprintln!(
+                "cohesion: warning: --vary {}: changes nothing in this scene (f_c and its terms are the same at {first} and {last}): {why}",
+                axis.key
+            );
+        }
+    }
+}
 
 /// Runs `sweep`.
 pub fn run(a: SweepArgs) -> Result<(), CliError> {
@@ -72,10 +137,15 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         .map_err(|e| CliError::input(e.to_string()))?;
     if a.plot.is_some() && (grid.axes.len() > 2 || shard.is_some()) {
         return Err(CliError::input(
-            "--plot draws sweeps over one or two keys, unsharded (plot a merged file instead)",
+            "--plot draws sweeps over one or two keys, unsharded (for shards: `cohesion merge SHARDS... --plot FILE.svg`)",
         ));
     }
     let pool = crate::threads::pool(a.threads)?;
+    warn_about_axes(&scene, &grid);
+    // ffc and its class when σ₁ is known: the scene's, or the varied one.
+    let sigma1_axis = grid.axes.iter().position(|axis| axis.key == SIGMA1_KEY);
+    let base_sigma1 = scene.stress.major_principal_stress_pa;
+    let with_ffc = sigma1_axis.is_some() || base_sigma1.is_some();
 
     let total = grid.len();
     let indices: Vec<usize> = match shard {
@@ -88,6 +158,9 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
     }
     columns.extend(grid.axes.iter().map(|axis| axis.key.clone()));
     columns.extend(TERM_COLUMNS.map(String::from));
+    if with_ffc {
+        columns.extend(FLOW_COLUMNS.map(String::from));
+    }
 
     let progress = (std::io::stderr().is_terminal() && indices.len() >= 10_000).then(|| {
         let bar = indicatif::ProgressBar::new(indices.len() as u64);
@@ -97,7 +170,7 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
         );
         bar
     });
-    let mut plot_points: Vec<(Vec<f64>, f64, [f64; 4])> = Vec::new();
+    let mut plot_points: Vec<PlotPoint> = Vec::new();
     if a.resume && (a.output.is_none() || a.format != Format::Csv || a.plot.is_some()) {
         return Err(CliError::input(
             "--resume needs --output FILE with --format csv (and no --plot)",
@@ -110,7 +183,14 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
                 let index = *indices
                     .get(i)
                     .ok_or("the partial file has more rows than this sweep")?;
-                let fields: Vec<&str> = line.split(',').collect();
+                let record = csv::ReaderBuilder::new()
+                    .has_headers(false)
+                    .from_reader(line.as_bytes())
+                    .records()
+                    .next()
+                    .and_then(Result::ok)
+                    .ok_or("not a CSV row")?;
+                let fields: Vec<&str> = record.iter().collect();
                 if fields.len() != columns.len() {
                     return Err(format!(
                         "{} fields where the header has {}",
@@ -124,6 +204,11 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
                 }
                 expected.extend(grid.point(index));
                 for (k, (field, column)) in fields.iter().zip(&columns).enumerate() {
+                    // The flow columns: ffc may be empty (no cohesion), the class and validity
+                    // are words; they follow from the numbers, which are checked.
+                    if FLOW_COLUMNS.contains(&column.as_str()) {
+                        continue;
+                    }
                     let v: f64 = field
                         .parse()
                         .ok()
@@ -180,6 +265,10 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
                     ]
                     .map(Value::Num),
                 );
+                if with_ffc {
+                    let sigma1 = sigma1_axis.map(|i| row.values[i]).or(base_sigma1);
+                    values.extend(flow_values(sigma1, t.total_pa()));
+                }
                 out.write(&values)?;
                 if a.plot.is_some() {
                     plot_points.push((
@@ -212,24 +301,43 @@ pub fn run(a: SweepArgs) -> Result<(), CliError> {
             .as_ref()
             .and_then(|p| p.file_name())
             .map_or(name.clone(), |f| f.to_string_lossy().into_owned());
-        plot_sweep(path, &title, &grid, &a.vary, a.plot_log_y, &plot_points)?;
+        let log_x: Vec<bool> = a.vary.iter().map(|s| s.ends_with(":log")).collect();
+        plot_sweep(path, &title, &grid, &log_x, a.plot_log_y, &plot_points)?;
     }
     sink.finish()
 }
 
+/// The outer-axis values drawn as curves of a two-key sweep plot: all of them up to
+/// [`MAX_CURVES`], else that many spread evenly, always with the first and the last.
+fn outer_selection(n: usize) -> Vec<usize> {
+    if n <= MAX_CURVES {
+        return (0..n).collect();
+    }
+    let mut picked: Vec<usize> = (0..MAX_CURVES)
+        .map(|k| ((k * (n - 1)) as f64 / (MAX_CURVES - 1) as f64).round() as usize)
+        .collect();
+    picked.dedup();
+    picked
+}
+
+/// The most curves a two-key sweep plot draws (the legend names each; the CSV has all rows).
+const MAX_CURVES: usize = 10;
+
+/// The points of a sweep plot: varied values, f_c and its four terms.
+type PlotPoint = (Vec<f64>, f64, [f64; 4]);
+
+/// Draws f_c (and its terms, for one key) against the last varied key; `log_x[i]` says whether
+/// axis i has geometric steps.
 fn plot_sweep(
     path: &std::path::Path,
     name: &str,
     grid: &Grid,
-    specs: &[String],
+    log_x: &[bool],
     log_y: bool,
-    points: &[(Vec<f64>, f64, [f64; 4])],
+    points: &[PlotPoint],
 ) -> Result<(), CliError> {
-    let is_log = |i: usize| specs.get(i).is_some_and(|s| s.ends_with(":log"));
-    let y = AxisSpec {
-        label: "unconfined yield strength (Pa)".into(),
-        log: log_y,
-    };
+    let is_log = |i: usize| log_x.get(i).copied().unwrap_or(false);
+    let y = AxisSpec::si("unconfined yield strength f_c", "Pa", log_y);
     let series = if grid.axes.len() == 1 {
         let labels = ["capillary", "van der Waals", "friction", "viscous"];
         let mut s = vec![Series::line(
@@ -247,15 +355,12 @@ fn plot_sweep(
         s
     } else {
         let outer = &grid.axes[0];
-        let step = (outer.values.len() / 8).max(1);
-        outer
-            .values
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| i % step == 0)
-            .map(|(_, &v)| {
+        outer_selection(outer.values.len())
+            .into_iter()
+            .map(|i| {
+                let v = outer.values[i];
                 Series::line(
-                    format!("{} = {v:.4e}", outer.key),
+                    format!("{} = {}", outer.key, crate::plot::ticks::short_number(v)),
                     points
                         .iter()
                         .filter(|p| p.0[0] == v)
@@ -266,11 +371,18 @@ fn plot_sweep(
             .collect()
     };
     let x_axis = grid.axes.len() - 1;
-    let x = AxisSpec {
-        label: grid.axes[x_axis].key.clone(),
-        log: is_log(x_axis),
+    let x = AxisSpec::of_key(&grid.axes[x_axis].key, is_log(x_axis));
+    let outer = grid.axes[0].values.len();
+    let title = if grid.axes.len() == 2 && outer > MAX_CURVES {
+        format!(
+            "f_c of {name} ({} of {outer} values of {}, ends included)",
+            series.len(),
+            grid.axes[0].key
+        )
+    } else {
+        format!("f_c of {name}")
     };
-    line_plot(path, &format!("f_c of {name}"), &x, &y, &series)
+    line_plot(path, &title, &x, &y, &series)
 }
 
 /// `cohesion merge`.
@@ -282,6 +394,78 @@ pub struct MergeArgs {
     /// Write the merged rows to FILE (atomically) instead of stdout.
     #[arg(long, value_name = "FILE")]
     pub output: Option<PathBuf>,
+    /// Draw the merged sweep (one or two varied keys) into an SVG file, as `sweep --plot` does.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// Logarithmic strength axis on the plot (the x axis is logarithmic when its values are
+    /// geometric steps).
+    #[arg(long)]
+    pub plot_log_y: bool,
+}
+
+/// The plot of merged shard rows: the grid rebuilt from the key columns (each axis's values in
+/// order of first appearance, which is grid order) and the term columns.
+fn plot_merged(
+    a: &MergeArgs,
+    path: &std::path::Path,
+    header: &[String],
+    rows: &[(usize, csv::StringRecord)],
+) -> Result<(), CliError> {
+    let at = |name: &str| header.iter().position(|h| h == name);
+    let fc = at("fc_pa")
+        .ok_or_else(|| CliError::input("merge --plot: the shards have no fc_pa column"))?;
+    let keys: Vec<usize> = (1..fc).collect();
+    if keys.is_empty() || keys.len() > 2 {
+        return Err(CliError::input(format!(
+            "merge --plot draws sweeps over one or two keys; these shards vary {}",
+            keys.len()
+        )));
+    }
+    let number = |r: &csv::StringRecord, i: usize| -> Result<f64, CliError> {
+        r.get(i)
+            .and_then(|t| t.trim().parse::<f64>().ok())
+            .ok_or_else(|| CliError::input(format!("merge --plot: {} is not a number", header[i])))
+    };
+    let mut axes: Vec<cohesion_perc::sweep::Axis> = keys
+        .iter()
+        .map(|&i| cohesion_perc::sweep::Axis {
+            key: header[i].clone(),
+            values: Vec::new(),
+        })
+        .collect();
+    let mut points: Vec<PlotPoint> = Vec::with_capacity(rows.len());
+    for (_, r) in rows {
+        let values = keys
+            .iter()
+            .map(|&i| number(r, i))
+            .collect::<Result<Vec<_>, _>>()?;
+        for (axis, v) in axes.iter_mut().zip(&values) {
+            if !axis.values.contains(v) {
+                axis.values.push(*v);
+            }
+        }
+        let mut terms = [0.0; 4];
+        for (j, t) in terms.iter_mut().enumerate() {
+            *t = number(r, fc + 1 + j)?;
+        }
+        points.push((values, number(r, fc)?, terms));
+    }
+    let log_x: Vec<bool> = axes.iter().map(|a| geometric(&a.values)).collect();
+    let grid = Grid::new(axes).map_err(|e| CliError::input(e.to_string()))?;
+    let title = format!("a sweep merged from {} shards", a.files.len());
+    plot_sweep(path, &title, &grid, &log_x, a.plot_log_y, &points)
+}
+
+/// Whether positive `values` are geometric steps (equal ratios, as `:log` axes make).
+fn geometric(values: &[f64]) -> bool {
+    if values.len() < 3 || values.iter().any(|v| *v <= 0.0) {
+        return false;
+    }
+    let r = values[1] / values[0];
+    (r - 1.0).abs() > 1e-12
+        && values
+            .windows(2)
+            .all(|w| ((w[1] / w[0]) / r - 1.0).abs() < 1e-6)
 }
 
 /// Runs `merge`: joins shard files back into grid order (dropping `grid_index`), checking that
@@ -348,16 +532,22 @@ pub fn merge(a: MergeArgs) -> Result<(), CliError> {
         }
     }
     let header = header.unwrap_or_default();
+    if let Some(path) = &a.plot {
+        plot_merged(&a, path, &header, &rows)?;
+    }
     let mut sink = Sink::open(a.output.as_deref())?;
     {
-        let w = sink.writer();
-        let line = |w: &mut dyn std::io::Write, fields: Vec<&str>| -> Result<(), CliError> {
-            writeln!(w, "{}", fields.join(",")).map_err(|e| CliError::io("output", e))
-        };
-        line(w, header.iter().skip(1).map(String::as_str).collect())?;
+        let columns: Vec<&str> = header.iter().skip(1).map(String::as_str).collect();
+        let mut out = RecordWriter::new(sink.writer(), Format::Csv, columns, false)?;
         for (_, record) in &rows {
-            line(w, record.iter().skip(1).collect())?;
+            let values: Vec<Value> = record
+                .iter()
+                .skip(1)
+                .map(|f| Value::Str(f.to_owned()))
+                .collect();
+            out.write(&values)?;
         }
+        out.finish()?;
     }
     sink.finish()
 }

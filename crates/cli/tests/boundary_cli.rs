@@ -406,3 +406,195 @@ fn every_commands_csv_output_is_strict() {
         assert_strict_csv(&what, &stdout(&o));
     }
 }
+
+#[test]
+fn unit_slips_are_warned_about_once_per_column_and_the_value_is_kept() {
+    let o = cohesion(
+        &[
+            "force",
+            "capillary",
+            "--geometry",
+            "sphere-plane",
+            "--r1-m",
+            "10",
+            "--volume-m3",
+            "1e-20",
+            "--contact-angle-deg",
+            "20",
+            "--surface-tension-n-m",
+            "72",
+            "--separation-m",
+            "5e-9",
+            "--model",
+            "rabinovich",
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("r1_m = 10 m") && e.contains("did you mean 10e-6 m (µm)?"),
+        "{e}"
+    );
+    assert!(e.contains("did you mean 72e-3 N/m (mN/m)?"), "{e}");
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["r1_m"], 10.0, "the value is kept, only named");
+    // A batch names the first implausible row of a column, once.
+    let mut input = "geometry,r1_m,hamaker_j,separation_m\n".to_owned();
+    for _ in 0..50 {
+        input.push_str("sphere-plane,25,6.5e-20,0.3e-9\n");
+    }
+    let o = cohesion(
+        &["force", "vdw", "--input", "-", "--format", "csv"],
+        Some(&input),
+    );
+    assert!(o.status.success());
+    assert_eq!(
+        stderr(&o).matches("r1_m = 25 m").count(),
+        1,
+        "{}",
+        stderr(&o)
+    );
+    assert!(stderr(&o).contains("line 2"), "{}", stderr(&o));
+}
+
+#[test]
+fn force_capillary_is_accurate_by_default_and_says_which_model() {
+    let o = cohesion(
+        &[
+            "force",
+            "capillary",
+            "--geometry",
+            "sphere-plane",
+            "--r1-m",
+            "10e-6",
+            "--volume-m3",
+            "1e-20",
+            "--contact-angle-deg",
+            "20",
+            "--surface-tension-n-m",
+            "0.072",
+            "--separation-m",
+            "5e-9",
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    // No closed form is within the default 1e-3 there: the exact solver answers.
+    assert_eq!(v["model"], "young-laplace");
+}
+
+#[test]
+fn strength_flags_an_fc_above_sigma1_in_every_format() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("s.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/oiled_glass_beads.toml"
+    ))
+    .unwrap()
+    .replace(
+        "major_principal_stress_pa = 20000",
+        "major_principal_stress_pa = 2000",
+    );
+    std::fs::write(&scene, text).unwrap();
+    let s = scene.to_str().unwrap();
+    let o = cohesion(&["strength", s], None);
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("NOT A VALID RESULT") && stdout(&o).contains("Invalid:"));
+    let o = cohesion(&["strength", s, "--format", "csv"], None);
+    assert!(
+        stdout(&o).contains(",invalid: f_c exceeds sigma1,false"),
+        "{}",
+        stdout(&o)
+    );
+    let o = cohesion(&["strength", s, "--format", "json"], None);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v["invalid"][0].as_str().unwrap().contains("exceeds sigma1"));
+    // The default scene is valid.
+    let o = cohesion(&["strength", "--format", "json"], None);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["invalid"], serde_json::json!([]));
+    assert!(v["fc_pa"].as_f64().unwrap() < 20000.0);
+}
+
+#[test]
+fn sweeps_report_ffc_and_say_when_a_key_changes_nothing() {
+    let o = cohesion(
+        &["sweep", "--vary", "environment.relative_humidity=0.1:0.9:3"],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--vary environment.relative_humidity: changes nothing")
+            && stderr(&o).contains("binder"),
+        "{}",
+        stderr(&o)
+    );
+    let header = stdout(&o).lines().next().unwrap().to_owned();
+    assert!(header.ends_with(",ffc,flowability,valid"), "{header}");
+    // A varied sigma1 sets ffc per row.
+    let o = cohesion(
+        &[
+            "sweep",
+            "--vary",
+            "stress.major_principal_stress_pa=1000:100000:3:log",
+        ],
+        None,
+    );
+    let rows: Vec<String> = stdout(&o).lines().skip(1).map(str::to_owned).collect();
+    assert!(
+        rows[0].ends_with(",invalid: f_c exceeds sigma1,false"),
+        "{}",
+        rows[0]
+    );
+    assert!(rows[2].ends_with(",true"), "{}", rows[2]);
+}
+
+#[test]
+fn fit_perc_warns_about_a_fit_that_means_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("fc.csv");
+    std::fs::write(
+        &data,
+        "binder.mass_fraction,fc_kpa\n0.001,3\n0.005,1\n0.01,2.5\n0.02,1.2\n",
+    )
+    .unwrap();
+    let o = cohesion(&["fit", "perc", data.to_str().unwrap()], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let t = stdout(&o);
+    assert!(t.contains("R² = -0.") && t.contains("< 0.5"), "{t}");
+    assert!(t.contains("below one layer"), "{t}");
+    let o = cohesion(
+        &["fit", "perc", data.to_str().unwrap(), "--format", "json"],
+        None,
+    );
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v["warnings"].as_array().unwrap().len() >= 2);
+    assert!(stderr(&o).contains("warning"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_plot_path_that_cannot_be_written_is_named_as_plot() {
+    let o = cohesion(
+        &[
+            "sweep",
+            "--vary",
+            "binder.mass_fraction=0.001:0.01:3",
+            "--plot",
+            "/nonexistent/x.svg",
+        ],
+        None,
+    );
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("--plot /nonexistent/x.svg") && !stderr(&o).contains("--output"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -64,7 +64,7 @@ fn bad_scenes_exit_2_with_path_and_line() {
         e.contains("packing.width") && e.contains("line") && e.lines().count() == 1,
         "{e}"
     );
-    std::fs::write(&p, good.replace("shear_layers = 10", "shear_layers = -1")).unwrap();
+    std::fs::write(&p, good.replace("shear_layers = 3.3", "shear_layers = -1")).unwrap();
     let o = cohesion(&["strength", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
@@ -101,7 +101,7 @@ fn sweep_rows_are_identical_for_any_thread_count_and_shards_merge_back() {
     let lines: Vec<&str> = one.lines().collect();
     assert_eq!(
         lines[0],
-        "binder.mass_fraction,particles.diameter_m,fc_pa,capillary_pa,van_der_waals_pa,friction_pa,viscous_pa"
+        "binder.mass_fraction,particles.diameter_m,fc_pa,capillary_pa,van_der_waals_pa,friction_pa,viscous_pa,ffc,flowability,valid"
     );
     assert_eq!(lines.len(), 36);
     assert!(lines[1].starts_with("0.001,1e-5,"));

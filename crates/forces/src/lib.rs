@@ -41,6 +41,7 @@ pub mod capillary;
 pub mod error;
 pub mod geometry;
 pub mod numeric;
+pub mod plausible;
 pub mod vdw;
 pub mod viscous;
 

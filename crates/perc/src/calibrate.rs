@@ -41,6 +41,30 @@ pub struct PercFit {
     pub predicted_pa: Vec<f64>,
     /// Relative residuals (measured − predicted)/measured.
     pub relative_residuals: Vec<f64>,
+    /// Why the fit should not be trusted as it is (empty when nothing is suspect): a poor fit
+    /// (R² < 0.5), a layer count below one layer, an interval reaching zero.
+    pub warnings: Vec<String>,
+}
+
+/// The warnings of a fit of n_l (see [`PercFit::warnings`]).
+fn fit_warnings(shear_layers: f64, ci_low: f64, r_squared: f64, points: usize) -> Vec<String> {
+    let mut w = Vec::new();
+    if r_squared < 0.5 {
+        w.push(format!(
+            "R² = {r_squared:.3} < 0.5: the model explains little of the measured variation (check units, the varied keys, or whether this powder's strength follows PERC's scalings)"
+        ));
+    }
+    if shear_layers < 1.0 {
+        w.push(format!(
+            "n_l = {shear_layers:.3} is below one layer: a shear zone is at least one particle layer thick, so the model over-predicts these strengths (check the scene's other inputs: coordination, friction, binder)"
+        ));
+    }
+    if ci_low <= 0.0 {
+        w.push(format!(
+            "the 95 % interval reaches {ci_low:.3} <= 0: the data do not determine n_l ({points} points); measure more points or over a wider range"
+        ));
+    }
+    w
 }
 
 /// Fits n_l to measured points: each point sets some scene keys and gives a measured f_c.
@@ -121,21 +145,24 @@ pub fn fit_shear_layers(
     let s2 = ss_res / (m - 1) as f64;
     let se = (s2 / sgg).sqrt();
     let t = student_t_quantile(0.975, (m - 1) as f64);
+    let r_squared = if ss_tot > 0.0 {
+        1.0 - ss_res / ss_tot
+    } else {
+        1.0
+    };
+    let ci_low = (beta - t * se) / p;
     Ok(PercFit {
         shear_layers: beta / p,
         standard_error: se / p,
         confidence: 0.95,
-        ci_low: (beta - t * se) / p,
+        ci_low,
         ci_high: (beta + t * se) / p,
         rupture_probability: p,
         points: m,
-        r_squared: if ss_tot > 0.0 {
-            1.0 - ss_res / ss_tot
-        } else {
-            1.0
-        },
+        r_squared,
         predicted_pa: g.iter().map(|g| beta * g).collect(),
         relative_residuals: g.iter().zip(&f).map(|(g, f)| (f - beta * g) / f).collect(),
+        warnings: fit_warnings(beta / p, ci_low, r_squared, m),
     })
 }
 

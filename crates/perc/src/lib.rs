@@ -30,6 +30,7 @@ pub mod error;
 pub mod extended;
 pub mod measured_packing;
 pub mod plan;
+pub mod plausibility;
 pub mod scene;
 pub mod shear_cell;
 pub mod sweep;

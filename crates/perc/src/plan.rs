@@ -117,8 +117,12 @@ pub struct StrengthReport {
     pub models_used: Vec<String>,
     /// Terms left out, and why.
     pub skipped: Vec<Skipped>,
-    /// Where the scene leaves a model's validity domain.
+    /// Where the scene leaves a model's validity domain, and inputs that look like slips.
     pub warnings: Vec<String>,
+    /// Why `fc_pa` is not a prediction (empty when it is): a state no model result may
+    /// describe (f_c above σ₁), or a scene outside the pendular bridge model. Readers must
+    /// check it before using the number.
+    pub invalid: Vec<String>,
     /// The assumptions behind the result.
     pub assumptions: Vec<String>,
     /// Intermediate values (of the first class for a mixture).
@@ -308,6 +312,20 @@ pub(crate) fn contact_laws(
             alpha = half_filling_angle_rad(bridge_volume, r_star);
             saturation =
                 schubert::saturation(b.mass_fraction, porosity, p.density_kg_m3, b.density_kg_m3);
+            if !(saturation <= 1.0) {
+                // More liquid than pore space: no bridge model, pendular or not, describes it.
+                let largest = porosity * b.density_kg_m3 / ((1.0 - porosity) * p.density_kg_m3);
+                return Err(PercError::Scene {
+                    location: String::new(),
+                    message: format!(
+                        "binder.mass_fraction = {} fills {:.3} times the pore space (saturation above 1): at packing fraction {:.3} it must be at most {largest:.4} (the pendular bridge model holds up to saturation {FUNICULAR_SATURATION}, mass fraction {:.4})",
+                        b.mass_fraction,
+                        saturation,
+                        1.0 - porosity,
+                        FUNICULAR_SATURATION * largest
+                    ),
+                });
+            }
             let energy_route = scene.model.bridge_energy.as_deref().unwrap_or("surface");
             let bridge = Bridge::new(pair, bridge_volume, theta, b.surface_tension_n_m)?;
             let boundary = if b.volatile {
@@ -514,7 +532,13 @@ pub(crate) fn contact_laws(
         notes.skip("viscous", || "model.strength = perc".into());
     } else if wet_fraction >= 1.0 {
         notes.skip("van_der_waals", || {
-            "all contacts are wet: the dry Hamaker term never applies inside a liquid bridge (glass across oil A ~ 0.04-0.15e-20 J)".into()
+            let medium = match liquid {
+                // Tabor-Winterton A_132 of silica/glass across each liquid (Israelachvili,
+                // Table 13.2 and Eq. 13.16).
+                Liquid::Water { .. } => "the solid across condensed water, A_132 ~ 0.1-1e-20 J for silica or quartz",
+                _ => "the solid across the binder, e.g. glass across oil A_132 ~ 0.04-0.15e-20 J",
+            };
+            format!("all contacts are wet: the dry Hamaker term never applies inside a liquid bridge ({medium}, far below the bridge's own force)")
         });
     } else if let Some(a) = p.hamaker_j {
         k_factor = match (p.roughness_rms_m, p.asperity_spacing_m) {
@@ -998,14 +1022,28 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         StrengthModel::Rumpf => notes.used.insert(0, "rumpf: tensile strength from the mean bond force, f_c by the Mohr-Coulomb identity (physics.md §4)".into()),
     }
     let fc = total.total_pa();
-    let ffc = scene
-        .stress
-        .major_principal_stress_pa
-        .and_then(|s1| jenike::flow_factor(s1, fc));
-    let flowability = scene
-        .stress
-        .major_principal_stress_pa
-        .map(|_| format!("{} ({})", jenike::flowability(ffc), jenike::SCHEME));
+    let sigma1 = scene.stress.major_principal_stress_pa;
+    let ffc = sigma1.and_then(|s1| jenike::flow_factor(s1, fc));
+    let flowability = sigma1.map(|_| model_flowability(ffc));
+    let mut invalid = Vec::new();
+    if let (Some(s1), Some(f)) = (sigma1, ffc)
+        && f < 1.0
+    {
+        invalid.push(fc_above_sigma1(fc, s1));
+    }
+    if first.details.saturation > FUNICULAR_SATURATION {
+        invalid.push(format!(
+            "liquid saturation {:.3} is above the pendular limit {FUNICULAR_SATURATION}: the bridges merge (funicular state) and the pendular bridge model behind f_c does not apply",
+            first.details.saturation
+        ));
+    } else if first.details.half_filling_angle_rad > BRIDGE_COALESCENCE_RAD {
+        invalid.push(format!(
+            "half-filling angle {:.3} rad exceeds {BRIDGE_COALESCENCE_RAD:.3}: neighbouring bridges merge and the pendular bridge model behind f_c does not apply",
+            first.details.half_filling_angle_rad
+        ));
+    }
+    let mut warnings = notes.warnings;
+    warnings.extend(crate::plausibility::scene_warnings(scene));
     let mut assumptions = vec![
         "pendular bridges (separate, small: alpha << 1), no free liquid film".to_owned(),
         "every contact of a wet powder is bridged; the binder of a particle is shared by its n/2 bridges".to_owned(),
@@ -1033,7 +1071,8 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         flowability,
         models_used: notes.used,
         skipped: notes.skipped,
-        warnings: notes.warnings,
+        warnings,
+        invalid,
         assumptions,
         details: first.details,
         comparators,
@@ -1041,6 +1080,23 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         flow_function: first.flow,
     };
     Ok((total, Some(report)))
+}
+
+/// The flowability class of a model's ffc: Jenike's class, or `invalid` where f_c > σ₁ (a
+/// measured "not flowing" ffc < 1 is a caked sample; a model result there is out of its range).
+pub fn model_flowability(ffc: Option<f64>) -> String {
+    match ffc {
+        Some(f) if f < 1.0 => "invalid: f_c exceeds sigma1".to_owned(),
+        other => format!("{} ({})", jenike::flowability(other), jenike::SCHEME),
+    }
+}
+
+/// Why an f_c above σ₁ is not a result.
+pub fn fc_above_sigma1(fc_pa: f64, sigma1_pa: f64) -> String {
+    format!(
+        "f_c = {fc_pa:.4e} Pa exceeds sigma1 = {sigma1_pa:.4e} Pa (ffc {:.3} < 1): the Mohr circle of an unconfined yield strength lies inside that of a compressive consolidation on the same yield locus, so f_c <= sigma1 always; the model is outside its calibration here (calibrate n_l p with `cohesion fit perc`) or sigma1 is not the stress the powder was consolidated at",
+        sigma1_pa / fc_pa
+    )
 }
 
 /// Excess of seed Eq. 3-6's work of separation (from contact) over the exact Kelvin meniscus, in
