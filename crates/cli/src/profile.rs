@@ -251,10 +251,12 @@ fn vdw(a: VdwProfileArgs) -> Result<(), CliError> {
     } else {
         vec![(VdwForm::Derjaguin, "derjaguin")]
     };
+    // The quantities are named by what they are for the geometry, as in `force vdw`.
+    let [force_name, energy_name] = crate::force::vdw_quantities(geometry.name());
     let mut header = vec!["separation_m".to_owned()];
     for (_, n) in &forms {
-        header.push(format!("force_n_{n}"));
-        header.push(format!("energy_j_{n}"));
+        header.push(format!("{force_name}_{n}"));
+        header.push(format!("{energy_name}_{n}"));
     }
     let mut series: Vec<Series> = forms
         .iter()
@@ -278,7 +280,13 @@ fn vdw(a: VdwProfileArgs) -> Result<(), CliError> {
     }
     if let Some(p) = &a.out.plot {
         let x = AxisSpec::si("separation H", "m", true);
-        let y = AxisSpec::plain("|force| (N, per area or length where defined)", true);
+        let y = match geometry {
+            VdwGeometry::PlatePlate => AxisSpec::si("|pressure|", "Pa", true),
+            VdwGeometry::ParallelCylinders { .. } => {
+                AxisSpec::si("|force per length|", "N/m", true)
+            }
+            _ => AxisSpec::si("|force|", "N", true),
+        };
         line_plot(p, "van der Waals force against separation", &x, &y, &series)?;
     }
     sink.finish()

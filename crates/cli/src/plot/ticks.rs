@@ -133,8 +133,8 @@ pub fn linear(lo: f64, hi: f64, prefixed: bool) -> Ticks {
 
 /// Ticks of a log axis over the values [lo, hi] (> 0): positions are log₁₀ values. One label
 /// per decade (every k-th decade when there are more than ten), minor ticks at 2–9 × 10ⁿ when
-/// there are few decades; within less than two decades, labels at 1, 2 and 5 × 10ⁿ, and within
-/// less than one, linear labels.
+/// there are few decades; within less than two decades, labels at 1, 2 and 5 × 10ⁿ, or at every
+/// integer multiple where that gives fewer than three, and linear labels within a narrow span.
 pub fn log(lo: f64, hi: f64, prefixed: bool) -> Ticks {
     let (a, b) = (lo.log10(), hi.log10());
     let first = (a - 1e-9).ceil() as i32;
@@ -177,6 +177,14 @@ pub fn log(lo: f64, hi: f64, prefixed: bool) -> Ticks {
                     minor.push(v);
                 }
             }
+        }
+        if major.len() < 3 {
+            // Less than a decade: label every integer multiple inside.
+            major = (first - 1..=last)
+                .flat_map(|d| (1..=9).map(move |m| m as f64 * 10f64.powi(d)))
+                .filter(|v| inside(*v))
+                .collect();
+            minor.clear();
         }
         if major.len() < 2 {
             major = linear_values(lo, hi)
@@ -244,7 +252,10 @@ mod tests {
         assert_eq!(positions, dedup);
         // Thirty decades: at most ten labels.
         assert!(log(1e-20, 1e10, false).major.len() <= 11);
-        // Within one decade: linear labels.
+        // Within one decade: every integer multiple, or linear labels.
+        let t = log(2.39e3, 16.9e3, true);
+        let labels: Vec<&str> = t.major.iter().map(|(_, l)| l.as_str()).collect();
+        assert_eq!(labels, ["3", "4", "5", "6", "7", "8", "9", "10"]);
         assert!(log(2.1, 2.9, false).major.len() >= 2);
     }
 

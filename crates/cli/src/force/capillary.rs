@@ -1,0 +1,211 @@
+//! `cohesion force capillary`: the liquid-bridge force of one contact or of a batch.
+
+use super::{Common, PairArgs, check_radii, drive, num, number_field, opt_num, sphere_geometry};
+use crate::error::CliError;
+use crate::input::{Header, Row, Schema};
+use crate::output::Value;
+use crate::warn_once::{WarnOnce, bridge_volume_warning};
+use clap::Args;
+use cohesion_forces::capillary::model::CapillaryModelKind;
+use cohesion_forces::plausible::Quantity;
+use cohesion_forces::{Bridge, CapillaryModel, ContactAngle};
+
+/// `cohesion force capillary`.
+#[derive(Debug, Args)]
+pub struct CapillaryArgs {
+    #[command(flatten)]
+    pub pair: PairArgs,
+    /// Liquid bridge volume (m^3).
+    #[arg(long = "volume-m3")]
+    pub volume_m3: Option<f64>,
+    /// Contact angle on the solids (degrees, 0..180); with --contact-angle-2-deg, on the first one.
+    #[arg(long = "contact-angle-deg")]
+    pub contact_angle_deg: Option<f64>,
+    /// Contact angle on the second solid (r2, or the plane), when it differs (degrees; also an
+    /// optional input column contact_angle_2_deg). Only the exact models take one angle per
+    /// solid; auto then uses young-laplace.
+    #[arg(long = "contact-angle-2-deg")]
+    pub contact_angle_2_deg: Option<f64>,
+    /// Surface tension of the liquid (N/m).
+    #[arg(long = "surface-tension-n-m")]
+    pub surface_tension_n_m: Option<f64>,
+    /// Surface-to-surface separation (m), 0 at contact.
+    #[arg(long = "separation-m")]
+    pub separation_m: Option<f64>,
+    /// auto (default: the cheapest model within --tolerance), rabinovich (the seed's energy
+    /// route), laplace-constant-volume, laplace-constant-radius, willett, willett-simple, toroidal,
+    /// toroidal-boundary, young-laplace (exact) or young-laplace-constant-pressure (exact, Laplace
+    /// pressure fixed at its contact value). The `model` output column names the one used.
+    #[arg(long, default_value = "auto")]
+    pub model: String,
+    /// Relative tolerance for --model auto (default 1e-3): per point, the cheapest model whose
+    /// measured error in that region (×2 safety) is within it, else the exact solver.
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// Runs `force capillary`.
+pub fn run(a: CapillaryArgs, warn: &WarnOnce) -> Result<(), CliError> {
+    let model = CapillaryChoice::parse(&a.model, a.tolerance)?;
+    let mut flags = a.pair.fields().to_vec();
+    flags.extend([
+        number_field("volume_m3", a.volume_m3),
+        number_field("contact_angle_deg", a.contact_angle_deg),
+        number_field("surface_tension_n_m", a.surface_tension_n_m),
+        number_field("separation_m", a.separation_m),
+    ]);
+    if a.contact_angle_2_deg.is_some() {
+        flags.push(number_field("contact_angle_2_deg", a.contact_angle_2_deg));
+    }
+    drive(
+        &a.common,
+        &flags,
+        &CAPILLARY_IN,
+        &capillary_columns,
+        |row| capillary_row(row, model, warn),
+    )
+}
+
+const CAPILLARY_OUT: [&str; 11] = [
+    "geometry",
+    "r1_m",
+    "r2_m",
+    "volume_m3",
+    "contact_angle_deg",
+    "surface_tension_n_m",
+    "separation_m",
+    "force_n",
+    "half_filling_angle_rad",
+    "rupture_distance_m",
+    "model",
+];
+/// The capillary output columns: [`CAPILLARY_OUT`], with `contact_angle_2_deg` after
+/// `contact_angle_deg` when the input has that column (or the flag).
+fn capillary_columns(header: &Header) -> Vec<&'static str> {
+    let mut columns = CAPILLARY_OUT.to_vec();
+    if header.has(SECOND_ANGLE) {
+        columns.insert(SECOND_ANGLE_AT, SECOND_ANGLE);
+    }
+    columns
+}
+
+/// The optional input column (and flag) of a contact angle on the second solid.
+const SECOND_ANGLE: &str = "contact_angle_2_deg";
+/// Its place in the output: right after `contact_angle_deg` (index 4 of [`CAPILLARY_OUT`]).
+const SECOND_ANGLE_AT: usize = 5;
+
+/// The input columns of `force capillary --input`.
+const CAPILLARY_IN: Schema<'static> = Schema {
+    required: &[
+        "geometry",
+        "r1_m",
+        "volume_m3",
+        "contact_angle_deg",
+        "surface_tension_n_m",
+        "separation_m",
+    ],
+    optional: &["r2_m", SECOND_ANGLE],
+};
+/// The tolerance of `--model auto` when none is given: 0.1 %, below every closed form's
+/// measured error nearly everywhere, so the default answer is exact unless a closed form is
+/// measured to be that close (docs/accuracy.md).
+pub const DEFAULT_AUTO_TOLERANCE: f64 = 1e-3;
+
+/// The capillary model a command asked for.
+#[derive(Debug, Clone, Copy)]
+enum CapillaryChoice {
+    Named(CapillaryModelKind),
+    /// The cheapest model whose measured error in the point's region is within the tolerance
+    /// (the exact solver where none is, and for a bridge with an angle per solid).
+    Tolerance(f64),
+}
+
+impl CapillaryChoice {
+    fn parse(name: &str, tolerance: Option<f64>) -> Result<Self, CliError> {
+        if let Some(t) = tolerance {
+            if !(t.is_finite() && t > 0.0 && t < 1.0) {
+                return Err(CliError::input(format!(
+                    "--tolerance = {t} is out of range: must be in (0, 1)"
+                )));
+            }
+            if name != "auto" {
+                return Err(CliError::input(format!(
+                    "--tolerance applies to --model auto, not --model {name}"
+                )));
+            }
+            return Ok(Self::Tolerance(t));
+        }
+        match name {
+            "auto" => Ok(Self::Tolerance(DEFAULT_AUTO_TOLERANCE)),
+            other => CapillaryModelKind::from_name(other)
+                .map(Self::Named)
+                .map_err(|e| CliError::input(format!("--model: {e}"))),
+        }
+    }
+
+    fn model(self, bridge: &Bridge, separation_m: f64) -> CapillaryModelKind {
+        match self {
+            Self::Named(k) => k,
+            Self::Tolerance(t) => {
+                cohesion_forces::capillary::auto::choose_model(bridge, separation_m, t)
+            }
+        }
+    }
+}
+
+fn capillary_row(
+    row: &Row<'_>,
+    choice: CapillaryChoice,
+    warn: &WarnOnce,
+) -> Result<Vec<Value>, CliError> {
+    let (geometry, name, r2) = sphere_geometry(row)?;
+    let volume = row.number("volume_m3")?;
+    let theta_deg = row.number("contact_angle_deg")?;
+    let gamma = row.number("surface_tension_n_m")?;
+    let h = row.number("separation_m")?;
+    let line = row.line();
+    check_radii(row, row.number("r1_m")?, r2, warn);
+    warn.check(
+        Quantity::surface_tension("surface_tension_n_m"),
+        gamma,
+        line,
+    );
+    warn.check(Quantity::separation("separation_m"), h, line);
+    if let Some(w) = bridge_volume_warning(volume, geometry.smaller_radius_m()) {
+        warn.say("volume_m3", &w, line);
+    }
+    let ctx = |e: cohesion_forces::ForceError| row.context(e);
+    let theta = ContactAngle::from_degrees(theta_deg).map_err(ctx)?;
+    let mut bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
+    let second_deg = row.optional_number(SECOND_ANGLE)?;
+    if let Some(deg) = second_deg {
+        let second = ContactAngle::from_degrees(deg).map_err(|_| {
+            row.context(CliError::input(format!(
+                "{SECOND_ANGLE} = {deg} is out of range: must be in [0, 180]"
+            )))
+        })?;
+        bridge = bridge.with_second_contact_angle(second);
+    }
+    let model = choice.model(&bridge, h);
+    let force = model.force(&bridge, h).map_err(ctx)?;
+    let rupture = model.rupture_distance_m(&bridge).map_err(ctx)?;
+    let mut values = vec![
+        Value::Str(name.into()),
+        num(row.number("r1_m")?),
+        opt_num(r2),
+        num(volume),
+        num(theta_deg),
+        num(gamma),
+        num(h),
+        num(force.force_n),
+        num(force.half_filling_angle_rad),
+        num(rupture),
+        Value::Str(CapillaryModel::name(&model).into()),
+    ];
+    if row.has_column(SECOND_ANGLE) {
+        values.insert(SECOND_ANGLE_AT, opt_num(second_deg));
+    }
+    Ok(values)
+}

@@ -1,0 +1,199 @@
+//! `cohesion force capillary|vdw|viscous`: one contact, from flags or a streamed CSV batch.
+//!
+//! One module per force family (its flags, input schema, output columns and row evaluation);
+//! this one holds what they share: the common options, the two bodies, and the driver that
+//! evaluates a flag point or every CSV row.
+
+mod capillary;
+mod vdw;
+mod viscous;
+
+pub use capillary::CapillaryArgs;
+pub use vdw::VdwArgs;
+pub(crate) use vdw::vdw_quantities;
+pub use viscous::ViscousArgs;
+
+use crate::error::CliError;
+use crate::input::{Fields, Header, Row, Schema, for_each_csv_row_with};
+use crate::output::{Format, RecordWriter, Sink, Value};
+use crate::warn_once::WarnOnce;
+use clap::{Args, Subcommand};
+use cohesion_forces::Geometry;
+use cohesion_forces::plausible::Quantity;
+use std::path::PathBuf;
+
+/// The three force families.
+#[derive(Debug, Subcommand)]
+pub enum ForceCommand {
+    /// Liquid-bridge force (columns geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m).
+    Capillary(CapillaryArgs),
+    /// van der Waals force and energy (columns geometry,r1_m,r2_m,hamaker_j,separation_m).
+    Vdw(VdwArgs),
+    /// Viscous (Reynolds lubrication) force (columns geometry,r1_m,r2_m,viscosity_pa_s,speed_m_s,separation_m).
+    Viscous(ViscousArgs),
+}
+
+/// Options every force command shares.
+#[derive(Debug, Args)]
+pub struct Common {
+    /// Read many points from a CSV file ('-' for stdin) instead of the flags.
+    #[arg(long, value_name = "FILE|-")]
+    pub input: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+/// The two bodies, shared by every force command.
+#[derive(Debug, Args)]
+pub struct PairArgs {
+    /// sphere-sphere or sphere-plane (vdw also: plate-plate, crossed-cylinders, parallel-cylinders).
+    #[arg(long)]
+    pub geometry: Option<String>,
+    /// Radius of the first body (m); ignored for plate-plate.
+    #[arg(long = "r1-m")]
+    pub r1_m: Option<f64>,
+    /// Radius of the second body (m); ignored for sphere-plane and plate-plate.
+    #[arg(long = "r2-m")]
+    pub r2_m: Option<f64>,
+}
+
+impl PairArgs {
+    /// The flag values as named input fields.
+    fn fields(&self) -> [(&'static str, Option<String>); 3] {
+        [
+            ("geometry", self.geometry.clone()),
+            ("r1_m", self.r1_m.map(|v| v.to_string())),
+            ("r2_m", self.r2_m.map(|v| v.to_string())),
+        ]
+    }
+}
+
+fn number_field(name: &'static str, v: Option<f64>) -> (&'static str, Option<String>) {
+    (name, v.map(|v| v.to_string()))
+}
+
+/// Runs one force command.
+pub fn run(command: ForceCommand) -> Result<(), CliError> {
+    let warn = WarnOnce::default();
+    match command {
+        ForceCommand::Capillary(a) => capillary::run(a, &warn),
+        ForceCommand::Vdw(a) => vdw::run(a, &warn),
+        ForceCommand::Viscous(a) => viscous::run(a, &warn),
+    }
+}
+
+/// Evaluates the flag point or every CSV row and streams the records; `columns` gives the
+/// output columns from the input's header (the flags' names for a single point).
+fn drive(
+    common: &Common,
+    flags: &[(&'static str, Option<String>)],
+    schema: &Schema<'_>,
+    columns: &dyn Fn(&Header) -> Vec<&'static str>,
+    eval: impl Fn(&Row<'_>) -> Result<Vec<Value>, CliError>,
+) -> Result<(), CliError> {
+    if common.input.is_some()
+        && let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some())
+    {
+        return Err(CliError::input(format!(
+            "--{} cannot be combined with --input (give it as a column instead)",
+            name.replace('_', "-")
+        )));
+    }
+    let mut sink = Sink::open(common.output.as_deref())?;
+    {
+        let out = match &common.input {
+            None => {
+                let names: Vec<&str> = flags.iter().map(|(n, _)| *n).collect();
+                let header = Header::canonical(&names);
+                let fields =
+                    Fields::from_texts(flags.iter().map(|(_, v)| v.as_deref().unwrap_or("")));
+                let mut out =
+                    RecordWriter::new(sink.writer(), common.format, columns(&header), true)?;
+                let row = Row::new(&header, &fields, None);
+                out.write(&eval(&row)?)?;
+                out
+            }
+            Some(path) => {
+                let progress = batch_progress();
+                let out = for_each_csv_row_with(
+                    path,
+                    schema,
+                    |header| {
+                        RecordWriter::new(sink.writer(), common.format, columns(header), false)
+                    },
+                    |out, row| {
+                        let values = eval(row)?;
+                        if let Some(bar) = &progress {
+                            bar.inc(1);
+                        }
+                        out.write(&values)
+                    },
+                )?;
+                if let Some(bar) = progress {
+                    bar.finish_and_clear();
+                }
+                out
+            }
+        };
+        out.finish()?;
+    }
+    sink.finish()
+}
+
+/// A row counter on an interactive stderr (a long batch shows that it is working and how
+/// fast); nothing when stderr is a file or a pipe.
+fn batch_progress() -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    std::io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{spinner} {human_pos} rows in {elapsed}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+        );
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+        bar
+    })
+}
+
+fn num(x: f64) -> Value {
+    Value::Num(x)
+}
+
+fn opt_num(x: Option<f64>) -> Value {
+    x.map_or(Value::Missing, Value::Num)
+}
+
+fn sphere_geometry(row: &Row<'_>) -> Result<(Geometry, &'static str, Option<f64>), CliError> {
+    let name = row.required_text("geometry")?;
+    let r1 = row.number("r1_m")?;
+    match name {
+        "sphere-plane" => Ok((
+            Geometry::sphere_plane(r1).map_err(|e| row.context(e))?,
+            "sphere-plane",
+            row.optional_number("r2_m")?,
+        )),
+        "sphere-sphere" => {
+            let r2 = row.number("r2_m")?;
+            Ok((
+                Geometry::sphere_sphere(r1, r2).map_err(|e| row.context(e))?,
+                "sphere-sphere",
+                Some(r2),
+            ))
+        }
+        other => Err(row.context(CliError::input(format!(
+            "geometry = '{other}' is not valid: must be sphere-sphere or sphere-plane"
+        )))),
+    }
+}
+
+/// Warns (once per column) about radii that look like unit slips.
+fn check_radii(row: &Row<'_>, r1: f64, r2: Option<f64>, warn: &WarnOnce) {
+    warn.check(Quantity::particle_radius("r1_m"), r1, row.line());
+    if let Some(r2) = r2.filter(|r| r.is_finite()) {
+        warn.check(Quantity::particle_radius("r2_m"), r2, row.line());
+    }
+}

@@ -1,0 +1,87 @@
+//! `cohesion force viscous`: the Reynolds lubrication force of the bridge liquid.
+
+use super::{Common, PairArgs, check_radii, drive, num, number_field, opt_num, sphere_geometry};
+use crate::error::CliError;
+use crate::input::{Row, Schema};
+use crate::output::Value;
+use crate::warn_once::WarnOnce;
+use clap::Args;
+use cohesion_forces::plausible::Quantity;
+
+/// `cohesion force viscous`.
+#[derive(Debug, Args)]
+pub struct ViscousArgs {
+    #[command(flatten)]
+    pub pair: PairArgs,
+    /// Dynamic viscosity of the bridge liquid (Pa s).
+    #[arg(long = "viscosity-pa-s")]
+    pub viscosity_pa_s: Option<f64>,
+    /// Relative speed along the line of centres (m/s), > 0 separating.
+    #[arg(long = "speed-m-s")]
+    pub speed_m_s: Option<f64>,
+    /// Surface-to-surface separation (m), > 0.
+    #[arg(long = "separation-m")]
+    pub separation_m: Option<f64>,
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// Runs `force viscous`.
+pub fn run(a: ViscousArgs, warn: &WarnOnce) -> Result<(), CliError> {
+    let mut flags = a.pair.fields().to_vec();
+    flags.extend([
+        number_field("viscosity_pa_s", a.viscosity_pa_s),
+        number_field("speed_m_s", a.speed_m_s),
+        number_field("separation_m", a.separation_m),
+    ]);
+    drive(
+        &a.common,
+        &flags,
+        &VISCOUS_IN,
+        &|_| VISCOUS_OUT.to_vec(),
+        |row| viscous_row(row, warn),
+    )
+}
+
+/// The input columns of `force viscous --input`.
+const VISCOUS_IN: Schema<'static> = Schema {
+    required: &[
+        "geometry",
+        "r1_m",
+        "viscosity_pa_s",
+        "speed_m_s",
+        "separation_m",
+    ],
+    optional: &["r2_m"],
+};
+
+const VISCOUS_OUT: [&str; 7] = [
+    "geometry",
+    "r1_m",
+    "r2_m",
+    "viscosity_pa_s",
+    "speed_m_s",
+    "separation_m",
+    "force_n",
+];
+
+fn viscous_row(row: &Row<'_>, warn: &WarnOnce) -> Result<Vec<Value>, CliError> {
+    let (geometry, name, r2) = sphere_geometry(row)?;
+    let eta = row.number("viscosity_pa_s")?;
+    let v = row.number("speed_m_s")?;
+    let h = row.number("separation_m")?;
+    check_radii(row, row.number("r1_m")?, r2, warn);
+    warn.check(Quantity::viscosity("viscosity_pa_s"), eta, row.line());
+    warn.check(Quantity::separation("separation_m"), h, row.line());
+    let f = cohesion_forces::viscous::viscous_force_n(geometry, eta, v, h)
+        .map_err(|e| row.context(e))?;
+    Ok(vec![
+        Value::Str(name.into()),
+        num(row.number("r1_m")?),
+        opt_num(r2),
+        num(eta),
+        num(v),
+        num(h),
+        num(f),
+    ])
+}
