@@ -598,3 +598,99 @@ fn a_plot_path_that_cannot_be_written_is_named_as_plot() {
         stderr(&o)
     );
 }
+
+/// The texts of an SVG (tick labels, titles, legend).
+fn svg_texts(path: &std::path::Path) -> Vec<String> {
+    let svg = std::fs::read_to_string(path).unwrap();
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = t.split_once('>')?.1;
+            Some(body.split_once("</text>")?.0.trim().to_owned())
+        })
+        .collect()
+}
+
+#[test]
+fn plots_have_prefixed_units_decade_labels_and_every_series() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("fc.svg");
+    let o = cohesion(
+        &[
+            "sweep",
+            "--vary",
+            "particles.diameter_m=10e-6:200e-6:25:log",
+            "--plot-log-y",
+            "--plot",
+            svg.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let texts = svg_texts(&svg);
+    assert!(
+        texts
+            .iter()
+            .any(|t| t == "unconfined yield strength f_c (kPa)"),
+        "{texts:?}"
+    );
+    assert!(
+        texts.iter().any(|t| t == "particles.diameter (µm)"),
+        "{texts:?}"
+    );
+    // No raw scientific tick labels, and the decade labels of the x axis each once.
+    assert!(
+        !texts.iter().any(|t| t.contains("e4") || t.contains("e-5")),
+        "{texts:?}"
+    );
+    for label in ["10", "20", "50", "100", "200"] {
+        assert!(texts.iter().any(|t| t == label), "{label}: {texts:?}");
+    }
+    // Shards merged and drawn: a two-key sweep keeps both end values of the outer key.
+    let mut shards = Vec::new();
+    for k in 1..=2 {
+        let s = dir.path().join(format!("s{k}.csv"));
+        let o = cohesion(
+            &[
+                "sweep",
+                "--vary",
+                "binder.mass_fraction=0.001:0.05:16:log",
+                "--vary",
+                "particles.diameter_m=10e-6:200e-6:5:log",
+                "--shard",
+                &format!("{k}/2"),
+                "--output",
+                s.to_str().unwrap(),
+            ],
+            None,
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        shards.push(s.to_str().unwrap().to_owned());
+    }
+    let merged = dir.path().join("m.svg");
+    let o = cohesion(
+        &[
+            "merge",
+            &shards[0],
+            &shards[1],
+            "--plot",
+            merged.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let texts = svg_texts(&merged);
+    let curves: Vec<&String> = texts
+        .iter()
+        .filter(|t| t.starts_with("binder.mass_fraction = "))
+        .collect();
+    assert_eq!(curves.len(), 10, "{texts:?}");
+    assert!(
+        curves[0].ends_with("= 0.001") && curves[9].ends_with("= 0.05"),
+        "{curves:?}"
+    );
+    assert!(
+        texts.iter().any(|t| t.contains("10 of 16 values")),
+        "{texts:?}"
+    );
+}
