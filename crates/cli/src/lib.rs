@@ -12,6 +12,7 @@ mod force;
 #[doc(hidden)]
 pub mod fuzzing;
 mod input;
+mod merge;
 mod output;
 mod packing_cmd;
 mod plot;
@@ -44,7 +45,7 @@ enum Command {
     /// f_c over a cartesian grid of scene keys, in parallel.
     Sweep(sweep::SweepArgs),
     /// Join `sweep --shard` outputs back into grid order.
-    Merge(sweep::MergeArgs),
+    Merge(merge::MergeArgs),
     /// Force against separation for one configuration (several models, optional SVG plot).
     #[command(subcommand)]
     Profile(profile::ProfileCommand),
@@ -69,7 +70,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Force(f) => force::run(f),
         Command::Strength(a) => strength::run(a),
         Command::Sweep(a) => sweep::run(a),
-        Command::Merge(a) => sweep::merge(a),
+        Command::Merge(a) => merge::merge(a),
         Command::Fit(f) => fit::run(f),
         Command::ShearTest(a) => shear_test::run(a),
         Command::Pack(a) => packing_cmd::pack(a),

@@ -41,7 +41,7 @@ pub struct SweepArgs {
     pub resume: bool,
 }
 
-const TERM_COLUMNS: [&str; 5] = [
+pub(crate) const TERM_COLUMNS: [&str; 5] = [
     "fc_pa",
     "capillary_pa",
     "van_der_waals_pa",
@@ -49,7 +49,7 @@ const TERM_COLUMNS: [&str; 5] = [
     "viscous_pa",
 ];
 /// Columns added when σ₁ is known (the scene's or a varied one).
-const FLOW_COLUMNS: [&str; 3] = ["ffc", "flowability", "valid"];
+pub(crate) const FLOW_COLUMNS: [&str; 3] = ["ffc", "flowability", "valid"];
 const SIGMA1_KEY: &str = "stress.major_principal_stress_pa";
 const CHUNK: usize = 1 << 15;
 
@@ -324,11 +324,11 @@ fn outer_selection(n: usize) -> Vec<usize> {
 const MAX_CURVES: usize = 10;
 
 /// The points of a sweep plot: varied values, f_c and its four terms.
-type PlotPoint = (Vec<f64>, f64, [f64; 4]);
+pub(crate) type PlotPoint = (Vec<f64>, f64, [f64; 4]);
 
 /// Draws f_c (and its terms, for one key) against the last varied key; `log_x[i]` says whether
 /// axis i has geometric steps.
-fn plot_sweep(
+pub(crate) fn plot_sweep(
     path: &std::path::Path,
     name: &str,
     grid: &Grid,
@@ -383,171 +383,4 @@ fn plot_sweep(
         format!("f_c of {name}")
     };
     line_plot(path, &title, &x, &y, &series)
-}
-
-/// `cohesion merge`.
-#[derive(Debug, Args)]
-pub struct MergeArgs {
-    /// Shard outputs of `sweep --shard K/N --format csv`, in any order.
-    #[arg(required = true)]
-    pub files: Vec<PathBuf>,
-    /// Write the merged rows to FILE (atomically) instead of stdout.
-    #[arg(long, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-    /// Draw the merged sweep (one or two varied keys) into an SVG file, as `sweep --plot` does.
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
-    /// Logarithmic strength axis on the plot (the x axis is logarithmic when its values are
-    /// geometric steps).
-    #[arg(long)]
-    pub plot_log_y: bool,
-}
-
-/// The plot of merged shard rows: the grid rebuilt from the key columns (each axis's values in
-/// order of first appearance, which is grid order) and the term columns.
-fn plot_merged(
-    a: &MergeArgs,
-    path: &std::path::Path,
-    header: &[String],
-    rows: &[(usize, csv::StringRecord)],
-) -> Result<(), CliError> {
-    let at = |name: &str| header.iter().position(|h| h == name);
-    let fc = at("fc_pa")
-        .ok_or_else(|| CliError::input("merge --plot: the shards have no fc_pa column"))?;
-    let keys: Vec<usize> = (1..fc).collect();
-    if keys.is_empty() || keys.len() > 2 {
-        return Err(CliError::input(format!(
-            "merge --plot draws sweeps over one or two keys; these shards vary {}",
-            keys.len()
-        )));
-    }
-    let number = |r: &csv::StringRecord, i: usize| -> Result<f64, CliError> {
-        r.get(i)
-            .and_then(|t| t.trim().parse::<f64>().ok())
-            .ok_or_else(|| CliError::input(format!("merge --plot: {} is not a number", header[i])))
-    };
-    let mut axes: Vec<cohesion_perc::sweep::Axis> = keys
-        .iter()
-        .map(|&i| cohesion_perc::sweep::Axis {
-            key: header[i].clone(),
-            values: Vec::new(),
-        })
-        .collect();
-    let mut points: Vec<PlotPoint> = Vec::with_capacity(rows.len());
-    for (_, r) in rows {
-        let values = keys
-            .iter()
-            .map(|&i| number(r, i))
-            .collect::<Result<Vec<_>, _>>()?;
-        for (axis, v) in axes.iter_mut().zip(&values) {
-            if !axis.values.contains(v) {
-                axis.values.push(*v);
-            }
-        }
-        let mut terms = [0.0; 4];
-        for (j, t) in terms.iter_mut().enumerate() {
-            *t = number(r, fc + 1 + j)?;
-        }
-        points.push((values, number(r, fc)?, terms));
-    }
-    let log_x: Vec<bool> = axes.iter().map(|a| geometric(&a.values)).collect();
-    let grid = Grid::new(axes).map_err(|e| CliError::input(e.to_string()))?;
-    let title = format!("a sweep merged from {} shards", a.files.len());
-    plot_sweep(path, &title, &grid, &log_x, a.plot_log_y, &points)
-}
-
-/// Whether positive `values` are geometric steps (equal ratios, as `:log` axes make).
-fn geometric(values: &[f64]) -> bool {
-    if values.len() < 3 || values.iter().any(|v| *v <= 0.0) {
-        return false;
-    }
-    let r = values[1] / values[0];
-    (r - 1.0).abs() > 1e-12
-        && values
-            .windows(2)
-            .all(|w| ((w[1] / w[0]) / r - 1.0).abs() < 1e-6)
-}
-
-/// Runs `merge`: joins shard files back into grid order (dropping `grid_index`), checking that
-/// every grid point is present exactly once.
-pub fn merge(a: MergeArgs) -> Result<(), CliError> {
-    let mut header: Option<Vec<String>> = None;
-    let mut rows: Vec<(usize, csv::StringRecord)> = Vec::new();
-    for file in &a.files {
-        let mut reader = csv::ReaderBuilder::new()
-            .from_path(file)
-            .map_err(|e| CliError::Failure(format!("{}: {e}", file.display())))?;
-        let h: Vec<String> = reader
-            .headers()
-            .map_err(|e| CliError::input(format!("{}: {e}", file.display())))?
-            .iter()
-            .map(str::to_owned)
-            .collect();
-        if h.first().map(String::as_str) != Some("grid_index") {
-            return Err(CliError::input(format!(
-                "{}: line 1: first column must be grid_index (a `sweep --shard K/N --format csv` output)",
-                file.display()
-            )));
-        }
-        match &header {
-            None => header = Some(h),
-            Some(first) if *first != h => {
-                return Err(CliError::input(format!(
-                    "{}: line 1: columns differ from those of {}",
-                    file.display(),
-                    a.files[0].display()
-                )));
-            }
-            Some(_) => {}
-        }
-        for (i, record) in reader.records().enumerate() {
-            let record = record
-                .map_err(|e| CliError::input(format!("{}: line {}: {e}", file.display(), i + 2)))?;
-            let index: usize = record
-                .get(0)
-                .and_then(|s| s.trim().parse::<f64>().ok())
-                .filter(|v| *v >= 0.0 && v.fract() == 0.0)
-                .map(|v| v as usize)
-                .ok_or_else(|| {
-                    CliError::input(format!(
-                        "{}: line {}: grid_index is not a non-negative integer",
-                        file.display(),
-                        i + 2
-                    ))
-                })?;
-            rows.push((index, record));
-        }
-    }
-    rows.sort_by_key(|r| r.0);
-    for (expected, (index, _)) in rows.iter().enumerate() {
-        if *index != expected {
-            return Err(CliError::input(format!(
-                "merge: grid point {expected} is {} (missing shard or overlapping shards)",
-                if *index > expected {
-                    "missing"
-                } else {
-                    "duplicated"
-                }
-            )));
-        }
-    }
-    let header = header.unwrap_or_default();
-    if let Some(path) = &a.plot {
-        plot_merged(&a, path, &header, &rows)?;
-    }
-    let mut sink = Sink::open(a.output.as_deref())?;
-    {
-        let columns: Vec<&str> = header.iter().skip(1).map(String::as_str).collect();
-        let mut out = RecordWriter::new(sink.writer(), Format::Csv, columns, false)?;
-        for (_, record) in &rows {
-            let values: Vec<Value> = record
-                .iter()
-                .skip(1)
-                .map(|f| Value::Str(f.to_owned()))
-                .collect();
-            out.write(&values)?;
-        }
-        out.finish()?;
-    }
-    sink.finish()
 }

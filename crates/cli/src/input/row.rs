@@ -85,6 +85,11 @@ impl<'a> Row<'a> {
         }
     }
 
+    /// The trimmed text of field `i` (in file order), if the row has it.
+    pub fn field(&self, i: usize) -> Option<&'a str> {
+        self.fields.get(i)
+    }
+
     /// Whether the input has a column `name` (its value may still be empty).
     pub fn has_column(&self, name: &str) -> bool {
         self.header.has(name)
