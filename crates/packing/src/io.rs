@@ -6,7 +6,54 @@
 //! `x y z`, `xu yu zu` or scaled `xs ys zs`, and `radius` or `diameter`.
 
 use crate::PackingError;
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
+
+/// The longest line a packing file or dump may have (1 MiB; a sphere's line is under 200
+/// bytes): an input without line breaks is refused at the limit instead of filling memory.
+pub const MAX_LINE_BYTES: u64 = 1 << 20;
+
+/// Lines of `reader`, numbered from 1, each at most [`MAX_LINE_BYTES`].
+fn bounded_lines(
+    mut reader: impl BufRead,
+) -> impl Iterator<Item = (usize, Result<String, PackingError>)> {
+    let mut n = 0;
+    std::iter::from_fn(move || {
+        n += 1;
+        let mut buf = Vec::new();
+        match (&mut reader)
+            .take(MAX_LINE_BYTES + 1)
+            .read_until(b'\n', &mut buf)
+        {
+            Ok(0) => None,
+            Ok(_) if buf.len() as u64 > MAX_LINE_BYTES => Some((
+                n,
+                Err(PackingError::Parse {
+                    line: n,
+                    reason: format!("longer than {MAX_LINE_BYTES} bytes (the limit of a line)"),
+                }),
+            )),
+            Ok(_) => {
+                while buf.last().is_some_and(|b| *b == b'\n' || *b == b'\r') {
+                    buf.pop();
+                }
+                Some((
+                    n,
+                    String::from_utf8(buf).map_err(|_| PackingError::Parse {
+                        line: n,
+                        reason: "not valid UTF-8 text".into(),
+                    }),
+                ))
+            }
+            Err(e) => Some((
+                n,
+                Err(PackingError::Parse {
+                    line: n,
+                    reason: format!("read error: {e}"),
+                }),
+            )),
+        }
+    })
+}
 
 /// A packing: a box and its spheres.
 #[derive(Debug, Clone, PartialEq)]
@@ -43,12 +90,34 @@ impl Packing {
             }
         }
         let lengths = self.lengths_m();
+        let volume = lengths[0] * lengths[1] * lengths[2];
+        if !(lengths.iter().all(|l| l.is_finite()) && volume.is_finite() && volume.is_normal()) {
+            return Err(PackingError::Invalid {
+                parameter: "box",
+                reason: format!(
+                    "edge lengths {lengths:?} m give a volume of {volume:e} m3: it must be finite and positive"
+                ),
+            });
+        }
         for (i, (c, r)) in self.centres.iter().zip(&self.radii).enumerate() {
             let line = self.lines.get(i).copied().unwrap_or(0);
             if !(r.is_finite() && *r > 0.0) || c.iter().any(|v| !v.is_finite()) {
                 return Err(PackingError::Parse {
                     line,
                     reason: "position and radius must be finite, radius > 0".into(),
+                });
+            }
+            if let Some(a) = (0..3).find(|&a| {
+                !self.periodic[a]
+                    && !(c[a] >= self.box_min[a] - 1e-9 * lengths[a]
+                        && c[a] <= self.box_max[a] + 1e-9 * lengths[a])
+            }) {
+                return Err(PackingError::Parse {
+                    line,
+                    reason: format!(
+                        "sphere centre {:?} is outside the walled box along axis {a} ([{}, {}])",
+                        c, self.box_min[a], self.box_max[a]
+                    ),
                 });
             }
             if (0..3).any(|a| 2.0 * r > lengths[a]) {
@@ -90,13 +159,9 @@ pub fn read_packing(reader: impl BufRead) -> Result<Packing, PackingError> {
         radii: Vec::new(),
         lines: Vec::new(),
     };
-    let mut have_box = false;
-    for (i, line) in reader.lines().enumerate() {
-        let n = i + 1;
-        let line = line.map_err(|e| PackingError::Parse {
-            line: n,
-            reason: format!("read error: {e}"),
-        })?;
+    let mut box_line: Option<usize> = None;
+    for (n, line) in bounded_lines(reader) {
+        let line = line?;
         let t = line.trim();
         if t.is_empty() {
             continue;
@@ -104,6 +169,12 @@ pub fn read_packing(reader: impl BufRead) -> Result<Packing, PackingError> {
         if let Some(comment) = t.strip_prefix('#') {
             let f: Vec<&str> = comment.split_whitespace().collect();
             if f.first() == Some(&"box") {
+                if let Some(first) = box_line {
+                    return Err(PackingError::Parse {
+                        line: n,
+                        reason: format!("a second box header (the first is on line {first})"),
+                    });
+                }
                 if f.len() != 8 {
                     return Err(PackingError::Parse { line: n, reason: "box header must be '# box XMIN XMAX YMIN YMAX ZMIN ZMAX periodic|walls'".into() });
                 }
@@ -121,7 +192,7 @@ pub fn read_packing(reader: impl BufRead) -> Result<Packing, PackingError> {
                         });
                     }
                 };
-                have_box = true;
+                box_line = Some(n);
             }
             continue;
         }
@@ -140,7 +211,7 @@ pub fn read_packing(reader: impl BufRead) -> Result<Packing, PackingError> {
         packing.radii.push(parse_f64(f[3], n, "r")?);
         packing.lines.push(n);
     }
-    if !have_box {
+    if box_line.is_none() {
         return Err(PackingError::Parse {
             line: 1,
             reason: "missing '# box XMIN XMAX YMIN YMAX ZMIN ZMAX periodic|walls' header".into(),
@@ -179,15 +250,18 @@ pub fn write_packing(mut w: impl Write, p: &Packing) -> std::io::Result<()> {
 /// assert_eq!(p.periodic, [true, true, false]);
 /// ```
 pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
-    let mut lines = reader.lines().enumerate().map(|(i, l)| (i + 1, l));
+    let mut lines = bounded_lines(reader);
     let mut last: Option<Packing> = None;
-    let next = |lines: &mut dyn Iterator<Item = (usize, std::io::Result<String>)>| -> Result<Option<(usize, String)>, PackingError> {
+    let next = |lines: &mut dyn Iterator<Item = (usize, Result<String, PackingError>)>| -> Result<Option<(usize, String)>, PackingError> {
         match lines.next() {
             None => Ok(None),
             Some((n, Ok(l))) => Ok(Some((n, l))),
-            Some((n, Err(e))) => Err(PackingError::Parse { line: n, reason: format!("read error: {e}") }),
+            Some((_, Err(e))) => Err(e),
         }
     };
+    // The line of a frame begun (TIMESTEP) whose ATOMS have not been read yet: a dump cut short
+    // there is refused, not silently read as its previous frame.
+    let mut open_frame: Option<usize> = None;
     let mut atoms_expected: Option<usize> = None;
     let mut box_min = [0.0; 3];
     let mut box_max = [0.0; 3];
@@ -205,6 +279,7 @@ pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
         };
         let item = item.trim();
         if item.starts_with("TIMESTEP") {
+            open_frame = Some(n);
             next(&mut lines)?;
         } else if item.starts_with("NUMBER OF ATOMS") {
             let (m, v) = next(&mut lines)?.ok_or(PackingError::Parse {
@@ -278,13 +353,15 @@ pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
                 line: n,
                 reason: "ATOMS before NUMBER OF ATOMS".into(),
             })?;
+            // The count is only a claim: memory grows with the lines actually read.
+            let reserve = count.min(1 << 16);
             let mut p = Packing {
                 box_min,
                 box_max,
                 periodic,
-                centres: Vec::with_capacity(count),
-                radii: Vec::with_capacity(count),
-                lines: Vec::with_capacity(count),
+                centres: Vec::with_capacity(reserve),
+                radii: Vec::with_capacity(reserve),
+                lines: Vec::with_capacity(reserve),
             };
             for _ in 0..count {
                 let (m, v) = next(&mut lines)?.ok_or(PackingError::Parse {
@@ -317,6 +394,7 @@ pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
                 p.lines.push(m);
             }
             last = Some(p);
+            open_frame = None;
         } else {
             return Err(PackingError::Parse {
                 line: n,
@@ -324,10 +402,76 @@ pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
             });
         }
     }
+    if let (Some(line), Some(_)) = (open_frame, &last) {
+        return Err(PackingError::Parse {
+            line,
+            reason: "the last frame, begun here, ends before its ATOMS (a dump cut short?): refusing to read the previous frame in its place".into(),
+        });
+    }
     let p = last.ok_or(PackingError::Parse {
         line: 1,
         reason: "no ITEM: ATOMS frame in the dump".into(),
     })?;
     p.validate()?;
     Ok(p)
+}
+
+#[cfg(test)]
+mod hostile_input_tests {
+    use super::*;
+
+    fn dump_error(text: &str) -> String {
+        read_lammps_dump(text.as_bytes()).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn an_absurd_atom_count_is_bounded_by_the_lines_the_file_holds() {
+        for count in ["1000000000000000000", "1000000000"] {
+            let dump = format!(
+                "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{count}\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.1\n"
+            );
+            let e = dump_error(&dump);
+            assert!(e.contains("line 9") && e.contains("ends before its"), "{e}");
+        }
+    }
+
+    #[test]
+    fn a_dump_cut_in_its_last_frame_is_refused_not_read_as_the_frame_before() {
+        let frame = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.1\n";
+        let cut = format!("{frame}ITEM: TIMESTEP\n5\n");
+        let e = dump_error(&cut);
+        assert!(e.contains("line 11") && e.contains("cut short"), "{e}");
+        assert!(read_lammps_dump(frame.as_bytes()).is_ok());
+    }
+
+    #[test]
+    fn walled_boxes_hold_their_spheres_and_have_one_box() {
+        let outside = "# box 0 1 0 1 0 1 walls\n0.5 0.5 0.5 0.1\n3 0.5 0.5 0.1\n";
+        let e = read_packing(outside.as_bytes()).unwrap_err().to_string();
+        assert!(
+            e.contains("line 3") && e.contains("outside the walled box"),
+            "{e}"
+        );
+        // Periodic boxes may hold unwrapped centres.
+        let periodic = outside.replace("walls", "periodic");
+        assert!(read_packing(periodic.as_bytes()).is_ok());
+        let two = "# box 0 1 0 1 0 1 walls\n# box 0 2 0 2 0 2 walls\n0.5 0.5 0.5 0.1\n";
+        let e = read_packing(two.as_bytes()).unwrap_err().to_string();
+        assert!(
+            e.contains("line 2") && e.contains("second box header"),
+            "{e}"
+        );
+        let infinite = "# box 0 1e308 0 1e308 0 1e308 periodic\n0.5 0.5 0.5 0.1\n";
+        let e = read_packing(infinite.as_bytes()).unwrap_err().to_string();
+        assert!(e.contains("volume"), "{e}");
+    }
+
+    #[test]
+    fn an_endless_line_is_refused_at_the_limit() {
+        let zeros = std::io::BufReader::new(std::io::repeat(b'0').take(3 * MAX_LINE_BYTES));
+        let e = read_packing(zeros).unwrap_err().to_string();
+        assert!(e.contains("line 1") && e.contains("longer than"), "{e}");
+        let zeros = std::io::BufReader::new(std::io::repeat(0).take(3 * MAX_LINE_BYTES));
+        assert!(read_lammps_dump(zeros).is_err());
+    }
 }
