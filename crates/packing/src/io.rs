@@ -107,11 +107,11 @@ impl Packing {
                     reason: "position and radius must be finite, radius > 0".into(),
                 });
             }
-            if let Some(a) = (0..3).find(|&a| {
-                !self.periodic[a]
-                    && !(c[a] >= self.box_min[a] - 1e-9 * lengths[a]
-                        && c[a] <= self.box_max[a] + 1e-9 * lengths[a])
-            }) {
+            let inside = |a: usize| {
+                let slack = 1e-9 * lengths[a];
+                c[a] >= self.box_min[a] - slack && c[a] <= self.box_max[a] + slack
+            };
+            if let Some(a) = (0..3).find(|&a| !self.periodic[a] && !inside(a)) {
                 return Err(PackingError::Parse {
                     line,
                     reason: format!(
