@@ -236,7 +236,8 @@ pub fn write_json_pretty<T: serde::Serialize + ?Sized>(
 
 fn plain(v: &Value) -> String {
     match v {
-        Value::Num(x) => format!("{x:?}"),
+        // -0 is written as 0 (a user's `-0` echoed back as `-0.0` reads as a sign error).
+        Value::Num(x) => format!("{:?}", x + 0.0),
         Value::Int(i) => i.to_string(),
         Value::Str(s) => s.clone(),
         Value::Missing => String::new(),
@@ -245,7 +246,7 @@ fn plain(v: &Value) -> String {
 
 fn json(v: &Value) -> serde_json::Value {
     match v {
-        Value::Num(x) => serde_json::Number::from_f64(*x)
+        Value::Num(x) => serde_json::Number::from_f64(*x + 0.0)
             .map(serde_json::Value::Number)
             .unwrap_or(serde_json::Value::Null),
         Value::Int(i) => serde_json::Value::Number((*i).into()),

@@ -326,6 +326,9 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         None => {
             let c = MonosizeCoordination::Rumpf;
             models.push(format!("mean coordination: {}", c.name()));
+            if phi > 0.7405 {
+                models.push(format!("mean coordination: Rumpf's Z = pi/porosity extrapolated to the mixture's packing fraction {phi:.4}, above monosize close packing"));
+            }
             c.coordination(phi)
                 .map_err(|e| CliError::input(e.to_string()))?
         }

@@ -8,7 +8,7 @@
 #[non_exhaustive]
 pub enum ForceError {
     /// A parameter is not finite or lies outside the domain of the law.
-    #[error("{parameter} = {value} is out of range: must be {valid}")]
+    #[error("{parameter} = {} is out of range: must be {valid}", crate::error::brief(*.value))]
     OutOfRange {
         /// Name of the parameter, with its unit (`radius_m`, `contact_angle_deg`, ...).
         parameter: &'static str,
@@ -26,7 +26,7 @@ pub enum ForceError {
         reason: String,
     },
     /// A bracketed root search was given an interval without a sign change.
-    #[error("no root of {what} in [{lower}, {upper}]")]
+    #[error("no root of {what} in [{}, {}]", crate::error::brief(*.lower), crate::error::brief(*.upper))]
     NoRoot {
         /// What was being solved for.
         what: &'static str,
@@ -48,19 +48,39 @@ pub enum ForceError {
 /// Result type of this crate.
 pub type Result<T> = core::result::Result<T, ForceError>;
 
+/// A number as messages write it: the shortest exact decimal while it is brief (`50`, `2.5e-5`),
+/// else scientific (`1e300`, never 309 digits); `-0` as `0`.
+///
+/// ```
+/// # use cohesion_forces::error::brief;
+/// assert_eq!(brief(1e308), "1e308");
+/// assert_eq!(brief(-1e-5), "-0.00001");
+/// assert_eq!(brief(-0.0), "0");
+/// ```
+pub fn brief(v: f64) -> String {
+    let v = v + 0.0;
+    let plain = format!("{v}");
+    if plain.len() <= 12 {
+        plain
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Validation helpers shared by the constructors of the crate.
 pub(crate) mod check {
     use super::{ForceError, Result};
 
-    /// `value` finite and strictly positive.
+    /// `value` finite and strictly positive, and not subnormal: below 2.2e-308 a length or a
+    /// volume has lost its digits (and its powers underflow to 0, a silent zero force).
     pub fn positive(parameter: &'static str, value: f64) -> Result<f64> {
-        if value.is_finite() && value > 0.0 {
+        if value.is_finite() && value >= f64::MIN_POSITIVE {
             Ok(value)
         } else {
             Err(ForceError::OutOfRange {
                 parameter,
                 value,
-                valid: "> 0 and finite",
+                valid: "> 0 and finite (not subnormal)",
             })
         }
     }

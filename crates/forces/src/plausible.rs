@@ -227,14 +227,17 @@ impl Quantity {
         } else {
             "above"
         };
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
         let mut message = format!(
-            "{} = {} {} is {side} the plausible range {:e} to {:e} {}",
+            "{} = {}{unit} is {side} the plausible range {} to {}{unit}",
             self.name,
             short(value),
-            self.unit,
-            self.low,
-            self.high,
-            self.unit
+            short(self.low),
+            short(self.high),
         );
         if let Some(hint) = self.slip_hint(value) {
             message.push_str(": ");
@@ -271,12 +274,7 @@ impl Quantity {
 
 /// `v` written briefly: `50`, `0.5`, `1e-300` (no 300-digit decimals).
 fn short(v: f64) -> String {
-    let plain = format!("{v}");
-    if plain.len() <= 12 {
-        plain
-    } else {
-        format!("{v:e}")
-    }
+    crate::error::brief(v)
 }
 
 #[cfg(test)]

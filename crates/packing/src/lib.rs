@@ -25,7 +25,7 @@ pub mod psd;
 #[non_exhaustive]
 pub enum PackingError {
     /// A parameter is not finite or lies outside its valid range.
-    #[error("{parameter} = {value} is out of range: must be {valid}")]
+    #[error("{parameter} = {} is out of range: must be {valid}", brief(*.value))]
     OutOfRange {
         /// Name of the parameter, with its unit.
         parameter: &'static str,
@@ -50,4 +50,17 @@ pub enum PackingError {
         /// What is wrong.
         reason: String,
     },
+}
+
+/// A number as messages write it: the shortest exact decimal while it is brief, else
+/// scientific (never 309 digits); `-0` as `0`. (cohesion-forces has the same rule; this crate
+/// uses no sibling.)
+fn brief(v: f64) -> String {
+    let v = v + 0.0;
+    let plain = format!("{v}");
+    if plain.len() <= 12 {
+        plain
+    } else {
+        format!("{v:e}")
+    }
 }

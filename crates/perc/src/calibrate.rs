@@ -151,6 +151,20 @@ pub fn fit_shear_layers(
         1.0
     };
     let ci_low = (beta - t * se) / p;
+    if ![beta, se, ci_low, r_squared].iter().all(|v| v.is_finite()) {
+        // Strengths many decades apart (1e-155 Pa beside kPa) square to under- or overflow.
+        let (lo, hi) = f.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+            (lo.min(*v), hi.max(*v))
+        });
+        return Err(PercError::Unsupported {
+            model: "fit perc",
+            reason: format!(
+                "the fit is not a finite number: the measured fc_pa span {} to {} Pa, too many decades to weigh together (check the units of the column)",
+                cohesion_forces::error::brief(lo),
+                cohesion_forces::error::brief(hi)
+            ),
+        });
+    }
     Ok(PercFit {
         shear_layers: beta / p,
         standard_error: se / p,

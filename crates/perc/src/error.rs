@@ -11,7 +11,7 @@ pub enum PercError {
     #[error(transparent)]
     Packing(#[from] cohesion_packing::PackingError),
     /// A scene value is not finite or out of its range; `parameter` is the dotted TOML path.
-    #[error("{parameter} = {value} is out of range: must be {valid}")]
+    #[error("{parameter} = {} is out of range: must be {valid}", cohesion_forces::error::brief(*.value))]
     OutOfRange {
         /// Dotted scene path (`binder.mass_fraction`) or parameter name.
         parameter: String,

@@ -318,8 +318,8 @@ pub(crate) fn contact_laws(
                 return Err(PercError::Scene {
                     location: String::new(),
                     message: format!(
-                        "binder.mass_fraction = {} fills {:.3} times the pore space (saturation above 1): at packing fraction {:.3} it must be at most {largest:.4} (the pendular bridge model holds up to saturation {FUNICULAR_SATURATION}, mass fraction {:.4})",
-                        b.mass_fraction,
+                        "binder.mass_fraction = {} fills {:.4e} times the pore space (saturation above 1): at packing fraction {:.3} it must be at most {largest:.4} (the pendular bridge model holds up to saturation {FUNICULAR_SATURATION}, mass fraction {:.4})",
+                        cohesion_forces::error::brief(b.mass_fraction),
                         saturation,
                         1.0 - porosity,
                         FUNICULAR_SATURATION * largest
@@ -657,6 +657,9 @@ pub(crate) fn packing_state(scene: &Scene, notes: &mut Notes) -> Result<(f64, f6
                     corr.name()
                 )
             });
+            if phi > crate::chain::HEXAGONAL_PACKING_FRACTION {
+                notes.warn(|| format!("packing fraction {phi:.4} of the mixture is above monosize close packing: Rumpf's Z = pi/porosity is extrapolated there"));
+            }
             z
         }
     };
@@ -1004,9 +1007,33 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         total = cr.terms;
         resolved_zone = Some((cr.bridges_per_area_m2, cr.elementary_step_m));
     }
+    let parts = [
+        total.capillary_pa,
+        total.van_der_waals_pa,
+        total.friction_pa,
+        total.viscous_pa,
+        total.total_pa(),
+    ];
+    if parts.iter().any(|v| !v.is_finite()) {
+        return Err(overflow(scene, "f_c"));
+    }
     let Some(mut first) = first.filter(|_| report) else {
         return Ok((total, None));
     };
+    let d = &first.details;
+    if [
+        d.bridge_volume_m3,
+        d.half_filling_angle_rad,
+        d.saturation,
+        d.roughness_factor,
+        d.bridges_per_area_m2,
+        d.elementary_step_m,
+    ]
+    .iter()
+    .any(|v| !v.is_finite())
+    {
+        return Err(overflow(scene, "an intermediate value"));
+    }
     if let Some((bonds, step)) = resolved_zone {
         first.details.bridges_per_area_m2 = bonds;
         first.details.elementary_step_m = step;
@@ -1023,7 +1050,10 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
     }
     let fc = total.total_pa();
     let sigma1 = scene.stress.major_principal_stress_pa;
-    let ffc = sigma1.and_then(|s1| jenike::flow_factor(s1, fc));
+    // A subnormal f_c makes σ₁/f_c overflow: no measurable cohesion, free flowing.
+    let ffc = sigma1
+        .and_then(|s1| jenike::flow_factor(s1, fc))
+        .filter(|f| f.is_finite());
     let flowability = sigma1.map(|_| model_flowability(ffc));
     let mut invalid = Vec::new();
     if let (Some(s1), Some(f)) = (sigma1, ffc)
@@ -1080,6 +1110,25 @@ fn evaluate(scene: &Scene, report: bool) -> Result<(StrengthTerms, Option<Streng
         flow_function: first.flow,
     };
     Ok((total, Some(report)))
+}
+
+/// The error of a result that is not a finite number: the computation overflowed (or lost all
+/// its digits) because some input is at an extreme; the inputs outside their plausible ranges are
+/// named as the likely cause.
+fn overflow(scene: &Scene, what: &str) -> PercError {
+    let suspects = crate::plausibility::scene_warnings(scene);
+    let cause = if suspects.is_empty() {
+        "no input is outside its plausible range; please report the scene".to_owned()
+    } else {
+        format!(
+            "the inputs outside their plausible ranges: {}",
+            suspects.join("; ")
+        )
+    };
+    PercError::Scene {
+        location: String::new(),
+        message: format!("{what} is not a finite number (the computation overflows): {cause}"),
+    }
 }
 
 /// The flowability class of a model's ffc: Jenike's class, or `invalid` where f_c > σ₁ (a

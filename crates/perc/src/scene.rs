@@ -563,10 +563,11 @@ fn scene_error(text: &str, path: Option<String>, e: &toml::de::Error) -> PercErr
 }
 
 fn positive(name: &str, v: f64) -> Result<()> {
-    if v.is_finite() && v > 0.0 {
+    // Subnormal values have lost their digits; their powers underflow to a silent 0.
+    if v.is_finite() && v >= f64::MIN_POSITIVE {
         Ok(())
     } else {
-        Err(out_of_range(name, v, "> 0 and finite"))
+        Err(out_of_range(name, v, "> 0 and finite (not subnormal)"))
     }
 }
 

@@ -39,7 +39,12 @@ fn check_below_close_packing(packing_fraction: f64) -> Result<f64, PackingError>
 ///
 /// # Formula
 /// Z = π/(1 − φ) = π/ε. Z = 8.7 at φ = 0.64, 6.3 at φ = 0.5. Valid for random packings of
-/// monosize spheres, 0.35 ≲ φ ≲ 0.7.
+/// monosize spheres, 0.35 ≲ φ ≲ 0.7; defined for any φ < 1, so a polydisperse mixture whose
+/// packing fraction exceeds monosize close packing (a bimodal one packs to 0.77 and more) gets
+/// the extrapolated Z = π/ε of its own porosity (the planner and `mixture` say so).
+///
+/// # Errors
+/// φ outside (0, 1).
 ///
 /// # References
 /// H. Rumpf, Chem. Ing. Tech. 30 (1958) 144; physics.md §4.
@@ -49,7 +54,7 @@ fn check_below_close_packing(packing_fraction: f64) -> Result<f64, PackingError>
 /// assert!((rumpf_coordination(0.5).unwrap() - std::f64::consts::TAU).abs() < 1e-12);
 /// ```
 pub fn rumpf_coordination(packing_fraction: f64) -> Result<f64, PackingError> {
-    let phi = check_below_close_packing(packing_fraction)?;
+    let phi = check_fraction(packing_fraction, 0.0, 1.0 - 1e-9, "in (0, 1)")?;
     Ok(core::f64::consts::PI / (1.0 - phi))
 }
 
