@@ -14,6 +14,8 @@ pub enum CliError {
     Failure(String),
     /// The reader of stdout went away (e.g. `| head`): stop quietly with success.
     BrokenPipe,
+    /// The run was stopped before its end (exit code 130, as for Ctrl-C); resumable files kept.
+    Interrupted(String),
 }
 
 impl CliError {
@@ -23,6 +25,7 @@ impl CliError {
             Self::Input(_) | Self::Usage(_) => 2,
             Self::Failure(_) => 1,
             Self::BrokenPipe => 0,
+            Self::Interrupted(_) => 130,
         }
     }
 
@@ -79,6 +82,7 @@ impl fmt::Display for CliError {
         match self {
             Self::Input(m) | Self::Usage(m) | Self::Failure(m) => f.write_str(m),
             Self::BrokenPipe => f.write_str("broken pipe"),
+            Self::Interrupted(m) => f.write_str(m),
         }
     }
 }

@@ -106,6 +106,7 @@ fn run_checked(scratch: &Path, args: &[&str]) -> Result<(), String> {
         Err(CliError::Usage(m)) => Err(format!(
             "{args:?}: the target's command line was refused: {m}"
         )),
+        Err(CliError::Interrupted(m)) => Err(format!("{args:?}: interrupted: {m}")),
         Err(CliError::Failure(m)) => Err(format!(
             "{args:?}: an I/O-class failure (exit 1) on readable scratch files: {m}"
         )),

@@ -3,7 +3,7 @@
 use crate::error::CliError;
 use crate::input::{Schema, for_each_csv_row_with};
 use crate::output::{Format, RecordWriter, Sink, Value};
-use crate::sweep::{FLOW_COLUMNS, PlotPoint, TERM_COLUMNS, plot_sweep};
+use crate::sweep::{FLOW_COLUMNS, PlotPoint, SHARD_COLUMNS, TERM_COLUMNS, plot_sweep};
 use clap::Args;
 use cohesion_perc::scene::Scene;
 use cohesion_perc::sweep::Grid;
@@ -108,23 +108,75 @@ fn shard_schema<'a>(optional: &'a mut Vec<&'static str>) -> Schema<'a> {
     }
 }
 
-const SHARD_REQUIRED: [&str; 6] = [
+const SHARD_REQUIRED: [&str; 9] = [
     "grid_index",
     TERM_COLUMNS[0],
     TERM_COLUMNS[1],
     TERM_COLUMNS[2],
     TERM_COLUMNS[3],
     TERM_COLUMNS[4],
+    SHARD_COLUMNS[0],
+    SHARD_COLUMNS[1],
+    SHARD_COLUMNS[2],
 ];
 
+/// Which shard of which sweep a file holds, read from its rows (the same on every row).
+#[derive(Debug, Clone, PartialEq)]
+struct ShardId {
+    k: usize,
+    n: usize,
+    grid_points: usize,
+    fingerprint: String,
+}
+
+impl ShardId {
+    /// The rows shard K of N of a grid of `grid_points` has (indices K−1, K−1+N, …).
+    fn expected_rows(&self) -> usize {
+        self.grid_points.saturating_sub(self.k - 1).div_ceil(self.n)
+    }
+}
+
+/// The shard identity of one row.
+fn shard_id(row: &crate::input::Row<'_>) -> Result<ShardId, CliError> {
+    let bad = |what: &str| {
+        row.context(CliError::input(format!(
+            "{what} is not a shard's (shard K/N, grid_points, sweep_fingerprint)"
+        )))
+    };
+    let spec = row.text("shard").ok_or_else(|| bad("shard"))?;
+    let (k, n) = spec.split_once('/').ok_or_else(|| bad("shard"))?;
+    let (k, n): (usize, usize) = (
+        k.parse().map_err(|_| bad("shard"))?,
+        n.parse().map_err(|_| bad("shard"))?,
+    );
+    if k == 0 || n == 0 || k > n {
+        return Err(bad("shard"));
+    }
+    Ok(ShardId {
+        k,
+        n,
+        grid_points: row
+            .text("grid_points")
+            .and_then(|t| t.parse().ok())
+            .ok_or_else(|| bad("grid_points"))?,
+        fingerprint: row
+            .text("sweep_fingerprint")
+            .ok_or_else(|| bad("sweep_fingerprint"))?
+            .to_owned(),
+    })
+}
+
 /// Reads one shard (through the input layer: line numbers, column checks) into `rows`;
-/// returns its header.
+/// returns its header and its identity (checked to be the same on every row, and its row count
+/// to be the shard's: a truncated shard is refused).
 fn read_shard(
     file: &std::path::Path,
     schema: &Schema<'_>,
     rows: &mut Vec<ShardRow>,
-) -> Result<Vec<String>, CliError> {
-    for_each_csv_row_with(
+) -> Result<(Vec<String>, ShardId), CliError> {
+    let mut id: Option<ShardId> = None;
+    let mut count = 0;
+    let names = for_each_csv_row_with(
         file,
         schema,
         |header| {
@@ -144,24 +196,89 @@ fn read_shard(
                 .ok_or_else(|| {
                     row.context(CliError::input("grid_index is not a non-negative integer"))
                 })?;
+            let this = shard_id(row)?;
+            match &id {
+                None => id = Some(this),
+                Some(first) if *first != this => {
+                    return Err(row.context(CliError::input(format!(
+                        "this row is of shard {}/{} of sweep {}, the first of {}/{} of sweep {}: a file holds one shard",
+                        this.k, this.n, this.fingerprint, first.k, first.n, first.fingerprint
+                    ))));
+                }
+                Some(_) => {}
+            }
             let fields = (0..names.len())
                 .map(|i| row.field(i).unwrap_or("").to_owned())
                 .collect();
             rows.push((index as usize, fields));
+            count += 1;
             Ok(())
         },
-    )
+    )?;
+    let id = id.ok_or_else(|| CliError::input(format!("{}: no rows", file.display())))?;
+    if count != id.expected_rows() {
+        return Err(CliError::input(format!(
+            "{}: shard {}/{} of a {}-point grid has {} rows, this file {count} (truncated or extended?)",
+            file.display(),
+            id.k,
+            id.n,
+            id.grid_points,
+            id.expected_rows()
+        )));
+    }
+    Ok((names, id))
 }
 
-/// Runs `merge`: joins shard files back into grid order (dropping `grid_index`), checking that
-/// every grid point is present exactly once.
+/// Checks that the shards are all of one sweep, each of 1..N once.
+fn check_shards(a: &MergeArgs, ids: &[ShardId]) -> Result<(), CliError> {
+    let Some(first) = ids.first() else {
+        return Ok(());
+    };
+    for (file, id) in a.files.iter().zip(ids) {
+        if (id.n, id.grid_points, &id.fingerprint)
+            != (first.n, first.grid_points, &first.fingerprint)
+        {
+            return Err(CliError::input(format!(
+                "{}: a shard of sweep {} ({} points in {} shards), but {} is of sweep {} ({} points in {} shards): shards of different scenes, grids or versions do not merge",
+                file.display(),
+                id.fingerprint,
+                id.grid_points,
+                id.n,
+                a.files[0].display(),
+                first.fingerprint,
+                first.grid_points,
+                first.n
+            )));
+        }
+    }
+    for k in 1..=first.n {
+        let holders = ids.iter().filter(|id| id.k == k).count();
+        if holders != 1 {
+            let how = if holders == 0 {
+                "missing".to_owned()
+            } else {
+                format!("given {holders} times")
+            };
+            return Err(CliError::input(format!(
+                "merge: shard {k}/{} is {how} (each of the {} shards once)",
+                first.n, first.n
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Runs `merge`: joins shard files back into grid order (dropping `grid_index` and the shard
+/// columns), checking that the shards are all of one sweep, complete, and that every grid point
+/// is present exactly once.
 pub fn merge(a: MergeArgs) -> Result<(), CliError> {
     let mut optional = Vec::new();
     let schema = shard_schema(&mut optional);
     let mut header: Option<Vec<String>> = None;
     let mut rows: Vec<ShardRow> = Vec::new();
+    let mut ids = Vec::new();
     for file in &a.files {
-        let h = read_shard(file, &schema, &mut rows)?;
+        let (h, id) = read_shard(file, &schema, &mut rows)?;
         match &header {
             None => header = Some(h),
             Some(first) if *first != h => {
@@ -173,7 +290,9 @@ pub fn merge(a: MergeArgs) -> Result<(), CliError> {
             }
             Some(_) => {}
         }
+        ids.push(id);
     }
+    check_shards(&a, &ids)?;
     rows.sort_by_key(|r| r.0);
     for (expected, (index, _)) in rows.iter().enumerate() {
         if *index != expected {
@@ -191,15 +310,18 @@ pub fn merge(a: MergeArgs) -> Result<(), CliError> {
     if let Some(path) = &a.plot {
         plot_merged(&a, path, &header, &rows)?;
     }
+    // The merged columns: all but grid_index and the shard columns.
+    let keep: Vec<usize> = (1..header.len())
+        .filter(|&i| !SHARD_COLUMNS.contains(&header[i].as_str()))
+        .collect();
     let mut sink = Sink::open(a.output.as_deref())?;
     {
-        let columns: Vec<&str> = header.iter().skip(1).map(String::as_str).collect();
+        let columns: Vec<&str> = keep.iter().map(|&i| header[i].as_str()).collect();
         let mut out = RecordWriter::new(sink.writer(), Format::Csv, columns, false)?;
         for (_, fields) in &rows {
-            let values: Vec<Value> = fields
+            let values: Vec<Value> = keep
                 .iter()
-                .skip(1)
-                .map(|f| Value::Str(f.clone()))
+                .map(|&i| Value::Str(fields[i].clone()))
                 .collect();
             out.write(&values)?;
         }

@@ -442,20 +442,43 @@ fn interrupted_sweeps_resume_without_recomputing_and_give_the_same_bytes() {
     args.extend(["--output", full.to_str().unwrap()]);
     assert!(cohesion(&args).status.success());
     let text = std::fs::read_to_string(&full).unwrap();
-    // An interrupted run: a partial file cut in the middle of a row, no output file.
-    let cut = text.len() / 3 + 7;
-    std::fs::write(dir.path().join("out.csv.partial"), &text[..cut]).unwrap();
+    // An interrupted run (exit 130): its partial file and fingerprint stay, no output file.
+    let partial = dir.path().join("out.csv.partial");
+    let interrupt = || {
+        let _ = std::fs::remove_file(&out);
+        let mut args = vec!["sweep"];
+        args.extend(vary);
+        args.extend([
+            "--output",
+            out.to_str().unwrap(),
+            "--interrupt-after-rows",
+            "400",
+        ]);
+        let o = cohesion(&args);
+        assert_eq!(o.status.code(), Some(130), "{}", text_of(&o.stderr));
+        assert!(!out.exists());
+    };
+    interrupt();
+    // ... cut in the middle of a row, as a kill would leave it.
+    let written = std::fs::read(&partial).unwrap();
+    std::fs::write(&partial, &written[..written.len() - 7]).unwrap();
     let mut args = vec!["sweep"];
     args.extend(vary);
     args.extend(["--output", out.to_str().unwrap(), "--resume"]);
     let o = cohesion(&args);
     assert!(o.status.success(), "{}", text_of(&o.stderr));
     assert_eq!(std::fs::read_to_string(&out).unwrap(), text);
-    assert!(!dir.path().join("out.csv.partial").exists());
-    // A partial file of another sweep is refused.
-    std::fs::write(dir.path().join("out.csv.partial"), "a,b\n1,2\n").unwrap();
+    assert!(!partial.exists());
+    assert!(!dir.path().join("out.csv.partial.fingerprint").exists());
+    // A partial file without this sweep's fingerprint is refused.
+    std::fs::write(&partial, "a,b\n1,2\n").unwrap();
     let o = cohesion(&args);
     assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text_of(&o.stderr).contains("another sweep"),
+        "{}",
+        text_of(&o.stderr)
+    );
     // So is one with this sweep's header but a damaged row, or rows of another grid, or bytes
     // that are not text (found by fuzzing): the error names the line, nothing is written.
     let lines: Vec<&str> = text.lines().collect();
@@ -471,6 +494,7 @@ fn interrupted_sweeps_resume_without_recomputing_and_give_the_same_bytes() {
         (shifted.into_bytes(), "is not this sweep's grid value"),
         (b"\xff\xfe\n".to_vec(), "line 1: not valid UTF-8"),
     ] {
+        interrupt();
         std::fs::write(dir.path().join("out.csv.partial"), &partial).unwrap();
         let o = cohesion(&args);
         assert_eq!(o.status.code(), Some(2), "{}", text_of(&o.stderr));
@@ -504,23 +528,30 @@ fn an_interrupted_shard_resumes_to_the_same_bytes() {
     assert!(with_output(&full, false).status.success());
     let text = std::fs::read_to_string(&full).unwrap();
     assert!(text.starts_with("grid_index,"));
-    std::fs::write(
-        dir.path().join("out.csv.partial"),
-        &text[..text.len() / 2 + 3],
-    )
-    .unwrap();
+    let interrupted = |shard: &str| {
+        let mut a = base.to_vec();
+        a[6] = shard;
+        a.extend([
+            "--output",
+            out.to_str().unwrap(),
+            "--interrupt-after-rows",
+            "50",
+        ]);
+        assert_eq!(cohesion(&a).status.code(), Some(130));
+    };
+    interrupted("2/3");
     let o = with_output(&out, true);
     assert!(o.status.success(), "{}", text_of(&o.stderr));
     assert_eq!(std::fs::read_to_string(&out).unwrap(), text);
-    // The partial file of shard 2 does not resume shard 3: its grid indices differ.
-    std::fs::write(dir.path().join("out.csv.partial"), &text[..text.len() / 2]).unwrap();
+    // The partial file of shard 2 does not resume shard 3: its fingerprint differs.
+    interrupted("2/3");
     let mut a = base.to_vec();
     a[6] = "3/3";
     a.extend(["--output", out.to_str().unwrap(), "--resume"]);
     let o = cohesion(&a);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        text_of(&o.stderr).contains("grid_index"),
+        text_of(&o.stderr).contains("another sweep"),
         "{}",
         text_of(&o.stderr)
     );

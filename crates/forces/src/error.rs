@@ -48,19 +48,22 @@ pub enum ForceError {
 /// Result type of this crate.
 pub type Result<T> = core::result::Result<T, ForceError>;
 
-/// A number as messages write it: the shortest exact decimal while it is brief (`50`, `2.5e-5`),
-/// else scientific (`1e300`, never 309 digits); `-0` as `0`.
+/// A number as messages write it: the shortest exact decimal between 1e-3 and 1e6 while it is
+/// brief (`50`, `0.072`), else scientific (`2.5e-5`, `1e300`, never 309 digits); `-0` as `0`.
 ///
 /// ```
 /// # use cohesion_forces::error::brief;
 /// assert_eq!(brief(1e308), "1e308");
-/// assert_eq!(brief(-1e-5), "-0.00001");
+/// assert_eq!(brief(-1e-5), "-1e-5");
+/// assert_eq!(brief(0.072), "0.072");
+/// assert_eq!(brief(2000.0), "2000");
 /// assert_eq!(brief(-0.0), "0");
 /// ```
 pub fn brief(v: f64) -> String {
     let v = v + 0.0;
     let plain = format!("{v}");
-    if plain.len() <= 12 {
+    let a = v.abs();
+    if v == 0.0 || ((1e-3..1e6).contains(&a) && plain.len() <= 12) {
         plain
     } else {
         format!("{v:e}")

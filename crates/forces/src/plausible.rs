@@ -219,7 +219,9 @@ impl Quantity {
     /// ```
     pub fn check(&self, value: f64) -> Option<String> {
         let magnitude = value.abs();
-        if !value.is_finite() || magnitude == 0.0 || self.contains(magnitude) {
+        // A negative value of a quantity that cannot be negative is the range check's to refuse.
+        let negative_refused = value < 0.0 && !self.name.contains("hamaker");
+        if !value.is_finite() || magnitude == 0.0 || negative_refused || self.contains(magnitude) {
             return None;
         }
         let side = if magnitude < self.low {

@@ -58,7 +58,8 @@ pub enum PackingError {
 fn brief(v: f64) -> String {
     let v = v + 0.0;
     let plain = format!("{v}");
-    if plain.len() <= 12 {
+    let a = v.abs();
+    if v == 0.0 || ((1e-3..1e6).contains(&a) && plain.len() <= 12) {
         plain
     } else {
         format!("{v:e}")

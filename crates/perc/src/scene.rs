@@ -227,6 +227,21 @@ impl Scene {
         Ok(scene)
     }
 
+    /// The scene as TOML (every key it holds; [`Scene::from_toml_str`] reads it back to the
+    /// same scene).
+    ///
+    /// ```
+    /// # use cohesion_perc::scene::Scene;
+    /// let s = Scene::default_scene().unwrap();
+    /// assert_eq!(Scene::from_toml_str(&s.to_toml().unwrap()).unwrap(), s);
+    /// ```
+    pub fn to_toml(&self) -> Result<String> {
+        toml::to_string(self).map_err(|e| PercError::Scene {
+            location: String::new(),
+            message: format!("the scene cannot be written as TOML: {e}"),
+        })
+    }
+
     /// The embedded default scene.
     pub fn default_scene() -> Result<Self> {
         Self::from_toml_str(DEFAULT_SCENE_TOML)

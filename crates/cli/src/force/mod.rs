@@ -171,11 +171,15 @@ fn sphere_geometry(row: &Row<'_>) -> Result<(Geometry, &'static str, Option<f64>
     let name = row.required_text("geometry")?;
     let r1 = row.number("r1_m")?;
     match name {
-        "sphere-plane" => Ok((
-            Geometry::sphere_plane(r1).map_err(|e| row.context(e))?,
-            "sphere-plane",
-            row.optional_number("r2_m")?,
-        )),
+        // A plane has no second radius: a value in the column is checked, not used, not echoed.
+        "sphere-plane" => {
+            row.optional_number("r2_m")?;
+            Ok((
+                Geometry::sphere_plane(r1).map_err(|e| row.context(e))?,
+                "sphere-plane",
+                None,
+            ))
+        }
         "sphere-sphere" => {
             let r2 = row.number("r2_m")?;
             Ok((

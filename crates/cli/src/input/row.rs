@@ -130,12 +130,17 @@ impl<'a> Row<'a> {
         };
         match self.fields.get(i).filter(|t| !t.is_empty()) {
             None => Ok(None),
-            Some(t) => t
-                .parse::<f64>()
-                .map(|v| Some(factor.apply(v)))
-                .map_err(|_| {
-                    self.context(CliError::input(format!("{name} = '{t}' is not a number")))
-                }),
+            Some(t) => match t.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(Some(factor.apply(v))),
+                // NaN and infinities are never inputs (a plane is `geometry = sphere-plane`,
+                // not an infinite radius).
+                Ok(_) => Err(self.context(CliError::input(format!(
+                    "{name} = '{t}' is not a finite number"
+                )))),
+                Err(_) => {
+                    Err(self.context(CliError::input(format!("{name} = '{t}' is not a number"))))
+                }
+            },
         }
     }
 }

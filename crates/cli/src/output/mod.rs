@@ -1,0 +1,276 @@
+//! Output formats ([`RecordWriter`]: text, JSON, CSV through the csv crate) and where output
+//! goes ([`sink`]: stdout, atomic files, special files, resumable sweep files).
+
+mod sink;
+
+pub use sink::{Sink, remove_unfinished_outputs_on_interrupt};
+
+use crate::error::CliError;
+use std::io::Write;
+
+/// `--format text|json|csv`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// For people: aligned columns or `name: value` lines.
+    Text,
+    /// Machine-readable JSON (an object for one point, an array for a batch).
+    Json,
+    /// Machine-readable CSV with a header line.
+    Csv,
+}
+
+/// One output value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// A number (always finite by construction of the libraries).
+    Num(f64),
+    /// A count or index, written without a decimal point.
+    Int(i64),
+    /// A string.
+    Str(String),
+    /// An absent optional value (empty in CSV, `null` in JSON).
+    Missing,
+}
+
+/// Writes `value` as pretty-printed JSON followed by a newline.
+pub fn write_json_pretty<T: serde::Serialize + ?Sized>(
+    w: &mut dyn Write,
+    value: &T,
+) -> Result<(), CliError> {
+    let text =
+        serde_json::to_string_pretty(value).map_err(|e| CliError::Failure(format!("json: {e}")))?;
+    writeln!(w, "{text}").map_err(|e| CliError::io("output", e))
+}
+
+fn plain(v: &Value) -> String {
+    match v {
+        // -0 is written as 0 (a user's `-0` echoed back as `-0.0` reads as a sign error).
+        Value::Num(x) => format!("{:?}", x + 0.0),
+        Value::Int(i) => i.to_string(),
+        Value::Str(s) => s.clone(),
+        Value::Missing => String::new(),
+    }
+}
+
+fn json(v: &Value) -> serde_json::Value {
+    match v {
+        Value::Num(x) => serde_json::Number::from_f64(*x + 0.0)
+            .map(serde_json::Value::Number)
+            .unwrap_or(serde_json::Value::Null),
+        Value::Int(i) => serde_json::Value::Number((*i).into()),
+        Value::Str(s) => serde_json::Value::String(s.clone()),
+        Value::Missing => serde_json::Value::Null,
+    }
+}
+
+/// Where a [`RecordWriter`] writes: through the csv crate (quoting, field counts) for CSV,
+/// directly otherwise.
+enum Out<'a> {
+    Csv(Box<csv::Writer<Held<'a>>>),
+    Plain(&'a mut dyn Write),
+}
+
+/// The sink under a csv writer, holding back the writer's flush on drop: a table dropped
+/// unfinished (its first row failed) must not push its header out through the sink; an explicit
+/// [`RecordWriter::flush`] flushes the sink itself.
+struct Held<'a> {
+    sink: &'a mut dyn Write,
+    /// Set while an explicit flush passes through.
+    pass: std::cell::Cell<bool>,
+}
+
+impl Write for Held<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.sink.write(buf)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        if self.pass.get() {
+            self.sink.flush()
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// A CSV writer over `sink`: quoted where needed, `\n` line ends, every record as long as the
+/// header (a record of another length is an error, not a ragged file).
+fn csv_writer(sink: &mut dyn Write) -> csv::Writer<Held<'_>> {
+    csv::WriterBuilder::new()
+        .has_headers(false)
+        .flexible(false)
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_writer(Held {
+            sink,
+            pass: std::cell::Cell::new(false),
+        })
+}
+
+fn csv_failure(e: csv::Error) -> CliError {
+    match e.into_kind() {
+        csv::ErrorKind::Io(io) => CliError::io("output", io),
+        other => CliError::Failure(format!("csv output: {other:?}")),
+    }
+}
+
+/// Streams records with fixed columns in one format.
+pub struct RecordWriter<'a> {
+    format: Format,
+    columns: Vec<String>,
+    rows: usize,
+    single: bool,
+    out: Out<'a>,
+}
+
+impl<'a> RecordWriter<'a> {
+    /// Starts a table (`single = false`) or a single record (`single = true`).
+    pub fn new(
+        sink: &'a mut dyn Write,
+        format: Format,
+        columns: impl IntoIterator<Item = impl Into<String>>,
+        single: bool,
+    ) -> Result<Self, CliError> {
+        let out = if format == Format::Csv {
+            Out::Csv(Box::new(csv_writer(sink)))
+        } else {
+            Out::Plain(sink)
+        };
+        let mut w = Self {
+            format,
+            columns: columns.into_iter().map(Into::into).collect(),
+            rows: 0,
+            single,
+            out,
+        };
+        match (format, single) {
+            (Format::Csv, _) => {
+                let header = w.columns.clone();
+                w.csv_record(header.iter().map(String::as_str))?;
+            }
+            (Format::Text, false) => {
+                let line = w
+                    .columns
+                    .iter()
+                    .map(|c| format!("{c:>24}"))
+                    .collect::<Vec<_>>()
+                    .join(" ");
+                w.line(line.trim_start())?;
+            }
+            (Format::Json, false) => w.raw("[")?,
+            _ => {}
+        }
+        Ok(w)
+    }
+
+    fn raw(&mut self, s: &str) -> Result<(), CliError> {
+        match &mut self.out {
+            Out::Plain(w) => w
+                .write_all(s.as_bytes())
+                .map_err(|e| CliError::io("output", e)),
+            Out::Csv(_) => Err(CliError::Failure(
+                "internal: raw text written into a CSV table".into(),
+            )),
+        }
+    }
+
+    fn csv_record<'v>(
+        &mut self,
+        fields: impl IntoIterator<Item = &'v str>,
+    ) -> Result<(), CliError> {
+        match &mut self.out {
+            Out::Csv(w) => w.write_record(fields).map_err(csv_failure),
+            Out::Plain(_) => Err(CliError::Failure(
+                "internal: a CSV record written into a text table".into(),
+            )),
+        }
+    }
+
+    fn line(&mut self, s: &str) -> Result<(), CliError> {
+        self.raw(s)?;
+        self.raw("\n")
+    }
+
+    /// Writes one record; `values` must match the columns.
+    pub fn write(&mut self, values: &[Value]) -> Result<(), CliError> {
+        debug_assert_eq!(values.len(), self.columns.len());
+        match (self.format, self.single) {
+            (Format::Csv, _) => {
+                let fields: Vec<String> = values.iter().map(plain).collect();
+                self.csv_record(fields.iter().map(String::as_str))?;
+            }
+            (Format::Text, true) => {
+                let width = self.columns.iter().map(|c| c.len()).max().unwrap_or(0);
+                let lines: Vec<String> = self
+                    .columns
+                    .iter()
+                    .zip(values)
+                    .map(|(c, v)| format!("{c:<width$}  {}", plain(v)))
+                    .collect();
+                for l in lines {
+                    self.line(&l)?;
+                }
+            }
+            (Format::Text, false) => {
+                let line = values
+                    .iter()
+                    .map(|v| format!("{:>24}", plain(v)))
+                    .collect::<Vec<_>>()
+                    .join(" ");
+                self.line(line.trim_start())?;
+            }
+            (Format::Json, single) => {
+                let mut map = serde_json::Map::new();
+                for (c, v) in self.columns.iter().zip(values) {
+                    map.insert(c.clone(), json(v));
+                }
+                let text = serde_json::Value::Object(map).to_string();
+                if single {
+                    self.line(&text)?;
+                } else {
+                    let sep = if self.rows == 0 { "\n" } else { ",\n" };
+                    self.raw(sep)?;
+                    self.raw(&text)?;
+                }
+            }
+        }
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// A CSV table continuing an existing file: no header is written.
+    pub fn continuing(
+        sink: &'a mut dyn Write,
+        columns: impl IntoIterator<Item = impl Into<String>>,
+    ) -> Self {
+        Self {
+            format: Format::Csv,
+            columns: columns.into_iter().map(Into::into).collect(),
+            rows: 0,
+            single: false,
+            out: Out::Csv(Box::new(csv_writer(sink))),
+        }
+    }
+
+    /// Flushes the underlying writer.
+    pub fn flush(&mut self) -> Result<(), CliError> {
+        match &mut self.out {
+            Out::Csv(w) => {
+                w.get_ref().pass.set(true);
+                let flushed = w.flush();
+                w.get_ref().pass.set(false);
+                flushed
+            }
+            Out::Plain(w) => w.flush(),
+        }
+        .map_err(|e| CliError::io("output", e))
+    }
+
+    /// Closes the table (the JSON array) and flushes what is buffered.
+    pub fn finish(mut self) -> Result<(), CliError> {
+        if self.format == Format::Json && !self.single {
+            let end = if self.rows == 0 { "]\n" } else { "\n]\n" };
+            self.raw(end)?;
+        }
+        self.flush()
+    }
+}
