@@ -1,9 +1,9 @@
 //! Contact detection (cell lists, periodic minimum image) and contact statistics.
 
 use crate::PackingError;
+pub use crate::contact_search::find_contacts;
 use crate::io::Packing;
 use crate::mixture::contact_fractions;
-use rayon::prelude::*;
 
 /// Options of the contact analysis.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,6 +77,17 @@ fn assign_classes(
                     reason: "class edges must be positive diameters".into(),
                 });
             }
+            if e.len() + 1 > crate::psd::MAX_CLASSES {
+                return Err(PackingError::Invalid {
+                    parameter: "classes",
+                    reason: format!(
+                        "{} class edges make {} classes, more than the limit of {}",
+                        e.len(),
+                        e.len() + 1,
+                        crate::psd::MAX_CLASSES
+                    ),
+                });
+            }
             e.sort_by(f64::total_cmp);
             let idx = radii
                 .iter()
@@ -109,161 +120,6 @@ fn assign_classes(
             Ok((idx, reps.len()))
         }
     }
-}
-
-/// Finds all contacts (i < j) of a packing.
-///
-/// # Formula
-/// Gap h_ij = |x_i − x_j| − r_i − r_j (minimum image on periodic axes); a contact when
-/// h_ij < tol·2min(r_i, r_j). Overlaps deeper than `max_overlap`·2min(r) and coincident centres
-/// are errors. Cell lists of edge ≥ the largest contact distance: O(N).
-pub fn find_contacts(
-    p: &Packing,
-    opts: &ContactOptions,
-) -> Result<Vec<(usize, usize)>, PackingError> {
-    p.validate()?;
-    if !(opts.gap_tolerance.is_finite() && opts.gap_tolerance >= 0.0) {
-        return Err(PackingError::OutOfRange {
-            parameter: "gap_tolerance",
-            value: opts.gap_tolerance,
-            valid: ">= 0 and finite",
-        });
-    }
-    let n = p.radii.len();
-    if n < 2 {
-        return Ok(Vec::new());
-    }
-    let r_max = p.radii.iter().cloned().fold(0.0, f64::max);
-    let reach = 2.0 * r_max * (1.0 + opts.gap_tolerance);
-    let len = p.lengths_m();
-    for a in 0..3 {
-        if p.periodic[a] && len[a] < 2.0 * reach {
-            return Err(PackingError::Invalid {
-                parameter: "box",
-                reason: format!(
-                    "periodic axis {a} is {} m long, less than twice the largest contact distance {reach} m: images would be ambiguous",
-                    len[a]
-                ),
-            });
-        }
-    }
-    let mut cells: [usize; 3] =
-        [0, 1, 2].map(|a| ((len[a] / reach).floor() as usize).clamp(1, 1 << 10));
-    // A sparse packing in a huge box: coarser cells keep memory O(N) (cells only grow).
-    while cells.iter().product::<usize>() > 8 * n + 64 {
-        for c in &mut cells {
-            *c = c.div_ceil(2);
-        }
-    }
-    let wrap = |a: usize, v: f64| -> f64 {
-        if p.periodic[a] {
-            let t = (v - p.box_min[a]).rem_euclid(len[a]);
-            p.box_min[a] + t
-        } else {
-            v
-        }
-    };
-    let cell_of = |c: &[f64; 3]| -> [usize; 3] {
-        [0, 1, 2].map(|a| {
-            let t = (wrap(a, c[a]) - p.box_min[a]) / len[a] * cells[a] as f64;
-            (t.floor().max(0.0) as usize).min(cells[a] - 1)
-        })
-    };
-    let flat = |c: [usize; 3]| (c[0] * cells[1] + c[1]) * cells[2] + c[2];
-    let total_cells = cells[0] * cells[1] * cells[2];
-    // Counting sort of particles into cells.
-    let particle_cells: Vec<usize> = p.centres.iter().map(|c| flat(cell_of(c))).collect();
-    let mut start = vec![0usize; total_cells + 1];
-    for &c in &particle_cells {
-        start[c + 1] += 1;
-    }
-    for i in 0..total_cells {
-        start[i + 1] += start[i];
-    }
-    let mut fill = start.clone();
-    let mut order = vec![0usize; n];
-    for (i, &c) in particle_cells.iter().enumerate() {
-        order[fill[c]] = i;
-        fill[c] += 1;
-    }
-    let min_image = |a: usize, d: f64| -> f64 {
-        if p.periodic[a] {
-            d - len[a] * (d / len[a]).round()
-        } else {
-            d
-        }
-    };
-    let per_particle: Vec<Result<Vec<(usize, usize)>, PackingError>> = (0..n)
-        .into_par_iter()
-        .map(|i| {
-            let ci = cell_of(&p.centres[i]);
-            let mut found = Vec::new();
-            let mut offsets: [Vec<usize>; 3] = Default::default();
-            for a in 0..3 {
-                let mut v: Vec<usize> = Vec::with_capacity(3);
-                for d in [-1i64, 0, 1] {
-                    let k = ci[a] as i64 + d;
-                    let k = if p.periodic[a] {
-                        k.rem_euclid(cells[a] as i64)
-                    } else if k < 0 || k >= cells[a] as i64 {
-                        continue;
-                    } else {
-                        k
-                    };
-                    if !v.contains(&(k as usize)) {
-                        v.push(k as usize);
-                    }
-                }
-                offsets[a] = v;
-            }
-            for &x in &offsets[0] {
-                for &y in &offsets[1] {
-                    for &z in &offsets[2] {
-                        let c = flat([x, y, z]);
-                        for &j in &order[start[c]..start[c + 1]] {
-                            if j <= i {
-                                continue;
-                            }
-                            let mut d2 = 0.0;
-                            for a in 0..3 {
-                                let d = min_image(a, p.centres[j][a] - p.centres[i][a]);
-                                d2 += d * d;
-                            }
-                            let dist = d2.sqrt();
-                            let smaller = 2.0 * p.radii[i].min(p.radii[j]);
-                            let gap = dist - p.radii[i] - p.radii[j];
-                            if gap < opts.gap_tolerance * smaller {
-                                if dist == 0.0 {
-                                    return Err(PackingError::Parse {
-                                        line: p.lines.get(j).copied().unwrap_or(0),
-                                        reason: format!("duplicate particle: same centre as the particle of line {}", p.lines.get(i).copied().unwrap_or(0)),
-                                    });
-                                }
-                                if -gap > opts.max_overlap * smaller {
-                                    return Err(PackingError::Parse {
-                                        line: p.lines.get(j).copied().unwrap_or(0),
-                                        reason: format!(
-                                            "overlap of {:.3} of the smaller diameter with the particle of line {} exceeds {} (no DEM packing leaves that)",
-                                            -gap / smaller,
-                                            p.lines.get(i).copied().unwrap_or(0),
-                                            opts.max_overlap
-                                        ),
-                                    });
-                                }
-                                found.push((i, j));
-                            }
-                        }
-                    }
-                }
-            }
-            Ok(found)
-        })
-        .collect();
-    let mut all = Vec::new();
-    for r in per_particle {
-        all.extend(r?);
-    }
-    Ok(all)
 }
 
 /// Contact statistics of a packing (see [`ContactStats`]).

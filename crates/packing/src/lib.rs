@@ -12,6 +12,7 @@
 //!   pressure, periodic box);
 //! - [`io`]: packing files and LAMMPS/LIGGGHTS dumps; [`contacts`]: contact statistics.
 
+pub mod contact_search;
 pub mod contacts;
 pub mod coordination;
 pub mod io;

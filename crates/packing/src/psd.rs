@@ -10,6 +10,10 @@ pub struct SizeDistribution {
     number_fractions: Vec<f64>,
 }
 
+/// The most size classes a distribution may have: pair quantities (Z_ij, f_ij) grow as the
+/// square of the count.
+pub const MAX_CLASSES: usize = 256;
+
 /// Checks (diameter m, fraction) pairs: at least one, diameters finite and > 0, fractions finite
 /// and ≥ 0 with a positive sum; `what` names the fractions in errors.
 pub(crate) fn check_classes(pairs: &[(f64, f64)], what: &'static str) -> Result<(), PackingError> {
@@ -17,6 +21,15 @@ pub(crate) fn check_classes(pairs: &[(f64, f64)], what: &'static str) -> Result<
         return Err(PackingError::Invalid {
             parameter: what,
             reason: "at least one size class is needed".into(),
+        });
+    }
+    if pairs.len() > MAX_CLASSES {
+        return Err(PackingError::Invalid {
+            parameter: what,
+            reason: format!(
+                "{} size classes, more than the limit of {MAX_CLASSES} (a laser-diffraction distribution has about 100 bins; pair statistics grow as the square)",
+                pairs.len()
+            ),
         });
     }
     let mut sum = 0.0;

@@ -292,6 +292,16 @@ impl Scene {
                         message: "particles.classes is empty: give at least one class".into(),
                     });
                 }
+                let max = cohesion_packing::psd::MAX_CLASSES;
+                if classes.len() > max {
+                    return Err(PercError::Scene {
+                        location: String::new(),
+                        message: format!(
+                            "particles.classes has {} classes, more than the limit of {max}",
+                            classes.len()
+                        ),
+                    });
+                }
                 let mut sum = 0.0;
                 for (i, c) in classes.iter().enumerate() {
                     positive(&format!("particles.classes[{i}].diameter_m"), c.diameter_m)?;

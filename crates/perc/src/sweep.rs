@@ -27,6 +27,27 @@ impl Axis {
     /// assert_eq!(b.values[1], 20e-6);
     /// ```
     pub fn parse(spec: &str) -> Result<Self> {
+        Ok(AxisSpec::parse(spec)?.axis())
+    }
+}
+
+/// The most values one axis may have (80 MB of values).
+pub const MAX_AXIS_POINTS: usize = 10_000_000;
+/// The most points a grid may have.
+pub const MAX_GRID_POINTS: usize = 1_000_000_000;
+
+/// A parsed `KEY=START:STOP:N[:log]`, before its values are made.
+#[derive(Debug, Clone, PartialEq)]
+struct AxisSpec {
+    key: String,
+    start: f64,
+    stop: f64,
+    n: usize,
+    log: bool,
+}
+
+impl AxisSpec {
+    fn parse(spec: &str) -> Result<Self> {
         let bad = |why: &str| PercError::Scene {
             location: String::new(),
             message: format!("--vary {spec}: {why} (expected KEY=START:STOP:N[:log])"),
@@ -49,8 +70,13 @@ impl Axis {
             .trim()
             .parse()
             .ok()
-            .filter(|n| (1..=100_000_000).contains(n))
-            .ok_or_else(|| bad(&format!("N '{}' must be an integer in [1, 1e8]", parts[2])))?;
+            .filter(|n| (1..=MAX_AXIS_POINTS).contains(n))
+            .ok_or_else(|| {
+                bad(&format!(
+                    "N '{}' must be an integer in [1, {MAX_AXIS_POINTS}] (the limit of one axis)",
+                    parts[2]
+                ))
+            })?;
         let log = match parts.get(3).map(|s| s.trim()) {
             None | Some("lin") => false,
             Some("log") => true,
@@ -67,6 +93,23 @@ impl Axis {
                 Scene::NUMERIC_KEYS.join(", ")
             )));
         }
+        Ok(Self {
+            key,
+            start,
+            stop,
+            n,
+            log,
+        })
+    }
+
+    fn axis(self) -> Axis {
+        let Self {
+            key,
+            start,
+            stop,
+            n,
+            log,
+        } = self;
         let values = (0..n)
             .map(|i| {
                 if n == 1 || i == 0 {
@@ -84,7 +127,7 @@ impl Axis {
                 }
             })
             .collect();
-        Ok(Self { key, values })
+        Axis { key, values }
     }
 }
 
@@ -129,6 +172,36 @@ impl Grid {
             }
         }
         Ok(Self { axes })
+    }
+
+    /// The grid of `--vary` specs, its size checked (at most [`MAX_GRID_POINTS`]) before any
+    /// axis's values are made.
+    ///
+    /// ```
+    /// # use cohesion_perc::sweep::Grid;
+    /// let specs = ["packing.shear_layers=1:2:10000000", "binder.mass_fraction=0.01:0.02:10000000"];
+    /// let e = Grid::parse(&specs).unwrap_err().to_string();
+    /// assert!(e.contains("1e14") && e.contains("1e9"), "{e}");
+    /// ```
+    pub fn parse(specs: &[impl AsRef<str>]) -> Result<Self> {
+        let parsed = specs
+            .iter()
+            .map(|s| AxisSpec::parse(s.as_ref()))
+            .collect::<Result<Vec<_>>>()?;
+        let total = parsed
+            .iter()
+            .try_fold(1usize, |t, a| t.checked_mul(a.n))
+            .filter(|&t| t <= MAX_GRID_POINTS);
+        if total.is_none() {
+            let product: f64 = parsed.iter().map(|a| a.n as f64).product();
+            return Err(PercError::Scene {
+                location: String::new(),
+                message: format!(
+                    "sweep: the grid has {product:e} points, more than the limit of 1e9"
+                ),
+            });
+        }
+        Self::new(parsed.into_iter().map(AxisSpec::axis).collect())
     }
 
     /// Number of grid points.

@@ -17,7 +17,7 @@ use crate::output::{Format, RecordWriter, Sink, Value};
 use crate::scene_file::{load_scene, scene_error};
 use clap::Args;
 use cohesion_perc::scene::Scene;
-use cohesion_perc::sweep::{Axis, Grid, Shard, SweepRow, evaluate_points};
+use cohesion_perc::sweep::{Grid, Shard, SweepRow, evaluate_points};
 use points::Points;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -93,13 +93,7 @@ impl Plan {
             .scene
             .as_ref()
             .map_or("default scene".to_owned(), |p| p.display().to_string());
-        let axes = a
-            .vary
-            .iter()
-            .map(|s| Axis::parse(s))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| CliError::input(e.to_string()))?;
-        let grid = Grid::new(axes).map_err(|e| CliError::input(e.to_string()))?;
+        let grid = Grid::parse(&a.vary).map_err(|e| CliError::input(e.to_string()))?;
         let shard = a
             .shard
             .as_deref()
