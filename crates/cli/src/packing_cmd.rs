@@ -320,6 +320,14 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
     };
     let z = match a.coordination {
         Some(z) => {
+            // A mean coordination beyond 100 contacts per particle describes no packing (even a
+            // 1:10 mixture's coarse class has about 300, its mean far below).
+            if !(z.is_finite() && z > 0.0 && z <= 100.0) {
+                return Err(CliError::input(format!(
+                    "--coordination = {} is out of range: must be in (0, 100]",
+                    cohesion_forces::error::brief(z)
+                )));
+            }
             models.push("mean coordination: given".into());
             z
         }

@@ -34,11 +34,12 @@ pub(crate) fn check_classes(pairs: &[(f64, f64)], what: &'static str) -> Result<
     }
     let mut sum = 0.0;
     for &(d, f) in pairs {
-        if !(d.is_finite() && d > 0.0) {
+        // Number fractions divide by d³: beyond 1e±100 m it over- or underflows.
+        if !(d.is_finite() && (1e-100..=1e100).contains(&d)) {
             return Err(PackingError::OutOfRange {
                 parameter: "diameter_m",
                 value: d,
-                valid: "> 0 and finite",
+                valid: "in [1e-100, 1e100] m",
             });
         }
         if !(f.is_finite() && f >= 0.0) {
