@@ -147,3 +147,59 @@ fn water_bridges_do_not_speak_of_oil() {
         vdw.why
     );
 }
+
+/// Every number in a report's JSON, with its path (a NaN or inf would be `null`).
+fn non_finite_paths(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
+    match v {
+        serde_json::Value::Null => out.push(path.to_owned()),
+        serde_json::Value::Number(n) if !n.as_f64().is_some_and(f64::is_finite) => {
+            out.push(path.to_owned())
+        }
+        serde_json::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                non_finite_paths(x, &format!("{path}[{i}]"), out);
+            }
+        }
+        serde_json::Value::Object(m) => {
+            for (k, x) in m {
+                non_finite_paths(x, &format!("{path}.{k}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Every numeric key of every example at an extreme (1e-300, 1e300, 1e308, two subnormals): a
+/// report whose every number is finite, or an error naming the key. The domain is finite
+/// (5 scenes × 23 keys × 5 values), so it is checked whole.
+#[test]
+fn an_extreme_value_gives_finite_outputs_or_an_error_naming_its_key() {
+    let mut checked = 0;
+    for scene in 0..=EXAMPLES.len() {
+        for key in Scene::NUMERIC_KEYS {
+            for value in [1e-300, 1e300, 1e308, 5e-324, 2.2e-310] {
+                let mut s = Scene::from_toml_str(&example(scene)).unwrap();
+                if s.set_number(key, value).is_err() {
+                    continue; // the scene has no table for the key
+                }
+                checked += 1;
+                match s.validate().and_then(|()| evaluate_scene(&s)) {
+                    Err(e) => {
+                        let e = e.to_string();
+                        assert!(
+                            e.contains(key),
+                            "{key} = {value:e}: the error does not name it: {e}"
+                        );
+                    }
+                    Ok(report) => {
+                        let json = serde_json::to_value(&report).unwrap();
+                        let mut bad = Vec::new();
+                        non_finite_paths(&json, "", &mut bad);
+                        assert!(bad.is_empty(), "{key} = {value:e}: non-finite {bad:?}");
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 400, "{checked}");
+}

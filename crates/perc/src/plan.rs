@@ -1173,7 +1173,7 @@ fn capillary_model_named(name: &str) -> Result<CapillaryModelKind> {
 /// assert!((r.terms.friction_pa / r.fc_pa - 0.40).abs() < 0.02);
 /// ```
 pub fn evaluate_scene(scene: &Scene) -> Result<StrengthReport> {
-    let (_, report) = evaluate(scene, true)?;
+    let (_, report) = evaluate(scene, true).map_err(|e| with_suspects(scene, e))?;
     report.ok_or_else(|| PercError::Unsupported {
         model: "planner",
         reason: "no report was produced".into(),
@@ -1182,5 +1182,31 @@ pub fn evaluate_scene(scene: &Scene) -> Result<StrengthReport> {
 
 /// The strength terms only, without notes: the fast path of sweeps.
 pub fn evaluate_terms(scene: &Scene) -> Result<StrengthTerms> {
-    Ok(evaluate(scene, false)?.0)
+    Ok(evaluate(scene, false)
+        .map_err(|e| with_suspects(scene, e))?
+        .0)
+}
+
+/// An error of a model deep in the evaluation (a force law that overflowed, a solver that
+/// refused) names its own parameter, not the scene's: the scene keys outside their plausible
+/// ranges are added as the likely cause.
+fn with_suspects(scene: &Scene, e: PercError) -> PercError {
+    let message = e.to_string();
+    let suspects: Vec<String> = crate::plausibility::scene_warnings(scene)
+        .into_iter()
+        .filter(|w| {
+            let key = w.split(" = ").next().unwrap_or("");
+            !message.contains(key)
+        })
+        .collect();
+    if suspects.is_empty() {
+        return e;
+    }
+    PercError::Scene {
+        location: String::new(),
+        message: format!(
+            "{message} (the scene's inputs outside their plausible ranges: {})",
+            suspects.join("; ")
+        ),
+    }
 }

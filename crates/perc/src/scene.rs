@@ -325,7 +325,7 @@ impl Scene {
             (Some(_), Some(_)) => {
                 return Err(PercError::Scene {
                     location: String::new(),
-                    message: "particles: give diameter_m or classes, not both".into(),
+                    message: "particles.diameter_m and particles.classes are both given: give one of them".into(),
                 });
             }
             (None, None) => {
