@@ -62,11 +62,27 @@ fn one_line(text: String) -> String {
     }
 }
 
+/// The largest whole text file read into memory (a scene is a few kB).
+pub const MAX_TEXT_FILE_BYTES: u64 = 16 << 20;
+
 /// Reads a whole text file: an I/O failure is exit 1, bytes that are not UTF-8 are invalid input
 /// (exit 2) naming the file and the line of the first bad byte.
 pub fn read_utf8_file(path: &std::path::Path, what: &str) -> Result<String, CliError> {
-    let bytes =
-        std::fs::read(path).map_err(|e| CliError::io(&format!("{what} {}", path.display()), e))?;
+    use std::io::Read;
+    let io = |e| CliError::io(&format!("{what} {}", path.display()), e);
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_TEXT_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_TEXT_FILE_BYTES {
+        return Err(CliError::input(format!(
+            "{what} {}: larger than {} MiB (the limit of a scene file)",
+            path.display(),
+            MAX_TEXT_FILE_BYTES >> 20
+        )));
+    }
     String::from_utf8(bytes).map_err(|e| {
         let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = 1 + good.iter().filter(|&&b| b == b'\n').count();

@@ -493,20 +493,24 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
     use cohesion_packing::io::write_packing;
     use cohesion_packing::jamming::{JammingOptions, generate_jammed_packing};
     let classes = pack_classes(&a)?;
+    let mut options = JammingOptions::new(a.n, a.seed, classes.clone());
+    options.target_pressure = a.pressure;
+    options.force_tolerance = a.force_tolerance;
+    options.max_iterations = a.max_iterations;
+    // Refuse bad options before any warning, so that an error is the only line said.
+    options
+        .validate()
+        .map_err(|e| CliError::input(e.to_string()))?;
+    let pool = crate::threads::pool(a.threads)?;
     for &(d, x) in &classes {
         let count = x * a.n as f64;
         if x > 0.0 && count < 100.0 {
             eprintln!(
-                "warning: class {d:e} m gets about {count:.0} spheres of --n {}: its contacts and the skeleton it forms are statistically thin; raise --n",
+                "cohesion: warning: class {d:e} m gets about {count:.0} spheres of --n {}: its contacts and the skeleton it forms are statistically thin; raise --n",
                 a.n
             );
         }
     }
-    let mut options = JammingOptions::new(a.n, a.seed, classes);
-    options.target_pressure = a.pressure;
-    options.force_tolerance = a.force_tolerance;
-    options.max_iterations = a.max_iterations;
-    let pool = crate::threads::pool(a.threads)?;
     let bar = std::io::IsTerminal::is_terminal(&std::io::stderr()).then(|| {
         let bar = indicatif::ProgressBar::new_spinner();
         bar.set_style(

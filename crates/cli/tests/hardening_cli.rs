@@ -407,6 +407,10 @@ fn limits_are_checked_before_allocating_and_name_the_limit() {
     let zeros = dir.path().join("zeros");
     std::fs::write(&zeros, vec![b'0'; 3 << 20]).unwrap();
     let z = s(&zeros);
+    refused(
+        &cohesion(&["strength", "/dev/zero"], None),
+        &["larger than 16 MiB"],
+    );
     for args in [
         vec!["force", "vdw", "--input", z],
         vec!["shear-test", z],

@@ -78,7 +78,11 @@ impl JammingOptions {
         Self::new(count, seed, vec![(diameter_m, 1.0)])
     }
 
-    fn validate(&self) -> Result<(), PackingError> {
+    /// Checks every option (counts, classes, pressure, tolerances).
+    ///
+    /// # Errors
+    /// The first option out of its range, named.
+    pub fn validate(&self) -> Result<(), PackingError> {
         if !(2..=5_000_000).contains(&self.count) {
             return Err(PackingError::OutOfRange {
                 parameter: "n (number of spheres)",
