@@ -1,8 +1,8 @@
 //! Fitting a capillary model to a retracting AFM force curve: bridge volume (and, optionally,
 //! surface tension) with confidence intervals — what the seed did by hand.
 
-use crate::calibrate::student_t_quantile;
 use crate::error::{PercError, Result};
+use crate::stats::student_t_quantile;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 
@@ -154,7 +154,7 @@ pub fn fit_afm_curve(
             .collect(),
         _ => vec![0.0; points.len()],
     };
-    let t = student_t_quantile(0.975, dof);
+    let t = student_t_quantile(0.975, dof)?;
     let svv: f64 = dv.iter().map(|x| x * x).sum();
     let degenerate = || PercError::Unsupported {
         model: "fit afm",

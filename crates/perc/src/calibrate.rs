@@ -144,7 +144,7 @@ pub fn fit_shear_layers(
         .sum();
     let s2 = ss_res / (m - 1) as f64;
     let se = (s2 / sgg).sqrt();
-    let t = student_t_quantile(0.975, (m - 1) as f64);
+    let t = crate::stats::student_t_quantile(0.975, (m - 1) as f64)?;
     let r_squared = if ss_tot > 0.0 {
         1.0 - ss_res / ss_tot
     } else {
@@ -180,123 +180,9 @@ pub fn fit_shear_layers(
     })
 }
 
-/// ln Γ(x) for x > 0 (Lanczos approximation, g = 7, nine terms; relative error < 1e-13).
-fn ln_gamma(x: f64) -> f64 {
-    const C: [f64; 9] = [
-        0.999_999_999_999_809_9,
-        676.520_368_121_885_1,
-        -1_259.139_216_722_402_8,
-        771.323_428_777_653_1,
-        -176.615_029_162_140_6,
-        12.507_343_278_686_905,
-        -0.138_571_095_265_720_12,
-        9.984_369_578_019_572e-6,
-        1.505_632_735_149_311_6e-7,
-    ];
-    if x < 0.5 {
-        // Reflection: Γ(x)Γ(1−x) = π/sin(πx).
-        return (core::f64::consts::PI / (core::f64::consts::PI * x).sin()).ln()
-            - ln_gamma(1.0 - x);
-    }
-    let x = x - 1.0;
-    let mut a = C[0];
-    let t = x + 7.5;
-    for (i, c) in C.iter().enumerate().skip(1) {
-        a += c / (x + i as f64);
-    }
-    0.5 * (2.0 * core::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
-}
-
-/// Regularised incomplete beta I_x(a, b), by its continued fraction (modified Lentz).
-fn incomplete_beta(x: f64, a: f64, b: f64) -> f64 {
-    if x <= 0.0 {
-        return 0.0;
-    }
-    if x >= 1.0 {
-        return 1.0;
-    }
-    let front =
-        (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp();
-    if x > (a + 1.0) / (a + b + 2.0) {
-        return 1.0 - incomplete_beta(1.0 - x, b, a);
-    }
-    let tiny = 1e-300;
-    let mut c = 1.0;
-    let mut d = 1.0 - (a + b) * x / (a + 1.0);
-    if d.abs() < tiny {
-        d = tiny;
-    }
-    d = 1.0 / d;
-    let mut h = d;
-    for m in 1..300 {
-        let m = m as f64;
-        // Even step.
-        let num = m * (b - m) * x / ((a + 2.0 * m - 1.0) * (a + 2.0 * m));
-        d = 1.0 + num * d;
-        d = if d.abs() < tiny { 1.0 / tiny } else { 1.0 / d };
-        c = 1.0 + num / c;
-        if c.abs() < tiny {
-            c = tiny;
-        }
-        h *= d * c;
-        // Odd step.
-        let num = -(a + m) * (a + b + m) * x / ((a + 2.0 * m) * (a + 2.0 * m + 1.0));
-        d = 1.0 + num * d;
-        d = if d.abs() < tiny { 1.0 / tiny } else { 1.0 / d };
-        c = 1.0 + num / c;
-        if c.abs() < tiny {
-            c = tiny;
-        }
-        let delta = d * c;
-        h *= delta;
-        if (delta - 1.0).abs() < 1e-15 {
-            break;
-        }
-    }
-    front * h / a
-}
-
-/// Student-t cumulative distribution with ν degrees of freedom.
-fn student_t_cdf(t: f64, nu: f64) -> f64 {
-    let tail = 0.5 * incomplete_beta(nu / (nu + t * t), 0.5 * nu, 0.5);
-    if t >= 0.0 { 1.0 - tail } else { tail }
-}
-
-/// Quantile of the Student-t distribution (bisection on the CDF, to 1e-12).
-pub fn student_t_quantile(probability: f64, nu: f64) -> f64 {
-    let (mut lo, mut hi) = (-1e4, 1e4);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if student_t_cdf(mid, nu) < probability {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo < 1e-12 {
-            break;
-        }
-    }
-    0.5 * (lo + hi)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn t_quantiles_match_tables() {
-        for (nu, q) in [
-            (1.0, 12.706_204_736),
-            (2.0, 4.302_652_730),
-            (5.0, 2.570_581_836),
-            (10.0, 2.228_138_852),
-            (30.0, 2.042_272_456),
-            (1e6, 1.959_966_0),
-        ] {
-            let t = student_t_quantile(0.975, nu);
-            assert!((t - q).abs() < 1e-6 * q, "nu {nu}: {t} vs {q}");
-        }
-    }
 
     #[test]
     fn recovers_the_layer_count_of_synthetic_data() {

@@ -33,6 +33,7 @@ pub mod plan;
 pub mod plausibility;
 pub mod scene;
 pub mod shear_cell;
+pub mod stats;
 pub mod sweep;
 
 pub use cohesion_forces as forces;

@@ -9,9 +9,9 @@
 //! References: D. Schulze, *Powders and Bulk Solids* (Springer, 2008), ch. 3; A. W. Jenike,
 //! Bull. 123, Utah Eng. Exp. Stn. (1964); J. Tomas, Part. Sci. Technol. 19 (2001) 95.
 
-use crate::calibrate::student_t_quantile;
 use crate::comparators::jenike;
 use crate::error::{PercError, Result};
+use crate::stats::student_t_quantile;
 use serde::Serialize;
 
 /// One measured point of a shear test.
@@ -337,7 +337,7 @@ pub fn analyse_consolidation(id: &str, points: &[ShearPoint]) -> Result<Consolid
         + 2.0 * dfdc * dfdm * line.covariance;
     let fc_se = var.max(0.0).sqrt();
     let t = if line.dof > 0 {
-        student_t_quantile(0.975, line.dof as f64)
+        student_t_quantile(0.975, line.dof as f64)?
     } else {
         f64::INFINITY
     };
