@@ -1,0 +1,125 @@
+//! Verlet neighbour lists with a skin, built on a cell grid from each pair's larger sphere.
+
+use super::*;
+
+/// Verlet neighbour lists (full, CSR) with their build state.
+pub(crate) struct Neighbours {
+    pub(crate) start: Vec<usize>,
+    pub(crate) list: Vec<u32>,
+    pub(crate) built_at: Vec<[f64; 3]>,
+    pub(crate) built_box: f64,
+}
+
+impl Neighbours {
+    pub(crate) fn build(pos: &[[f64; 3]], radius: &[f64], l: f64) -> Result<Self, PackingError> {
+        let skin = SKIN;
+        let n = pos.len();
+        let r_min = radius.iter().copied().fold(f64::INFINITY, f64::min);
+        let r_max = radius.iter().copied().fold(0.0, f64::max);
+        if l <= 2.0 * (2.0 * r_max + skin) {
+            return Err(PackingError::Invalid {
+                parameter: "n (number of spheres)",
+                reason: format!(
+                    "the box ({l:.3} smallest diameters) is less than two largest diameters wide: \
+                     use more spheres (n = {n} is too few for this size ratio)"
+                ),
+            });
+        }
+        let edge = 2.0 * r_min + skin;
+        let per_axis_cap = ((8 * n) as f64).cbrt().floor().max(1.0) as usize;
+        let cells = ((l / edge).floor() as usize).clamp(1, per_axis_cap);
+        let cell_len = l / cells as f64;
+        let index = |x: f64| (((x / l).rem_euclid(1.0) * cells as f64) as usize).min(cells - 1);
+        let cell_of: Vec<[usize; 3]> = pos
+            .iter()
+            .map(|p| [index(p[0]), index(p[1]), index(p[2])])
+            .collect();
+        let flat = |c: [usize; 3]| (c[0] * cells + c[1]) * cells + c[2];
+        let mut head = vec![0usize; cells * cells * cells + 1];
+        for c in &cell_of {
+            head[flat(*c) + 1] += 1;
+        }
+        for k in 0..cells * cells * cells {
+            head[k + 1] += head[k];
+        }
+        let mut fill = head.clone();
+        let mut members = vec![0u32; n];
+        for (i, c) in cell_of.iter().enumerate() {
+            let f = flat(*c);
+            members[fill[f]] = i as u32;
+            fill[f] += 1;
+        }
+        // Half lists: each pair from its larger sphere (ties: from the lower index).
+        let half: Vec<Vec<u32>> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let reach = 2.0 * radius[i] + skin;
+                let m = (reach / cell_len).ceil() as usize;
+                let offsets: Vec<usize> = if 2 * m + 1 >= cells {
+                    (0..cells).collect()
+                } else {
+                    (0..=2 * m).map(|k| (k + cells - m) % cells).collect()
+                };
+                let c = cell_of[i];
+                let mut out = Vec::new();
+                for &ox in &offsets {
+                    for &oy in &offsets {
+                        for &oz in &offsets {
+                            let cc = flat([
+                                (c[0] + ox) % cells,
+                                (c[1] + oy) % cells,
+                                (c[2] + oz) % cells,
+                            ]);
+                            for &j in &members[head[cc]..head[cc + 1]] {
+                                let ju = j as usize;
+                                let mine =
+                                    radius[ju] < radius[i] || (radius[ju] == radius[i] && ju > i);
+                                if !mine {
+                                    continue;
+                                }
+                                let cut = radius[i] + radius[ju] + skin;
+                                let mut d2 = 0.0;
+                                for a in 0..3 {
+                                    let d = wrap(pos[ju][a] - pos[i][a], l);
+                                    d2 += d * d;
+                                }
+                                if d2 < cut * cut {
+                                    out.push(j);
+                                }
+                            }
+                        }
+                    }
+                }
+                out.sort_unstable();
+                out
+            })
+            .collect();
+        // Symmetrise into full lists (CSR), in a fixed order.
+        let mut count = vec![0usize; n + 1];
+        for (i, h) in half.iter().enumerate() {
+            count[i + 1] += h.len();
+            for &j in h {
+                count[j as usize + 1] += 1;
+            }
+        }
+        for k in 0..n {
+            count[k + 1] += count[k];
+        }
+        let mut fill = count.clone();
+        let mut list = vec![0u32; count[n]];
+        for (i, h) in half.iter().enumerate() {
+            for &j in h {
+                list[fill[i]] = j;
+                fill[i] += 1;
+                list[fill[j as usize]] = i as u32;
+                fill[j as usize] += 1;
+            }
+        }
+        Ok(Self {
+            start: count,
+            list,
+            built_at: pos.to_vec(),
+            built_box: l,
+        })
+    }
+}
