@@ -1,0 +1,697 @@
+//! Continuation: from contact to rupture, the family of bridges traced in its steps (contact by homotopy, symmetric and patient steps, the gap of a step), and the traced family.
+
+use super::*;
+
+/// The fixed-volume family of a bridge: contact solution, fold, symmetry-breaking branch point
+/// and rupture.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Family {
+    /// Solution at contact (H = 0).
+    pub contact: YoungLaplaceState,
+    /// Solution at the fold of the traced family (the largest gap on it); when
+    /// `fold_located` is false, the largest gap the trace reached beyond the branch point (a
+    /// lower bound of the fold).
+    pub fold: YoungLaplaceState,
+    /// Whether `fold` is the located fold. The trace of the largest equal-sphere bridges at
+    /// large angles can stall between a located branch point (the rupture) and the symmetric
+    /// fold; the family is then kept with the branch point as its rupture.
+    pub fold_located: bool,
+    /// Where another solution branch crosses the traced one before its fold: for equal spheres
+    /// at large contact angles the symmetric bridge meets the branch of bridges whose liquid
+    /// shifts towards one sphere, and no stable bridge exists beyond it (physics.md §2.7).
+    pub branch_point: Option<YoungLaplaceState>,
+    /// R₁ (m).
+    pub r1_m: f64,
+}
+
+impl Family {
+    /// The largest gap with a stable bridge, over R₁: the branch point if there is one, else the
+    /// fold.
+    pub fn rupture_gap(&self) -> f64 {
+        self.branch_point.map_or(self.fold.gap, |b| b.gap)
+    }
+}
+
+/// The contact solution by continuation in the contact angle from θ = 0, where the small-bridge
+/// estimate is good, to the target angle (for large angles the estimate is too far off).
+pub(crate) fn contact_by_homotopy(
+    problem: &Problem,
+    gl: &GaussLegendre,
+    scale: [f64; 3],
+) -> Result<([f64; 3], Eval)> {
+    let target = problem.theta.radians();
+    let target2 = problem.theta2.radians();
+    let steps = (target.max(target2).to_degrees() / 2.5).ceil().max(1.0) as usize;
+    let gap_scale = scale[0] * scale[0];
+    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
+    let mut y: Option<[f64; 3]> = None;
+    let mut last = None;
+    for k in 0..=steps {
+        let theta = ContactAngle::from_radians(target * k as f64 / steps as f64)?;
+        let theta2 = ContactAngle::from_radians(target2 * k as f64 / steps as f64)?;
+        let p = Problem {
+            theta,
+            theta2,
+            ..*problem
+        };
+        let tr = Tracer {
+            problem: &p,
+            gl,
+            scale,
+        };
+        let start = match y {
+            Some(v) => v,
+            None => {
+                let g = p.contact_guess();
+                [g[0] / scale[0], g[1] / scale[1], g[2] / scale[2]]
+            }
+        };
+        let (yk, ek) = tr.correct(start, &gap_zero)?;
+        y = Some(yk);
+        last = Some((yk, ek));
+    }
+    last.ok_or(ForceError::NotConverged {
+        what: "young-laplace contact homotopy",
+        estimated_error: 1.0,
+    })
+}
+
+/// Maps the fixed-volume family: the contact solution and the fold (rupture), by pseudo-arclength
+/// continuation from contact along the thick-neck branch.
+///
+/// ```
+/// # use cohesion_forces::{Bridge, ContactAngle, Geometry, capillary::young_laplace::solve_family};
+/// let b = Bridge::new(Geometry::sphere_sphere(1.0, 1.0)?, 1e-3, ContactAngle::from_degrees(0.0)?, 1.0)?;
+/// let f = solve_family(&b)?;
+/// // A small perfectly wetting bridge ruptures within 1 % of Lian's V^(1/3) = 0.1 R ...
+/// assert!((f.fold.gap / 0.1 - 1.0).abs() < 0.01);
+/// // ... and pulls at contact a little less than the Derjaguin 2πγR (F = 2πγR₁C).
+/// assert!(f.contact.first_integral > 0.9 && f.contact.first_integral < 1.0);
+/// # Ok::<(), cohesion_forces::ForceError>(())
+/// ```
+pub fn solve_family(bridge: &Bridge) -> Result<Family> {
+    Ok(trace(&Problem::new(bridge)?, GaussLegendre::order_20())?.0)
+}
+
+/// [`solve_family`] with a Gauss–Legendre rule of `order` points (refinement checks).
+pub fn solve_family_with_order(bridge: &Bridge, order: usize) -> Result<Family> {
+    Ok(trace(&Problem::new(bridge)?, &GaussLegendre::new(order))?.0)
+}
+
+/// A traced branch: the family, points (scaled y, gap) from contact to the fold, and the scale.
+pub(crate) type Traced = (Family, Vec<TracePoint>, [f64; 3]);
+
+/// A point of the traced branch: scaled unknowns, gap, unit tangent, and the arclength step of
+/// the predictor that leads to the next point.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TracePoint {
+    pub(crate) y: [f64; 3],
+    pub(crate) gap: f64,
+    pub(crate) tangent: [f64; 3],
+    pub(crate) step_to_next: f64,
+    /// λ of [`symmetric_branch_point`] there (meaningful for symmetric problems only).
+    pub(crate) symmetry: f64,
+    /// ∂(f₁, f₂, gap)/∂y there.
+    pub(crate) jacobian: [[f64; 3]; 3],
+}
+
+/// The point on the curve at arclength step h from `from` along its tangent (predictor–corrector).
+pub(crate) fn along(tr: &Tracer<'_>, from: &TracePoint, h: f64) -> Result<([f64; 3], Eval)> {
+    patient_step_along(tr, from.y, from.tangent, h, &from.jacobian)
+}
+
+/// The point of the symmetric curve (equal spheres, β₂ = β₁) a distance `h` along `from`'s
+/// tangent: Newton on [volume, arclength] in (β, P) with β₂ tied to β₁. At the symmetry-breaking
+/// branch point the full corrector is singular (two branches cross there), this one is not.
+pub(crate) fn symmetric_step_along(
+    tr: &Tracer<'_>,
+    from: &TracePoint,
+    h: f64,
+) -> Result<([f64; 3], Eval)> {
+    let (s0, s1) = (tr.scale[0], tr.scale[1]);
+    let t = from.tangent;
+    let pred = [
+        from.y[0] + h * t[0],
+        from.y[1] + h * t[1],
+        from.y[2] + h * t[2],
+    ];
+    let at = |beta: f64, q: f64| [beta / s0, beta / s1, q];
+    let residual = |beta: f64, q: f64| -> Result<([f64; 2], Eval)> {
+        let y = at(beta, q);
+        let e = tr.eval(y)?;
+        let arc = dot(t, [y[0] - pred[0], y[1] - pred[1], y[2] - pred[2]]);
+        Ok(([e.f[1], arc], e))
+    };
+    // Forward differences from the current point; the arclength row is linear and exact.
+    let jacobian = |beta: f64, q: f64, g: [f64; 2]| -> Result<[[f64; 2]; 2]> {
+        let hb = 1e-7 * beta.abs().max(1e-6);
+        let (gb, _) = residual(beta + hb, q)?;
+        let hq = 1e-7 * q.abs().max(1e-3);
+        let (gq, _) = residual(beta, q + hq)?;
+        Ok([
+            [(gb[0] - g[0]) / hb, (gq[0] - g[0]) / hq],
+            [t[0] / s0 + t[1] / s1, t[2]],
+        ])
+    };
+    let (mut beta, mut q) = (0.5 * (pred[0] * s0 + pred[1] * s1), pred[2]);
+    let (mut g, mut e) = residual(beta, q)?;
+    let mut a = jacobian(beta, q, g)?;
+    let mut fresh = true;
+    let mut last = f64::INFINITY;
+    for _ in 0..40 {
+        let norm = g[0].abs() + g[1].abs();
+        if norm < 1e-14 || (norm < STALLED && norm >= 0.5 * last) {
+            return Ok((at(beta, q), e));
+        }
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        let step = (det.abs() > 0.0 && det.is_finite()).then(|| {
+            (
+                (g[0] * a[1][1] - g[1] * a[0][1]) / det,
+                (a[0][0] * g[1] - a[1][0] * g[0]) / det,
+            )
+        });
+        // Chord steps on the last Jacobian while they halve the residual; otherwise a fresh
+        // Jacobian and a Newton step with backtracking.
+        let mut moved = false;
+        if let Some((db, dq)) = step {
+            let mut scale = 1.0;
+            for _ in 0..if fresh { 30 } else { 1 } {
+                if let Ok((gt, et)) = residual(beta - scale * db, q - scale * dq) {
+                    let nt = gt[0].abs() + gt[1].abs();
+                    if nt < if fresh { norm } else { 0.5 * norm } {
+                        beta -= scale * db;
+                        q -= scale * dq;
+                        g = gt;
+                        e = et;
+                        moved = true;
+                        break;
+                    }
+                }
+                scale *= 0.5;
+            }
+        }
+        if moved {
+            last = norm;
+            fresh = false;
+            continue;
+        }
+        if fresh {
+            break;
+        }
+        a = jacobian(beta, q, g)?;
+        fresh = true;
+    }
+    let norm = g[0].abs() + g[1].abs();
+    if norm < STALLED {
+        Ok((at(beta, q), e))
+    } else {
+        Err(ForceError::NotConverged {
+            what: "young-laplace symmetric corrector",
+            estimated_error: norm,
+        })
+    }
+}
+
+/// [`step_along`] starting from the Jacobian `known` at y, and if that gives up, again with
+/// the patient corrector (fresh Jacobians as often as needed): for the refinements (fold,
+/// branch point, gap), whose steps cannot simply be shortened.
+pub(crate) fn patient_step_along(
+    tr: &Tracer<'_>,
+    y: [f64; 3],
+    t: [f64; 3],
+    h: f64,
+    known: &[[f64; 3]; 3],
+) -> Result<([f64; 3], Eval)> {
+    step_along(tr, y, t, h, Some(known)).or_else(|_| step_along(tr, y, t, h, None))
+}
+
+/// Predictor y + h·t, corrected back onto the curve in the plane normal to t (chord steps with
+/// `known`, the Jacobian at y, while they contract).
+pub(crate) fn step_along(
+    tr: &Tracer<'_>,
+    y: [f64; 3],
+    t: [f64; 3],
+    h: f64,
+    known: Option<&[[f64; 3]; 3]>,
+) -> Result<([f64; 3], Eval)> {
+    let pred = [y[0] + h * t[0], y[1] + h * t[1], y[2] + h * t[2]];
+    let arc = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
+        (
+            dot(t, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
+            t,
+        )
+    };
+    tr.correct_from(pred, &arc, known)
+}
+
+/// The fixed-volume solution at contact (H = 0) only, without tracing the family to its fold.
+pub fn solve_contact(bridge: &Bridge) -> Result<YoungLaplaceState> {
+    let problem = Problem::new(bridge)?;
+    let gl = GaussLegendre::order_20();
+    let (tr, y0, e0) = contact(&problem, gl)?;
+    Ok(state(tr.x(y0), &e0))
+}
+
+/// The scaled tracer of `problem` and its contact solution.
+pub(crate) fn contact<'a>(
+    problem: &'a Problem,
+    gl: &'a GaussLegendre,
+) -> Result<(Tracer<'a>, [f64; 3], Eval)> {
+    let guess = problem.contact_guess();
+    // Signed scales: y = (1, 1, 1) is the guess.
+    let p_scale = if guess[2].abs() > 1e-6 {
+        guess[2]
+    } else {
+        1e-6
+    };
+    let scale = [guess[0].max(1e-12), guess[1].max(1e-12), p_scale];
+    let tr = Tracer { problem, gl, scale };
+    // Contact: f = 0 and gap = 0.
+    let gap_scale = scale[0] * scale[0];
+    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
+    let (y0, e0) = match tr.correct([1.0, 1.0, 1.0], &gap_zero) {
+        Ok(v) => v,
+        Err(_) => contact_by_homotopy(problem, gl, scale)?,
+    };
+    Ok((tr, y0, e0))
+}
+
+/// Regula falsi with the Illinois modification on [a, b], `f` of opposite signs at the ends
+/// (given as (point, value)): `eval(x)` gives f(x) and what goes with it; stops when
+/// `stop(f(x), b − a)` holds or after `iterations`, returning what came with the last point.
+pub(crate) fn illinois<T>(
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+    iterations: usize,
+    mut eval: impl FnMut(f64) -> Result<(f64, T)>,
+    stop: impl Fn(f64, f64) -> bool,
+) -> Result<Option<T>> {
+    let mut last = None;
+    let mut side = 0i32;
+    for _ in 0..iterations {
+        let x = if fb != fa {
+            (a * fb - b * fa) / (fb - fa)
+        } else {
+            0.5 * (a + b)
+        };
+        let x = if x > a && x < b { x } else { 0.5 * (a + b) };
+        let (fx, with) = eval(x)?;
+        last = Some(with);
+        if stop(fx, b - a) {
+            break;
+        }
+        if fx * fa > 0.0 {
+            a = x;
+            fa = fx;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = x;
+            fb = fx;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok(last)
+}
+
+/// Traces the family of `bridge` from contact to its fold (and, for equal spheres, finds the
+/// symmetry-breaking branch point).
+///
+/// Unequal spheres (and sphere–plane) first trace with steps that may not reverse the raw
+/// tangent (a reversal means the step jumped onto the nearby branch of the unfolded pitchfork
+/// when R₂ ≈ R₁, which would report the far symmetric fold instead of the real one); where that
+/// stalls (sharp turns at large θ and V), the plain trace is used.
+pub(crate) fn trace(problem: &Problem, gl: &GaussLegendre) -> Result<Traced> {
+    match trace_with(problem, gl, true) {
+        Err(_) if !problem.symmetric() => trace_with(problem, gl, false),
+        traced => traced,
+    }
+}
+
+pub(crate) fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<Traced> {
+    let (tr, y0, e0) = contact(problem, gl)?;
+    let scale = tr.scale;
+    let contact = state(tr.x(y0), &e0);
+    let (mut y, mut e) = (y0, e0);
+    let mut j = tr.jacobian(y)?;
+    // The raw tangent ∇f₁ × ∇f₂ is continuous along the curve; `orient` turns it towards
+    // larger gaps at contact, and every later tangent gets the same sign before it is compared.
+    let t_raw = tangent(&j);
+    let orient = if dot(t_raw, j[2]) < 0.0 { -1.0 } else { 1.0 };
+    let mut t = t_raw.map(|c| orient * c);
+    let mut points = vec![TracePoint {
+        y: y0,
+        gap: e0.gap,
+        tangent: t,
+        step_to_next: 0.0,
+        symmetry: symmetry_indicator(&tr, &j),
+        jacobian: j,
+    }];
+    // The continuation steps on 10-point quadrature (within ~1e-8 of the 20-point curve over
+    // the scans); the contact, the fold, the branch point and every force at a gap are solved
+    // with the 20-point rule from those points.
+    let coarse = Tracer {
+        problem,
+        gl: GaussLegendre::order_10(),
+        scale,
+    };
+    let mut ds = 0.02;
+    let mut rejected = 0usize;
+    let mut fold: Option<([f64; 3], Eval)> = None;
+    for _ in 0..4000 {
+        // Short steps (after failures) get the patient corrector, which may refresh its
+        // Jacobian as often as it needs.
+        let known = (ds > 1e-4).then_some(&j);
+        let Ok((yn, en)) = step_along(&coarse, y, t, ds, known) else {
+            ds *= 0.5;
+            if ds < 1e-10 {
+                break;
+            }
+            continue;
+        };
+        let jn = coarse.jacobian_from(yn, &en)?;
+        let mut tn = tangent(&jn).map(|c| orient * c);
+        if dot(tn, t) < 0.0 {
+            if no_jumps && !problem.symmetric() {
+                // For unequal spheres the family is one smooth curve; a reversed raw tangent
+                // means the step jumped onto a nearby branch (R₂ ≈ R₁: the unfolded pitchfork
+                // of equal spheres). Retry shorter; give up (to the plain trace) if that stalls.
+                rejected += 1;
+                if ds < 1e-4 || rejected > 60 {
+                    return Err(ForceError::NotConverged {
+                        what: "young-laplace continuation without branch jumps",
+                        estimated_error: ds,
+                    });
+                }
+                ds *= 0.25;
+                continue;
+            }
+            tn = [-tn[0], -tn[1], -tn[2]];
+        }
+        // A corrector that moved far off the predictor, or a tangent that turned sharply, can
+        // mean a jump to a distant part of the curve (even past the fold): retry shorter.
+        let off = [
+            yn[0] - y[0] - ds * t[0],
+            yn[1] - y[1] - ds * t[1],
+            yn[2] - y[2] - ds * t[2],
+        ];
+        if (dot(tn, t) < 0.8 || dot(off, off).sqrt() > 0.5 * ds) && ds > 1e-8 {
+            ds *= 0.5;
+            continue;
+        }
+        // Where two solution branches pass close to each other, a long step can land on the
+        // other one with a similar tangent. The gap then usually does not follow the trapezoid
+        // rule of its slopes at the two ends, and the curve between the two points does not
+        // pass near their midpoint: for such steps the solution half way along must lie within
+        // a sagitta (0.15 ds, a turn of about 60°) of the chord's midpoint.
+        let trapezoid = 0.5 * ds * (dot(t, j[2]) + dot(tn, jn[2]));
+        let rise = en.gap - e.gap;
+        if ds > 1e-3 && (rise - trapezoid).abs() > 0.05 * rise.abs().max(trapezoid.abs()) {
+            let mid = step_along(&coarse, y, t, 0.5 * ds, Some(&j))
+                .ok()
+                .map(|(ym, _)| {
+                    let d = [
+                        ym[0] - 0.5 * (y[0] + yn[0]),
+                        ym[1] - 0.5 * (y[1] + yn[1]),
+                        ym[2] - 0.5 * (y[2] + yn[2]),
+                    ];
+                    dot(d, d).sqrt()
+                });
+            if !mid.is_some_and(|dev| dev <= 0.15 * ds) {
+                ds *= 0.5;
+                continue;
+            }
+        }
+        if dot(tn, jn[2]) <= 0.0 {
+            // H has passed its maximum between y and yn: regula falsi (Illinois) on dH/ds along
+            // the arclength step from y (same predictor–corrector as the trace); the point with
+            // the largest H seen is the fold.
+            let slope = |tm: [f64; 3], jm: &[[f64; 3]; 3]| {
+                let sign = if dot(tm, t) < 0.0 { -1.0 } else { 1.0 };
+                sign * dot(tm, jm[2])
+            };
+            // The bracket's ends are coarse states; the fold is the best fine one.
+            let mut top: Option<FoldCandidate> = None;
+            let (d_start, d_end) = (slope(t, &j), slope(tn, &jn));
+            // Near the maximum H ≈ H* − κ(s − s*)²/2, so a slope |d| ≤ 1e-6 of the bracket's
+            // leaves H within 1e-12 (H* − H_start) of H*.
+            let small = 1e-6 * d_start.abs().max(d_end.abs());
+            // A refinement that fails would leave the fold at a bracket end, short by up to
+            // the step: a typed error instead.
+            illinois(
+                (0.0, d_start),
+                (ds, d_end),
+                40,
+                |h| {
+                    let (ym, em) = patient_step_along(&tr, y, t, h, &j)?;
+                    let jm = tr.jacobian_from(ym, &em)?;
+                    if top.as_ref().is_none_or(|best| em.gap > best.1.gap) {
+                        top = Some((ym, em, h, jm));
+                    }
+                    Ok((slope(tangent(&jm), &jm), ()))
+                },
+                |d, width| d.abs() <= small || width < 1e-10 * ds,
+            )
+            .map_err(|_| ForceError::NotConverged {
+                what: "young-laplace fold refinement",
+                estimated_error: (en.gap - e.gap).abs(),
+            })?;
+            let top = top.ok_or(ForceError::NotConverged {
+                what: "young-laplace fold refinement",
+                estimated_error: (en.gap - e.gap).abs(),
+            })?;
+            let (best, h_best, j_best) = ((top.0, top.1), top.2, top.3);
+            fold = Some(best);
+            if let Some(last) = points.last_mut() {
+                last.step_to_next = h_best;
+            }
+            points.push(TracePoint {
+                y: best.0,
+                gap: best.1.gap,
+                tangent: t,
+                step_to_next: 0.0,
+                symmetry: symmetry_indicator(&tr, &j_best),
+                jacobian: j_best,
+            });
+            break;
+        }
+        if let Some(last) = points.last_mut() {
+            last.step_to_next = ds;
+        }
+        y = yn;
+        e = en;
+        t = tn;
+        j = jn;
+        points.push(TracePoint {
+            y,
+            gap: e.gap,
+            tangent: t,
+            step_to_next: 0.0,
+            symmetry: symmetry_indicator(&coarse, &j),
+            jacobian: j,
+        });
+        ds = (ds * 1.4).min(0.25);
+    }
+    // A branch point that cannot be located or classified leaves the fold as the rupture.
+    let branch_point = if problem.symmetric() {
+        symmetric_branch_point(&tr, &points).ok().flatten()
+    } else {
+        None
+    };
+    let stalled = ForceError::NotConverged {
+        what: "young-laplace continuation to the rupture fold",
+        estimated_error: ds,
+    };
+    let (fold, fold_located) = match (fold, branch_point) {
+        (Some((yf, ef)), _) => (state(tr.x(yf), &ef), true),
+        // Stalled beyond a located (subcritical) branch point: no stable bridge exists past
+        // it, so the rupture is known; the fold is not.
+        (None, Some(bp)) => {
+            let far = points
+                .iter()
+                .max_by(|a, b| a.gap.total_cmp(&b.gap))
+                .ok_or(stalled)?;
+            if !(far.gap > bp.gap) {
+                return Err(ForceError::NotConverged {
+                    what: "young-laplace continuation to the rupture fold",
+                    estimated_error: ds,
+                });
+            }
+            (state(tr.x(far.y), &tr.eval(far.y)?), false)
+        }
+        (None, None) => return Err(stalled),
+    };
+    let family = Family {
+        contact,
+        fold,
+        fold_located,
+        branch_point,
+        r1_m: problem.r1_m,
+    };
+    Ok((family, points, scale))
+}
+
+/// The solution at gap `target` on the traced step from `from` to `to` (away from the fold):
+/// Newton on [f = 0, gap = target] from the linear interpolation between the two points, with
+/// chord steps on `from`'s Jacobian. `None` if it does not converge or lands off the step.
+pub(crate) fn gap_on_step(
+    tr: &Tracer<'_>,
+    from: &TracePoint,
+    to: &TracePoint,
+    target: f64,
+) -> Option<YoungLaplaceState> {
+    let frac = (target - from.gap) / (to.gap - from.gap);
+    let chord = [
+        to.y[0] - from.y[0],
+        to.y[1] - from.y[1],
+        to.y[2] - from.y[2],
+    ];
+    let start = [
+        from.y[0] + frac * chord[0],
+        from.y[1] + frac * chord[1],
+        from.y[2] + frac * chord[2],
+    ];
+    let gap_scale = tr.scale[0] * tr.scale[0];
+    let at_target = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
+        let (r, grad) = contact_residual(gap_scale, e, j);
+        (r - target / gap_scale, grad)
+    };
+    let (y, e) = tr
+        .correct_from(start, &at_target, Some(&from.jacobian))
+        .ok()?;
+    let position = dot(
+        [y[0] - from.y[0], y[1] - from.y[1], y[2] - from.y[2]],
+        chord,
+    ) / dot(chord, chord);
+    ((-1e-6..=1.0 + 1e-6).contains(&position) && (e.gap - target).abs() <= 1e-12 * target)
+        .then(|| state(tr.x(y), &e))
+}
+
+/// A traced fixed-volume family, reusable for many gaps (profiles, accuracy maps).
+pub struct TracedFamily {
+    pub(crate) problem: Problem,
+    pub(crate) family: Family,
+    pub(crate) points: Vec<TracePoint>,
+    pub(crate) scale: [f64; 3],
+}
+
+impl TracedFamily {
+    /// Traces the family of `bridge` from contact to the rupture fold.
+    pub fn new(bridge: &Bridge) -> Result<Self> {
+        Self::from_problem(Problem::new(bridge)?)
+    }
+
+    /// Traces the family with the bridge's contact angle on the first solid of its geometry
+    /// (`r1_m`, or the sphere of a sphere–plane pair) and `second` on the other one (`r2_m`, or
+    /// the plane), each up to 150°. (A plane at 90° is the mirror plane of a bridge between
+    /// equal spheres: the same contact force and half the fold, tested to 1e-8.)
+    ///
+    /// ```
+    /// # use cohesion_forces::{Bridge, ContactAngle, Geometry};
+    /// # use cohesion_forces::capillary::young_laplace::TracedFamily;
+    /// let (a20, a40) = (ContactAngle::from_degrees(20.0)?, ContactAngle::from_degrees(40.0)?);
+    /// // The angles follow their solids when the radii are given the other way round.
+    /// let one = Bridge::new(Geometry::sphere_sphere(1.0, 2.0)?, 1e-3, a20, 1.0)?;
+    /// let other = Bridge::new(Geometry::sphere_sphere(2.0, 1.0)?, 1e-3, a40, 1.0)?;
+    /// let (f, g) = (
+    ///     TracedFamily::with_second_angle(&one, a40)?,
+    ///     TracedFamily::with_second_angle(&other, a20)?,
+    /// );
+    /// assert_eq!(f.force_n(1.0, 0.02)?, g.force_n(1.0, 0.02)?);
+    /// // Between a20 on both and a40 on both.
+    /// let both20 = TracedFamily::new(&one)?.force_n(1.0, 0.0)?;
+    /// let mixed = f.force_n(1.0, 0.0)?;
+    /// assert!(mixed < both20);
+    /// # Ok::<(), cohesion_forces::ForceError>(())
+    /// ```
+    pub fn with_second_angle(bridge: &Bridge, second: ContactAngle) -> Result<Self> {
+        Self::from_problem(Problem::with_angles(bridge, second)?)
+    }
+
+    pub(crate) fn from_problem(problem: Problem) -> Result<Self> {
+        let (family, points, scale) = trace(&problem, GaussLegendre::order_20())?;
+        Ok(Self {
+            problem,
+            family,
+            points,
+            scale,
+        })
+    }
+
+    /// Whether the certificate of the seeded solver applies to this family's stable part:
+    /// the symmetric curve's determinant is positive at contact (equal spheres whose stable
+    /// bridges do not pass the exact cylinder; always true of the other geometries' use).
+    pub(crate) fn contact_orientation_is_regular(&self) -> bool {
+        let (_, _, s) = stability_signs(self.scale, &self.points[0].jacobian);
+        s > 0.0
+    }
+
+    /// The contact solution and the fold.
+    pub fn family(&self) -> &Family {
+        &self.family
+    }
+
+    /// Rupture distance (m): the branch point if the family has one, else the fold.
+    pub fn rupture_distance_m(&self) -> f64 {
+        self.family.rupture_gap() * self.family.r1_m
+    }
+
+    /// The thick-neck (stable) solution at a gap (m), or `None` beyond rupture.
+    pub fn at_gap(&self, separation_m: f64) -> Result<Option<YoungLaplaceState>> {
+        let target = separation_m / self.family.r1_m;
+        if target > self.family.rupture_gap() {
+            return Ok(None);
+        }
+        if target == 0.0 {
+            return Ok(Some(self.family.contact));
+        }
+        let tr = Tracer {
+            problem: &self.problem,
+            gl: GaussLegendre::order_20(),
+            scale: self.scale,
+        };
+        // The traced step that brackets the target.
+        let points = &self.points;
+        let k = points
+            .iter()
+            .position(|p| p.gap >= target)
+            .unwrap_or(points.len() - 1)
+            .max(1)
+            - 1;
+        let from = points[k];
+        let to = points[k + 1];
+        if k + 2 < points.len()
+            && let Some(found) = gap_on_step(&tr, &from, &to, target)
+        {
+            return Ok(Some(found));
+        }
+        // The step that ends at the fold (or a direct solve that failed): regula falsi
+        // (Illinois) on the arclength from its start, robust up to the fold, where dH/ds → 0.
+        let best = illinois(
+            (0.0, from.gap - target),
+            (from.step_to_next, to.gap - target),
+            100,
+            |h| {
+                let (y, e) = along(&tr, &from, h)?;
+                Ok((e.gap - target, (y, e)))
+            },
+            |g, width| g.abs() <= 1e-15 * target.max(1e-300) || width < 1e-15,
+        )?;
+        match best {
+            Some((y, e)) => Ok(Some(state(tr.x(y), &e))),
+            None => Ok(Some(state(tr.x(from.y), &tr.eval(from.y)?))),
+        }
+    }
+
+    /// The force (N) at a gap for surface tension γ, 0 beyond rupture.
+    pub fn force_n(&self, surface_tension_n_m: f64, separation_m: f64) -> Result<f64> {
+        Ok(self.at_gap(separation_m)?.map_or(0.0, |s| {
+            2.0 * PI * surface_tension_n_m * self.family.r1_m * s.first_integral
+        }))
+    }
+}
