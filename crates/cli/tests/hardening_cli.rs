@@ -517,3 +517,31 @@ fn small_slips_of_the_low_list() {
     );
     refused(&o, &["same file"]);
 }
+
+#[test]
+fn endless_input_is_refused_under_a_memory_limit() {
+    // /dev/zero never ends and has no line break: with 2 GB of address space, every reader
+    // must stop at its line limit (exit 2), not grow until it aborts.
+    let bin = env!("CARGO_BIN_EXE_cohesion");
+    for args in [
+        "force vdw --input /dev/zero",
+        "force capillary --input /dev/zero",
+        "shear-test /dev/zero",
+        "contacts /dev/zero",
+        "contacts --format-in lammps-dump /dev/zero",
+        "strength /dev/zero",
+    ] {
+        let o = Command::new("sh")
+            .arg("-c")
+            .arg(format!("ulimit -v 2000000; exec {bin} {args}"))
+            .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("longer than") || stderr(&o).contains("larger than"),
+            "{args}: {}",
+            stderr(&o)
+        );
+    }
+}
