@@ -201,29 +201,19 @@ impl Quench {
         self.max_displacement2 = max2;
     }
 
-    /// Minimises the enthalpy at `p_target` until the tolerances hold; false when the iteration
-    /// budget (shared by all stages) runs out first.
+    /// Minimises the enthalpy at `p_target` until the tolerances hold, with FIRE 2.0 under
+    /// `fire`; [`Relaxation::OutOfIterations`] when the iteration budget (shared by all stages)
+    /// runs out first.
     pub(crate) fn relax(
         &mut self,
+        fire: &FireParameters,
         p_target: f64,
         force_tolerance: f64,
         pressure_tolerance: f64,
         max_iterations: usize,
         progress: &mut dyn FnMut(JammingProgress),
-    ) -> Result<bool, PackingError> {
-        // FIRE 2.0's parameters, except that the mixing α decays faster (f_α = 0.96 instead of
-        // 0.99): measured over 72 runs (monosize 2 000–5 000 spheres, bimodal 3 000 and 10⁴) it
-        // needs 9–13 % fewer iterations for most monosize sizes (+3 % at 3 000) and about a
-        // third fewer for bimodal mixtures; dt_max = 10 dt₀ is the optimum (7 dt₀: +40 %,
-        // 15 dt₀: unstable).
-        let (n_delay, f_inc, f_dec, alpha_start, f_alpha): (usize, f64, f64, f64, f64) =
-            (20, 1.1, 0.5, 0.25, 0.96);
-        let dt_start: f64 = 0.05;
-        let (dt_max, dt_min) = (10.0 * dt_start, 0.02 * dt_start);
-        let mut dt = dt_start;
-        let mut alpha = alpha_start;
-        let mut n_positive = 0usize;
-        let mut steps = 0usize;
+    ) -> Result<Relaxation, PackingError> {
+        let mut adaptive = Adaptive::new(fire);
         self.vel.iter_mut().for_each(|v| *v = [0.0; 3]);
         self.box_vel = 0.0;
         loop {
@@ -249,28 +239,16 @@ impl Quench {
             if self.residual <= force_tolerance
                 && (self.pressure - p_target).abs() <= pressure_tolerance * p_target
             {
-                return Ok(true);
+                return Ok(Relaxation::Converged);
             }
             if self.iterations >= max_iterations {
-                return Ok(false);
+                return Ok(Relaxation::OutOfIterations);
             }
             self.iterations += 1;
-            steps += 1;
             let power = sums.power + box_force * self.box_vel;
             let retreat = power <= 0.0;
-            if retreat {
-                n_positive = 0;
-                if steps > n_delay {
-                    dt = (dt * f_dec).max(dt_min);
-                    alpha = alpha_start;
-                }
-            } else {
-                n_positive += 1;
-                if n_positive > n_delay {
-                    dt = (dt * f_inc).min(dt_max);
-                    alpha *= f_alpha;
-                }
-            }
+            adaptive.update(fire, retreat);
+            let (dt, alpha) = (adaptive.dt, adaptive.alpha);
             // Velocities after the Euler kick, as sums: |v + dt a|² = v² + 2dt v·a + dt² a².
             let (back, v2_particles, box_v) = if retreat {
                 let back = (-0.5 * dt * self.box_vel / self.box_scale).exp();
@@ -303,6 +281,95 @@ impl Quench {
                 ratio_to_built: box_len / self.nb.built_box,
             });
             self.box_len = box_len;
+        }
+    }
+}
+
+/// FIRE 2.0's parameters (Guénolé et al. 2020, Table 1) as this generator uses them; the
+/// default differs from the paper only in f_α = 0.96 instead of 0.99: measured over 72 runs
+/// (monosize 2 000–5 000 spheres, bimodal 3 000 and 10⁴) it needs 9–13 % fewer iterations for
+/// most monosize sizes (+3 % at 3 000) and about a third fewer for bimodal mixtures;
+/// dt_max = 10 dt₀ is the optimum (7 dt₀: +40 %, 15 dt₀: unstable).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FireParameters {
+    /// Steps after a restart before the time step may change (N_delay).
+    pub n_delay: usize,
+    /// Time-step growth after `n_delay` steps of positive power.
+    pub f_inc: f64,
+    /// Time-step cut at a retreat (power ≤ 0).
+    pub f_dec: f64,
+    /// Mixing α at a (re)start.
+    pub alpha_start: f64,
+    /// Decay of α with each step of positive power.
+    pub f_alpha: f64,
+    /// First time step (in the generator's reduced units).
+    pub dt_start: f64,
+    /// Largest time step, in units of `dt_start`.
+    pub dt_max_factor: f64,
+    /// Smallest time step, in units of `dt_start`.
+    pub dt_min_factor: f64,
+}
+
+impl Default for FireParameters {
+    fn default() -> Self {
+        Self {
+            n_delay: 20,
+            f_inc: 1.1,
+            f_dec: 0.5,
+            alpha_start: 0.25,
+            f_alpha: 0.96,
+            dt_start: 0.05,
+            dt_max_factor: 10.0,
+            dt_min_factor: 0.02,
+        }
+    }
+}
+
+/// How a relaxation ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Relaxation {
+    /// Forces and pressure within their tolerances.
+    Converged,
+    /// The iteration budget ran out first.
+    OutOfIterations,
+}
+
+/// FIRE's adaptive time step and mixing.
+struct Adaptive {
+    dt: f64,
+    alpha: f64,
+    n_positive: usize,
+    steps: usize,
+}
+
+impl Adaptive {
+    fn new(fire: &FireParameters) -> Self {
+        Self {
+            dt: fire.dt_start,
+            alpha: fire.alpha_start,
+            n_positive: 0,
+            steps: 0,
+        }
+    }
+
+    /// One step of the adaptation: after a retreat the step is cut and the mixing reset (once
+    /// `n_delay` steps have passed), after `n_delay` steps of positive power it grows.
+    fn update(&mut self, fire: &FireParameters, retreat: bool) {
+        self.steps += 1;
+        let dt_max = fire.dt_max_factor * fire.dt_start;
+        let dt_min = fire.dt_min_factor * fire.dt_start;
+        if retreat {
+            self.n_positive = 0;
+            if self.steps > fire.n_delay {
+                self.dt = (self.dt * fire.f_dec).max(dt_min);
+                self.alpha = fire.alpha_start;
+            }
+        } else {
+            self.n_positive += 1;
+            if self.n_positive > fire.n_delay {
+                self.dt = (self.dt * fire.f_inc).min(dt_max);
+                self.alpha *= fire.f_alpha;
+            }
         }
     }
 }

@@ -41,6 +41,7 @@ mod pair_forces;
 mod periodic;
 mod random;
 
+pub use fire::{FireParameters, Relaxation};
 pub use options::{JammingOptions, JammingProgress, JammingReport};
 
 use fire::*;
@@ -129,7 +130,15 @@ pub fn generate_jammed_packing(
                 1e-2f64.max(options.pressure_tolerance),
             )
         };
-        converged = quench.relax(p_stage, ftol, ptol, options.max_iterations, progress)?;
+        let outcome = quench.relax(
+            &options.fire,
+            p_stage,
+            ftol,
+            ptol,
+            options.max_iterations,
+            progress,
+        )?;
+        converged = outcome == Relaxation::Converged;
         if !converged {
             break;
         }

@@ -21,6 +21,8 @@ pub struct JammingOptions {
     pub initial_packing_fraction: f64,
     /// FIRE iterations allowed.
     pub max_iterations: usize,
+    /// The minimiser's parameters (FIRE 2.0, tuned; see [`FireParameters`]).
+    pub fire: FireParameters,
 }
 
 impl JammingOptions {
@@ -35,6 +37,7 @@ impl JammingOptions {
             pressure_tolerance: 1e-3,
             initial_packing_fraction: 0.6,
             max_iterations: 2_000_000,
+            fire: FireParameters::default(),
         }
     }
 
