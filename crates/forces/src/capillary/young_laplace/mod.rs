@@ -83,13 +83,13 @@ mod linear_algebra;
 mod meridian_quadrature;
 mod problem;
 mod seeded;
+mod traced_family;
 
-pub use continuation::{
-    Family, TracedFamily, solve_contact, solve_family, solve_family_with_order,
-};
+pub use continuation::{Family, solve_contact, solve_family, solve_family_with_order};
 pub(crate) use meridian_quadrature::{cap_height, cap_volume, meridian, outside};
 pub use problem::YoungLaplaceState;
 pub use seeded::{SeededPoint, solve_at_gap, solve_seeded_at_gap};
+pub use traced_family::TracedFamily;
 
 use bifurcation::*;
 use continuation::*;
