@@ -76,6 +76,14 @@ fn stats_json(s: &ContactStats) -> Value {
         "partial_coordination": s.partial_coordination,
         "contact_fractions": fractions_json(&s.contact_fractions),
         "coordination_histogram": s.coordination_histogram,
+        "fabric_tensor": s.fabric.as_ref().map(|f| f.tensor),
+        "fabric_eigenvalues": s.fabric.as_ref().map(|f| f.eigenvalues),
+        "fabric_deviatoric_anisotropy": s.fabric.as_ref().map(|f| f.deviatoric_anisotropy),
+        "fabric_by_pair": s
+            .fabric_by_pair
+            .iter()
+            .map(|(k, f)| (k.clone(), json!(f)))
+            .collect::<Map<String, Value>>(),
     })
 }
 
@@ -223,7 +231,26 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
         for (k, f) in &s.contact_fractions {
             writeln!(w, "  f_{k} = {f:.5}")?;
         }
-        writeln!(w, "  histogram {:?}", s.coordination_histogram)
+        writeln!(w, "  histogram {:?}", s.coordination_histogram)?;
+        if let Some(f) = &s.fabric {
+            writeln!(
+                w,
+                "  fabric <n n>: eigenvalues {:.4} {:.4} {:.4}, deviatoric anisotropy {:.4} (0 isotropic, 0.5 planar, 1 uniaxial)",
+                f.eigenvalues[0], f.eigenvalues[1], f.eigenvalues[2], f.deviatoric_anisotropy
+            )?;
+        }
+        for (k, f) in &s.fabric_by_pair {
+            writeln!(
+                w,
+                "  fabric {k}: eigenvalues {:.4} {:.4} {:.4}, anisotropy {:.4} ({} contacts)",
+                f.eigenvalues[0],
+                f.eigenvalues[1],
+                f.eigenvalues[2],
+                f.deviatoric_anisotropy,
+                f.contacts
+            )?;
+        }
+        Ok(())
     })?;
     sink.finish()
 }

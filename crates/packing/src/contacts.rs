@@ -62,6 +62,10 @@ pub struct ContactStats {
     pub contact_fractions: Vec<(String, f64)>,
     /// Histogram over all counted particles.
     pub coordination_histogram: Vec<usize>,
+    /// The fabric tensor of every contact (None without contacts).
+    pub fabric: Option<crate::fabric::Fabric>,
+    /// The fabric of the contacts between each pair of classes, keyed "i-j" (i ≤ j).
+    pub fabric_by_pair: Vec<(String, crate::fabric::Fabric)>,
 }
 
 fn assign_classes(
@@ -120,6 +124,29 @@ fn assign_classes(
             Ok((idx, reps.len()))
         }
     }
+}
+
+/// The fabric of the contacts between classes i ≤ j, for every pair that has contacts.
+fn fabric_by_pair(
+    p: &Packing,
+    contacts: &[(usize, usize)],
+    class: &[usize],
+    k: usize,
+) -> Vec<(String, crate::fabric::Fabric)> {
+    let mut by_pair: Vec<Vec<(usize, usize)>> = vec![Vec::new(); k * k];
+    for &(i, j) in contacts {
+        let (a, b) = (class[i].min(class[j]), class[i].max(class[j]));
+        by_pair[a * k + b].push((i, j));
+    }
+    let mut out = Vec::new();
+    for a in 0..k {
+        for b in a..k {
+            if let Some(f) = crate::fabric::fabric(p, &by_pair[a * k + b]) {
+                out.push((format!("{a}-{b}"), f));
+            }
+        }
+    }
+    out
 }
 
 /// Contact statistics of a packing (see [`ContactStats`]).
@@ -244,5 +271,7 @@ pub fn contact_statistics(
         partial_coordination: z,
         classes,
         coordination_histogram: histogram,
+        fabric: crate::fabric::fabric(p, &contacts),
+        fabric_by_pair: fabric_by_pair(p, &contacts, &class, k),
     })
 }

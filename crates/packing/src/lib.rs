@@ -15,6 +15,7 @@
 pub mod contact_search;
 pub mod contacts;
 pub mod coordination;
+pub mod fabric;
 pub mod io;
 pub mod jamming;
 pub mod mixture;
