@@ -29,6 +29,9 @@ pub struct Quantity {
     /// The slips to name: a value outside the range that `value × factor` brings inside was
     /// probably given in `unit_name`.
     pub slips: &'static [Slip],
+    /// Whether the quantity may be negative (a repulsive Hamaker constant): its magnitude is
+    /// checked then; otherwise a negative value is left to the range check that refuses it.
+    pub signed: bool,
 }
 
 /// A unit slip: the value was probably given in another unit.
@@ -76,6 +79,7 @@ impl Quantity {
             high: 1e-2,
             unit: "m",
             slips: LENGTH_SLIPS,
+            signed: false,
         }
     }
 
@@ -87,6 +91,7 @@ impl Quantity {
             high: 5e-3,
             unit: "m",
             slips: LENGTH_SLIPS,
+            signed: false,
         }
     }
 
@@ -98,6 +103,7 @@ impl Quantity {
             high: 1e-5,
             unit: "m",
             slips: LENGTH_SLIPS,
+            signed: false,
         }
     }
 
@@ -109,6 +115,7 @@ impl Quantity {
             high: 1e-3,
             unit: "m",
             slips: LENGTH_SLIPS,
+            signed: false,
         }
     }
 
@@ -124,6 +131,7 @@ impl Quantity {
                 exponent: -3,
                 unit_name: "mN/m",
             }],
+            signed: false,
         }
     }
 
@@ -146,6 +154,7 @@ impl Quantity {
                     unit_name: "zJ",
                 },
             ],
+            signed: true,
         }
     }
 
@@ -157,6 +166,7 @@ impl Quantity {
             high: 600.0,
             unit: "K",
             slips: &[Slip::Celsius],
+            signed: false,
         }
     }
 
@@ -172,6 +182,7 @@ impl Quantity {
                 exponent: 3,
                 unit_name: "g/cm3",
             }],
+            signed: false,
         }
     }
 
@@ -187,6 +198,7 @@ impl Quantity {
                 exponent: -3,
                 unit_name: "mPa s (cP)",
             }],
+            signed: false,
         }
     }
 
@@ -202,6 +214,7 @@ impl Quantity {
                 exponent: 3,
                 unit_name: "kPa",
             }],
+            signed: false,
         }
     }
 
@@ -220,7 +233,7 @@ impl Quantity {
     pub fn check(&self, value: f64) -> Option<String> {
         let magnitude = value.abs();
         // A negative value of a quantity that cannot be negative is the range check's to refuse.
-        let negative_refused = value < 0.0 && !self.name.contains("hamaker");
+        let negative_refused = value < 0.0 && !self.signed;
         if !value.is_finite() || magnitude == 0.0 || negative_refused || self.contains(magnitude) {
             return None;
         }

@@ -15,6 +15,7 @@ const fn ratio(name: &'static str, low: f64, high: f64) -> Quantity {
         high,
         unit: "",
         slips: &[],
+        signed: false,
     }
 }
 
@@ -29,6 +30,14 @@ const fn ratio(name: &'static str, low: f64, high: f64) -> Quantity {
 /// assert!(w[0].contains("particles.diameter_m = 50 m") && w[0].contains("50e-6 m (µm)"), "{w:?}");
 /// ```
 pub fn scene_warnings(scene: &Scene) -> Vec<String> {
+    implausible_inputs(scene)
+        .into_iter()
+        .map(|(_, warning)| warning)
+        .collect()
+}
+
+/// The scene keys whose values lie outside their plausible ranges, each with its warning.
+pub fn implausible_inputs(scene: &Scene) -> Vec<(&'static str, String)> {
     let mut checks: Vec<(Quantity, f64)> = Vec::new();
     let p = &scene.particles;
     checks.push((
@@ -97,7 +106,10 @@ pub fn scene_warnings(scene: &Scene) -> Vec<String> {
     if let Some(kappa) = scene.stress.consolidation_coefficient {
         checks.push((ratio("stress.consolidation_coefficient", 0.0, 10.0), kappa));
     }
-    checks.iter().filter_map(|(q, v)| q.check(*v)).collect()
+    checks
+        .iter()
+        .filter_map(|(q, v)| Some((q.name, q.check(*v)?)))
+        .collect()
 }
 
 #[cfg(test)]

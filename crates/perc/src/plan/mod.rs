@@ -96,12 +96,10 @@ pub fn evaluate_terms(scene: &Scene) -> Result<StrengthTerms> {
 /// ranges are added as the likely cause.
 fn with_suspects(scene: &Scene, e: PercError) -> PercError {
     let message = e.to_string();
-    let suspects: Vec<String> = crate::plausibility::scene_warnings(scene)
+    let suspects: Vec<String> = crate::plausibility::implausible_inputs(scene)
         .into_iter()
-        .filter(|w| {
-            let key = w.split(" = ").next().unwrap_or("");
-            !message.contains(key)
-        })
+        .filter(|(key, _)| !message.contains(key))
+        .map(|(_, warning)| warning)
         .collect();
     if suspects.is_empty() {
         return e;
