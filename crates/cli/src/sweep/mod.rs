@@ -82,7 +82,7 @@ struct Plan {
     points: Points,
     columns: Vec<String>,
     sigma1_axis: Option<usize>,
-    base_sigma1: Option<f64>,
+    base_sigma1_pa: Option<f64>,
     fingerprint: String,
 }
 
@@ -102,14 +102,14 @@ impl Plan {
             .map_err(|e| CliError::input(e.to_string()))?;
         let points = Points::new(grid.len(), shard);
         let sigma1_axis = grid.axes.iter().position(|axis| axis.key == SIGMA1_KEY);
-        let base_sigma1 = scene.stress.major_principal_stress_pa;
+        let base_sigma1_pa = scene.stress.major_principal_stress_pa;
         let mut columns: Vec<String> = Vec::new();
         if points.is_shard() {
             columns.push("grid_index".into());
         }
         columns.extend(grid.axes.iter().map(|axis| axis.key.clone()));
         columns.extend(TERM_COLUMNS.map(String::from));
-        if sigma1_axis.is_some() || base_sigma1.is_some() {
+        if sigma1_axis.is_some() || base_sigma1_pa.is_some() {
             columns.extend(FLOW_COLUMNS.map(String::from));
         }
         if points.is_shard() {
@@ -123,7 +123,7 @@ impl Plan {
             points,
             columns,
             sigma1_axis,
-            base_sigma1,
+            base_sigma1_pa,
             fingerprint,
         })
     }
@@ -146,8 +146,11 @@ impl Plan {
             ]
             .map(Value::Num),
         );
-        if self.sigma1_axis.is_some() || self.base_sigma1.is_some() {
-            let sigma1 = self.sigma1_axis.map(|i| row.values[i]).or(self.base_sigma1);
+        if self.sigma1_axis.is_some() || self.base_sigma1_pa.is_some() {
+            let sigma1 = self
+                .sigma1_axis
+                .map(|i| row.values[i])
+                .or(self.base_sigma1_pa);
             values.extend(checks::flow_values(sigma1, t.total_pa()));
         }
         if self.points.is_shard() {
