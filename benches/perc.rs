@@ -39,7 +39,7 @@ fn perc(c: &mut Criterion) {
     ])
     .unwrap();
     let indices: Vec<usize> = (0..grid.len()).collect();
-    basic.model.strength = Some("perc".into());
+    basic.model.strength = Some(cohesion::perc::scene::StrengthModel::Perc);
     let mut g = c.benchmark_group("sweep_10k_points");
     g.throughput(Throughput::Elements(grid.len() as u64));
     g.sample_size(20);

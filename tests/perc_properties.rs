@@ -346,6 +346,34 @@ fn scene_errors_name_the_path_and_line() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("particles.diameter_m"), "{e}");
+    // `[model]` names are parsed with the scene: a misspelt one is refused with its line even
+    // where the evaluation would never read it (a dry scene has no bridge energy).
+    let dry = std::fs::read_to_string("examples/dry_glass_beads.toml").unwrap();
+    for (line, named) in [
+        ("strength = \"perc-extnded\"", "did you mean perc-extended?"),
+        (
+            "bridge_energy = \"work\"",
+            "must be surface or work-of-separation",
+        ),
+        ("capillary = \"torodal\"", "did you mean toroidal?"),
+    ] {
+        let e = Scene::from_toml_str(&format!("{dry}\n[model]\n{line}\n"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line ") && e.contains(named), "{e}");
+    }
+    // A capillary model with the surface-energy route has no effect, and the report says so.
+    let r = evaluate_scene(&scene(&format!(
+        "{DEFAULT_SCENE_TOML}\n[model]\ncapillary = \"toroidal\"\n"
+    )))
+    .unwrap();
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.contains("model.capillary = toroidal has no effect")),
+        "{:?}",
+        r.warnings
+    );
 }
 
 /// A dry scene (van der Waals + friction) with σ₁ and Tomas's κ.

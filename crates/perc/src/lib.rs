@@ -25,7 +25,6 @@ pub mod calibrate;
 pub mod chain;
 pub mod comparators;
 pub mod consolidation;
-mod contact_resolved;
 pub mod error;
 pub mod extended;
 pub mod measured_packing;

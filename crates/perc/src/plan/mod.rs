@@ -5,22 +5,27 @@
 //! One code path serves both a full report ([`evaluate_scene`]) and the fast path of sweeps
 //! ([`evaluate_terms`]); the notes are only formatted when a report is being built.
 
-mod contact_laws;
+mod assemble;
+mod contact_resolved;
+mod decide;
 mod evaluate;
+mod flow;
+mod laws;
 mod liquid;
-mod model;
 mod monosize;
 mod notes;
 mod packing_state;
 mod report;
+mod routes;
 mod validity;
 
-pub use contact_laws::EQ_3_6_WORK_EXCESS;
-pub(crate) use contact_laws::{Laws, angle, contact_laws};
+pub use crate::scene::StrengthModel;
+pub(crate) use contact_resolved::evaluate_contact_resolved;
+pub(crate) use decide::Plan;
 pub(crate) use evaluate::evaluate;
+pub use laws::EQ_3_6_WORK_EXCESS;
+pub(crate) use laws::{Laws, angle, contact_laws};
 pub(crate) use liquid::{Liquid, decide_liquid};
-pub use model::StrengthModel;
-pub(crate) use model::choose_model;
 pub(crate) use monosize::{Mono, evaluate_monosize};
 pub(crate) use notes::Notes;
 pub(crate) use packing_state::packing_state;

@@ -8,13 +8,16 @@
 //!
 //! - [`schema`]: the tables and their keys (serde, unknown keys refused);
 //! - [`validate`]: the range of every value, named by its dotted path;
+//! - [`model_choice`]: `[model]`, its names parsed into enums;
 //! - [`keys`]: the numeric keys a sweep may vary, and setting one.
 
 mod keys;
+mod model_choice;
 mod schema;
 mod validate;
 
-pub use schema::{Binder, Environment, ModelChoice, Packing, Particles, SizeClass, Stress};
+pub use model_choice::{BridgeEnergy, CapillaryChoice, ModelChoice, StrengthModel};
+pub use schema::{Binder, Environment, Packing, Particles, SizeClass, Stress};
 
 use crate::error::{PercError, Result};
 use crate::measured_packing::MeasuredPacking;

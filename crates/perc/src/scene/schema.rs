@@ -142,23 +142,3 @@ pub struct Stress {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub consolidation_coefficient: Option<f64>,
 }
-
-/// `[model]`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ModelChoice {
-    /// `perc`, `perc-extended`, `perc-weighted`, `rumpf`; absent: the engine decides.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub strength: Option<String>,
-    /// Capillary force model for the work-of-separation bond energy (as `force capillary
-    /// --model`); `auto` by default.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub capillary: Option<String>,
-    /// Tolerance of auto choices.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tolerance: Option<f64>,
-    /// `surface` (the seed's E₁ = 2πγR²α²cosθ, default) or `work-of-separation` (∫F dH to
-    /// rupture with the capillary model).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub bridge_energy: Option<String>,
-}

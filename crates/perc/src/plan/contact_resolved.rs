@@ -4,14 +4,9 @@
 //! (from `cohesion-packing`) drive the strength: each pair type has its own bridge volume, bond
 //! energy, pull-off force and share of the bonds crossing a shear plane.
 
+use super::*;
 use crate::chain::HEXAGONAL_PACKING_FRACTION;
-use crate::error::{PercError, Result};
-use crate::extended::StrengthTerms;
-use crate::plan::{Liquid, Notes, contact_laws, decide_liquid, packing_state};
-use crate::scene::Scene;
-use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
 use cohesion_packing::psd::SizeDistribution;
-use core::f64::consts::PI;
 
 /// Result of the contact-resolved model.
 pub(crate) struct ContactResolved {
@@ -38,79 +33,25 @@ pub(crate) struct ContactResolved {
 /// # References
 /// Physics.md §3.2; seed ch. 5 (Eq. 5-2 … 5-8).
 pub(crate) fn evaluate_contact_resolved(
-    scene: &Scene,
+    plan: &Plan<'_>,
     notes: &mut Notes,
 ) -> Result<ContactResolved> {
-    let classes = scene
-        .particles
-        .classes
-        .as_ref()
-        .ok_or_else(|| PercError::Unsupported {
+    let scene = plan.scene;
+    let (Some(classes), Some(partial)) = (scene.particles.classes.as_ref(), plan.partial.as_ref())
+    else {
+        return Err(PercError::Unsupported {
             model: "perc-contact-resolved",
             reason: "needs [[particles.classes]]".into(),
-        })?;
-    let pairs = scene
-        .particles
-        .diameters_and_mass_fractions()
-        .unwrap_or_default();
-    let psd = SizeDistribution::from_mass_fractions(&pairs)?;
-    let (phi, coordination) = packing_state(scene, notes)?;
-    let (z, zi) = match scene.measured_packing()? {
-        Some(m) => {
-            let diameters: Vec<f64> = classes.iter().map(|c| c.diameter_m).collect();
-            let (z, file_fractions) = m.classes_for(&diameters)?;
-            notes.used(|| {
-                format!(
-                    "partial coordination numbers: measured in {} ({} spheres)",
-                    m.file, m.particles
-                )
-            });
-            let off = classes
-                .iter()
-                .zip(&file_fractions)
-                .map(|(c, x)| (c.mass_fraction - x).abs())
-                .fold(0.0, f64::max);
-            if off > 0.02 {
-                notes.warn(|| {
-                    format!(
-                        "the mass fractions of {} ({file_fractions:.3?}) differ from the scene's by up to {off:.3}: its contact numbers belong to another composition",
-                        m.file
-                    )
-                });
-            }
-            let zi: Vec<f64> = z.iter().map(|row| row.iter().sum()).collect();
-            (z, zi)
-        }
-        None => {
-            let model = MixtureModel::default();
-            let mix = predict_mixture_contacts(&psd, model, coordination)?;
-            notes.used(|| {
-                format!(
-                    "partial coordination numbers: {} mixture model at mean coordination {coordination:.3}",
-                    model.name()
-                )
-            });
-            (mix.partial_coordination, mix.class_coordination)
-        }
+        });
     };
-    let liquid = decide_liquid(scene, notes)?;
+    let ClassBinder {
+        radii,
+        number_density: n,
+        binder_volume: v,
+    } = class_binder(plan, classes)?;
+    let (z, zi) = (&partial.z, &partial.class_coordination);
     let k = classes.len();
-    let radii: Vec<f64> = classes.iter().map(|c| 0.5 * c.diameter_m).collect();
-    let mass: Vec<f64> = psd.mass_fractions();
-    let n: Vec<f64> = (0..k)
-        .map(|i| phi * mass[i] / (4.0 / 3.0 * PI * radii[i].powi(3)))
-        .collect();
-    let surface: f64 = (0..k).map(|i| n[i] * 4.0 * PI * radii[i] * radii[i]).sum();
-    let binder_per_volume = match (&liquid, &scene.binder) {
-        (Liquid::Binder, Some(b)) => {
-            b.mass_fraction * scene.particles.density_kg_m3 * phi / b.density_kg_m3
-        }
-        _ => 0.0,
-    };
-    let v: Vec<f64> = (0..k)
-        .map(|i| binder_per_volume * 4.0 * PI * radii[i] * radii[i] / surface)
-        .collect();
-    let porosity = 1.0 - phi;
+    let phi = plan.packing_fraction;
     let mut weighted_length = 0.0;
     let mut contacts = 0.0;
     let mut per_pair = Vec::with_capacity(k * (k + 1) / 2);
@@ -126,17 +67,7 @@ pub(crate) fn evaluate_contact_resolved(
             }
             let volume = v[i] / zi[i] + v[j] / zi[j];
             let mut pair_notes = Notes::new(notes.enabled && i == 0 && j == 0);
-            let laws = contact_laws(
-                scene,
-                &liquid,
-                radii[i],
-                radii[j],
-                Some(volume),
-                coordination,
-                porosity,
-                false,
-                &mut pair_notes,
-            )?;
+            let laws = contact_laws(plan, radii[i], radii[j], Some(volume), &mut pair_notes)?;
             if i == 0 && j == 0 {
                 notes.used.append(&mut pair_notes.used);
                 notes.skipped.append(&mut pair_notes.skipped);
@@ -169,7 +100,7 @@ pub(crate) fn evaluate_contact_resolved(
             * (w * laws.wet.friction * laws.wet.pull_off_force_n
                 + (1.0 - w) * laws.dry.friction * laws.dry.pull_off_force_n);
         terms.viscous_pa += per_energy * per_area * w * laws.wet.viscous_energy_j;
-        if laws.alpha > crate::plan::BRIDGE_COALESCENCE_RAD {
+        if laws.alpha > BRIDGE_COALESCENCE_RAD {
             notes.warn(|| format!("a bridge type has half-filling angle {:.3} rad > 30°: funicular, the pendular model does not apply", laws.alpha));
         }
     }
@@ -177,5 +108,45 @@ pub(crate) fn evaluate_contact_resolved(
         terms,
         elementary_step_m: step,
         bridges_per_area_m2: bonds,
+    })
+}
+
+/// Per class: radius R_i, number density n_i and binder volume v_i per particle.
+struct ClassBinder {
+    radii: Vec<f64>,
+    number_density: Vec<f64>,
+    binder_volume: Vec<f64>,
+}
+
+/// The classes' radii, number densities and binder per particle (binder coats the particles by
+/// surface area).
+fn class_binder(plan: &Plan<'_>, classes: &[crate::scene::SizeClass]) -> Result<ClassBinder> {
+    let scene = plan.scene;
+    let pairs = scene
+        .particles
+        .diameters_and_mass_fractions()
+        .unwrap_or_default();
+    let psd = SizeDistribution::from_mass_fractions(&pairs)?;
+    let phi = plan.packing_fraction;
+    let k = classes.len();
+    let radii: Vec<f64> = classes.iter().map(|c| 0.5 * c.diameter_m).collect();
+    let mass: Vec<f64> = psd.mass_fractions();
+    let n: Vec<f64> = (0..k)
+        .map(|i| phi * mass[i] / (4.0 / 3.0 * PI * radii[i].powi(3)))
+        .collect();
+    let surface: f64 = (0..k).map(|i| n[i] * 4.0 * PI * radii[i] * radii[i]).sum();
+    let binder_per_volume = match (&plan.liquid, &scene.binder) {
+        (Liquid::Binder, Some(b)) => {
+            b.mass_fraction * scene.particles.density_kg_m3 * phi / b.density_kg_m3
+        }
+        _ => 0.0,
+    };
+    let v: Vec<f64> = (0..k)
+        .map(|i| binder_per_volume * 4.0 * PI * radii[i] * radii[i] / surface)
+        .collect();
+    Ok(ClassBinder {
+        radii,
+        number_density: n,
+        binder_volume: v,
     })
 }

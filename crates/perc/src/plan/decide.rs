@@ -1,0 +1,197 @@
+//! The plan of a scene: every decision the evaluation needs, made once (strength model, size
+//! classes, packing state, partial coordination numbers, liquid, bond routes), with the notes
+//! that say why. Both evaluation paths (monosize classes and contact-resolved pairs) read it;
+//! nothing downstream re-decides.
+
+use super::routes::{BinderRoute, WaterRoute};
+use super::*;
+use crate::scene::StrengthModel;
+use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
+use cohesion_packing::psd::SizeDistribution;
+
+/// The size classes of a scene: (radius m, mass fraction); no allocation for a monosize powder.
+pub(crate) enum Classes {
+    /// One size.
+    One([(f64, f64); 1]),
+    /// Several `[[particles.classes]]`.
+    Many(Vec<(f64, f64)>),
+}
+
+impl Classes {
+    pub(crate) fn as_slice(&self) -> &[(f64, f64)] {
+        match self {
+            Self::One(c) => c,
+            Self::Many(c) => c,
+        }
+    }
+}
+
+/// Partial coordination numbers of a mixture: Z_ij and Z_i = Σ_j Z_ij.
+pub(crate) struct PartialContacts {
+    pub(crate) z: Vec<Vec<f64>>,
+    pub(crate) class_coordination: Vec<f64>,
+}
+
+/// Everything decided about a scene before any force is computed.
+pub(crate) struct Plan<'s> {
+    pub(crate) scene: &'s Scene,
+    /// The model asked for (or the default for the number of classes).
+    pub(crate) model: StrengthModel,
+    /// The model each class is evaluated with (perc, or perc-extended for all others).
+    pub(crate) class_model: StrengthModel,
+    pub(crate) classes: Classes,
+    pub(crate) packing_fraction: f64,
+    pub(crate) coordination: f64,
+    /// Z_ij of the mixture (contact-resolved model only).
+    pub(crate) partial: Option<PartialContacts>,
+    pub(crate) liquid: Liquid,
+    pub(crate) binder: Option<BinderRoute>,
+    pub(crate) water: Option<WaterRoute>,
+}
+
+impl<'s> Plan<'s> {
+    /// Decides a scene, collecting the notes of each decision.
+    pub(crate) fn new(scene: &'s Scene, notes: &mut Notes) -> Result<Self> {
+        let classes = classes(scene)?;
+        let model = choose_model(scene, classes.as_slice().len())?;
+        let class_model = match model {
+            StrengthModel::Perc => StrengthModel::Perc,
+            _ => StrengthModel::PercExtended,
+        };
+        let (packing_fraction, coordination) = packing_state(scene, notes)?;
+        let partial = match model {
+            StrengthModel::PercContactResolved => {
+                Some(partial_contacts(scene, coordination, notes)?)
+            }
+            _ => None,
+        };
+        let liquid = decide_liquid(scene, notes)?;
+        let (mut binder, mut water) = (None, None);
+        match (&liquid, &scene.binder) {
+            (Liquid::Binder, Some(b)) => {
+                let route = BinderRoute::decide(scene, b.volatile)?;
+                if let (BinderRoute::Surface, Some(c)) = (&route, scene.model.capillary) {
+                    notes.warn(|| format!("model.capillary = {} has no effect: the bond energy is the seed's surface energy (model.bridge_energy = surface, the default); set model.bridge_energy = \"work-of-separation\" to integrate that model's force", c.name()));
+                }
+                binder = Some(route);
+            }
+            (Liquid::Water { .. }, _) => water = Some(WaterRoute::decide(scene, notes)),
+            _ => {}
+        }
+        Ok(Self {
+            scene,
+            model,
+            class_model,
+            classes,
+            packing_fraction,
+            coordination,
+            partial,
+            liquid,
+            binder,
+            water,
+        })
+    }
+
+    /// The seed's basic chain: capillary bridges only.
+    pub(crate) fn basic_only(&self) -> bool {
+        self.class_model == StrengthModel::Perc
+    }
+
+    pub(crate) fn porosity(&self) -> f64 {
+        1.0 - self.packing_fraction
+    }
+}
+
+fn classes(scene: &Scene) -> Result<Classes> {
+    match (&scene.particles.classes, scene.particles.diameter_m) {
+        (Some(c), _) => Ok(Classes::Many(
+            c.iter()
+                .map(|c| (0.5 * c.diameter_m, c.mass_fraction))
+                .collect(),
+        )),
+        (None, Some(d)) => Ok(Classes::One([(0.5 * d, 1.0)])),
+        (None, None) => Err(PercError::Scene {
+            location: String::new(),
+            message: "particles: missing diameter_m (or a [[particles.classes]] list)".into(),
+        }),
+    }
+}
+
+fn choose_model(scene: &Scene, classes: usize) -> Result<StrengthModel> {
+    let model = match scene.model.strength {
+        Some(m) => m,
+        None if classes > 1 => StrengthModel::PercContactResolved,
+        None => StrengthModel::PercExtended,
+    };
+    if classes > 1 && matches!(model, StrengthModel::Perc | StrengthModel::PercExtended) {
+        return Err(PercError::Unsupported {
+            model: model.name(),
+            reason: format!(
+                "is a monosize model and the scene has {classes} size classes; use perc-contact-resolved or perc-weighted"
+            ),
+        });
+    }
+    Ok(model)
+}
+
+/// Z_ij measured in `packing.contacts_file`, else from the default mixture model at the
+/// scene's mean coordination.
+fn partial_contacts(
+    scene: &Scene,
+    coordination: f64,
+    notes: &mut Notes,
+) -> Result<PartialContacts> {
+    let classes = scene
+        .particles
+        .classes
+        .as_ref()
+        .ok_or_else(|| PercError::Unsupported {
+            model: "perc-contact-resolved",
+            reason: "needs [[particles.classes]]".into(),
+        })?;
+    let Some(m) = scene.measured_packing()? else {
+        let pairs = scene
+            .particles
+            .diameters_and_mass_fractions()
+            .unwrap_or_default();
+        let psd = SizeDistribution::from_mass_fractions(&pairs)?;
+        let model = MixtureModel::default();
+        let mix = predict_mixture_contacts(&psd, model, coordination)?;
+        notes.used(|| {
+            format!(
+                "partial coordination numbers: {} mixture model at mean coordination {coordination:.3}",
+                model.name()
+            )
+        });
+        return Ok(PartialContacts {
+            z: mix.partial_coordination,
+            class_coordination: mix.class_coordination,
+        });
+    };
+    let diameters: Vec<f64> = classes.iter().map(|c| c.diameter_m).collect();
+    let (z, file_fractions) = m.classes_for(&diameters)?;
+    notes.used(|| {
+        format!(
+            "partial coordination numbers: measured in {} ({} spheres)",
+            m.file, m.particles
+        )
+    });
+    let off = classes
+        .iter()
+        .zip(&file_fractions)
+        .map(|(c, x)| (c.mass_fraction - x).abs())
+        .fold(0.0, f64::max);
+    if off > 0.02 {
+        notes.warn(|| {
+            format!(
+                "the mass fractions of {} ({file_fractions:.3?}) differ from the scene's by up to {off:.3}: its contact numbers belong to another composition",
+                m.file
+            )
+        });
+    }
+    let class_coordination = z.iter().map(|row| row.iter().sum()).collect();
+    Ok(PartialContacts {
+        z,
+        class_coordination,
+    })
+}
