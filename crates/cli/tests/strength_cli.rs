@@ -316,6 +316,76 @@ fn fit_perc_recovers_the_layer_count_of_model_data() {
     assert!((fit["shear_layers"].as_f64().unwrap() - 7.0).abs() < 1e-9);
 }
 
+/// `--parameters shear_layers,friction_wet`: both recovered from a sweep of the model itself over
+/// binder content and size, in every format, and a misspelt parameter is refused.
+#[test]
+fn fit_perc_recovers_layers_and_wet_friction_jointly() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("truth.toml");
+    let body = cohesion_perc::scene::DEFAULT_SCENE_TOML
+        .replace("shear_layers = 3.3", "shear_layers = 6.5")
+        .replace("friction_wet = 0.05", "friction_wet = 0.2");
+    std::fs::write(&scene, body).unwrap();
+    let o = cohesion(&[
+        "sweep",
+        scene.to_str().unwrap(),
+        "--vary",
+        "binder.mass_fraction=0.002:0.04:5:log",
+        "--vary",
+        "particles.diameter_m=20e-6:120e-6:3",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let rows: Vec<String> = text(&o.stdout)
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            format!("{},{},{}", f[0], f[1], f[2])
+        })
+        .collect();
+    let data = dir.path().join("m.csv");
+    std::fs::write(
+        &data,
+        format!(
+            "binder.mass_fraction,particles.diameter_m,fc_pa\n{}\n",
+            rows.join("\n")
+        ),
+    )
+    .unwrap();
+    let d = data.to_str().unwrap();
+    let both = "shear_layers,friction_wet";
+    let o = cohesion(&["fit", "perc", d, "--parameters", both, "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let fit: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let p = &fit["parameters"];
+    assert_eq!(p[0]["parameter"], "shear_layers");
+    assert!(
+        (p[0]["value"].as_f64().unwrap() / 6.5 - 1.0).abs() < 1e-6,
+        "{fit}"
+    );
+    assert!(
+        (p[1]["value"].as_f64().unwrap() / 0.2 - 1.0).abs() < 1e-6,
+        "{fit}"
+    );
+    let o = cohesion(&["fit", "perc", d, "--parameters", both, "--format", "csv"]);
+    let csv = text(&o.stdout);
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.ends_with("correlation_shear_layers,correlation_friction_wet"),
+        "{header}"
+    );
+    assert_eq!(csv.lines().count(), 3);
+    let o = cohesion(&["fit", "perc", d, "--parameters", both]);
+    assert!(text(&o.stdout).contains("Correlation of the estimates"));
+    let o = cohesion(&["fit", "perc", d, "--parameters", "shear_layers,fricton_wet"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("'fricton_wet' cannot be fitted"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
 #[test]
 fn contacts_and_mixture_commands() {
     let dir = tempfile::tempdir().unwrap();

@@ -2,7 +2,7 @@
 //! surface tension) with confidence intervals — what the seed did by hand.
 
 use crate::error::{PercError, Result};
-use crate::stats::student_t_quantile;
+use crate::stats::{lstsq, student_t_quantile};
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 
@@ -33,7 +33,8 @@ pub struct AfmFit {
 /// Every capillary force is proportional to γ: F = γ f(H; V). For each V the best γ is
 /// Σ F_i f_i / Σ f_i² (or the given one); ln V minimises Σ (F_i − γ f(H_i; V))² (golden section
 /// over 1e-30…1e-9 m³, then refined). Intervals: covariance s²(JᵀJ)⁻¹ of (ln V, γ) with
-/// s² = SSR/(n − p) and the Student-t quantile at n − p degrees of freedom.
+/// s² = SSR/(n − p) and the Student-t quantile at n − p degrees of freedom; J's rank is read
+/// off its column-pivoted QR ([`crate::stats::lstsq`]).
 ///
 /// # References
 /// Seed ch. 3 (AFM capillary forces, volume from the force curve); N. R. Draper, H. Smith,
@@ -52,14 +53,7 @@ pub fn fit_afm_curve(
             reason: format!("needs more than {p} points, got {}", points.len()),
         });
     }
-    for (i, &(h, f)) in points.iter().enumerate() {
-        if !(h.is_finite() && h >= 0.0 && f.is_finite()) {
-            return Err(PercError::Scene {
-                location: format!("point {}: ", i + 1),
-                message: "separation_m must be >= 0 and force_n finite".into(),
-            });
-        }
-    }
+    check_points(points)?;
     // Unit-γ model curve at ln V.
     let curve = |ln_v: f64| -> Option<Vec<f64>> {
         let b = Bridge::new(geometry, ln_v.exp(), contact_angle, 1.0).ok()?;
@@ -90,6 +84,129 @@ pub fn fit_afm_curve(
             None => f64::INFINITY,
         }
     };
+    let ln_v = minimise_ln_volume(&ssr)?;
+    let f = curve(ln_v).ok_or(PercError::Unsupported {
+        model: "fit afm",
+        reason: "model failed at the optimum".into(),
+    })?;
+    let gamma = best_gamma(&f);
+    let ssr_min: f64 = f
+        .iter()
+        .zip(points)
+        .map(|(m, p)| (p.1 - gamma * m).powi(2))
+        .sum();
+    let dof = (points.len() - p) as f64;
+    // Jacobian of the fitted curve: ∂/∂lnV by central differences, ∂/∂γ = f.
+    let h = 1e-4;
+    let (fp, fm) = (curve(ln_v + h), curve(ln_v - h));
+    let dv: Vec<f64> = match (fp, fm) {
+        (Some(fp), Some(fm)) => fp
+            .iter()
+            .zip(&fm)
+            .map(|(a, b)| gamma * (a - b) / (2.0 * h))
+            .collect(),
+        _ => vec![0.0; points.len()],
+    };
+    let t = student_t_quantile(0.975, dof)?;
+    let (var_lnv, var_g) = variances(Optimum {
+        ln_v,
+        gamma,
+        unit_curve: &f,
+        d_ln_v: &dv,
+        points,
+        parameters: p,
+        t,
+    })?;
+    let (sd_v, sd_g) = (var_lnv.max(0.0).sqrt(), var_g.max(0.0).sqrt());
+    Ok(AfmFit {
+        model: model.name(),
+        volume_m3: ln_v.exp(),
+        volume_ci_m3: [(ln_v - t * sd_v).exp(), (ln_v + t * sd_v).exp()],
+        surface_tension_n_m: gamma,
+        surface_tension_ci_n_m: [gamma - t * sd_g, gamma + t * sd_g],
+        surface_tension_fitted: surface_tension.is_none(),
+        rms_residual_n: (ssr_min / points.len() as f64).sqrt(),
+        points: points.len(),
+    })
+}
+
+/// The fit at its optimum: what its covariance needs.
+struct Optimum<'a> {
+    ln_v: f64,
+    gamma: f64,
+    /// The unit-γ model force at each point.
+    unit_curve: &'a [f64],
+    /// γ ∂f/∂ln V at each point.
+    d_ln_v: &'a [f64],
+    points: &'a [(f64, f64)],
+    /// 1 (V) or 2 (V and γ).
+    parameters: usize,
+    /// t_{0.975, n − p}.
+    t: f64,
+}
+
+/// Var(ln V) and Var(γ) (0 when γ was given), or the error of a curve that does not determine
+/// the bridge.
+fn variances(o: Optimum<'_>) -> Result<(f64, f64)> {
+    let (f, dv, points, p, t) = (o.unit_curve, o.d_ln_v, o.points, o.parameters, o.t);
+    let gamma = o.gamma;
+    let dof = (points.len() - p) as f64;
+    let ssr_min: f64 = f
+        .iter()
+        .zip(points)
+        .map(|(m, q)| (q.1 - gamma * m).powi(2))
+        .sum();
+    let s2 = ssr_min / dof;
+    let degenerate = || PercError::Unsupported {
+        model: "fit afm",
+        reason: format!(
+            "the curve does not determine the bridge: near the best fit (V = {:.3e} m3, \
+             gamma = {:.3e} N/m) the model's force hardly changes with the volume, so its \
+             confidence interval is unbounded; check the units and that the curve shows the \
+             bridge's decay with separation",
+            o.ln_v.exp(),
+            o.gamma
+        ),
+    };
+    // The linearised problem J δ = r at the optimum: its least-squares covariance
+    // s²(JᵀJ)⁻¹ (s² = SSR/(n − p), the step δ ≈ 0) is that of (ln V, γ); a Jacobian of rank
+    // below p (volume and surface tension not separately identifiable) is found from R.
+    let residuals: Vec<f64> = f.iter().zip(points).map(|(m, p)| p.1 - gamma * m).collect();
+    let jacobian: Vec<[f64; 2]> = dv.iter().zip(f).map(|(a, b)| [*a, *b]).collect();
+    let rows: Vec<&[f64]> = jacobian.iter().map(|r| &r[..p]).collect();
+    let linear = lstsq(&rows, &residuals, None).map_err(|_| degenerate())?;
+    let s2_linear = linear.residual_sum_of_squares / dof;
+    // The covariance with the nonlinear fit's own s² (the linear step leaves SSR unchanged to
+    // first order; rescaled so the interval is that of the fitted curve exactly).
+    let scale = if s2_linear > 0.0 { s2 / s2_linear } else { 1.0 };
+    let var_lnv = scale * linear.covariance[0][0];
+    let var_g = if p == 2 {
+        scale * linear.covariance[1][1]
+    } else {
+        0.0
+    };
+    if !(var_lnv.is_finite() && var_g.is_finite() && o.ln_v + t * var_lnv.max(0.0).sqrt() < 700.0) {
+        return Err(degenerate());
+    }
+    Ok((var_lnv, var_g))
+}
+
+/// Separations ≥ 0 and finite forces.
+fn check_points(points: &[(f64, f64)]) -> Result<()> {
+    for (i, &(h, f)) in points.iter().enumerate() {
+        if !(h.is_finite() && h >= 0.0 && f.is_finite()) {
+            return Err(PercError::Scene {
+                location: format!("point {}: ", i + 1),
+                message: "separation_m must be >= 0 and force_n finite".into(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The ln V that minimises `ssr` over 1e-30 … 1e-9 m³: a coarse scan of 61 points, then golden
+/// section around the best of them to 1e-10 in ln V.
+fn minimise_ln_volume(ssr: &dyn Fn(f64) -> f64) -> Result<f64> {
     // Coarse scan then golden section around the best point.
     let (lo, hi) = (1e-30f64.ln(), 1e-9f64.ln());
     let n = 60;
@@ -130,71 +247,7 @@ pub fn fit_afm_curve(
             break;
         }
     }
-    let ln_v = 0.5 * (a + b);
-    let f = curve(ln_v).ok_or(PercError::Unsupported {
-        model: "fit afm",
-        reason: "model failed at the optimum".into(),
-    })?;
-    let gamma = best_gamma(&f);
-    let ssr_min: f64 = f
-        .iter()
-        .zip(points)
-        .map(|(m, p)| (p.1 - gamma * m).powi(2))
-        .sum();
-    let dof = (points.len() - p) as f64;
-    let s2 = ssr_min / dof;
-    // Jacobian of the fitted curve: ∂/∂lnV by central differences, ∂/∂γ = f.
-    let h = 1e-4;
-    let (fp, fm) = (curve(ln_v + h), curve(ln_v - h));
-    let dv: Vec<f64> = match (fp, fm) {
-        (Some(fp), Some(fm)) => fp
-            .iter()
-            .zip(&fm)
-            .map(|(a, b)| gamma * (a - b) / (2.0 * h))
-            .collect(),
-        _ => vec![0.0; points.len()],
-    };
-    let t = student_t_quantile(0.975, dof)?;
-    let svv: f64 = dv.iter().map(|x| x * x).sum();
-    let degenerate = || PercError::Unsupported {
-        model: "fit afm",
-        reason: format!(
-            "the curve does not determine the bridge: near the best fit (V = {:.3e} m3, \
-             gamma = {gamma:.3e} N/m) the model's force hardly changes with the volume, so its \
-             confidence interval is unbounded; check the units and that the curve shows the \
-             bridge's decay with separation",
-            ln_v.exp()
-        ),
-    };
-    if !(svv.is_finite() && svv > 0.0) {
-        return Err(degenerate());
-    }
-    let (var_lnv, var_g) = if surface_tension.is_some() {
-        (s2 / svv, 0.0)
-    } else {
-        let svg: f64 = dv.iter().zip(&f).map(|(a, b)| a * b).sum();
-        let sgg: f64 = f.iter().map(|x| x * x).sum();
-        let det = svv * sgg - svg * svg;
-        // (ln V, γ) are not separately identifiable when the columns of J are (nearly) parallel.
-        if !(det.is_finite() && det > 1e-10 * svv * sgg) {
-            return Err(degenerate());
-        }
-        (s2 * sgg / det, s2 * svv / det)
-    };
-    if !(var_lnv.is_finite() && var_g.is_finite() && ln_v + t * var_lnv.max(0.0).sqrt() < 700.0) {
-        return Err(degenerate());
-    }
-    let (sd_v, sd_g) = (var_lnv.max(0.0).sqrt(), var_g.max(0.0).sqrt());
-    Ok(AfmFit {
-        model: model.name(),
-        volume_m3: ln_v.exp(),
-        volume_ci_m3: [(ln_v - t * sd_v).exp(), (ln_v + t * sd_v).exp()],
-        surface_tension_n_m: gamma,
-        surface_tension_ci_n_m: [gamma - t * sd_g, gamma + t * sd_g],
-        surface_tension_fitted: surface_tension.is_none(),
-        rms_residual_n: (ssr_min / points.len() as f64).sqrt(),
-        points: points.len(),
-    })
+    Ok(0.5 * (a + b))
 }
 
 #[cfg(test)]

@@ -48,7 +48,8 @@ pub struct LineFit {
     pub dof: usize,
 }
 
-/// Ordinary least squares of y on x, computed about the mean of x (well conditioned).
+/// Ordinary least squares of y on x, computed about the mean of x (well conditioned), by
+/// [`crate::stats::lstsq`]; `None` for fewer than two points or a single x value.
 ///
 /// # Formula
 /// slope = Σ(x−x̄)(y−ȳ)/Σ(x−x̄)², intercept = ȳ − slope·x̄, s² = Σr²/(n−2),
@@ -64,35 +65,29 @@ pub fn fit_line(x: &[f64], y: &[f64]) -> Option<LineFit> {
     let nf = n as f64;
     let mx = x.iter().sum::<f64>() / nf;
     let my = y.iter().sum::<f64>() / nf;
-    let sxx: f64 = x.iter().map(|v| (v - mx).powi(2)).sum();
-    if !(sxx > 0.0) {
-        return None;
-    }
-    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let slope = sxy / sxx;
-    let intercept = my - slope * mx;
-    let residuals: Vec<f64> = x
-        .iter()
-        .zip(y)
-        .map(|(a, b)| b - (intercept + slope * a))
-        .collect();
-    let ss_res: f64 = residuals.iter().map(|r| r * r).sum();
+    // Columns 1 and x − x̄: orthogonal, so the QR is as well conditioned as the data allow.
+    let design: Vec<[f64; 2]> = x.iter().map(|v| [1.0, v - mx]).collect();
+    let rows: Vec<&[f64]> = design.iter().map(|r| r.as_slice()).collect();
+    let fit = crate::stats::lstsq(&rows, y, None).ok()?;
+    let (level, slope) = (fit.coefficients[0], fit.coefficients[1]);
+    let c = &fit.covariance;
     let ss_tot: f64 = y.iter().map(|b| (b - my).powi(2)).sum();
-    let dof = n - 2;
-    let s2 = if dof > 0 { ss_res / dof as f64 } else { 0.0 };
+    let ss_res = fit.residual_sum_of_squares;
     Some(LineFit {
         slope,
-        intercept,
-        slope_se: (s2 / sxx).sqrt(),
-        intercept_se: (s2 * (1.0 / nf + mx * mx / sxx)).sqrt(),
-        covariance: -mx * s2 / sxx,
+        intercept: level - slope * mx,
+        slope_se: c[1][1].max(0.0).sqrt(),
+        intercept_se: (c[0][0] + mx * mx * c[1][1] - 2.0 * mx * c[0][1])
+            .max(0.0)
+            .sqrt(),
+        covariance: c[0][1] - mx * c[1][1],
         r_squared: if ss_tot > 0.0 {
             1.0 - ss_res / ss_tot
         } else {
             1.0
         },
-        residuals,
-        dof,
+        residuals: fit.residuals,
+        dof: fit.degrees_of_freedom,
     })
 }
 

@@ -5,9 +5,21 @@
 //! is identifiable from strength data; we fit β by (weighted) least squares through the origin
 //! and report n_l = β/p at the scene's p, with a Student-t confidence interval.
 
+//!
+//! Several parameters at once ([`fit_parameters`]): f_c is linear in β = (n_l·p, n_l·p·µ_wet,
+//! n_l·p·µ_dry), so measured strengths over several binder contents and sizes fix n_l and the
+//! friction coefficients together (faer's least squares), with intervals and correlations by
+//! the delta method.
+
+mod design;
+mod joint;
+
+pub use design::Point;
+pub use joint::{FitParameter, FittedParameter, JointFit, fit_parameters};
+
 use crate::error::{PercError, Result};
-use crate::plan::evaluate_terms;
 use crate::scene::Scene;
+use crate::stats::{LeastSquares, Rank, lstsq};
 
 /// How residuals are weighted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -74,97 +86,20 @@ fn fit_warnings(shear_layers: f64, ci_low: f64, r_squared: f64, points: usize) -
 /// β = Σw_i g_i f_i / Σw_i g_i², SE(β) = s/√(Σw_i g_i²), s² = Σw_i(f_i − βg_i)²/(m − 1);
 /// CI = β ± t_{0.975, m−1}·SE. n_l = β/p.
 ///
+/// # Errors
+/// Fewer than 2 points, a non-positive measured f_c, a point whose keys make the scene invalid,
+/// a scene that predicts no strength, strengths too many decades apart to weigh together.
+///
 /// # References
 /// Seed §5 (n_l ≈ 8–10 for smooth glass beads); N. R. Draper, H. Smith, *Applied Regression
 /// Analysis* (3rd ed.), ch. 1 (regression through the origin).
-pub fn fit_shear_layers(
-    base: &Scene,
-    points: &[(Vec<(String, f64)>, f64)],
-    weighting: Weighting,
-) -> Result<PercFit> {
-    if points.len() < 2 {
-        return Err(PercError::Unsupported {
-            model: "fit perc",
-            reason: format!("needs at least 2 measured points, got {}", points.len()),
-        });
-    }
+pub fn fit_shear_layers(base: &Scene, points: &[Point], weighting: Weighting) -> Result<PercFit> {
+    let linear = fit_linear(base, points, &[FitParameter::ShearLayers], weighting)?;
     let p = base.packing.rupture_probability;
-    let mut g = Vec::with_capacity(points.len());
-    let mut f = Vec::with_capacity(points.len());
-    for (i, (keys, fc)) in points.iter().enumerate() {
-        if !(fc.is_finite() && *fc > 0.0) {
-            return Err(crate::error::out_of_range(
-                &format!("point {}: fc_pa", i + 1),
-                *fc,
-                "> 0 and finite",
-            ));
-        }
-        let mut scene = base.clone();
-        for (k, v) in keys {
-            scene.set_number(k, *v)?;
-        }
-        scene.packing.shear_layers = 1.0;
-        scene.packing.rupture_probability = 1.0;
-        scene.validate().map_err(|e| PercError::Scene {
-            location: format!("point {}: ", i + 1),
-            message: e.to_string(),
-        })?;
-        let unit = evaluate_terms(&scene)?.total_pa();
-        if !(unit > 0.0) {
-            return Err(PercError::Unsupported {
-                model: "fit perc",
-                reason: format!(
-                    "point {}: the scene predicts no strength at all (f_c = 0); nothing to scale",
-                    i + 1
-                ),
-            });
-        }
-        g.push(unit);
-        f.push(*fc);
-    }
-    let w: Vec<f64> = match weighting {
-        Weighting::Relative => f.iter().map(|x| 1.0 / (x * x)).collect(),
-        Weighting::Absolute => vec![1.0; f.len()],
-    };
-    let sgg: f64 = g.iter().zip(&w).map(|(g, w)| w * g * g).sum();
-    let sgf: f64 = g.iter().zip(&f).zip(&w).map(|((g, f), w)| w * g * f).sum();
-    let beta = sgf / sgg;
-    let m = f.len();
-    let ss_res: f64 = g
-        .iter()
-        .zip(&f)
-        .zip(&w)
-        .map(|((g, f), w)| w * (f - beta * g).powi(2))
-        .sum();
-    let mean_f: f64 = f.iter().zip(&w).map(|(f, w)| w * f).sum::<f64>() / w.iter().sum::<f64>();
-    let ss_tot: f64 = f
-        .iter()
-        .zip(&w)
-        .map(|(f, w)| w * (f - mean_f).powi(2))
-        .sum();
-    let s2 = ss_res / (m - 1) as f64;
-    let se = (s2 / sgg).sqrt();
-    let t = crate::stats::student_t_quantile(0.975, (m - 1) as f64)?;
-    let r_squared = if ss_tot > 0.0 {
-        1.0 - ss_res / ss_tot
-    } else {
-        1.0
-    };
+    let beta = linear.solution.coefficients[0];
+    let se = linear.solution.standard_error(0);
+    let t = linear.t_quantile;
     let ci_low = (beta - t * se) / p;
-    if ![beta, se, ci_low, r_squared].iter().all(|v| v.is_finite()) {
-        // Strengths many decades apart (1e-155 Pa beside kPa) square to under- or overflow.
-        let (lo, hi) = f.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
-            (lo.min(*v), hi.max(*v))
-        });
-        return Err(PercError::Unsupported {
-            model: "fit perc",
-            reason: format!(
-                "the fit is not a finite number: the measured fc_pa span {} to {} Pa, too many decades to weigh together (check the units of the column)",
-                cohesion_forces::error::brief(lo),
-                cohesion_forces::error::brief(hi)
-            ),
-        });
-    }
     Ok(PercFit {
         shear_layers: beta / p,
         standard_error: se / p,
@@ -172,12 +107,118 @@ pub fn fit_shear_layers(
         ci_low,
         ci_high: (beta + t * se) / p,
         rupture_probability: p,
-        points: m,
-        r_squared,
-        predicted_pa: g.iter().map(|g| beta * g).collect(),
-        relative_residuals: g.iter().zip(&f).map(|(g, f)| (f - beta * g) / f).collect(),
-        warnings: fit_warnings(beta / p, ci_low, r_squared, m),
+        points: linear.measured.len(),
+        r_squared: linear.r_squared,
+        warnings: fit_warnings(beta / p, ci_low, linear.r_squared, linear.measured.len()),
+        predicted_pa: linear.predicted_pa,
+        relative_residuals: linear.relative_residuals,
     })
+}
+
+/// A solved calibration: the least-squares solution and what the reports need of it.
+pub(crate) struct Linear {
+    pub(crate) solution: LeastSquares,
+    pub(crate) measured: Vec<f64>,
+    pub(crate) predicted_pa: Vec<f64>,
+    pub(crate) relative_residuals: Vec<f64>,
+    pub(crate) r_squared: f64,
+    /// t_{0.975, m − n}.
+    pub(crate) t_quantile: f64,
+}
+
+/// Evaluates the design at every point and solves it (weighted), with R² on the weighted scale.
+pub(crate) fn fit_linear(
+    base: &Scene,
+    points: &[Point],
+    parameters: &[FitParameter],
+    weighting: Weighting,
+) -> Result<Linear> {
+    let n = parameters.len();
+    if points.len() <= n {
+        return Err(PercError::Unsupported {
+            model: "fit perc",
+            reason: format!(
+                "needs at least {} measured points for {n} parameter{}, got {}",
+                n + 1,
+                if n == 1 { "" } else { "s" },
+                points.len()
+            ),
+        });
+    }
+    let (rows, f) = design::design(base, points, parameters)?;
+    let w: Vec<f64> = match weighting {
+        Weighting::Relative => f.iter().map(|x| 1.0 / (x * x)).collect(),
+        Weighting::Absolute => vec![1.0; f.len()],
+    };
+    let row_refs: Vec<&[f64]> = rows.iter().map(|r| r.as_slice()).collect();
+    let solution = match lstsq(&row_refs, &f, Some(&w)) {
+        Ok(s) => s,
+        Err(Rank::Deficient { column, .. }) => {
+            return Err(PercError::Unsupported {
+                model: "fit perc",
+                reason: format!(
+                    "{} cannot be fitted from these points: {}",
+                    parameters[column].name(),
+                    parameters[column].why_undetermined()
+                ),
+            });
+        }
+        Err(_) => return Err(not_finite(&f)),
+    };
+    let m = f.len();
+    let mean_f: f64 = f.iter().zip(&w).map(|(f, w)| w * f).sum::<f64>() / w.iter().sum::<f64>();
+    let ss_tot: f64 = f
+        .iter()
+        .zip(&w)
+        .map(|(f, w)| w * (f - mean_f).powi(2))
+        .sum();
+    let ss_res = solution.residual_sum_of_squares;
+    let r_squared = if ss_tot > 0.0 {
+        1.0 - ss_res / ss_tot
+    } else {
+        1.0
+    };
+    let t_quantile = crate::stats::student_t_quantile(0.975, (m - n) as f64)?;
+    let predicted_pa: Vec<f64> = f
+        .iter()
+        .zip(&solution.residuals)
+        .map(|(f, r)| f - r)
+        .collect();
+    let relative_residuals = f
+        .iter()
+        .zip(&solution.residuals)
+        .map(|(f, r)| r / f)
+        .collect();
+    let se0 = solution.standard_error(0);
+    if ![solution.coefficients[0], se0, r_squared]
+        .iter()
+        .all(|v| v.is_finite())
+    {
+        return Err(not_finite(&f));
+    }
+    Ok(Linear {
+        solution,
+        measured: f,
+        predicted_pa,
+        relative_residuals,
+        r_squared,
+        t_quantile,
+    })
+}
+
+/// Strengths many decades apart (1e-155 Pa beside kPa) square to under- or overflow.
+fn not_finite(f: &[f64]) -> PercError {
+    let (lo, hi) = f.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+        (lo.min(*v), hi.max(*v))
+    });
+    PercError::Unsupported {
+        model: "fit perc",
+        reason: format!(
+            "the fit is not a finite number: the measured fc_pa span {} to {} Pa, too many decades to weigh together (check the units of the column)",
+            cohesion_forces::error::brief(lo),
+            cohesion_forces::error::brief(hi)
+        ),
+    }
 }
 
 #[cfg(test)]
@@ -196,7 +237,7 @@ mod tests {
             let noise = 1.0 + 0.02 * if i % 2 == 0 { 1.0 } else { -1.0 };
             points.push((
                 vec![("binder.mass_fraction".to_owned(), *c)],
-                evaluate_terms(&s).unwrap().total_pa() * noise,
+                crate::plan::evaluate_terms(&s).unwrap().total_pa() * noise,
             ));
         }
         let fit = fit_shear_layers(&scene, &points, Weighting::Relative).unwrap();

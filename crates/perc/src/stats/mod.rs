@@ -1,5 +1,10 @@
 //! Statistics the fits share (calibration of n_l, shear-cell yield loci, AFM curves): the
-//! Student-t quantile of their confidence intervals, from statrs.
+//! Student-t quantile of their confidence intervals, from statrs, and weighted linear least
+//! squares with covariance ([`lstsq`], faer's column-pivoted QR).
+
+mod lstsq;
+
+pub use lstsq::{LeastSquares, Rank, lstsq};
 
 use crate::error::{PercError, Result};
 use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
