@@ -245,3 +245,50 @@ fn the_default_mixture_model_is_the_closest_to_simulated_bimodal_packings() {
         "squared errors {squared:?}"
     );
 }
+
+/// The backbone of a jammed packing is mechanically stable (Hessian positive definite); the
+/// same packing decompressed below jamming (its overlaps reduced until contacts open) is not.
+/// Its virial pressure is the generator's.
+#[test]
+fn jammed_backbones_are_stable_and_decompressed_ones_are_not() {
+    use cohesion::packing::mechanics::{mechanical_stability, virial_stress};
+    for classes in [vec![(1e-5, 1.0)], vec![(1e-5, 0.4), (1.4e-5, 0.6)]] {
+        // Relaxed to a true minimum: at the default force tolerance (1e-2 of the mean contact
+        // force) the state is close to, not at, a minimum, and the Hessian keeps negative
+        // directions of the order of the pressure (measured: -2e-4 k at p = 1e-4).
+        let options = JammingOptions {
+            classes: classes.clone(),
+            force_tolerance: 1e-6,
+            pressure_tolerance: 1e-6,
+            ..JammingOptions::monosize(400, 1e-4, 11)
+        };
+        let (packing, report) = generate_jammed_packing(&options, &mut |_| {}).unwrap();
+        assert!(report.converged);
+        let stress = virial_stress(&packing).unwrap();
+        assert!(
+            (stress.pressure / report.pressure - 1.0).abs() < 1e-9,
+            "{stress:?}"
+        );
+        // Isotropic compression: the principal stresses agree to within finite-size noise.
+        assert!(stress.deviatoric < 0.3 * stress.pressure, "{stress:?}");
+        let s = mechanical_stability(&packing).unwrap();
+        assert!(s.positive_definite, "{s:?}");
+        assert!(s.failing_sphere.is_none() && s.backbone_spheres > 300);
+        assert_eq!(s.degrees_of_freedom, 3 * (s.backbone_spheres - 1));
+        // Decompress: every length × (1 + x⟨δ/σ⟩). A little opens contacts until the backbone
+        // is hypostatic (floppy: the Hessian fails at a named sphere); more dissolves it.
+        for (x, floppy) in [(0.1, true), (1.0, false)] {
+            let stretch = 1.0 + x * report.mean_relative_overlap;
+            let mut loose = packing.clone();
+            for c in &mut loose.centres {
+                *c = c.map(|v| v * stretch);
+            }
+            loose.box_max = loose.box_max.map(|v| v * stretch);
+            let s = mechanical_stability(&loose).unwrap();
+            eprintln!("{} classes, stretch {x}: {s:?}", classes.len());
+            assert!(!s.positive_definite && !s.reason.is_empty(), "{s:?}");
+            assert_eq!(s.failing_sphere.is_some(), floppy, "{s:?}");
+            assert_eq!(s.backbone_spheres > 0, floppy, "{s:?}");
+        }
+    }
+}

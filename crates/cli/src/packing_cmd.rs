@@ -466,6 +466,11 @@ pub struct PackArgs {
     /// Worker threads (default: all cores); the result does not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Test the backbone's mechanical stability: assemble its Hessian (rattlers removed,
+    /// translations pinned) and factor it (sparse Cholesky); says whether it is positive
+    /// definite, naming the first failing sphere otherwise.
+    #[arg(long)]
+    pub check_stability: bool,
     /// Packing file to write (atomically); stdout when absent.
     #[arg(long, value_name = "FILE")]
     pub output: Option<PathBuf>,
@@ -580,16 +585,72 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
         r.residual_force,
         r.iterations
     );
+    let s = &r.stress;
+    let stress = format!(
+        "virial stress (k/d_min): principal {:.4e} {:.4e} {:.4e}, deviatoric q/p {:.3}; tensor xx yy zz xy xz yz {:.6e} {:.6e} {:.6e} {:.6e} {:.6e} {:.6e}",
+        s.principal[0],
+        s.principal[1],
+        s.principal[2],
+        if s.pressure > 0.0 {
+            s.deviatoric / s.pressure
+        } else {
+            0.0
+        },
+        s.tensor[0][0],
+        s.tensor[1][1],
+        s.tensor[2][2],
+        s.tensor[0][1],
+        s.tensor[0][2],
+        s.tensor[1][2]
+    );
+    let stability = if a.check_stability {
+        Some(stability_line(&packing, a.force_tolerance)?)
+    } else {
+        None
+    };
     let mut sink = Sink::open(a.output.as_deref())?;
     let w = sink.writer();
-    let header = format!(
-        "# cohesion pack --n {} --seed {} --pressure {:e} --force-tolerance {:e}\n# {summary}\n",
+    let mut header = format!(
+        "# cohesion pack --n {} --seed {} --pressure {:e} --force-tolerance {:e}\n# {summary}\n# {stress}\n",
         a.n, a.seed, a.pressure, a.force_tolerance
     );
+    if let Some(line) = &stability {
+        header.push_str(&format!("# {line}\n"));
+    }
     w.write_all(header.as_bytes())
         .and_then(|()| write_packing(&mut *w, &packing))
         .map_err(|e| CliError::io("output", e))?;
     sink.finish()?;
     eprintln!("{summary}");
+    eprintln!("{stress}");
+    if let Some(line) = &stability {
+        eprintln!("{line}");
+    }
     Ok(())
+}
+
+/// The verdict of `--check-stability`, with the likely reason when it fails.
+fn stability_line(
+    packing: &cohesion_packing::io::Packing,
+    force_tolerance: f64,
+) -> Result<String, CliError> {
+    let s = cohesion_packing::mechanics::mechanical_stability(packing)
+        .map_err(|e| CliError::input(e.to_string()))?;
+    if s.positive_definite {
+        return Ok(format!(
+            "mechanically stable: the backbone's Hessian is positive definite ({} spheres, {} contacts, {} unknowns)",
+            s.backbone_spheres, s.backbone_contacts, s.degrees_of_freedom
+        ));
+    }
+    let hint = if force_tolerance > 1e-5 {
+        format!(
+            " (relaxed only to --force-tolerance {force_tolerance:e}: the state is near, not at, an energy minimum, which leaves directions of negative curvature of the order of the pressure; relax with --force-tolerance 1e-6 and check again)"
+        )
+    } else {
+        String::new()
+    };
+    Ok(format!(
+        "NOT mechanically stable: {} ({} backbone spheres, {} contacts, {} unknowns){hint}",
+        s.reason, s.backbone_spheres, s.backbone_contacts, s.degrees_of_freedom
+    ))
 }

@@ -140,3 +140,35 @@ fn pack_refuses_bad_input_and_writes_nothing_on_failure() {
     assert!(!f.exists());
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
+
+/// `--check-stability` on a packing relaxed to a true minimum: positive definite; the virial
+/// stress line is in the header and on stderr.
+#[test]
+fn pack_checks_mechanical_stability_and_reports_the_virial_stress() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p.txt");
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "200",
+        "--diameter",
+        "20e-6",
+        "--force-tolerance",
+        "1e-6",
+        "--check-stability",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(
+        err.contains("mechanically stable: the backbone's Hessian is positive definite"),
+        "{err}"
+    );
+    let file = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        file.contains("# virial stress (k/d_min): principal"),
+        "{file}"
+    );
+    assert!(file.contains("# mechanically stable"), "{file}");
+}

@@ -39,7 +39,7 @@ struct Space<'p> {
 impl Space<'_> {
     fn wrap(&self, a: usize, v: f64) -> f64 {
         if self.p.periodic[a] {
-            self.p.box_min[a] + (v - self.p.box_min[a]).rem_euclid(self.len[a])
+            crate::periodic::wrap_into(v, self.p.box_min[a], self.len[a])
         } else {
             v
         }
@@ -47,7 +47,7 @@ impl Space<'_> {
 
     fn min_image(&self, a: usize, d: f64) -> f64 {
         if self.p.periodic[a] {
-            d - self.len[a] * (d / self.len[a]).round()
+            crate::periodic::minimum_image(d, self.len[a])
         } else {
             d
         }

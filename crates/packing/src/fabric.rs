@@ -29,16 +29,7 @@ pub struct Fabric {
 
 /// The unit branch vector of a contact (minimum image on periodic axes).
 fn direction(p: &Packing, i: usize, j: usize) -> Option<Vector3<f64>> {
-    let len = p.lengths_m();
-    let d = Vector3::from_fn(|a, _| {
-        let x = p.centres[j][a] - p.centres[i][a];
-        if p.periodic[a] {
-            x - len[a] * (x / len[a]).round()
-        } else {
-            x
-        }
-    });
-    d.try_normalize(0.0)
+    Vector3::from(p.branch_vector(i, j)).try_normalize(0.0)
 }
 
 /// The fabric of `contacts` (pairs of sphere indices) in packing `p`; `None` without contacts.

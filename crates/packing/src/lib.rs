@@ -10,7 +10,9 @@
 //! - [`packing_fraction`]: packing fractions of mixtures (compressible packing model, Furnas);
 //! - [`jamming`]: random jammed packings of frictionless spheres (FIRE 2.0, enthalpy at a small
 //!   pressure, periodic box);
-//! - [`io`]: packing files and LAMMPS/LIGGGHTS dumps; [`contacts`]: contact statistics.
+//! - [`io`]: packing files and LAMMPS/LIGGGHTS dumps; [`contacts`]: contact statistics;
+//! - [`mechanics`]: virial stress and mechanical stability (Hessian) of a packing;
+//! - [`periodic`]: minimum image and wrapping (the one copy every module uses).
 
 pub mod contact_search;
 pub mod contacts;
@@ -18,8 +20,10 @@ pub mod coordination;
 pub mod fabric;
 pub mod io;
 pub mod jamming;
+pub mod mechanics;
 pub mod mixture;
 pub mod packing_fraction;
+pub mod periodic;
 pub mod psd;
 
 /// Errors of the packing crate.

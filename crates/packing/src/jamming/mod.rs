@@ -38,17 +38,16 @@ mod neighbours;
 mod network;
 mod options;
 mod pair_forces;
-mod periodic;
 mod random;
 
 pub use fire::{FireParameters, Relaxation};
 pub use options::{JammingOptions, JammingProgress, JammingReport};
 
+use crate::periodic::{into_box, near_image as wrap};
 use fire::*;
 use neighbours::*;
 use network::*;
 use pair_forces::*;
-use periodic::*;
 use random::*;
 
 use crate::PackingError;
@@ -169,6 +168,7 @@ pub fn generate_jammed_packing(
         iterations: quench.iterations,
         neighbour_rebuilds: quench.rebuilds,
         converged,
+        stress: crate::mechanics::VirialStress::default(),
     };
     // Back to the generation order (classes in the order given), in metres.
     let scale = d_min_m;
@@ -185,6 +185,10 @@ pub fn generate_jammed_packing(
         centres,
         radii,
         lines: (1..=n).collect(),
+    };
+    let report = JammingReport {
+        stress: crate::mechanics::virial_stress(&packing)?,
+        ..report
     };
     Ok((packing, report))
 }

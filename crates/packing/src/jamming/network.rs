@@ -42,36 +42,11 @@ pub(crate) fn analyse(q: &Quench) -> Network {
             }
         }
     }
-    let mut incident: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for (k, &(i, j)) in pairs.iter().enumerate() {
-        incident[i].push(k);
-        incident[j].push(k);
-    }
-    let mut degree: Vec<usize> = incident.iter().map(Vec::len).collect();
-    let mut alive = vec![true; n];
-    let mut alive_pairs = vec![true; pairs.len()];
-    let mut stack: Vec<usize> = (0..n).filter(|&i| degree[i] < 4).collect();
-    while let Some(i) = stack.pop() {
-        if !alive[i] {
-            continue;
-        }
-        alive[i] = false;
-        for &k in &incident[i] {
-            if alive_pairs[k] {
-                alive_pairs[k] = false;
-                let (a, b) = pairs[k];
-                let other = if a == i { b } else { a };
-                degree[other] -= 1;
-                if alive[other] && degree[other] < 4 {
-                    stack.push(other);
-                }
-            }
-        }
-    }
+    let alive = crate::mechanics::backbone(n, pairs.iter().copied());
     Network {
         contacts: pairs.len(),
         backbone: alive.iter().filter(|&&a| a).count(),
-        backbone_contacts: alive_pairs.iter().filter(|&&a| a).count(),
+        backbone_contacts: pairs.iter().filter(|&&(i, j)| alive[i] && alive[j]).count(),
         mean_overlap: if pairs.is_empty() {
             0.0
         } else {

@@ -152,6 +152,9 @@ pub struct JammingReport {
     pub neighbour_rebuilds: usize,
     /// Whether the tolerances were met.
     pub converged: bool,
+    /// The virial stress tensor of the final state and its principal values (units k/d_min,
+    /// as `pressure`; its trace/3 is `pressure`).
+    pub stress: crate::mechanics::VirialStress,
 }
 
 /// Progress of a running generation (sent every 500 iterations).
