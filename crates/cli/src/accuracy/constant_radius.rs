@@ -1,0 +1,115 @@
+//! The constant-radius models (volatile liquids) against the exact constant-pressure family.
+
+use super::*;
+use cohesion_forces::capillary::accuracy::{
+    COMPARED_CONSTANT_RADIUS, compare_family_constant_pressure, compare_kelvin, kelvin_grid,
+};
+use rayon::prelude::*;
+
+pub(super) struct ConstantRadius {
+    pub(super) rows: Vec<Row>,
+    pub(super) failed: Vec<(Failed, String)>,
+}
+
+/// Rows of the constant-radius models against the exact constant-pressure family.
+pub(super) fn constant_radius_rows(
+    grid: &[FamilySpec],
+    pool: &rayon::ThreadPool,
+) -> ConstantRadius {
+    const REFERENCE: &str = "young-laplace-constant-pressure";
+    let mut rows = Vec::new();
+    let mut failed = Vec::new();
+    let results: Vec<Result<Vec<PointError>, String>> = pool.install(|| {
+        grid.par_iter()
+            .map(|spec| {
+                compare_family_constant_pressure(*spec, &COMPARED_CONSTANT_RADIUS)
+                    .map_err(|e| e.to_string())
+            })
+            .collect()
+    });
+    let mut points = Vec::new();
+    for (spec, r) in grid.iter().zip(results) {
+        match r {
+            Ok(p) => points.extend(p),
+            Err(e) => failed.push((Failed::volume(spec, REFERENCE), e)),
+        }
+    }
+    for model in COMPARED_CONSTANT_RADIUS {
+        let mine: Vec<&PointError> = points.iter().filter(|p| p.model == model).collect();
+        for regime in [
+            Some(Regime::Contact),
+            Some(Regime::MidRange),
+            Some(Regime::NearRupture),
+            None,
+        ] {
+            let sel: Vec<&PointError> = mine
+                .iter()
+                .copied()
+                .filter(|p| regime.is_none_or(|r| Regime::of(p.gap_fraction) == r))
+                .collect();
+            let (answered, refused, median, max) = summarise(&sel);
+            rows.push(Row {
+                model: model.name(),
+                reference: REFERENCE,
+                regime: regime.map_or("all", Regime::name).to_owned(),
+                answered,
+                refused,
+                median,
+                max,
+            });
+        }
+    }
+    let kelvin = kelvin_grid();
+    let results: Vec<Result<Vec<(f64, f64)>, String>> = pool.install(|| {
+        kelvin
+            .par_iter()
+            .map(|spec| compare_kelvin(*spec).map_err(|e| e.to_string()))
+            .collect()
+    });
+    let mut errors: Vec<(KelvinSpec, f64, f64)> = Vec::new();
+    for (spec, r) in kelvin.iter().zip(results) {
+        match r {
+            Ok(p) => errors.extend(p.into_iter().map(|(frac, e)| (*spec, frac, e))),
+            Err(e) => failed.push((Failed::kelvin(spec), e)),
+        }
+    }
+    let regimes = [Regime::Contact, Regime::MidRange, Regime::NearRupture];
+    let mut push = |regime: String, sel: Vec<f64>| {
+        // Eq. 3-6 answers everywhere (zero force beyond its reach counts as an error).
+        let (answered, median, max) = summarise_errors(sel);
+        rows.push(Row {
+            model: "kelvin-meniscus (Eq. 3-6)",
+            reference: REFERENCE,
+            regime,
+            answered,
+            refused: 0,
+            median,
+            max,
+        });
+    };
+    for regime in regimes {
+        push(
+            regime.name().to_owned(),
+            errors
+                .iter()
+                .filter(|(_, f, _)| Regime::of(*f) == regime)
+                .map(|e| e.2)
+                .collect(),
+        );
+    }
+    push("all".to_owned(), errors.iter().map(|e| e.2).collect());
+    for ratio in cohesion_forces::capillary::accuracy::KELVIN_RATIOS {
+        for regime in regimes {
+            let label = format!("{}, |r_K|/R1 = {ratio:e}", regime.name());
+            push(
+                label,
+                errors
+                    .iter()
+                    .filter(|(s, f, _)| s.kelvin_ratio == ratio && Regime::of(*f) == regime)
+                    .map(|e| e.2)
+                    .collect(),
+            );
+        }
+    }
+    ConstantRadius { rows, failed }
+}
