@@ -82,7 +82,7 @@ pub(super) fn measure(pool: &rayon::ThreadPool) -> Measured {
     // Best of 3: the first pass also reads the exact solver's seed table (its rows, and each
     // node at first use).
     let exact_ns = time_per_evaluation_ns(CapillaryModelKind::YoungLaplace, &exact_subset, 3);
-    let constant_radius = constant_radius_rows(&grid, &pool);
+    let constant_radius = constant_radius_rows(&grid, pool);
     rows.extend(constant_radius.rows);
     failed.extend(constant_radius.failed);
     for model in COMPARED_CONSTANT_RADIUS {

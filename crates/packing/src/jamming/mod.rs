@@ -82,42 +82,8 @@ pub fn generate_jammed_packing(
 ) -> Result<(Packing, JammingReport), PackingError> {
     options.validate()?;
     let n = options.count;
-    let d_min_m = options
-        .classes
-        .iter()
-        .filter(|c| c.1 > 0.0)
-        .map(|c| c.0)
-        .fold(f64::INFINITY, f64::min);
-    let counts = class_counts(n, &options.classes.iter().map(|c| c.1).collect::<Vec<_>>());
-    // Reduced units: smallest diameter 1, k_ij = σ_ij, masses ∝ d³.
-    let mut radius: Vec<f64> = Vec::with_capacity(n);
-    for (c, &k) in options.classes.iter().zip(&counts) {
-        radius.extend(std::iter::repeat_n(0.5 * c.0 / d_min_m, k));
-    }
-    let volume_spheres: f64 = radius
-        .iter()
-        .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
-        .sum();
-    let l = (volume_spheres / options.initial_packing_fraction).cbrt();
-    let mut rng = SplitMix(options.seed ^ 0x5DEE_CE66_D1CE_4E5B);
-    let pos: Vec<[f64; 3]> = (0..n)
-        .map(|_| {
-            let x = rng.next_f64();
-            let y = rng.next_f64();
-            let z = rng.next_f64();
-            [x * l, y * l, z * l]
-        })
-        .collect();
-    let mut quench = Quench::new(pos, radius, l, volume_spheres)?;
-    // Pressure schedule: jam at a high pressure first (fast: the spheres are pushed together
-    // hard), then decompress by decades to the target, each stage starting from a jammed state.
-    let mut stages = Vec::new();
-    let mut p = 1e-2f64;
-    while p > options.target_pressure * 1.0001 {
-        stages.push(p);
-        p /= 10.0;
-    }
-    stages.push(options.target_pressure);
+    let (mut quench, d_min_m, volume_spheres) = initial_state(options)?;
+    let stages = pressure_stages(options.target_pressure);
     let last = stages.len() - 1;
     let mut converged = false;
     for (k, &p_stage) in stages.iter().enumerate() {
@@ -144,9 +110,85 @@ pub fn generate_jammed_packing(
     }
     quench.refresh()?;
     let l = quench.box_len;
-    let net = analyse(&quench);
-    let backbone = net.backbone as f64;
+    let report = report_of(&quench, volume_spheres, converged);
+    // Back to the generation order (classes in the order given), in metres.
+    let scale = d_min_m;
+    let mut centres = vec![[0.0; 3]; n];
+    let mut radii = vec![0.0; n];
+    for (k, &i) in quench.id.iter().enumerate() {
+        centres[i] = quench.pos[k].map(|x| (x * scale).clamp(0.0, l * scale));
+        radii[i] = quench.radius[k] * scale;
+    }
+    let packing = Packing {
+        box_min: [0.0; 3],
+        box_max: [l * scale; 3],
+        periodic: [true; 3],
+        centres,
+        radii,
+        lines: (1..=n).collect(),
+    };
     let report = JammingReport {
+        stress: crate::mechanics::virial_stress(&packing)?,
+        ..report
+    };
+    Ok((packing, report))
+}
+
+/// The random start: radii of the classes in reduced units (smallest diameter 1), centres
+/// uniform in a box at the initial packing fraction; with the smallest diameter (m) and the
+/// spheres' volume (reduced).
+fn initial_state(options: &JammingOptions) -> Result<(Quench, f64, f64), PackingError> {
+    let n = options.count;
+    let d_min_m = options
+        .classes
+        .iter()
+        .filter(|c| c.1 > 0.0)
+        .map(|c| c.0)
+        .fold(f64::INFINITY, f64::min);
+    let counts = class_counts(n, &options.classes.iter().map(|c| c.1).collect::<Vec<_>>());
+    // Reduced units: smallest diameter 1, k_ij = σ_ij, masses ∝ d³.
+    let mut radius: Vec<f64> = Vec::with_capacity(n);
+    for (c, &k) in options.classes.iter().zip(&counts) {
+        radius.extend(std::iter::repeat_n(0.5 * c.0 / d_min_m, k));
+    }
+    let volume_spheres: f64 = radius
+        .iter()
+        .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+        .sum();
+    let l = (volume_spheres / options.initial_packing_fraction).cbrt();
+    let mut rng = SplitMix(options.seed ^ 0x5DEE_CE66_D1CE_4E5B);
+    let pos: Vec<[f64; 3]> = (0..n)
+        .map(|_| {
+            let x = rng.next_f64();
+            let y = rng.next_f64();
+            let z = rng.next_f64();
+            [x * l, y * l, z * l]
+        })
+        .collect();
+    let quench = Quench::new(pos, radius, l, volume_spheres)?;
+    Ok((quench, d_min_m, volume_spheres))
+}
+
+/// Pressure schedule: jam at a high pressure first (fast: the spheres are pushed together
+/// hard), then decompress by decades to the target, each stage starting from a jammed state.
+fn pressure_stages(target: f64) -> Vec<f64> {
+    let mut stages = Vec::new();
+    let mut p = 1e-2f64;
+    while p > target * 1.0001 {
+        stages.push(p);
+        p /= 10.0;
+    }
+    stages.push(target);
+    stages
+}
+
+/// The report of the final state (before the stress, which is measured on the packing).
+fn report_of(quench: &Quench, volume_spheres: f64, converged: bool) -> JammingReport {
+    let n = quench.pos.len();
+    let l = quench.box_len;
+    let net = analyse(quench);
+    let backbone = net.backbone as f64;
+    JammingReport {
         packing_fraction: volume_spheres / (l * l * l),
         contacts: net.contacts,
         mean_coordination: 2.0 * net.contacts as f64 / n as f64,
@@ -169,28 +211,7 @@ pub fn generate_jammed_packing(
         neighbour_rebuilds: quench.rebuilds,
         converged,
         stress: crate::mechanics::VirialStress::default(),
-    };
-    // Back to the generation order (classes in the order given), in metres.
-    let scale = d_min_m;
-    let mut centres = vec![[0.0; 3]; n];
-    let mut radii = vec![0.0; n];
-    for (k, &i) in quench.id.iter().enumerate() {
-        centres[i] = quench.pos[k].map(|x| (x * scale).clamp(0.0, l * scale));
-        radii[i] = quench.radius[k] * scale;
     }
-    let packing = Packing {
-        box_min: [0.0; 3],
-        box_max: [l * scale; 3],
-        periodic: [true; 3],
-        centres,
-        radii,
-        lines: (1..=n).collect(),
-    };
-    let report = JammingReport {
-        stress: crate::mechanics::virial_stress(&packing)?,
-        ..report
-    };
-    Ok((packing, report))
 }
 
 /// Sphere indices sorted by cell (cells of about one smallest diameter, row-major), ties by index.

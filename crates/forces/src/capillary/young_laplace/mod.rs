@@ -83,6 +83,7 @@ mod linear_algebra;
 mod meridian_quadrature;
 mod problem;
 mod seeded;
+mod trace;
 mod traced_family;
 
 pub use continuation::{Family, solve_contact, solve_family, solve_family_with_order};
@@ -98,6 +99,7 @@ use linear_algebra::*;
 use meridian_quadrature::*;
 use problem::*;
 use seeded::*;
+use trace::*;
 
 use crate::angle::ContactAngle;
 use crate::capillary::{Bridge, CapillaryForce, CapillaryModel, LastBridge, check_separation};
