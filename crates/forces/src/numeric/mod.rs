@@ -1,5 +1,7 @@
-//! Numerical building blocks: bracketed root finding and adaptive quadrature.
+//! Numerical building blocks: bracketed root finding, adaptive quadrature, and the
+//! Newton–Broyden solvers of small nonlinear systems.
 
 pub mod gauss_legendre;
+pub(crate) mod newton;
 pub mod quadrature;
 pub mod root;

@@ -1,6 +1,8 @@
 //! Continuation: from contact to rupture, the family of bridges traced in its steps (contact by homotopy, symmetric and patient steps, the gap of a step), and the traced family.
 
 use super::*;
+use crate::numeric::newton::{ChordNewton, Linear, System, chord_newton};
+use nalgebra::Vector2;
 
 /// The fixed-volume family of a bridge: contact solution, fold, symmetry-breaking branch point
 /// and rupture.
@@ -43,7 +45,7 @@ pub(crate) fn contact_by_homotopy(
     let target2 = problem.theta2.radians();
     let steps = (target.max(target2).to_degrees() / 2.5).ceil().max(1.0) as usize;
     let gap_scale = scale[0] * scale[0];
-    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
+    let gap_zero = Extra::contact(gap_scale);
     let mut y: Option<[f64; 3]> = None;
     let mut last = None;
     for k in 0..=steps {
@@ -66,7 +68,7 @@ pub(crate) fn contact_by_homotopy(
                 [g[0] / scale[0], g[1] / scale[1], g[2] / scale[2]]
             }
         };
-        let (yk, ek) = tr.correct(start, &gap_zero)?;
+        let (yk, ek) = tr.correct(start, gap_zero)?;
         y = Some(yk);
         last = Some((yk, ek));
     }
@@ -135,82 +137,73 @@ pub(crate) fn symmetric_step_along(
         from.y[1] + h * t[1],
         from.y[2] + h * t[2],
     ];
-    let at = |beta: f64, q: f64| [beta / s0, beta / s1, q];
-    let residual = |beta: f64, q: f64| -> Result<([f64; 2], Eval)> {
-        let y = at(beta, q);
-        let e = tr.eval(y)?;
-        let arc = dot(t, [y[0] - pred[0], y[1] - pred[1], y[2] - pred[2]]);
-        Ok(([e.f[1], arc], e))
+    let system = SymmetricStep {
+        tr,
+        tangent: t,
+        predictor: pred,
     };
-    // Forward differences from the current point; the arclength row is linear and exact.
-    let jacobian = |beta: f64, q: f64, g: [f64; 2]| -> Result<[[f64; 2]; 2]> {
+    let start = Vector2::new(0.5 * (pred[0] * s0 + pred[1] * s1), pred[2]);
+    match chord_newton(&system, start, None, &SYMMETRIC_CORRECTOR)? {
+        Ok(solved) => Ok((system.at(solved.y[0], solved.y[1]), solved.state)),
+        Err(u) => Err(ForceError::NotConverged {
+            what: "young-laplace symmetric corrector",
+            estimated_error: u.residual,
+        }),
+    }
+}
+
+/// [volume, arclength] in (β, P) with β₂ = β₁, for [`chord_newton`] (no Broyden updates: the
+/// arclength row is linear and exact, the volume row is refreshed when chord steps stall).
+struct SymmetricStep<'t, 'a> {
+    tr: &'t Tracer<'a>,
+    tangent: [f64; 3],
+    predictor: [f64; 3],
+}
+
+impl SymmetricStep<'_, '_> {
+    fn at(&self, beta: f64, q: f64) -> [f64; 3] {
+        [beta / self.tr.scale[0], beta / self.tr.scale[1], q]
+    }
+}
+
+impl System<2> for SymmetricStep<'_, '_> {
+    type State = Eval;
+    type Model = [[f64; 2]; 2];
+    fn residual(&self, x: &Vector2<f64>) -> Result<(Vector2<f64>, Eval)> {
+        let (t, pred) = (self.tangent, self.predictor);
+        let y = self.at(x[0], x[1]);
+        let e = self.tr.eval(y)?;
+        let arc = dot(t, [y[0] - pred[0], y[1] - pred[1], y[2] - pred[2]]);
+        Ok((Vector2::new(e.f[1], arc), e))
+    }
+    /// Forward differences from the current point; the arclength row is linear and exact.
+    fn model(&self, x: &Vector2<f64>, g: &Vector2<f64>, _: &Eval) -> Result<[[f64; 2]; 2]> {
+        let (beta, q) = (x[0], x[1]);
+        let (t, s0, s1) = (self.tangent, self.tr.scale[0], self.tr.scale[1]);
         let hb = 1e-7 * beta.abs().max(1e-6);
-        let (gb, _) = residual(beta + hb, q)?;
+        let (gb, _) = self.residual(&Vector2::new(beta + hb, q))?;
         let hq = 1e-7 * q.abs().max(1e-3);
-        let (gq, _) = residual(beta, q + hq)?;
+        let (gq, _) = self.residual(&Vector2::new(beta, q + hq))?;
         Ok([
             [(gb[0] - g[0]) / hb, (gq[0] - g[0]) / hq],
             [t[0] / s0 + t[1] / s1, t[2]],
         ])
-    };
-    let (mut beta, mut q) = (0.5 * (pred[0] * s0 + pred[1] * s1), pred[2]);
-    let (mut g, mut e) = residual(beta, q)?;
-    let mut a = jacobian(beta, q, g)?;
-    let mut fresh = true;
-    let mut last = f64::INFINITY;
-    for _ in 0..40 {
-        let norm = g[0].abs() + g[1].abs();
-        if norm < 1e-14 || (norm < STALLED && norm >= 0.5 * last) {
-            return Ok((at(beta, q), e));
-        }
-        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        let step = (det.abs() > 0.0 && det.is_finite()).then(|| {
-            (
-                (g[0] * a[1][1] - g[1] * a[0][1]) / det,
-                (a[0][0] * g[1] - a[1][0] * g[0]) / det,
-            )
-        });
-        // Chord steps on the last Jacobian while they halve the residual; otherwise a fresh
-        // Jacobian and a Newton step with backtracking.
-        let mut moved = false;
-        if let Some((db, dq)) = step {
-            let mut scale = 1.0;
-            for _ in 0..if fresh { 30 } else { 1 } {
-                if let Ok((gt, et)) = residual(beta - scale * db, q - scale * dq) {
-                    let nt = gt[0].abs() + gt[1].abs();
-                    if nt < if fresh { norm } else { 0.5 * norm } {
-                        beta -= scale * db;
-                        q -= scale * dq;
-                        g = gt;
-                        e = et;
-                        moved = true;
-                        break;
-                    }
-                }
-                scale *= 0.5;
-            }
-        }
-        if moved {
-            last = norm;
-            fresh = false;
-            continue;
-        }
-        if fresh {
-            break;
-        }
-        a = jacobian(beta, q, g)?;
-        fresh = true;
     }
-    let norm = g[0].abs() + g[1].abs();
-    if norm < STALLED {
-        Ok((at(beta, q), e))
-    } else {
-        Err(ForceError::NotConverged {
-            what: "young-laplace symmetric corrector",
-            estimated_error: norm,
-        })
+    fn step(&self, a: &[[f64; 2]; 2], g: &Vector2<f64>, _: &Eval) -> Option<Vector2<f64>> {
+        a.solve(g)
     }
+    fn update(&self, _: &mut [[f64; 2]; 2], _: &Vector2<f64>, _: &Eval, _: &Eval) {}
 }
+
+/// The symmetric corrector's settings: 40 iterations, chord steps refreshed as often as needed.
+const SYMMETRIC_CORRECTOR: ChordNewton = ChordNewton {
+    max_iterations: 40,
+    tolerance: 1e-14,
+    stalled: STALLED,
+    backtracking: 30,
+    give_up_after_refresh: false,
+    singular_at_rounding_is_solved: true,
+};
 
 /// [`step_along`] starting from the Jacobian `known` at y, and if that gives up, again with
 /// the patient corrector (fresh Jacobians as often as needed): for the refinements (fold,
@@ -235,13 +228,11 @@ pub(crate) fn step_along(
     known: Option<&[[f64; 3]; 3]>,
 ) -> Result<([f64; 3], Eval)> {
     let pred = [y[0] + h * t[0], y[1] + h * t[1], y[2] + h * t[2]];
-    let arc = move |yy: [f64; 3], _: &Eval, _: &[[f64; 3]; 3]| {
-        (
-            dot(t, [yy[0] - pred[0], yy[1] - pred[1], yy[2] - pred[2]]),
-            t,
-        )
+    let arc = Extra::Arc {
+        tangent: t,
+        predictor: pred,
     };
-    tr.correct_from(pred, &arc, known)
+    tr.correct_from(pred, arc, known)
 }
 
 /// The fixed-volume solution at contact (H = 0) only, without tracing the family to its fold.
@@ -268,8 +259,8 @@ pub(crate) fn contact<'a>(
     let tr = Tracer { problem, gl, scale };
     // Contact: f = 0 and gap = 0.
     let gap_scale = scale[0] * scale[0];
-    let gap_zero = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| contact_residual(gap_scale, e, j);
-    let (y0, e0) = match tr.correct([1.0, 1.0, 1.0], &gap_zero) {
+    let gap_zero = Extra::contact(gap_scale);
+    let (y0, e0) = match tr.correct([1.0, 1.0, 1.0], gap_zero) {
         Ok(v) => v,
         Err(_) => contact_by_homotopy(problem, gl, scale)?,
     };
@@ -340,12 +331,9 @@ pub(crate) fn gap_on_step(
         from.y[2] + frac * chord[2],
     ];
     let gap_scale = tr.scale[0] * tr.scale[0];
-    let at_target = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
-        let (r, grad) = contact_residual(gap_scale, e, j);
-        (r - target / gap_scale, grad)
-    };
+    let at_target = Extra::Gap { gap_scale, target };
     let (y, e) = tr
-        .correct_from(start, &at_target, Some(&from.jacobian))
+        .correct_from(start, at_target, Some(&from.jacobian))
         .ok()?;
     let position = dot(
         [y[0] - from.y[0], y[1] - from.y[1], y[2] - from.y[2]],

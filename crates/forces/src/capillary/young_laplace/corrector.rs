@@ -1,22 +1,94 @@
 //! The Newton–Broyden corrector along a family (the tracer) and its extra equations.
 
 use super::*;
+use crate::numeric::newton::{ChordNewton, Linear, System, Termination, chord_newton};
+use nalgebra::Vector3;
 
-/// The extra equation of a corrector: value and gradient at y.
-pub(crate) type Extra<'a> = dyn Fn([f64; 3], &Eval, &[[f64; 3]; 3]) -> (f64, [f64; 3]) + 'a;
-
-/// The contact condition gap = 0 as a corrector equation (value and gradient), in units of
-/// `gap_scale`.
-pub(crate) fn contact_residual(gap_scale: f64, e: &Eval, j: &[[f64; 3]; 3]) -> (f64, [f64; 3]) {
-    (
-        e.gap / gap_scale,
-        [
-            j[2][0] / gap_scale,
-            j[2][1] / gap_scale,
-            j[2][2] / gap_scale,
-        ],
-    )
+/// The third equation of the corrector, beside f₁ = f₂ = 0.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Extra {
+    /// gap = target, in units of `gap_scale`: gap/gap_scale − target/gap_scale.
+    Gap { gap_scale: f64, target: f64 },
+    /// t·(y − predictor) = 0: the plane normal to the tangent t through the predictor.
+    Arc {
+        tangent: [f64; 3],
+        predictor: [f64; 3],
+    },
 }
+
+impl Extra {
+    /// The contact condition gap = 0.
+    pub(crate) fn contact(gap_scale: f64) -> Self {
+        Self::Gap {
+            gap_scale,
+            target: 0.0,
+        }
+    }
+
+    fn value(&self, y: [f64; 3], e: &Eval) -> f64 {
+        match *self {
+            Self::Gap { gap_scale, target } => e.gap / gap_scale - target / gap_scale,
+            Self::Arc { tangent, predictor } => dot(
+                tangent,
+                [
+                    y[0] - predictor[0],
+                    y[1] - predictor[1],
+                    y[2] - predictor[2],
+                ],
+            ),
+        }
+    }
+
+    /// Its gradient, from the rows ∂(f₁, f₂, gap)/∂y.
+    fn gradient(&self, j: &[[f64; 3]; 3]) -> [f64; 3] {
+        match *self {
+            Self::Gap { gap_scale, .. } => [
+                j[2][0] / gap_scale,
+                j[2][1] / gap_scale,
+                j[2][2] / gap_scale,
+            ],
+            Self::Arc { tangent, .. } => tangent,
+        }
+    }
+}
+
+/// [f₁, f₂, extra] as a system for [`chord_newton`]; its model is the rows ∂(f₁, f₂, gap)/∂y,
+/// Broyden-updated, from which each step takes the extra equation's gradient.
+struct Corrector<'t, 'a> {
+    tracer: &'t Tracer<'a>,
+    extra: Extra,
+}
+
+impl System<3> for Corrector<'_, '_> {
+    type State = Eval;
+    type Model = [[f64; 3]; 3];
+    fn residual(&self, y: &Vector3<f64>) -> Result<(Vector3<f64>, Eval)> {
+        let y: [f64; 3] = (*y).into();
+        let e = self.tracer.eval(y)?;
+        Ok((Vector3::new(e.f[0], e.f[1], self.extra.value(y, &e)), e))
+    }
+    fn model(&self, y: &Vector3<f64>, _: &Vector3<f64>, e: &Eval) -> Result<[[f64; 3]; 3]> {
+        self.tracer.jacobian_from((*y).into(), e)
+    }
+    fn step(&self, j: &[[f64; 3]; 3], r: &Vector3<f64>, _: &Eval) -> Option<Vector3<f64>> {
+        [j[0], j[1], self.extra.gradient(j)].solve(r)
+    }
+    fn update(&self, j: &mut [[f64; 3]; 3], s: &Vector3<f64>, e: &Eval, et: &Eval) {
+        let change = Vector3::new(et.f[0] - e.f[0], et.f[1] - e.f[1], et.gap - e.gap);
+        j.update(s, &change);
+    }
+}
+
+/// The corrector's settings: 60 iterations, 1e-14 converged, [`STALLED`] at rounding, 30
+/// halvings, and (from a known Jacobian) no second refresh.
+const CORRECTOR: ChordNewton = ChordNewton {
+    max_iterations: 60,
+    tolerance: 1e-14,
+    stalled: STALLED,
+    backtracking: 30,
+    give_up_after_refresh: true,
+    singular_at_rounding_is_solved: false,
+};
 
 /// Pseudo-arclength machinery in scaled variables y = x/scale.
 pub(crate) struct Tracer<'a> {
@@ -73,120 +145,45 @@ impl Tracer<'_> {
     }
 
     /// Newton on [f = 0, extra(y) = 0] with backtracking, from a fresh Jacobian at y.
-    pub(crate) fn correct(&self, y: [f64; 3], extra: &Extra<'_>) -> Result<([f64; 3], Eval)> {
+    pub(crate) fn correct(&self, y: [f64; 3], extra: Extra) -> Result<([f64; 3], Eval)> {
         self.correct_from(y, extra, None)
     }
 
-    /// Newton on [f = 0, extra(y) = 0]: chord steps with the last Jacobian (`known`, at a nearby
-    /// point of the curve, or the last one computed), kept up to date by Broyden's rank-one
-    /// update, while each full step at least halves the residual; otherwise a fresh Jacobian
-    /// and a Newton step with backtracking. (A Jacobian costs three evaluations, a chord step
-    /// one.) Started from `known`, it gives up when a fresh Jacobian does not finish the job
-    /// (the caller shortens its step, which costs less than insisting, or retries patiently with
-    /// `None`, which has no such limit; measured: a cold family 9 % faster than giving up after
-    /// three, the scans' refusals 7 → 6).
+    /// Newton on [f = 0, extra(y) = 0] ([`chord_newton`]): chord steps with the last Jacobian
+    /// (`known`: the rows ∂(f₁, f₂, gap)/∂y at a nearby point of the curve, or the last one
+    /// computed), kept up to date by Broyden's rank-one update, while each full step at least
+    /// halves the residual; otherwise a fresh Jacobian and a Newton step with backtracking. (A
+    /// Jacobian costs three evaluations, a chord step one.) Started from `known`, it gives up
+    /// when a fresh Jacobian does not finish the job (the caller shortens its step, which costs
+    /// less than insisting, or retries patiently with `None`, which has no such limit;
+    /// measured: a cold family 9 % faster than giving up after three, the scans' refusals
+    /// 7 → 6).
     pub(crate) fn correct_from(
         &self,
-        mut y: [f64; 3],
-        extra: &Extra<'_>,
+        y: [f64; 3],
+        extra: Extra,
         known: Option<&[[f64; 3]; 3]>,
     ) -> Result<([f64; 3], Eval)> {
-        let mut e = self.eval(y)?;
-        let mut last = f64::INFINITY;
-        let mut j = match known {
-            Some(j) => *j,
-            None => self.jacobian_from(y, &e)?,
+        let system = Corrector {
+            tracer: self,
+            extra,
         };
-        let mut fresh = known.is_none();
-        let mut refreshed = usize::from(fresh);
-        // Broyden's rank-one update of the rows (f₁, f₂, gap) after a step s = y' − y.
-        let broyden = |j: &mut [[f64; 3]; 3], s: [f64; 3], e: &Eval, et: &Eval| {
-            broyden_update(j, s, [et.f[0] - e.f[0], et.f[1] - e.f[1], et.gap - e.gap]);
-        };
-        for _ in 0..60 {
-            let (g, dg) = extra(y, &e, &j);
-            let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
-            if norm < 1e-14 || (norm < STALLED && norm >= 0.5 * last) {
-                return Ok((y, e));
+        match chord_newton(&system, Vector3::from(y), known.copied(), &CORRECTOR)? {
+            Ok(solved) => {
+                debug_assert!(matches!(
+                    solved.termination,
+                    Termination::Converged | Termination::Stalled
+                ));
+                Ok((solved.y.into(), solved.state))
             }
-            let step = solve3([j[0], j[1], dg], [e.f[0], e.f[1], g]);
-            if !fresh {
-                // Chord step: kept only if it contracts well.
-                if let Some(step) = step {
-                    let trial = [y[0] - step[0], y[1] - step[1], y[2] - step[2]];
-                    if let Ok(et) = self.eval(trial) {
-                        let (gt, _) = extra(trial, &et, &j);
-                        if et.f[0].abs() + et.f[1].abs() + gt.abs() < 0.5 * norm {
-                            last = norm;
-                            broyden(&mut j, [-step[0], -step[1], -step[2]], &e, &et);
-                            y = trial;
-                            e = et;
-                            continue;
-                        }
-                    }
-                }
-                if norm < STALLED && norm >= 0.5 * last {
-                    // Converged to rounding: the chord step only failed to halve noise.
-                    return Ok((y, e));
-                }
-                if known.is_some() && refreshed >= 1 {
-                    if norm < STALLED {
-                        // Converged to rounding; further steps only stir the noise.
-                        return Ok((y, e));
-                    }
-                    // Hard going on a continuation step: the caller shortens it.
-                    return Err(ForceError::NotConverged {
-                        what: "young-laplace corrector",
-                        estimated_error: norm,
-                    });
-                }
-                j = self.jacobian_from(y, &e)?;
-                fresh = true;
-                refreshed += 1;
-                continue;
-            }
-            last = norm;
-            let step = step.ok_or(ForceError::NotConverged {
-                what: "young-laplace corrector (singular system)",
-                estimated_error: norm,
-            })?;
-            let mut t = 1.0;
-            let mut moved = false;
-            for _ in 0..30 {
-                let trial = [y[0] - t * step[0], y[1] - t * step[1], y[2] - t * step[2]];
-                if let Ok(et) = self.eval(trial) {
-                    let (gt, _) = extra(trial, &et, &j);
-                    if et.f[0].abs() + et.f[1].abs() + gt.abs() < norm {
-                        broyden(&mut j, [-t * step[0], -t * step[1], -t * step[2]], &e, &et);
-                        y = trial;
-                        e = et;
-                        moved = true;
-                        break;
-                    }
-                }
-                t *= 0.5;
-            }
-            if !moved {
-                return if norm < STALLED {
-                    Ok((y, e))
+            Err(u) => Err(ForceError::NotConverged {
+                what: if u.termination == Termination::Singular {
+                    "young-laplace corrector (singular system)"
                 } else {
-                    Err(ForceError::NotConverged {
-                        what: "young-laplace corrector",
-                        estimated_error: norm,
-                    })
-                };
-            }
-            // Go on with chord steps on this Jacobian (Broyden-updated).
-            fresh = false;
+                    "young-laplace corrector"
+                },
+                estimated_error: u.residual,
+            }),
         }
-        let (g, _) = extra(y, &e, &j);
-        let norm = e.f[0].abs() + e.f[1].abs() + g.abs();
-        if norm < STALLED {
-            return Ok((y, e));
-        }
-        Err(ForceError::NotConverged {
-            what: "young-laplace corrector",
-            estimated_error: norm,
-        })
     }
 }

@@ -1,6 +1,8 @@
 //! The seeded solver of an independent point: a seed from the committed table, Newton at the gap, the stability certificate, and the fold or branch point located near rupture.
 
 use super::*;
+use crate::numeric::newton::broyden;
+use nalgebra::{Vector2, Vector3};
 
 /// The thick-neck (stable) solution at gap H, or `None` beyond rupture.
 pub fn solve_at_gap(
@@ -83,11 +85,8 @@ pub(crate) fn newton_at_gap(
     let tr = seeded_tracer(problem, seed);
     let scale = tr.scale;
     let gap_scale = scale[0] * scale[0];
-    let at_target = |_: [f64; 3], e: &Eval, j: &[[f64; 3]; 3]| {
-        let (r, grad) = contact_residual(gap_scale, e, j);
-        (r - target / gap_scale, grad)
-    };
-    let (y, e) = tr.correct([1.0, 1.0, 1.0], &at_target).ok()?;
+    let at_target = Extra::Gap { gap_scale, target };
+    let (y, e) = tr.correct([1.0, 1.0, 1.0], at_target).ok()?;
     if !((e.gap - target).abs() <= 1e-12 * target.max(gap_scale)
         && e.volres.abs() <= 1e-10
         && e.c.is_finite())
@@ -270,41 +269,25 @@ pub(crate) fn locate_branch_point(
         let n = dot(j[1], j[1]).sqrt();
         (n > 0.0).then(|| ([e.f[1], symmetry_indicator(&tr, &j) / n], e))
     };
-    let (mut beta, mut q) = (0.5 * (seed[0] + seed[1]), 1.0);
-    let (mut gv, mut e) = g(beta, q)?;
+    let (beta, q) = (0.5 * (seed[0] + seed[1]), 1.0);
+    let (gv, e) = g(beta, q)?;
     let (hb, hq) = (1e-6 * beta, 1e-6);
     let (gb, _) = g(beta + hb, q)?;
     let (gq, _) = g(beta, q + hq)?;
-    let mut a = [
+    let a = [
         [(gb[0] - gv[0]) / hb, (gq[0] - gv[0]) / hq],
         [(gb[1] - gv[1]) / hb, (gq[1] - gv[1]) / hq],
     ];
-    let mut converged = false;
-    for _ in 0..20 {
-        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        if !(det.abs() > 0.0 && det.is_finite()) {
-            return None;
-        }
-        let db = (gv[0] * a[1][1] - gv[1] * a[0][1]) / det;
-        let dq = (a[0][0] * gv[1] - a[1][0] * gv[0]) / det;
-        // Converged when the volume holds and the Newton step is at rounding (λ̂ has no
-        // natural scale; its noise from central differences moves the point by ~1e-11).
-        if gv[0].abs() < 1e-13 && db.abs() < 1e-11 * beta && dq.abs() < 1e-11 {
-            converged = true;
-            break;
-        }
-        let (bn, qn) = (beta - db, q - dq);
-        let (gn, en) = g(bn, qn)?;
-        // Broyden's update after the step (−db, −dq).
-        let ss = db * db + dq * dq;
-        for r in 0..2 {
-            let c = (gn[r] - gv[r] + a[r][0] * db + a[r][1] * dq) / ss;
-            a[r][0] -= c * db;
-            a[r][1] -= c * dq;
-        }
-        (beta, q, gv, e) = (bn, qn, gn, en);
-    }
-    if !converged || !((e.gap / estimate - 1.0).abs() < 0.1) || e.volres.abs() > 1e-10 {
+    let start = (Vector2::new(beta, q), Vector2::from(gv), e);
+    // Converged when the volume holds and the Newton step is at rounding (λ̂ has no natural
+    // scale; its noise from central differences moves the point by ~1e-11).
+    let at_rounding = |g: &Vector2<f64>, x: &Vector2<f64>, step: Option<&Vector2<f64>>| {
+        step.is_some_and(|d| g[0].abs() < 1e-13 && d[0].abs() < 1e-11 * x[0] && d[1].abs() < 1e-11)
+    };
+    let residual = |x: &Vector2<f64>| g(x[0], x[1]).map(|(v, e)| (Vector2::from(v), e));
+    let (x, e) = broyden(residual, start, a, 20, at_rounding).ok()?;
+    let (beta, q) = (x[0], x[1]);
+    if !((e.gap / estimate - 1.0).abs() < 0.1) || e.volres.abs() > 1e-10 {
         return None;
     }
     let y = at(beta, q);
@@ -336,8 +319,8 @@ pub(crate) fn locate_fold(
         let norm = dot(raw, raw).sqrt() * dot(j[2], j[2]).sqrt();
         (norm > 0.0).then(|| ([e.f[0], e.f[1], dot(raw, j[2]) / norm], e, j))
     };
-    let mut y = [1.0; 3];
-    let (mut gy, mut e, mut j) = g(y)?;
+    let y = [1.0; 3];
+    let (gy, e, j) = g(y)?;
     // The Jacobian of G by forward differences.
     let mut jg = [[0.0; 3]; 3];
     for k in 0..3 {
@@ -349,23 +332,16 @@ pub(crate) fn locate_fold(
             jg[r][k] = (gp[r] - gy[r]) / h;
         }
     }
-    let mut converged = false;
-    for _ in 0..20 {
-        let norm = gy[0].abs() + gy[1].abs();
-        // |D̂| = 1e-7 leaves the gap within ~1e-14 of the fold's (it is quadratic there), and is
-        // above D̂'s rounding noise from the finite-difference Jacobian (up to ~1e-8).
-        if norm < 1e-13 && gy[2].abs() < 1e-7 {
-            converged = true;
-            break;
-        }
-        let step = solve3(jg, gy)?;
-        let yn = [y[0] - step[0], y[1] - step[1], y[2] - step[2]];
-        let (gn, en, jn) = g(yn)?;
-        let change = [gn[0] - gy[0], gn[1] - gy[1], gn[2] - gy[2]];
-        broyden_update(&mut jg, [-step[0], -step[1], -step[2]], change);
-        (y, gy, e, j) = (yn, gn, en, jn);
-    }
-    if !converged || !((e.gap / estimate - 1.0).abs() < 0.1) || e.volres.abs() > 1e-10 {
+    // |D̂| = 1e-7 leaves the gap within ~1e-14 of the fold's (it is quadratic there), and is
+    // above D̂'s rounding noise from the finite-difference Jacobian (up to ~1e-8).
+    let at_fold = |g: &Vector3<f64>, _: &Vector3<f64>, _: Option<&Vector3<f64>>| {
+        g[0].abs() + g[1].abs() < 1e-13 && g[2].abs() < 1e-7
+    };
+    let residual = |x: &Vector3<f64>| g((*x).into()).map(|(v, e, j)| (Vector3::from(v), (e, j)));
+    let start = (Vector3::from(y), Vector3::from(gy), (e, j));
+    let (x, (e, j)) = broyden(residual, start, jg, 20, at_fold).ok()?;
+    let y: [f64; 3] = x.into();
+    if !((e.gap / estimate - 1.0).abs() < 0.1) || e.volres.abs() > 1e-10 {
         return None;
     }
     // A maximum of the gap: D (unscaled) from − (the stable side) to + along the direction of

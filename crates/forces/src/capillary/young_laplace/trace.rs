@@ -51,7 +51,7 @@ impl Walk {
         // The raw tangent ∇f₁ × ∇f₂ is continuous along the curve; `orient` turns it towards
         // larger gaps at contact, and every later tangent gets the same sign before it is
         // compared.
-        let t_raw = tangent(&j);
+        let t_raw = tangent(&j)?;
         let orient = if dot(t_raw, j[2]) < 0.0 { -1.0 } else { 1.0 };
         let t = t_raw.map(|c| orient * c);
         let points = vec![TracePoint {
@@ -84,7 +84,7 @@ impl Walk {
         jn: &[[f64; 3]; 3],
     ) -> Result<Verdict> {
         let (y, t, ds) = (self.y, self.t, self.ds);
-        let mut tn = tangent(jn).map(|c| self.orient * c);
+        let mut tn = tangent(jn)?.map(|c| self.orient * c);
         if dot(tn, t) < 0.0 {
             if no_jumps && !coarse.problem.symmetric() {
                 // For unequal spheres the family is one smooth curve; a reversed raw tangent
@@ -217,7 +217,7 @@ impl Walk {
                 if top.as_ref().is_none_or(|best| em.gap > best.1.gap) {
                     top = Some((ym, em, h, jm));
                 }
-                Ok((slope(tangent(&jm), &jm), ()))
+                Ok((slope(tangent(&jm)?, &jm), ()))
             },
             |d, width| d.abs() <= small || width < 1e-10 * ds,
         )
