@@ -1,0 +1,262 @@
+//! `cohesion contacts FILE`, `cohesion mixture` ([`mixture`]) and `cohesion pack` ([`pack`]).
+
+use crate::error::CliError;
+use crate::output::{Format, Sink, write_json_pretty};
+use clap::Args;
+use cohesion_packing::contacts::{ContactOptions, ContactStats, contact_statistics};
+use cohesion_packing::coordination::monosize::MonosizeCoordination;
+use cohesion_packing::io::{read_lammps_dump, read_packing};
+use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
+use cohesion_packing::psd::SizeDistribution;
+use serde_json::{Map, Value, json};
+use std::io::Write;
+use std::path::PathBuf;
+
+mod mixture;
+mod pack;
+
+pub use mixture::{MixtureArgs, mixture, parse_class};
+pub use pack::{PackArgs, pack};
+
+/// `--format-in`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum InputFormat {
+    /// `x y z r` lines with a `# box ...` header.
+    Packing,
+    /// LAMMPS/LIGGGHTS text dump (last frame).
+    LammpsDump,
+}
+
+/// `mixture --packing-model`: how the packing fraction of a mixture is predicted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PackingModel {
+    /// de Larrard's compressible packing model (monosize 0.64, compaction index K = 9).
+    Cpm,
+    /// Yu and Standish's linear packing model (monosize 0.64).
+    YuStandish,
+}
+
+/// Monosize packing fraction both packing models start from: frictionless random close packing.
+const MONOSIZE_PACKING_FRACTION: f64 = 0.64;
+
+/// `cohesion contacts`.
+#[derive(Debug, Args)]
+pub struct ContactsArgs {
+    /// Packing file or dump ('-' for stdin).
+    pub file: PathBuf,
+    /// Input format.
+    #[arg(long, value_enum, default_value_t = InputFormat::Packing)]
+    pub format_in: InputFormat,
+    /// A gap below REL × the smaller diameter of a pair is a contact.
+    #[arg(long, default_value_t = 1e-3)]
+    pub gap_tolerance: f64,
+    /// Class edges as comma-separated diameters (m), for continuous distributions.
+    #[arg(long, value_delimiter = ',')]
+    pub classes: Option<Vec<f64>>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+fn fractions_json(f: &[(String, f64)]) -> Value {
+    Value::Object(
+        f.iter()
+            .map(|(k, v)| (k.clone(), json!(v)))
+            .collect::<Map<String, Value>>(),
+    )
+}
+
+fn stats_json(s: &ContactStats) -> Value {
+    json!({
+        "particles": s.particles,
+        "particles_total": s.particles_total,
+        "packing_fraction": s.packing_fraction,
+        "mean_coordination": s.mean_coordination,
+        "mechanical_coordination": s.mechanical_coordination,
+        "rattler_fraction": s.rattler_fraction,
+        "contacts": s.contacts,
+        "classes": s.classes,
+        "partial_coordination": s.partial_coordination,
+        "contact_fractions": fractions_json(&s.contact_fractions),
+        "coordination_histogram": s.coordination_histogram,
+        "fabric_tensor": s.fabric.as_ref().map(|f| f.tensor),
+        "fabric_eigenvalues": s.fabric.as_ref().map(|f| f.eigenvalues),
+        "fabric_deviatoric_anisotropy": s.fabric.as_ref().map(|f| f.deviatoric_anisotropy),
+        "fabric_by_pair": s
+            .fabric_by_pair
+            .iter()
+            .map(|(k, f)| (k.clone(), json!(f)))
+            .collect::<Map<String, Value>>(),
+    })
+}
+
+fn write_value(
+    sink: &mut Sink,
+    format: Format,
+    v: &Value,
+    text: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    let w = sink.writer();
+    match format {
+        Format::Json => write_json_pretty(w, v),
+        Format::Csv => write_long_csv(w, v),
+        Format::Text => text(w).map_err(|e| CliError::io("output", e)),
+    }
+}
+
+/// The numbers of a report as a long table, one value per cell: `quantity,i,j,value`, where
+/// `i` (and `j`) index the class (pair) of a per-class (per-pair) quantity and are empty for a
+/// scalar; a histogram's `i` is the contact count. Text notes (the models used) are in the text
+/// and JSON formats only.
+fn write_long_csv(w: &mut dyn Write, v: &Value) -> Result<(), CliError> {
+    use crate::output::{RecordWriter, Value as Cell};
+    let mut out = RecordWriter::new(w, Format::Csv, ["quantity", "i", "j", "value"], false)?;
+    let cell = |x: &Value| match x {
+        Value::Number(n) => match (n.as_i64(), n.as_f64()) {
+            (Some(i), _) => Some(Cell::Int(i)),
+            (None, Some(f)) => Some(Cell::Num(f)),
+            (None, None) => None,
+        },
+        Value::Null => Some(Cell::Missing),
+        _ => None,
+    };
+    let index = |k: usize| Cell::Int(k as i64);
+    for (name, value) in v.as_object().into_iter().flatten() {
+        let q = || Cell::Str(name.clone());
+        match value {
+            Value::Array(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    if let Value::Array(row) = item {
+                        for (j, x) in row.iter().enumerate() {
+                            if let Some(c) = cell(x) {
+                                out.write(&[q(), index(i), index(j), c])?;
+                            }
+                        }
+                    } else if let Value::Object(fields) = item {
+                        // Per-class records (`classes`): `classes.radius_m` at i, a per-class
+                        // histogram at (i, contact count).
+                        for (field, x) in fields {
+                            let fq = || Cell::Str(format!("{name}.{field}"));
+                            match x {
+                                Value::Array(xs) => {
+                                    for (j, x) in xs.iter().enumerate() {
+                                        if let Some(c) = cell(x) {
+                                            out.write(&[fq(), index(i), index(j), c])?;
+                                        }
+                                    }
+                                }
+                                x => {
+                                    if let Some(c) = cell(x) {
+                                        out.write(&[fq(), index(i), Cell::Missing, c])?;
+                                    }
+                                }
+                            }
+                        }
+                    } else if let Some(c) = cell(item) {
+                        out.write(&[q(), index(i), Cell::Missing, c])?;
+                    }
+                }
+            }
+            Value::Object(pairs) => {
+                for (key, x) in pairs {
+                    let (i, j) = key.split_once('-').unwrap_or((key.as_str(), ""));
+                    let parse = |t: &str| t.parse::<i64>().map_or(Cell::Missing, Cell::Int);
+                    if let Some(c) = cell(x) {
+                        out.write(&[q(), parse(i), parse(j), c])?;
+                    }
+                }
+            }
+            scalar => {
+                if let Some(c) = cell(scalar) {
+                    out.write(&[q(), Cell::Missing, Cell::Missing, c])?;
+                }
+            }
+        }
+    }
+    out.finish()
+}
+
+/// Runs `contacts`.
+pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
+    let name = a.file.display().to_string();
+    let reader: Box<dyn std::io::BufRead> = if a.file.as_os_str() == "-" {
+        Box::new(std::io::BufReader::new(std::io::stdin().lock()))
+    } else {
+        Box::new(std::io::BufReader::with_capacity(
+            1 << 16,
+            std::fs::File::open(&a.file).map_err(|e| CliError::io(&name, e))?,
+        ))
+    };
+    let packing = match a.format_in {
+        InputFormat::Packing => read_packing(reader),
+        InputFormat::LammpsDump => read_lammps_dump(reader),
+    }
+    .map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    if !(a.gap_tolerance.is_finite() && a.gap_tolerance >= 0.0) {
+        return Err(CliError::input(format!(
+            "--gap-tolerance = {} is out of range: must be >= 0",
+            a.gap_tolerance
+        )));
+    }
+    let opts = ContactOptions {
+        gap_tolerance: a.gap_tolerance,
+        class_edges_m: a.classes.clone(),
+        ..Default::default()
+    };
+    let s =
+        contact_statistics(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    let v = stats_json(&s);
+    let mut sink = Sink::open(a.output.as_deref())?;
+    write_value(&mut sink, a.format, &v, |w| {
+        writeln!(
+            w,
+            "Contacts of {name}: {} particles counted of {}, {} contacts",
+            s.particles, s.particles_total, s.contacts
+        )?;
+        writeln!(w, "  packing fraction        {:.5}", s.packing_fraction)?;
+        writeln!(
+            w,
+            "  mean coordination       {:.4} (rattlers included)",
+            s.mean_coordination
+        )?;
+        writeln!(
+            w,
+            "  mechanical coordination {:.4} (rattler fraction {:.4})",
+            s.mechanical_coordination, s.rattler_fraction
+        )?;
+        for (i, c) in s.classes.iter().enumerate() {
+            writeln!(
+                w,
+                "  class {i}: radius {:.4e} m, {} particles, Z_i{} = {:?}",
+                c.radius_m, c.count, i, s.partial_coordination[i]
+            )?;
+        }
+        for (k, f) in &s.contact_fractions {
+            writeln!(w, "  f_{k} = {f:.5}")?;
+        }
+        writeln!(w, "  histogram {:?}", s.coordination_histogram)?;
+        if let Some(f) = &s.fabric {
+            writeln!(
+                w,
+                "  fabric <n n>: eigenvalues {:.4} {:.4} {:.4}, deviatoric anisotropy {:.4} (0 isotropic, 0.5 planar, 1 uniaxial)",
+                f.eigenvalues[0], f.eigenvalues[1], f.eigenvalues[2], f.deviatoric_anisotropy
+            )?;
+        }
+        for (k, f) in &s.fabric_by_pair {
+            writeln!(
+                w,
+                "  fabric {k}: eigenvalues {:.4} {:.4} {:.4}, anisotropy {:.4} ({} contacts)",
+                f.eigenvalues[0],
+                f.eigenvalues[1],
+                f.eigenvalues[2],
+                f.deviatoric_anisotropy,
+                f.contacts
+            )?;
+        }
+        Ok(())
+    })?;
+    sink.finish()
+}
