@@ -37,6 +37,7 @@ struct Space<'p> {
 }
 
 impl Space<'_> {
+    #[inline]
     fn wrap(&self, a: usize, v: f64) -> f64 {
         if self.p.periodic[a] {
             crate::periodic::wrap_into(v, self.p.box_min[a], self.len[a])
@@ -45,6 +46,7 @@ impl Space<'_> {
         }
     }
 
+    #[inline]
     fn min_image(&self, a: usize, d: f64) -> f64 {
         if self.p.periodic[a] {
             crate::periodic::minimum_image(d, self.len[a])

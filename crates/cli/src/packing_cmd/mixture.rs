@@ -135,14 +135,14 @@ fn packing_fraction(
             let (phi, name) = match a.packing_model {
                 PackingModel::Cpm => (
                     cpm::cpm_packing_fraction(
-                        &classes,
+                        classes,
                         MONOSIZE_PACKING_FRACTION,
                         cpm::COMPACTION_VIBRATED_COMPRESSED,
                     ),
                     "de Larrard's compressible packing model (monosize 0.64, K = 9)",
                 ),
                 PackingModel::YuStandish => (
-                    yu_standish::yu_standish_packing_fraction(&classes, MONOSIZE_PACKING_FRACTION),
+                    yu_standish::yu_standish_packing_fraction(classes, MONOSIZE_PACKING_FRACTION),
                     "Yu and Standish's linear packing model (monosize 0.64)",
                 ),
             };
