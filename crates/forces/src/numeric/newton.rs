@@ -121,6 +121,9 @@ pub(crate) struct Unsolved {
 /// The result of [`chord_newton`]: a solution, or how it ended without one.
 pub(crate) type Outcome<const N: usize, S> = std::result::Result<Solved<N, S>, Unsolved>;
 
+/// A point of the iteration: y, r(y) and the evaluation's state.
+type Point<const N: usize, S> = (SVector<f64, N>, SVector<f64, N>, S);
+
 /// ‖r‖₁, summed in order.
 pub(crate) fn norm1<const N: usize>(r: &SVector<f64, N>) -> f64 {
     r.iter().fold(0.0, |s, v| s + v.abs())
@@ -171,16 +174,12 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
         let step = system.step(&j, &r, &state);
         if !fresh {
             // Chord step: kept only if it contracts well.
-            if let Some(step) = step {
-                let trial = y - step;
-                if let Ok((rt, st)) = system.residual(&trial)
-                    && norm1(&rt) < 0.5 * norm
-                {
-                    last = norm;
-                    system.update(&mut j, &(-step), &state, &st);
-                    (y, r, state) = (trial, rt, st);
-                    continue;
-                }
+            if let Some((yt, rt, st)) =
+                step.and_then(|step| accept(system, &mut j, (&y, &state), step, 1.0, 0.5 * norm))
+            {
+                last = norm;
+                (y, r, state) = (yt, rt, st);
+                continue;
             }
             if o.give_up_after_refresh && started_known && refreshed >= 1 {
                 // Hard going on a continuation step (or converged to rounding).
@@ -204,26 +203,22 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
             };
         };
         let mut t = 1.0;
-        let mut moved = false;
+        let mut moved = None;
         for _ in 0..o.backtracking {
-            let trial = y - step * t;
-            if let Ok((rt, st)) = system.residual(&trial)
-                && norm1(&rt) < norm
-            {
-                system.update(&mut j, &(-(step * t)), &state, &st);
-                (y, r, state) = (trial, rt, st);
-                moved = true;
+            moved = accept(system, &mut j, (&y, &state), step, t, norm);
+            if moved.is_some() {
                 break;
             }
             t *= 0.5;
         }
-        if !moved {
+        let Some((yt, rt, st)) = moved else {
             return if norm < o.stalled {
                 solved(Termination::Stalled, y, state)
             } else {
                 unsolved(Termination::NotConverged, norm)
             };
-        }
+        };
+        (y, r, state) = (yt, rt, st);
         // Go on with chord steps on this Jacobian.
         fresh = false;
     }
@@ -233,6 +228,26 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
     } else {
         unsolved(Termination::NotConverged, norm)
     }
+}
+
+/// The point y − t·step when its residual evaluates and ‖r‖₁ < `below` (the model updated for
+/// the step), else `None`.
+fn accept<const N: usize, S: System<N>>(
+    system: &S,
+    j: &mut S::Model,
+    (y, state): (&SVector<f64, N>, &S::State),
+    step: SVector<f64, N>,
+    t: f64,
+    below: f64,
+) -> Option<Point<N, S::State>> {
+    // t = 1 multiplies exactly: the chord step y − step is the same point.
+    let trial = y - step * t;
+    let (rt, st) = system.residual(&trial).ok()?;
+    if !(norm1(&rt) < below) {
+        return None;
+    }
+    system.update(j, &(-(step * t)), state, &st);
+    Some((trial, rt, st))
 }
 
 /// Broyden's method from `start` = (y, r(y), state) with the model `j`: full steps, at most

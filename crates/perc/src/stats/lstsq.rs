@@ -143,21 +143,7 @@ pub fn lstsq(rows: &[&[f64]], y: &[f64], weights: Option<&[f64]>) -> Result<Leas
     } else {
         0.0
     };
-    // R⁻¹ by back substitution against the identity; (XᵀWX)⁻¹ = P R⁻¹R⁻ᵀ Pᵀ.
-    let mut r_inv = Mat::<f64>::identity(n, n);
-    faer::linalg::triangular_solve::solve_upper_triangular_in_place(
-        r.get(..n, ..n),
-        r_inv.as_mut(),
-        Par::Seq,
-    );
-    let pivoted = &r_inv * r_inv.transpose();
-    let mut covariance = vec![vec![0.0; n]; n];
-    for a in 0..n {
-        for b in 0..n {
-            let (i, j) = (forward[a], forward[b]);
-            covariance[i][j] = s2 * pivoted[(a, b)] / (norm[i] * norm[j]);
-        }
-    }
+    let covariance = covariance(r.get(..n, ..n), forward, &norm, s2);
     if !coefficients
         .iter()
         .chain(covariance.iter().flatten())
@@ -172,6 +158,23 @@ pub fn lstsq(rows: &[&[f64]], y: &[f64], weights: Option<&[f64]>) -> Result<Leas
         degrees_of_freedom: dof,
         residuals,
     })
+}
+
+/// s²(XᵀWX)⁻¹ from the pivoted R of the scaled design: D P R⁻¹R⁻ᵀ Pᵀ D, row-major.
+fn covariance(r: faer::MatRef<'_, f64>, forward: &[usize], norm: &[f64], s2: f64) -> Vec<Vec<f64>> {
+    let n = norm.len();
+    // R⁻¹ by back substitution against the identity; (XᵀWX)⁻¹ = P R⁻¹R⁻ᵀ Pᵀ.
+    let mut r_inv = Mat::<f64>::identity(n, n);
+    faer::linalg::triangular_solve::solve_upper_triangular_in_place(r, r_inv.as_mut(), Par::Seq);
+    let pivoted = &r_inv * r_inv.transpose();
+    let mut covariance = vec![vec![0.0; n]; n];
+    for a in 0..n {
+        for b in 0..n {
+            let (i, j) = (forward[a], forward[b]);
+            covariance[i][j] = s2 * pivoted[(a, b)] / (norm[i] * norm[j]);
+        }
+    }
+    covariance
 }
 
 #[cfg(test)]
