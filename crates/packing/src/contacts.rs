@@ -149,28 +149,11 @@ fn fabric_by_pair(
     out
 }
 
-/// Contact statistics of a packing (see [`ContactStats`]).
-///
-/// ```
-/// # use cohesion_packing::{io::read_packing, contacts::*};
-/// // Simple cubic lattice, 4×4×4 in a periodic box: Z = 6.
-/// let mut text = String::from("# box 0 4 0 4 0 4 periodic\n");
-/// for i in 0..4 { for j in 0..4 { for k in 0..4 {
-///     text += &format!("{}.5 {}.5 {}.5 0.5\n", i, j, k);
-/// }}}
-/// let s = contact_statistics(&read_packing(text.as_bytes()).unwrap(), &ContactOptions::default()).unwrap();
-/// assert_eq!(s.mean_coordination, 6.0);
-/// ```
-pub fn contact_statistics(
-    p: &Packing,
-    opts: &ContactOptions,
-) -> Result<ContactStats, PackingError> {
-    let contacts = find_contacts(p, opts)?;
-    let n = p.radii.len();
-    let (class, k) = assign_classes(&p.radii, opts.class_edges_m.as_deref())?;
+/// Whether each particle is counted: on periodic axes all, else those at least one largest
+/// diameter from every wall (the walls' layer has too few neighbours).
+fn counted_particles(p: &Packing) -> Vec<bool> {
     let r_max = p.radii.iter().cloned().fold(0.0, f64::max);
-    let counted: Vec<bool> = p
-        .centres
+    p.centres
         .iter()
         .map(|c| {
             (0..3).all(|a| {
@@ -178,27 +161,21 @@ pub fn contact_statistics(
                     || (c[a] - p.box_min[a] >= 2.0 * r_max && p.box_max[a] - c[a] >= 2.0 * r_max)
             })
         })
-        .collect();
-    let mut degree = vec![0usize; n];
-    let mut pair_ends = vec![vec![0usize; k]; k];
-    for &(i, j) in &contacts {
-        degree[i] += 1;
-        degree[j] += 1;
-        if counted[i] {
-            pair_ends[class[i]][class[j]] += 1;
-        }
-        if counted[j] {
-            pair_ends[class[j]][class[i]] += 1;
-        }
-    }
-    let counted_n = counted.iter().filter(|&&c| c).count();
-    if counted_n == 0 {
-        return Err(PackingError::Invalid {
-            parameter: "packing",
-            reason: "every particle lies within one largest diameter of a wall: nothing to count"
-                .into(),
-        });
-    }
+        .collect()
+}
+
+/// Coordination histograms overall and per class, and the sums behind the mean coordinations.
+struct Tally {
+    histogram: Vec<usize>,
+    classes: Vec<ClassInfo>,
+    sum_deg: usize,
+    mech_sum: usize,
+    mech_n: usize,
+    rattlers: usize,
+}
+
+fn tally(p: &Packing, counted: &[bool], degree: &[usize], class: &[usize], k: usize) -> Tally {
+    let n = degree.len();
     let max_degree = degree.iter().copied().max().unwrap_or(0);
     let mut histogram = vec![0usize; max_degree + 1];
     let mut classes: Vec<ClassInfo> = (0..k)
@@ -229,6 +206,64 @@ pub fn contact_statistics(
             c.radius_m /= c.count as f64;
         }
     }
+    Tally {
+        histogram,
+        classes,
+        sum_deg,
+        mech_sum,
+        mech_n,
+        rattlers,
+    }
+}
+
+/// Contact statistics of a packing (see [`ContactStats`]).
+///
+/// ```
+/// # use cohesion_packing::{io::read_packing, contacts::*};
+/// // Simple cubic lattice, 4×4×4 in a periodic box: Z = 6.
+/// let mut text = String::from("# box 0 4 0 4 0 4 periodic\n");
+/// for i in 0..4 { for j in 0..4 { for k in 0..4 {
+///     text += &format!("{}.5 {}.5 {}.5 0.5\n", i, j, k);
+/// }}}
+/// let s = contact_statistics(&read_packing(text.as_bytes()).unwrap(), &ContactOptions::default()).unwrap();
+/// assert_eq!(s.mean_coordination, 6.0);
+/// ```
+pub fn contact_statistics(
+    p: &Packing,
+    opts: &ContactOptions,
+) -> Result<ContactStats, PackingError> {
+    let contacts = find_contacts(p, opts)?;
+    let n = p.radii.len();
+    let (class, k) = assign_classes(&p.radii, opts.class_edges_m.as_deref())?;
+    let counted = counted_particles(p);
+    let mut degree = vec![0usize; n];
+    let mut pair_ends = vec![vec![0usize; k]; k];
+    for &(i, j) in &contacts {
+        degree[i] += 1;
+        degree[j] += 1;
+        if counted[i] {
+            pair_ends[class[i]][class[j]] += 1;
+        }
+        if counted[j] {
+            pair_ends[class[j]][class[i]] += 1;
+        }
+    }
+    let counted_n = counted.iter().filter(|&&c| c).count();
+    if counted_n == 0 {
+        return Err(PackingError::Invalid {
+            parameter: "packing",
+            reason: "every particle lies within one largest diameter of a wall: nothing to count"
+                .into(),
+        });
+    }
+    let Tally {
+        histogram,
+        classes,
+        sum_deg,
+        mech_sum,
+        mech_n,
+        rattlers,
+    } = tally(p, &counted, &degree, &class, k);
     let z: Vec<Vec<f64>> = (0..k)
         .map(|i| {
             (0..k)

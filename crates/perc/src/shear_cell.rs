@@ -224,8 +224,19 @@ fn row_error(line: u64, message: String) -> PercError {
     }
 }
 
-/// Analyses one consolidation's points.
-pub fn analyse_consolidation(id: &str, points: &[ShearPoint]) -> Result<Consolidation> {
+/// What the checks of one consolidation's points establish.
+struct Checked {
+    /// Mean preshear normal and shear stress (Pa).
+    sigma_p: f64,
+    tau_p: f64,
+    /// Line of the first preshear point.
+    preshear_line: u64,
+    failure_points: usize,
+}
+
+/// Stresses finite and non-negative; one preshear load (within 1 %); at least two failure points,
+/// all below it, with shear rising with normal stress.
+fn check_consolidation(id: &str, points: &[ShearPoint]) -> Result<Checked> {
     let pre: Vec<&ShearPoint> = points.iter().filter(|p| p.preshear).collect();
     let mut fail: Vec<&ShearPoint> = points.iter().filter(|p| !p.preshear).collect();
     let first_line = points.first().map_or(0, |p| p.line);
@@ -296,6 +307,20 @@ pub fn analyse_consolidation(id: &str, points: &[ShearPoint]) -> Result<Consolid
             ));
         }
     }
+    Ok(Checked {
+        sigma_p,
+        tau_p,
+        preshear_line: pre[0].line,
+        failure_points: fail.len(),
+    })
+}
+
+/// Analyses one consolidation's points.
+pub fn analyse_consolidation(id: &str, points: &[ShearPoint]) -> Result<Consolidation> {
+    let first_line = points.first().map_or(0, |p| p.line);
+    let checked = check_consolidation(id, points)?;
+    let (sigma_p, tau_p, failure_points) = (checked.sigma_p, checked.tau_p, checked.failure_points);
+    let pre_line = checked.preshear_line;
     // Fit in input order so residuals follow the file.
     let mut ordered: Vec<&ShearPoint> = points.iter().filter(|p| !p.preshear).collect();
     ordered.sort_by_key(|p| p.line);
@@ -317,7 +342,7 @@ pub fn analyse_consolidation(id: &str, points: &[ShearPoint]) -> Result<Consolid
     let phi = m.atan();
     let fc = unconfined_yield_strength_pa(c, phi);
     let (s, r) = preshear_circle(c, m, sigma_p, tau_p).ok_or_else(|| {
-        row_error(pre[0].line, format!("consolidation {id}: no Mohr circle through the preshear point is tangent to the yield locus"))
+        row_error(pre_line, format!("consolidation {id}: no Mohr circle through the preshear point is tangent to the yield locus"))
     })?;
     let sigma1 = s + r;
     let sigma2 = s - r;
@@ -355,7 +380,7 @@ pub fn analyse_consolidation(id: &str, points: &[ShearPoint]) -> Result<Consolid
         fc_se_pa: fc_se,
         fc_ci_pa: [fc - half, fc + half],
         preshear_pa: [sigma_p, tau_p],
-        failure_points: fail.len(),
+        failure_points,
     })
 }
 
