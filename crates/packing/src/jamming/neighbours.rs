@@ -25,7 +25,36 @@ impl Neighbours {
                 ),
             });
         }
-        let edge = 2.0 * r_min + skin;
+        let grid = CellBins::new(pos, l, 2.0 * r_min + skin);
+        // Half lists: each pair from its larger sphere (ties: from the lower index).
+        let half: Vec<Vec<u32>> = (0..n)
+            .into_par_iter()
+            .map(|i| grid.half_list(i, pos, radius, skin))
+            .collect();
+        let (count, list) = symmetrise(&half);
+        Ok(Self {
+            start: count,
+            list,
+            built_at: pos.to_vec(),
+            built_box: l,
+        })
+    }
+}
+
+/// Spheres binned in a cubic grid of `cells`³ cells (about one smallest contact distance wide),
+/// members listed per cell in index order.
+struct CellBins {
+    cells: usize,
+    cell_len: f64,
+    box_len: f64,
+    cell_of: Vec<[usize; 3]>,
+    head: Vec<usize>,
+    members: Vec<u32>,
+}
+
+impl CellBins {
+    fn new(pos: &[[f64; 3]], l: f64, edge: f64) -> Self {
+        let n = pos.len();
         let per_axis_cap = ((8 * n) as f64).cbrt().floor().max(1.0) as usize;
         let cells = ((l / edge).floor() as usize).clamp(1, per_axis_cap);
         let cell_len = l / cells as f64;
@@ -49,77 +78,89 @@ impl Neighbours {
             members[fill[f]] = i as u32;
             fill[f] += 1;
         }
-        // Half lists: each pair from its larger sphere (ties: from the lower index).
-        let half: Vec<Vec<u32>> = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                let reach = 2.0 * radius[i] + skin;
-                let m = (reach / cell_len).ceil() as usize;
-                let offsets: Vec<usize> = if 2 * m + 1 >= cells {
-                    (0..cells).collect()
-                } else {
-                    (0..=2 * m).map(|k| (k + cells - m) % cells).collect()
-                };
-                let c = cell_of[i];
-                let mut out = Vec::new();
-                for &ox in &offsets {
-                    for &oy in &offsets {
-                        for &oz in &offsets {
-                            let cc = flat([
-                                (c[0] + ox) % cells,
-                                (c[1] + oy) % cells,
-                                (c[2] + oz) % cells,
-                            ]);
-                            for &j in &members[head[cc]..head[cc + 1]] {
-                                let ju = j as usize;
-                                let mine =
-                                    radius[ju] < radius[i] || (radius[ju] == radius[i] && ju > i);
-                                if !mine {
-                                    continue;
-                                }
-                                let cut = radius[i] + radius[ju] + skin;
-                                let mut d2 = 0.0;
-                                for a in 0..3 {
-                                    let d = wrap(pos[ju][a] - pos[i][a], l);
-                                    d2 += d * d;
-                                }
-                                if d2 < cut * cut {
-                                    out.push(j);
-                                }
-                            }
+        Self {
+            cells,
+            cell_len,
+            box_len: l,
+            cell_of,
+            head,
+            members,
+        }
+    }
+
+    fn flat(&self, c: [usize; 3]) -> usize {
+        (c[0] * self.cells + c[1]) * self.cells + c[2]
+    }
+
+    /// The neighbours j of sphere i within the skin that i owns (the larger sphere; ties: the
+    /// lower index), sorted.
+    fn half_list(&self, i: usize, pos: &[[f64; 3]], radius: &[f64], skin: f64) -> Vec<u32> {
+        let (cells, cell_len, l) = (self.cells, self.cell_len, self.box_len);
+        let (cell_of, head, members) = (&self.cell_of, &self.head, &self.members);
+        let flat = |c: [usize; 3]| self.flat(c);
+        let reach = 2.0 * radius[i] + skin;
+        let m = (reach / cell_len).ceil() as usize;
+        let offsets: Vec<usize> = if 2 * m + 1 >= cells {
+            (0..cells).collect()
+        } else {
+            (0..=2 * m).map(|k| (k + cells - m) % cells).collect()
+        };
+        let c = cell_of[i];
+        let mut out = Vec::new();
+        for &ox in &offsets {
+            for &oy in &offsets {
+                for &oz in &offsets {
+                    let cc = flat([
+                        (c[0] + ox) % cells,
+                        (c[1] + oy) % cells,
+                        (c[2] + oz) % cells,
+                    ]);
+                    for &j in &members[head[cc]..head[cc + 1]] {
+                        let ju = j as usize;
+                        let mine = radius[ju] < radius[i] || (radius[ju] == radius[i] && ju > i);
+                        if !mine {
+                            continue;
+                        }
+                        let cut = radius[i] + radius[ju] + skin;
+                        let mut d2 = 0.0;
+                        for a in 0..3 {
+                            let d = wrap(pos[ju][a] - pos[i][a], l);
+                            d2 += d * d;
+                        }
+                        if d2 < cut * cut {
+                            out.push(j);
                         }
                     }
                 }
-                out.sort_unstable();
-                out
-            })
-            .collect();
-        // Symmetrise into full lists (CSR), in a fixed order.
-        let mut count = vec![0usize; n + 1];
-        for (i, h) in half.iter().enumerate() {
-            count[i + 1] += h.len();
-            for &j in h {
-                count[j as usize + 1] += 1;
             }
         }
-        for k in 0..n {
-            count[k + 1] += count[k];
-        }
-        let mut fill = count.clone();
-        let mut list = vec![0u32; count[n]];
-        for (i, h) in half.iter().enumerate() {
-            for &j in h {
-                list[fill[i]] = j;
-                fill[i] += 1;
-                list[fill[j as usize]] = i as u32;
-                fill[j as usize] += 1;
-            }
-        }
-        Ok(Self {
-            start: count,
-            list,
-            built_at: pos.to_vec(),
-            built_box: l,
-        })
+        out.sort_unstable();
+        out
     }
+}
+
+/// Half lists symmetrised into full lists (CSR: start offsets and entries), in a fixed order.
+fn symmetrise(half: &[Vec<u32>]) -> (Vec<usize>, Vec<u32>) {
+    let n = half.len();
+    let mut count = vec![0usize; n + 1];
+    for (i, h) in half.iter().enumerate() {
+        count[i + 1] += h.len();
+        for &j in h {
+            count[j as usize + 1] += 1;
+        }
+    }
+    for k in 0..n {
+        count[k + 1] += count[k];
+    }
+    let mut fill = count.clone();
+    let mut list = vec![0u32; count[n]];
+    for (i, h) in half.iter().enumerate() {
+        for &j in h {
+            list[fill[i]] = j;
+            fill[i] += 1;
+            list[fill[j as usize]] = i as u32;
+            fill[j as usize] += 1;
+        }
+    }
+    (count, list)
 }
