@@ -95,6 +95,16 @@ impl Meniscus {
     /// branch table.
     pub(super) fn trace(&self, hint: Option<f64>) -> Result<Traced> {
         let gl = GaussLegendre::order_20();
+        let beta_c = self.contact_filling_angle(hint, gl)?;
+        let mut contact = self.state(beta_c, gl)?;
+        contact.gap = 0.0;
+        let (mut branch, peak) = self.scan_branch(beta_c, gl);
+        let fold = self.fold_on(&mut branch, peak, gl)?;
+        Ok((contact, fold, branch))
+    }
+
+    /// β₁ of the contact solution (gap 0), near `hint` if given: bracketed, then Brent.
+    fn contact_filling_angle(&self, hint: Option<f64>, gl: &GaussLegendre) -> Result<f64> {
         // Start: a meniscus of meridional radius 1/|P| in the wedge x²(1 + 1/ρ)/2.
         let beta_guess = if self.pressure < 0.0 {
             let x2 = 2.0 * (self.theta.cos() + self.theta2.cos())
@@ -147,15 +157,19 @@ impl Meniscus {
                     .ok_or_else(no_contact)?
             }
         };
-        let beta_c = find_root_brent(
+        find_root_brent(
             "young-laplace constant-pressure contact",
             |b| gap_at(b).unwrap_or(f64::NAN),
             lo,
             hi,
             1e-15 * hi,
-        )?;
-        let mut contact = self.state(beta_c, gl)?;
-        contact.gap = 0.0;
+        )
+    }
+
+    /// The branch (β₁, gap) from contact towards β₁ → 0 until the gap stops rising, and the
+    /// index of its last rising point when it did.
+    fn scan_branch(&self, beta_c: f64, gl: &GaussLegendre) -> (Vec<(f64, f64)>, Option<usize>) {
+        let gap_at = |b: f64| self.state(b, gl).map(|s| s.gap);
         // Scan towards β₁ → 0 on a geometric grid until the gap stops rising. Where no bridge
         // exists at the next point (families that live on a narrow window of β₁, e.g. large
         // bridges at positive pressure), or where the first step already passes the fold, the
@@ -191,8 +205,20 @@ impl Meniscus {
             beta = next;
             step = (2.0 * step).max(full_step);
         }
+        (branch, peak)
+    }
+
+    /// The fold (the largest gap) of a scanned branch: golden section around its peak, or the
+    /// end of the family when the gap rose to the scan depth; the branch is cut at the fold.
+    fn fold_on(
+        &self,
+        branch: &mut Vec<(f64, f64)>,
+        peak: Option<usize>,
+        gl: &GaussLegendre,
+    ) -> Result<ConstantPressureState> {
+        let gap_at = |b: f64| self.state(b, gl).map(|s| s.gap);
         let k = peak.unwrap_or(branch.len() - 1);
-        let fold = if peak.is_some() && k >= 1 {
+        if peak.is_some() && k >= 1 {
             // Golden-section maximum of H on (β_{k+1}, β_{k−1}).
             let (mut a, mut b) = (branch[k + 1].0, branch[k - 1].0);
             let r = 0.5 * (5f64.sqrt() - 1.0);
@@ -218,21 +244,20 @@ impl Meniscus {
             let s = self.state(best, gl)?;
             if s.gap > branch[k].1 {
                 branch.push((best, s.gap));
-                s
+                Ok(s)
             } else {
-                self.state(branch[k].0, gl)?
+                self.state(branch[k].0, gl)
             }
         } else if k >= 1 {
             // No interior maximum down to the scan depth: the bridge thins out to nothing;
             // rupture where the solution family ends.
             branch.truncate(k + 1);
-            self.state(branch[k].0, gl)?
+            self.state(branch[k].0, gl)
         } else {
-            return Err(ForceError::NotConverged {
+            Err(ForceError::NotConverged {
                 what: "young-laplace constant-pressure branch (no bridge beyond contact)",
                 estimated_error: 1.0,
-            });
-        };
-        Ok((contact, fold, branch))
+            })
+        }
     }
 }
