@@ -202,16 +202,9 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
                 unsolved(Termination::Singular, norm)
             };
         };
-        let mut t = 1.0;
-        let mut moved = None;
-        for _ in 0..o.backtracking {
-            moved = accept(system, &mut j, (&y, &state), step, t, norm);
-            if moved.is_some() {
-                break;
-            }
-            t *= 0.5;
-        }
-        let Some((yt, rt, st)) = moved else {
+        let Some((yt, rt, st)) =
+            backtrack(system, &mut j, (&y, &state), step, norm, o.backtracking)
+        else {
             return if norm < o.stalled {
                 solved(Termination::Stalled, y, state)
             } else {
@@ -248,6 +241,25 @@ fn accept<const N: usize, S: System<N>>(
     }
     system.update(j, &(-(step * t)), state, &st);
     Some((trial, rt, st))
+}
+
+/// A fresh Newton step, halved up to `tries` times until ‖r‖₁ falls below `norm`.
+fn backtrack<const N: usize, S: System<N>>(
+    system: &S,
+    j: &mut S::Model,
+    at: (&SVector<f64, N>, &S::State),
+    step: SVector<f64, N>,
+    norm: f64,
+    tries: usize,
+) -> Option<Point<N, S::State>> {
+    let mut t = 1.0;
+    for _ in 0..tries {
+        if let Some(point) = accept(system, j, at, step, t, norm) {
+            return Some(point);
+        }
+        t *= 0.5;
+    }
+    None
 }
 
 /// Broyden's method from `start` = (y, r(y), state) with the model `j`: full steps, at most

@@ -61,41 +61,14 @@ impl Scene {
                     });
                 }
             },
-            "binder.mass_fraction" => {
-                self.binder
-                    .as_mut()
-                    .ok_or_else(|| missing("binder"))?
-                    .mass_fraction = value
-            }
-            "binder.density_kg_m3" => {
-                self.binder
-                    .as_mut()
-                    .ok_or_else(|| missing("binder"))?
-                    .density_kg_m3 = value
-            }
-            "binder.surface_tension_n_m" => {
-                self.binder
-                    .as_mut()
-                    .ok_or_else(|| missing("binder"))?
-                    .surface_tension_n_m = value
-            }
-            "binder.contact_angle_deg" => {
-                self.binder
-                    .as_mut()
-                    .ok_or_else(|| missing("binder"))?
-                    .contact_angle_deg = value
-            }
-            "binder.friction_wet" => {
-                self.binder
-                    .as_mut()
-                    .ok_or_else(|| missing("binder"))?
-                    .friction_wet = Some(value)
-            }
-            "binder.viscosity_pa_s" => {
-                self.binder
-                    .as_mut()
-                    .ok_or_else(|| missing("binder"))?
-                    .viscosity_pa_s = Some(value)
+            "binder.mass_fraction"
+            | "binder.density_kg_m3"
+            | "binder.surface_tension_n_m"
+            | "binder.contact_angle_deg"
+            | "binder.friction_wet"
+            | "binder.viscosity_pa_s" => {
+                let b = self.binder.as_mut().ok_or_else(|| missing("binder"))?;
+                set_binder(b, key, value);
             }
             "environment.relative_humidity" => {
                 self.environment
@@ -130,6 +103,19 @@ impl Scene {
             }
         }
         Ok(())
+    }
+}
+
+/// One `binder.*` key (the caller matched the name).
+fn set_binder(b: &mut super::Binder, key: &str, value: f64) {
+    match key {
+        "binder.mass_fraction" => b.mass_fraction = value,
+        "binder.density_kg_m3" => b.density_kg_m3 = value,
+        "binder.surface_tension_n_m" => b.surface_tension_n_m = value,
+        "binder.contact_angle_deg" => b.contact_angle_deg = value,
+        "binder.friction_wet" => b.friction_wet = Some(value),
+        "binder.viscosity_pa_s" => b.viscosity_pa_s = Some(value),
+        _ => {}
     }
 }
 
