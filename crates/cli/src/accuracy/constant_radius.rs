@@ -59,6 +59,14 @@ pub(super) fn constant_radius_rows(
             });
         }
     }
+    kelvin_rows(pool, &mut rows, &mut failed);
+    ConstantRadius { rows, failed }
+}
+
+/// Rows of seed Eq. 3-6 (the Kelvin meniscus) against the exact constant-pressure family, per
+/// regime overall and per |r_K|/R₁; the families whose exact solution failed go to `failed`.
+fn kelvin_rows(pool: &rayon::ThreadPool, rows: &mut Vec<Row>, failed: &mut Vec<(Failed, String)>) {
+    const REFERENCE: &str = "young-laplace-constant-pressure";
     let kelvin = kelvin_grid();
     let results: Vec<Result<Vec<(f64, f64)>, String>> = pool.install(|| {
         kelvin
@@ -111,5 +119,4 @@ pub(super) fn constant_radius_rows(
             );
         }
     }
-    ConstantRadius { rows, failed }
 }

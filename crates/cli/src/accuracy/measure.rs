@@ -45,34 +45,7 @@ pub(super) fn measure(pool: &rayon::ThreadPool) -> Measured {
     let mut rows = Vec::new();
     let mut times = Vec::new();
     for model in COMPARED {
-        let mine: Vec<&PointError> = points.iter().filter(|p| p.model == model).collect();
-        for regime in [Regime::Contact, Regime::MidRange, Regime::NearRupture] {
-            let sel: Vec<&PointError> = mine
-                .iter()
-                .copied()
-                .filter(|p| Regime::of(p.gap_fraction) == regime)
-                .collect();
-            let (answered, refused, median, max) = summarise(&sel);
-            rows.push(Row {
-                model: model.name(),
-                reference: "young-laplace",
-                regime: regime.name().to_owned(),
-                answered,
-                refused,
-                median,
-                max,
-            });
-        }
-        let (answered, refused, median, max) = summarise(&mine);
-        rows.push(Row {
-            model: model.name(),
-            reference: "young-laplace",
-            regime: "all".to_owned(),
-            answered,
-            refused,
-            median,
-            max,
-        });
+        let median = push_model_rows(&mut rows, &points, model);
         times.push((
             model,
             time_per_evaluation_ns(model, &timing_points, 5),
@@ -109,4 +82,34 @@ pub(super) fn measure(pool: &rayon::ThreadPool) -> Measured {
         exact_ns,
         exact_cp_ns,
     }
+}
+
+/// The rows of one model against the exact fixed-volume solver (per regime and overall); its
+/// overall median relative error.
+fn push_model_rows(rows: &mut Vec<Row>, points: &[PointError], model: CapillaryModelKind) -> f64 {
+    let mine: Vec<&PointError> = points.iter().filter(|p| p.model == model).collect();
+    let row = |regime: &str, sel: &[&PointError]| {
+        let (answered, refused, median, max) = summarise(sel);
+        Row {
+            model: model.name(),
+            reference: "young-laplace",
+            regime: regime.to_owned(),
+            answered,
+            refused,
+            median,
+            max,
+        }
+    };
+    for regime in [Regime::Contact, Regime::MidRange, Regime::NearRupture] {
+        let sel: Vec<&PointError> = mine
+            .iter()
+            .copied()
+            .filter(|p| Regime::of(p.gap_fraction) == regime)
+            .collect();
+        rows.push(row(regime.name(), &sel));
+    }
+    let all = row("all", &mine);
+    let median = all.median;
+    rows.push(all);
+    median
 }

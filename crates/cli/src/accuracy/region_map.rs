@@ -12,7 +12,6 @@ pub(super) fn write_region_map(
 ) -> Result<(), CliError> {
     use cohesion_forces::capillary::accuracy::sample_regions;
     use cohesion_forces::capillary::auto::{CANDIDATES, Region};
-    use cohesion_forces::capillary::rupture::lian_rupture_distance_m;
     use cohesion_forces::capillary::young_laplace::TracedFamily;
     use std::collections::BTreeMap;
     let samples = sample_regions();
@@ -36,40 +35,10 @@ pub(super) fn write_region_map(
                     .and_then(|b| TracedFamily::new(&b).ok().map(|t| (b, t)));
                 for (region, _, gaps) in regions {
                     for model in CANDIDATES {
-                        let mut worst: f64 = 0.0;
-                        match &prepared {
-                            None => worst = f64::INFINITY,
-                            Some((bridge, exact)) => {
-                                let s_c = lian_rupture_distance_m(
-                                    bridge.volume_m3(),
-                                    bridge.contact_angle(),
-                                )
-                                .unwrap_or(f64::NAN);
-                                for &frac in gaps {
-                                    let h = frac * s_c;
-                                    let e = match exact.force_n(1.0, h) {
-                                        Ok(e) => e,
-                                        Err(_) => {
-                                            worst = f64::INFINITY;
-                                            continue;
-                                        }
-                                    };
-                                    let err = match model.force(bridge, h) {
-                                        Err(_) => f64::INFINITY,
-                                        Ok(f) if e == 0.0 => {
-                                            if f.force_n == 0.0 {
-                                                0.0
-                                            } else {
-                                                f64::INFINITY
-                                            }
-                                        }
-                                        Ok(f) => ((f.force_n - e) / e).abs(),
-                                    };
-                                    worst =
-                                        worst.max(if err.is_nan() { f64::INFINITY } else { err });
-                                }
-                            }
-                        }
+                        let worst = match &prepared {
+                            None => f64::INFINITY,
+                            Some((bridge, exact)) => worst_error(model, bridge, exact, gaps),
+                        };
                         out.push((*region, model.name(), worst));
                     }
                 }
@@ -107,4 +76,42 @@ pub(super) fn write_region_map(
         .map_err(io)?;
     }
     sink.finish()
+}
+
+/// The largest relative error of `model` against the traced exact family over the gaps (as
+/// fractions of Lian's rupture distance); ∞ where either side fails or the error is not a
+/// number.
+fn worst_error(
+    model: cohesion_forces::capillary::model::CapillaryModelKind,
+    bridge: &cohesion_forces::Bridge,
+    exact: &cohesion_forces::capillary::young_laplace::TracedFamily,
+    gaps: &[f64],
+) -> f64 {
+    use cohesion_forces::capillary::rupture::lian_rupture_distance_m;
+    let mut worst: f64 = 0.0;
+    let s_c =
+        lian_rupture_distance_m(bridge.volume_m3(), bridge.contact_angle()).unwrap_or(f64::NAN);
+    for &frac in gaps {
+        let h = frac * s_c;
+        let e = match exact.force_n(1.0, h) {
+            Ok(e) => e,
+            Err(_) => {
+                worst = f64::INFINITY;
+                continue;
+            }
+        };
+        let err = match model.force(bridge, h) {
+            Err(_) => f64::INFINITY,
+            Ok(f) if e == 0.0 => {
+                if f.force_n == 0.0 {
+                    0.0
+                } else {
+                    f64::INFINITY
+                }
+            }
+            Ok(f) => ((f.force_n - e) / e).abs(),
+        };
+        worst = worst.max(if err.is_nan() { f64::INFINITY } else { err });
+    }
+    worst
 }
