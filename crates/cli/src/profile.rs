@@ -128,6 +128,47 @@ fn check_points(n: usize) -> Result<(), CliError> {
     }
 }
 
+/// One column per `--model`: the traced exact family where it traces, else the model point by
+/// point; with the models' names and the largest rupture distance among them (m).
+fn model_columns(
+    models: &[String],
+    bridge: &Bridge,
+) -> Result<(Vec<Column>, Vec<&'static str>, f64), CliError> {
+    let mut columns = Vec::new();
+    let mut names = Vec::new();
+    let mut max_rupture: f64 = 0.0;
+    for name in models {
+        let kind = CapillaryModelKind::from_name(name)
+            .map_err(|e| CliError::input(format!("--model: {e}")))?;
+        let col = if kind == CapillaryModelKind::YoungLaplace {
+            match TracedFamily::new(bridge) {
+                Ok(t) => {
+                    max_rupture = max_rupture.max(t.rupture_distance_m());
+                    Column::Exact(Box::new(t))
+                }
+                // Where the trace is refused the seeded solver may still serve the family
+                // (its rupture located from the seed table), point by point.
+                Err(refused) => match kind.rupture_distance_m(bridge) {
+                    Ok(r) => {
+                        max_rupture = max_rupture.max(r);
+                        Column::Closed(kind)
+                    }
+                    Err(_) => return Err(refused.into()),
+                },
+            }
+        } else {
+            match kind.rupture_distance_m(bridge) {
+                Ok(r) => max_rupture = max_rupture.max(r),
+                Err(e) => return Err(CliError::input(format!("--model {name}: {e}"))),
+            }
+            Column::Closed(kind)
+        };
+        columns.push(col);
+        names.push(kind.name());
+    }
+    Ok((columns, names, max_rupture))
+}
+
 fn capillary(a: CapillaryProfileArgs) -> Result<(), CliError> {
     check_points(a.out.points)?;
     let geometry = pair_geometry(&a.pair)?;
@@ -145,38 +186,7 @@ fn capillary(a: CapillaryProfileArgs) -> Result<(), CliError> {
         })?;
         bridge = bridge.with_second_contact_angle(second);
     }
-    let mut columns = Vec::new();
-    let mut names = Vec::new();
-    let mut max_rupture: f64 = 0.0;
-    for name in &a.model {
-        let kind = CapillaryModelKind::from_name(name)
-            .map_err(|e| CliError::input(format!("--model: {e}")))?;
-        let col = if kind == CapillaryModelKind::YoungLaplace {
-            match TracedFamily::new(&bridge) {
-                Ok(t) => {
-                    max_rupture = max_rupture.max(t.rupture_distance_m());
-                    Column::Exact(Box::new(t))
-                }
-                // Where the trace is refused the seeded solver may still serve the family
-                // (its rupture located from the seed table), point by point.
-                Err(refused) => match kind.rupture_distance_m(&bridge) {
-                    Ok(r) => {
-                        max_rupture = max_rupture.max(r);
-                        Column::Closed(kind)
-                    }
-                    Err(_) => return Err(refused.into()),
-                },
-            }
-        } else {
-            match kind.rupture_distance_m(&bridge) {
-                Ok(r) => max_rupture = max_rupture.max(r),
-                Err(e) => return Err(CliError::input(format!("--model {name}: {e}"))),
-            }
-            Column::Closed(kind)
-        };
-        columns.push(col);
-        names.push(kind.name());
-    }
+    let (columns, names, max_rupture) = model_columns(&a.model, &bridge)?;
     let h_max = match a.max_separation_m {
         Some(h) if h.is_finite() && h > 0.0 => h,
         Some(h) => {
