@@ -39,6 +39,7 @@ impl Zone<'_> {
 }
 
 /// Evaluates one monosize powder of radius `radius_m` as the plan decided.
+#[inline]
 pub(crate) fn evaluate_monosize(plan: &Plan<'_>, radius_m: f64, notes: &mut Notes) -> Result<Mono> {
     let phi = plan.packing_fraction;
     let laws = contact_laws(plan, radius_m, radius_m, None, notes)?;

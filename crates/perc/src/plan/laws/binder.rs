@@ -6,6 +6,7 @@ use super::*;
 use crate::scene::Binder;
 
 /// Fills the wet side of `laws` for a binder bridge between the spheres of `pair`.
+#[inline]
 pub(super) fn laws(
     plan: &Plan<'_>,
     pair: &Pair,

@@ -4,6 +4,7 @@
 use super::*;
 
 /// Fills the dry side of `laws` (and its roughness factor), or notes why it is skipped.
+#[inline]
 pub(super) fn laws(plan: &Plan<'_>, pair: &Pair, laws: &mut Laws, notes: &mut Notes) -> Result<()> {
     let p = &plan.scene.particles;
     if plan.basic_only() {

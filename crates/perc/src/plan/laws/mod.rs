@@ -39,6 +39,12 @@ pub(crate) struct Pair {
 }
 
 /// Contact laws of a pair: bridge volume from the chain (monosize) or given (mixtures).
+///
+/// This, the per-liquid laws and `evaluate_monosize` are `#[inline]`: out of line they cost the
+/// sweep fast path 5.7 % more instructions than the single function they replaced (callgrind,
+/// 20 000 points: 1 702 instructions per evaluation before the split, 1 799 out of line, 1 746
+/// inlined).
+#[inline]
 pub(crate) fn contact_laws(
     plan: &Plan<'_>,
     r1: f64,

@@ -12,6 +12,7 @@ pub(super) struct Meniscus {
 }
 
 /// Fills the wet side of `laws` for a water meniscus between the spheres of `pair`.
+#[inline]
 pub(super) fn laws(
     plan: &Plan<'_>,
     pair: &Pair,
