@@ -264,7 +264,7 @@ fn joint_warnings(fitted: &[FittedParameter], correlation: &[Vec<f64>]) -> Vec<S
     for f in fitted.iter().skip(1) {
         if f.value < 0.0 {
             w.push(format!(
-                "{} = {:.4} < 0 is unphysical: the data ask for less strength than the non-friction terms give (check the scene's binder, coordination and units)",
+                "{} = {:.3e} < 0 is unphysical: the data ask for less strength than the non-friction terms give (check the scene's binder, coordination and units)",
                 f.parameter, f.value
             ));
         }
