@@ -83,25 +83,6 @@ fn write_text(w: &mut dyn std::io::Write, fit: &JointFit) -> Result<(), CliError
         let cells: Vec<String> = row.iter().map(|c| format!("{c:+.3}")).collect();
         writeln!(w, "  {:<13} {}", p.parameter, cells.join("  ")).map_err(io)?;
     }
-    for (i, (p, r)) in fit
-        .predicted_pa
-        .iter()
-        .zip(&fit.relative_residuals)
-        .enumerate()
-    {
-        writeln!(
-            w,
-            "  point {:>3}: predicted {p:.4e} Pa, residual {:+.2} %",
-            i + 1,
-            100.0 * r
-        )
-        .map_err(io)?;
-    }
-    if !fit.warnings.is_empty() {
-        writeln!(w, "Warnings:").map_err(io)?;
-        for s in &fit.warnings {
-            writeln!(w, "  - {s}").map_err(io)?;
-        }
-    }
+    super::write_points_and_warnings(w, &fit.predicted_pa, &fit.relative_residuals, &fit.warnings)?;
     Ok(())
 }

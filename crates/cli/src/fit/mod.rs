@@ -149,3 +149,30 @@ fn read_points(a: &FitPercArgs) -> Result<Vec<Point>, CliError> {
     })?;
     Ok(points)
 }
+
+/// The text report's closing lines, shared by the one-parameter and joint fits: each point's
+/// predicted f_c and relative residual, then the warnings.
+fn write_points_and_warnings(
+    w: &mut dyn std::io::Write,
+    predicted_pa: &[f64],
+    relative_residuals: &[f64],
+    warnings: &[String],
+) -> Result<(), CliError> {
+    let io = |e| CliError::io("output", e);
+    for (i, (p, r)) in predicted_pa.iter().zip(relative_residuals).enumerate() {
+        writeln!(
+            w,
+            "  point {:>3}: predicted {p:.4e} Pa, residual {:+.2} %",
+            i + 1,
+            100.0 * r
+        )
+        .map_err(io)?;
+    }
+    if !warnings.is_empty() {
+        writeln!(w, "Warnings:").map_err(io)?;
+        for s in warnings {
+            writeln!(w, "  - {s}").map_err(io)?;
+        }
+    }
+    Ok(())
+}

@@ -59,26 +59,12 @@ pub(super) fn write(fit: &PercFit, format: Format, output: Option<&Path>) -> Res
                 fit.rupture_probability
             )
             .map_err(io)?;
-            for (i, (p, r)) in fit
-                .predicted_pa
-                .iter()
-                .zip(&fit.relative_residuals)
-                .enumerate()
-            {
-                writeln!(
-                    w,
-                    "  point {:>3}: predicted {p:.4e} Pa, residual {:+.2} %",
-                    i + 1,
-                    100.0 * r
-                )
-                .map_err(io)?;
-            }
-            if !fit.warnings.is_empty() {
-                writeln!(w, "Warnings:").map_err(io)?;
-                for s in &fit.warnings {
-                    writeln!(w, "  - {s}").map_err(io)?;
-                }
-            }
+            super::write_points_and_warnings(
+                w,
+                &fit.predicted_pa,
+                &fit.relative_residuals,
+                &fit.warnings,
+            )?;
         }
     }
     sink.finish()

@@ -152,6 +152,29 @@ impl Walk {
         mid.is_some_and(|dev| dev <= 0.15 * ds)
     }
 
+    /// Appends a point reached by a step of `step` from the last one (recorded on the last).
+    fn push(
+        &mut self,
+        step: f64,
+        y: [f64; 3],
+        gap: f64,
+        tangent: [f64; 3],
+        symmetry: f64,
+        jacobian: [[f64; 3]; 3],
+    ) {
+        if let Some(last) = self.points.last_mut() {
+            last.step_to_next = step;
+        }
+        self.points.push(TracePoint {
+            y,
+            gap,
+            tangent,
+            step_to_next: 0.0,
+            symmetry,
+            jacobian,
+        });
+    }
+
     /// Moves to the accepted point and lengthens the step.
     fn accept(
         &mut self,
@@ -161,21 +184,11 @@ impl Walk {
         tn: [f64; 3],
         jn: [[f64; 3]; 3],
     ) {
-        if let Some(last) = self.points.last_mut() {
-            last.step_to_next = self.ds;
-        }
+        self.push(self.ds, yn, en.gap, tn, symmetry_indicator(coarse, &jn), jn);
         self.y = yn;
         self.e = en;
         self.t = tn;
         self.j = jn;
-        self.points.push(TracePoint {
-            y: yn,
-            gap: en.gap,
-            tangent: tn,
-            step_to_next: 0.0,
-            symmetry: symmetry_indicator(coarse, &jn),
-            jacobian: jn,
-        });
         self.ds = (self.ds * 1.4).min(0.25);
     }
 
@@ -223,17 +236,8 @@ impl Walk {
         )
         .map_err(|_| unrefined())?;
         let (y_best, e_best, h_best, j_best) = top.ok_or_else(unrefined)?;
-        if let Some(last) = self.points.last_mut() {
-            last.step_to_next = h_best;
-        }
-        self.points.push(TracePoint {
-            y: y_best,
-            gap: e_best.gap,
-            tangent: t,
-            step_to_next: 0.0,
-            symmetry: symmetry_indicator(tr, &j_best),
-            jacobian: j_best,
-        });
+        let symmetry = symmetry_indicator(tr, &j_best);
+        self.push(h_best, y_best, e_best.gap, t, symmetry, j_best);
         Ok((y_best, e_best))
     }
 }
