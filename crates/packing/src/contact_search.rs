@@ -13,6 +13,7 @@
 //! (a duplicate centre, a deep overlap), so 10⁶ spheres at one point are refused at once.
 
 use crate::PackingError;
+use crate::cell_bins::CellBins;
 use crate::contacts::ContactOptions;
 use crate::io::Packing;
 use rayon::prelude::*;
@@ -23,9 +24,8 @@ pub const LEVEL_RATIO: f64 = 4.0;
 /// A cell grid over the members of one size level.
 struct CellGrid {
     cells: [usize; 3],
-    /// `order[start[c]..start[c + 1]]`: the members in cell c, by increasing index.
-    start: Vec<usize>,
-    order: Vec<usize>,
+    /// The members of each cell, by increasing index.
+    bins: CellBins<usize>,
     /// The largest radius of the level.
     r_max: f64,
 }
@@ -80,30 +80,14 @@ impl CellGrid {
         }
         let mut grid = Self {
             cells,
-            start: Vec::new(),
-            order: Vec::new(),
+            bins: CellBins::new(0, std::iter::empty(), &[]),
             r_max,
         };
-        let total = cells.iter().product::<usize>();
         let cell_of: Vec<usize> = members
             .iter()
             .map(|&i| grid.flat(grid.cell_of(space, &space.p.centres[i])))
             .collect();
-        let mut start = vec![0usize; total + 1];
-        for &c in &cell_of {
-            start[c + 1] += 1;
-        }
-        for c in 0..total {
-            start[c + 1] += start[c];
-        }
-        let mut fill = start.clone();
-        let mut order = vec![0usize; members.len()];
-        for (&i, &c) in members.iter().zip(&cell_of) {
-            order[fill[c]] = i;
-            fill[c] += 1;
-        }
-        grid.start = start;
-        grid.order = order;
+        grid.bins = CellBins::new(cells.iter().product(), members.iter().copied(), &cell_of);
         grid
     }
 
@@ -153,7 +137,7 @@ impl CellGrid {
             for &y in &spans[1] {
                 for &z in &spans[2] {
                     let cell = self.flat([x, y, z]);
-                    let members = &self.order[self.start[cell]..self.start[cell + 1]];
+                    let members = self.bins.cell(cell);
                     let from = after.map_or(0, |i| members.partition_point(|&j| j <= i));
                     for &j in &members[from..] {
                         f(j)?;

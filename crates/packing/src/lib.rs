@@ -12,8 +12,10 @@
 //!   pressure, periodic box);
 //! - [`io`]: packing files and LAMMPS/LIGGGHTS dumps; [`contacts`]: contact statistics;
 //! - [`mechanics`]: virial stress and mechanical stability (Hessian) of a packing;
-//! - [`periodic`]: minimum image and wrapping (the one copy every module uses).
+//! - [`periodic`]: minimum image and wrapping (the one copy every module uses);
+//!   [`cell_bins`]: the counting-sort cell bins under both neighbour searches.
 
+pub mod cell_bins;
 pub mod contact_search;
 pub mod contacts;
 pub mod coordination;

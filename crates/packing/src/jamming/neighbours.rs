@@ -1,6 +1,7 @@
 //! Verlet neighbour lists with a skin, built on a cell grid from each pair's larger sphere.
 
 use super::*;
+use crate::cell_bins::CellBins;
 
 /// Verlet neighbour lists (full, CSR) with their build state.
 pub(crate) struct Neighbours {
@@ -25,7 +26,7 @@ impl Neighbours {
                 ),
             });
         }
-        let grid = CellBins::new(pos, l, 2.0 * r_min + skin);
+        let grid = CubicGrid::new(pos, l, 2.0 * r_min + skin);
         // Half lists: each pair from its larger sphere (ties: from the lower index).
         let half: Vec<Vec<u32>> = (0..n)
             .into_par_iter()
@@ -43,16 +44,15 @@ impl Neighbours {
 
 /// Spheres binned in a cubic grid of `cells`³ cells (about one smallest contact distance wide),
 /// members listed per cell in index order.
-struct CellBins {
+struct CubicGrid {
     cells: usize,
     cell_len: f64,
     box_len: f64,
     cell_of: Vec<[usize; 3]>,
-    head: Vec<usize>,
-    members: Vec<u32>,
+    bins: CellBins<u32>,
 }
 
-impl CellBins {
+impl CubicGrid {
     fn new(pos: &[[f64; 3]], l: f64, edge: f64) -> Self {
         let n = pos.len();
         let per_axis_cap = ((8 * n) as f64).cbrt().floor().max(1.0) as usize;
@@ -64,27 +64,14 @@ impl CellBins {
             .map(|p| [index(p[0]), index(p[1]), index(p[2])])
             .collect();
         let flat = |c: [usize; 3]| (c[0] * cells + c[1]) * cells + c[2];
-        let mut head = vec![0usize; cells * cells * cells + 1];
-        for c in &cell_of {
-            head[flat(*c) + 1] += 1;
-        }
-        for k in 0..cells * cells * cells {
-            head[k + 1] += head[k];
-        }
-        let mut fill = head.clone();
-        let mut members = vec![0u32; n];
-        for (i, c) in cell_of.iter().enumerate() {
-            let f = flat(*c);
-            members[fill[f]] = i as u32;
-            fill[f] += 1;
-        }
+        let flat_of: Vec<usize> = cell_of.iter().map(|&c| flat(c)).collect();
+        let bins = CellBins::new(cells * cells * cells, 0..n as u32, &flat_of);
         Self {
             cells,
             cell_len,
             box_len: l,
             cell_of,
-            head,
-            members,
+            bins,
         }
     }
 
@@ -96,7 +83,7 @@ impl CellBins {
     /// lower index), sorted.
     fn half_list(&self, i: usize, pos: &[[f64; 3]], radius: &[f64], skin: f64) -> Vec<u32> {
         let (cells, cell_len, l) = (self.cells, self.cell_len, self.box_len);
-        let (cell_of, head, members) = (&self.cell_of, &self.head, &self.members);
+        let cell_of = &self.cell_of;
         let flat = |c: [usize; 3]| self.flat(c);
         let reach = 2.0 * radius[i] + skin;
         let m = (reach / cell_len).ceil() as usize;
@@ -115,7 +102,7 @@ impl CellBins {
                         (c[1] + oy) % cells,
                         (c[2] + oz) % cells,
                     ]);
-                    for &j in &members[head[cc]..head[cc + 1]] {
+                    for &j in self.bins.cell(cc) {
                         let ju = j as usize;
                         let mine = radius[ju] < radius[i] || (radius[ju] == radius[i] && ju > i);
                         if !mine {
