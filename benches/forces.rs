@@ -128,6 +128,7 @@ fn capillary(c: &mut Criterion) {
             b.iter(|| m.force(black_box(&bridge), next()))
         });
     }
+    young_laplace_table_random(&mut g);
     let exact = CapillaryModelKind::YoungLaplace;
     // A bridge of volume v (m³) between 25 µm spheres: a new one for each evaluation.
     let fresh = |v: f64| {
@@ -207,6 +208,45 @@ fn capillary(c: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// The interpolated exact solver on 1 024 seeded random bridges and gaps of its domain that it
+/// serves (a new bridge each call: table look-ups that do not stay in cache), against the exact
+/// solver on the same points.
+fn young_laplace_table_random(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+) {
+    use cohesion::forces::capillary::young_laplace_table::{measure, serve};
+    let mut rng = measure::SplitMix::new(7);
+    let mut points = Vec::new();
+    while points.len() < 1024 {
+        let omega = [0.0, 0.3 * rng.next_f64(), 0.5 + 0.5 * rng.next_f64(), 1.0][points.len() % 4];
+        let log_v = -9.0 + 8.0 * rng.next_f64();
+        let theta = 80.0 * rng.next_f64();
+        let Some(bridge) = measure::bridge_at(omega, log_v, theta) else {
+            continue;
+        };
+        let Ok(rupture) = CapillaryModelKind::YoungLaplaceTable.rupture_distance_m(&bridge) else {
+            continue;
+        };
+        let h = rupture * rng.next_f64();
+        if serve(&bridge, h, 1e-4).is_some() {
+            points.push((bridge, h));
+        }
+    }
+    for m in [
+        CapillaryModelKind::YoungLaplaceTable,
+        CapillaryModelKind::YoungLaplace,
+    ] {
+        let mut k = 0usize;
+        g.bench_function(format!("{}_random_served_points", m.name()), |b| {
+            b.iter(|| {
+                k = (k + 1) & 1023;
+                let (bridge, h) = &points[k];
+                m.force(black_box(bridge), *h)
+            })
+        });
+    }
 }
 
 criterion_group!(benches, vdw, capillary);

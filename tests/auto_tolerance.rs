@@ -49,5 +49,10 @@ fn the_committed_map_is_measured_and_mostly_refers_to_the_exact_solver() {
     )
     .unwrap();
     assert_ne!(choose_model(&b, 0.0, 0.2).name(), "young-laplace");
-    assert_eq!(choose_model(&b, 0.0, 1e-4).name(), "young-laplace");
+    // At 1e-4 no closed form qualifies: the interpolated exact solver or the solver itself.
+    assert!(matches!(
+        choose_model(&b, 0.0, 1e-4).name(),
+        "young-laplace-table" | "young-laplace"
+    ));
+    assert_eq!(choose_model(&b, 0.0, 1e-7).name(), "young-laplace");
 }

@@ -996,6 +996,14 @@ fn a_bridge_with_an_angle_per_solid_goes_to_the_exact_solvers() {
         ) {
             continue;
         }
+        if m == CapillaryModelKind::YoungLaplaceTable {
+            // The table has one angle: it declines and the exact solver answers.
+            assert_eq!(
+                m.force(&two, 0.01).unwrap(),
+                CapillaryModelKind::YoungLaplace.force(&two, 0.01).unwrap()
+            );
+            continue;
+        }
         let e = m.force(&two, 0.01).unwrap_err().to_string();
         assert!(e.contains("20°") && e.contains("50°"), "{}: {e}", m.name());
         assert!(m.rupture_distance_m(&two).is_err());

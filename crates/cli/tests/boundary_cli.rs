@@ -485,8 +485,9 @@ fn force_capillary_is_accurate_by_default_and_says_which_model() {
     );
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
-    // No closed form is within the default 1e-3 there: the exact solver answers.
-    assert_eq!(v["model"], "young-laplace");
+    // No closed form is within the default 1e-3 there: the interpolated exact solver answers
+    // (its measured bound there is within 1e-4).
+    assert_eq!(v["model"], "young-laplace-table");
 }
 
 #[test]

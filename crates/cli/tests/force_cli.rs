@@ -68,9 +68,10 @@ fn single_capillary_point_as_json_has_the_contract_fields() {
     }
     let f = v["force_n"].as_f64().unwrap();
     let derjaguin = 2.0 * std::f64::consts::PI * 25e-6 * 0.03 * 10f64.to_radians().cos();
-    // The default (auto at 1e-3) is the exact solver here: just below the Derjaguin limit.
+    // The default (auto at 1e-3) is the interpolated exact solver here: just below the
+    // Derjaguin limit.
     assert!(f > 0.9 * derjaguin && f < derjaguin, "{f}");
-    assert_eq!(v["model"], "young-laplace");
+    assert_eq!(v["model"], "young-laplace-table");
 }
 
 #[test]
@@ -436,10 +437,11 @@ fn a_contact_angle_per_solid_from_a_flag_or_a_column_goes_to_the_exact_solver() 
     );
     let two: Vec<&str> = lines[1].split(',').collect();
     let one: Vec<&str> = lines[2].split(',').collect();
-    // auto: the exact solver for two angles (no closed form takes them), and for one angle
-    // at the default tolerance 1e-3, which no closed form meets here.
+    // auto: the exact solver for two angles (neither a closed form nor the table takes them),
+    // and for one angle at the default tolerance 1e-3, which no closed form meets here, the
+    // interpolated exact solver.
     assert_eq!((two[5], two[11]), ("60.0", "young-laplace"));
-    assert_eq!((one[5], one[11]), ("", "young-laplace"));
+    assert_eq!((one[5], one[11]), ("", "young-laplace-table"));
     // The flag gives the same point.
     let flag = cohesion(
         &[

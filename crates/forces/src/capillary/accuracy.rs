@@ -252,7 +252,8 @@ pub fn compare_kelvin(spec: KelvinSpec) -> Result<Vec<(f64, f64)>> {
 
 /// The closed-form models the report compares (fixed volume; the constant-radius model answers
 /// a different boundary condition and is left out).
-pub const COMPARED: [CapillaryModelKind; 6] = [
+pub const COMPARED: [CapillaryModelKind; 7] = [
+    CapillaryModelKind::YoungLaplaceTable,
     CapillaryModelKind::Rabinovich,
     CapillaryModelKind::LaplaceConstantVolume,
     CapillaryModelKind::Willett,

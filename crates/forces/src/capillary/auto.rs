@@ -156,7 +156,8 @@ impl RegionMap {
 ///
 /// # Formula
 /// The first of [`CANDIDATES`] with SAFETY_FACTOR × max_error(region) ≤ tolerance, else
-/// `young-laplace`.
+/// `young-laplace-table` where its promised error (SAFETY_FACTOR × the error measured in its
+/// own regions) is within the tolerance and 1e-4, else `young-laplace`.
 ///
 /// # References
 /// The measured map (`docs/accuracy.md`); physics.md §2.7.
@@ -179,6 +180,12 @@ pub fn choose_model(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Capil
                 return model;
             }
         }
+    }
+    // The interpolated exact solver, where its promised error is within the tolerance (it
+    // serves up to its own promise of 1e-4; a looser tolerance does not loosen that).
+    let table_tolerance = tolerance.min(super::young_laplace_table::bounds::SERVED_TOLERANCE);
+    if super::young_laplace_table::serve(bridge, separation_m, table_tolerance).is_some() {
+        return CapillaryModelKind::YoungLaplaceTable;
     }
     CapillaryModelKind::YoungLaplace
 }

@@ -25,6 +25,7 @@ pub mod work;
 pub mod young_laplace;
 pub mod young_laplace_pressure;
 pub mod young_laplace_seeds;
+pub mod young_laplace_table;
 
 use crate::angle::ContactAngle;
 use crate::error::{ForceError, Result, check};

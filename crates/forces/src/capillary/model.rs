@@ -6,6 +6,7 @@ use super::toroidal::{Toroidal, ToroidalForce};
 use super::willett::{Willett, WillettForm};
 use super::young_laplace::YoungLaplace;
 use super::young_laplace_pressure::YoungLaplaceConstantPressure;
+use super::young_laplace_table::YoungLaplaceTable;
 use super::{Bridge, CapillaryForce, CapillaryModel};
 use crate::error::{ForceError, Result};
 
@@ -32,11 +33,14 @@ pub enum CapillaryModelKind {
     /// The exact bridge at the fixed Laplace pressure of its volume at contact (the exact
     /// constant-radius case).
     YoungLaplaceConstantPressure,
+    /// The exact fixed-volume bridge interpolated from its committed table where the measured
+    /// bound is within 1e-4, the exact solver elsewhere.
+    YoungLaplaceTable,
 }
 
 impl CapillaryModelKind {
     /// Every selectable model, in the order they are listed to users.
-    pub const ALL: [Self; 9] = [
+    pub const ALL: [Self; 10] = [
         Self::Rabinovich,
         Self::LaplaceConstantVolume,
         Self::LaplaceConstantRadius,
@@ -46,6 +50,7 @@ impl CapillaryModelKind {
         Self::ToroidalBoundary,
         Self::YoungLaplace,
         Self::YoungLaplaceConstantPressure,
+        Self::YoungLaplaceTable,
     ];
 
     /// The model's command-line name.
@@ -60,6 +65,7 @@ impl CapillaryModelKind {
             Self::ToroidalBoundary => "toroidal-boundary",
             Self::YoungLaplace => "young-laplace",
             Self::YoungLaplaceConstantPressure => "young-laplace-constant-pressure",
+            Self::YoungLaplaceTable => "young-laplace-table",
         }
     }
 
@@ -103,6 +109,7 @@ impl CapillaryModel for CapillaryModelKind {
             Self::YoungLaplaceConstantPressure => {
                 YoungLaplaceConstantPressure.rupture_distance_m(bridge)
             }
+            Self::YoungLaplaceTable => YoungLaplaceTable.rupture_distance_m(bridge),
         }
     }
 
@@ -126,6 +133,7 @@ impl CapillaryModel for CapillaryModelKind {
             Self::YoungLaplaceConstantPressure => {
                 YoungLaplaceConstantPressure.force(bridge, separation_m)
             }
+            Self::YoungLaplaceTable => YoungLaplaceTable.force(bridge, separation_m),
         }
     }
 }

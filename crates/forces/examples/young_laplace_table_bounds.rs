@@ -1,0 +1,37 @@
+//! Measures the interpolated exact solver against the exact solver in every region of its
+//! domain (stratified seeded random points, edges included) and writes the bounds CSV.
+//!
+//! `cargo run --release -p cohesion-forces --example young_laplace_table_bounds > crates/forces/data/young_laplace_table_bounds.csv`
+//!
+//! An optional argument sets the points per region (default 160: 102 400 points in all) and a
+//! second one the seed (default 1); the report of a run with another seed is the check that the
+//! committed bounds hold on points they were not measured on.
+
+use cohesion_forces::capillary::young_laplace_table::bounds::{Bounds, Measured, Region};
+use cohesion_forces::capillary::young_laplace_table::measure::measure_region;
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+
+fn main() {
+    let per_region: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(160);
+    let seed: u64 = std::env::args()
+        .nth(2)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
+    let start = std::time::Instant::now();
+    let regions: Vec<Region> = Region::all().collect();
+    let measured: BTreeMap<Region, Measured> = regions
+        .par_iter()
+        .map(|&r| (r, measure_region(r, per_region, seed)))
+        .collect();
+    let points: usize = measured.values().map(|m| m.points).sum();
+    eprintln!(
+        "{points} points in {} regions measured in {:.1} s",
+        regions.len(),
+        start.elapsed().as_secs_f64()
+    );
+    print!("{}", Bounds::from_measured(measured).to_csv());
+}

@@ -1,0 +1,266 @@
+//! The table's measured error per region: where it serves, and what it promises there.
+//!
+//! Regions: geometry (equal spheres ω = 0; near-equal 0 < ω ≤ 0.5, i.e. R₁/R₂ ≥ 0.875; unequal
+//! 0.5 < ω < 1; sphere–plane ω = 1) × 10° band of θ in [0°, 80°] × band of log₁₀(V/R₁³) in
+//! [−9, −7), [−7, −5), [−5, −3), [−3, −1] × band of g = H/H_rup (the table's H_rup):
+//! [0, 0.5), [0.5, 0.9), [0.9, 0.99), [0.99, 0.9999), [0.9999, 1]. For every region the largest
+//! relative error of the force and of the rupture distance against the exact solver is measured
+//! over stratified random points (`cargo run --release -p cohesion-forces --example
+//! young_laplace_table_bounds`), committed in `crates/forces/data/young_laplace_table_bounds.csv`.
+//!
+//! The table serves a point when [`SAFETY_FACTOR`] × its region's measured force error is at
+//! most [`SERVED_TOLERANCE`]; `auto` uses it when that product is within the requested
+//! tolerance. Beyond H_rup the table answers "ruptured" only from (1 + [`RUPTURE_MARGIN`]) H_rup
+//! on, and only where the region's rupture error leaves that margin; between the two the exact
+//! solver decides.
+
+use std::collections::BTreeMap;
+use std::sync::OnceLock;
+
+/// Measured errors are multiplied by this before they are compared with a tolerance (as in the
+/// closed forms' region map).
+pub const SAFETY_FACTOR: f64 = 2.0;
+/// The largest promised force error with which `young-laplace-table` serves a point.
+pub const SERVED_TOLERANCE: f64 = 1e-4;
+/// Regions whose promise would exceed this are not served at all: their errors are spiky (the
+/// equal spheres' crossover from fold to branch point, the last degrees below 80°), and a fresh
+/// sample exceeded twice the measured maximum there.
+pub const MAX_PROMISE: f64 = 1e-3;
+/// Relative margin beyond the table's rupture gap inside which the exact solver decides.
+pub const RUPTURE_MARGIN: f64 = 1e-5;
+/// Upper edges of the gap bands (g = H/H_rup).
+pub const GAP_BANDS: [f64; 5] = [0.5, 0.9, 0.99, 0.9999, 1.0];
+/// Lower edges of the volume bands, log₁₀(V/R₁³).
+pub const VOLUME_BANDS: [f64; 4] = [-9.0, -7.0, -5.0, -3.0];
+
+/// One region of the table's domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Region {
+    /// 0 equal spheres, 1 near-equal, 2 unequal, 3 sphere–plane.
+    pub geometry: u8,
+    /// θ band: [10k°, 10(k + 1)°), k = 0 … 7 (80° in the last).
+    pub angle_band: u8,
+    /// Index into [`VOLUME_BANDS`].
+    pub volume_band: u8,
+    /// Index into [`GAP_BANDS`].
+    pub gap_band: u8,
+}
+
+impl Region {
+    /// The region of (ω, log₁₀(V/R₁³), θ in degrees, g); the caller has checked the grid.
+    pub fn of(omega: f64, log_v: f64, theta_deg: f64, g: f64) -> Self {
+        let geometry = if omega == 0.0 {
+            0
+        } else if omega <= 0.5 {
+            1
+        } else if omega < 1.0 {
+            2
+        } else {
+            3
+        };
+        let volume_band = VOLUME_BANDS.iter().rposition(|&e| log_v >= e).unwrap_or(0) as u8;
+        let gap_band = GAP_BANDS
+            .iter()
+            .position(|&e| g < e)
+            .unwrap_or(GAP_BANDS.len() - 1) as u8;
+        Self {
+            geometry,
+            angle_band: ((theta_deg / 10.0).floor() as u8).min(7),
+            volume_band,
+            gap_band,
+        }
+    }
+
+    /// Every region, in file order.
+    pub fn all() -> impl Iterator<Item = Self> {
+        (0..4u8).flat_map(|geometry| {
+            (0..8u8).flat_map(move |angle_band| {
+                (0..VOLUME_BANDS.len() as u8).flat_map(move |volume_band| {
+                    (0..GAP_BANDS.len() as u8).map(move |gap_band| Self {
+                        geometry,
+                        angle_band,
+                        volume_band,
+                        gap_band,
+                    })
+                })
+            })
+        })
+    }
+}
+
+/// What was measured in one region.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measured {
+    /// Points measured.
+    pub points: usize,
+    /// Points where the table declined (a stencil node that did not trace).
+    pub declined: usize,
+    /// Largest relative force error over the points the table answered.
+    pub force: f64,
+    /// Largest relative rupture-distance error.
+    pub rupture: f64,
+}
+
+/// The measured errors of every region (kept by region index for an O(1) look-up on the
+/// query path).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Bounds {
+    regions: BTreeMap<Region, Measured>,
+    flat: Vec<Option<Measured>>,
+}
+
+/// Number of regions.
+const REGIONS: usize = 4 * 8 * VOLUME_BANDS.len() * GAP_BANDS.len();
+
+impl Region {
+    /// The region's index in [`Region::all`] order; `None` for a region out of range.
+    fn index(self) -> Option<usize> {
+        let (g, a, v, b) = (
+            usize::from(self.geometry),
+            usize::from(self.angle_band),
+            usize::from(self.volume_band),
+            usize::from(self.gap_band),
+        );
+        (g < 4 && a < 8 && v < VOLUME_BANDS.len() && b < GAP_BANDS.len())
+            .then_some(((g * 8 + a) * VOLUME_BANDS.len() + v) * GAP_BANDS.len() + b)
+    }
+}
+
+/// The CSV header line of the bounds file.
+pub const HEADER: &str =
+    "geometry,angle_band,volume_band,gap_band,points,declined,max_force_error,max_rupture_error";
+
+impl Bounds {
+    /// Bounds from measurements.
+    pub fn from_measured(regions: BTreeMap<Region, Measured>) -> Self {
+        let mut flat = vec![None; REGIONS];
+        for (r, m) in &regions {
+            if let Some(k) = r.index() {
+                flat[k] = Some(*m);
+            }
+        }
+        Self { regions, flat }
+    }
+
+    /// The measurement of a region.
+    #[inline]
+    pub fn get(&self, region: Region) -> Option<&Measured> {
+        self.flat.get(region.index()?)?.as_ref()
+    }
+
+    /// The promised force error of a region: SAFETY_FACTOR × measured; `None` if unmeasured or
+    /// above [`MAX_PROMISE`] (the region is not served).
+    #[inline]
+    pub fn promised_force_error(&self, region: Region) -> Option<f64> {
+        self.get(region)
+            .filter(|m| m.points > 0 && m.force.is_finite())
+            .map(|m| SAFETY_FACTOR * m.force)
+            .filter(|p| *p <= MAX_PROMISE)
+    }
+
+    /// Whether the table may answer "ruptured" in a region's volume and angle (its last gap
+    /// band's rupture error leaves the margin).
+    pub fn rupture_is_certain(&self, region: Region) -> bool {
+        let last = Region {
+            gap_band: GAP_BANDS.len() as u8 - 1,
+            ..region
+        };
+        self.get(last)
+            .is_some_and(|m| m.points > 0 && SAFETY_FACTOR * m.rupture <= RUPTURE_MARGIN)
+    }
+
+    /// The CSV text ([`HEADER`] and one row per region).
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from(
+            "# Measured errors of young-laplace-table against the exact solver, per region.\n\
+             # Regenerate: cargo run --release -p cohesion-forces --example young_laplace_table_bounds > crates/forces/data/young_laplace_table_bounds.csv\n",
+        );
+        out.push_str(HEADER);
+        out.push('\n');
+        for (r, m) in &self.regions {
+            out.push_str(&format!(
+                "{},{},{},{},{},{},{:e},{:e}\n",
+                r.geometry,
+                r.angle_band,
+                r.volume_band,
+                r.gap_band,
+                m.points,
+                m.declined,
+                m.force,
+                m.rupture
+            ));
+        }
+        out
+    }
+
+    /// Parses [`Self::to_csv`]; `None` on any malformed row.
+    pub fn parse(text: &str) -> Option<Self> {
+        let mut regions = BTreeMap::new();
+        for line in text.lines() {
+            if line.starts_with('#') || line == HEADER || line.trim().is_empty() {
+                continue;
+            }
+            let f: Vec<&str> = line.split(',').collect();
+            if f.len() != 8 {
+                return None;
+            }
+            let region = Region {
+                geometry: f[0].parse().ok()?,
+                angle_band: f[1].parse().ok()?,
+                volume_band: f[2].parse().ok()?,
+                gap_band: f[3].parse().ok()?,
+            };
+            let measured = Measured {
+                points: f[4].parse().ok()?,
+                declined: f[5].parse().ok()?,
+                force: f[6].parse().ok()?,
+                rupture: f[7].parse().ok()?,
+            };
+            region.index()?;
+            regions.insert(region, measured);
+        }
+        Some(Self::from_measured(regions))
+    }
+
+    /// The committed bounds (empty, so that nothing is served, if the file does not parse).
+    pub fn committed() -> &'static Self {
+        static BOUNDS: OnceLock<Bounds> = OnceLock::new();
+        BOUNDS.get_or_init(|| {
+            Self::parse(include_str!("../../../data/young_laplace_table_bounds.csv"))
+                .unwrap_or_default()
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn regions_classify_their_edges_and_round_trip_through_csv() {
+        assert_eq!(Region::of(0.0, -9.0, 0.0, 0.0).geometry, 0);
+        assert_eq!(Region::of(0.5, -9.0, 0.0, 0.0).geometry, 1);
+        assert_eq!(Region::of(0.51, -9.0, 0.0, 0.0).geometry, 2);
+        assert_eq!(Region::of(1.0, -9.0, 0.0, 0.0).geometry, 3);
+        let r = Region::of(1.0, -1.0, 80.0, 1.0);
+        assert_eq!((r.angle_band, r.volume_band, r.gap_band), (7, 3, 4));
+        assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).volume_band, 1);
+        assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).gap_band, 2);
+        assert_eq!(Region::all().count(), 4 * 8 * 4 * 5);
+        let mut m = BTreeMap::new();
+        m.insert(
+            r,
+            Measured {
+                points: 10,
+                declined: 1,
+                force: 3.5e-6,
+                rupture: 1e-9,
+            },
+        );
+        let b = Bounds::from_measured(m);
+        assert_eq!(Bounds::parse(&b.to_csv()), Some(b.clone()));
+        assert_eq!(b.promised_force_error(r), Some(7e-6));
+        assert!(b.rupture_is_certain(Region { gap_band: 0, ..r }));
+        assert!(Bounds::parse("1,2,3\n").is_none());
+    }
+}

@@ -1,0 +1,63 @@
+//! Building the table: every node's family traced by the exact solver
+//! (`cargo run --release -p cohesion-forces --example young_laplace_table`).
+
+use super::coords::{AngleMap, GapMap};
+use super::grid::{CURVE_LEN, NodeValues, PER_U, THETA_AXIS, U_AXIS, W_AXIS, X_AXIS};
+use crate::angle::ContactAngle;
+use crate::capillary::Bridge;
+use crate::capillary::young_laplace::TracedFamily;
+use crate::geometry::Geometry;
+
+/// The bridge of node (w, x, θ) at unit R₁ and unit surface tension.
+pub fn node_bridge(iw: usize, ix: usize, it: usize) -> Option<Bridge> {
+    let omega = W_AXIS.node(iw);
+    let geometry = if iw == W_AXIS.count - 1 {
+        Geometry::sphere_plane(1.0)
+    } else if iw == 0 {
+        Geometry::sphere_sphere(1.0, 1.0)
+    } else {
+        Geometry::sphere_sphere(1.0, 1.0 / (1.0 - omega.powi(3)))
+    }
+    .ok()?;
+    let volume = 10f64.powf(X_AXIS.node(ix));
+    let theta =
+        ContactAngle::from_radians(AngleMap::new(volume).theta_rad(THETA_AXIS.node(it))).ok()?;
+    Bridge::new(geometry, volume, theta, 1.0).ok()
+}
+
+/// The node's family traced by the solver; `None` where the trace or a gap on it fails.
+pub fn trace_node(iw: usize, ix: usize, it: usize) -> Option<NodeValues> {
+    let bridge = node_bridge(iw, ix, it)?;
+    let volume = bridge.volume_m3();
+    let family = TracedFamily::new(&bridge).ok()?;
+    let rupture = family.family().rupture_gap();
+    let gaps = GapMap::new(volume);
+    let mut curve = vec![0.0; CURVE_LEN];
+    for k in 0..U_AXIS.count {
+        let g = gaps.gap_fraction(U_AXIS.node(k));
+        let state = if k == 0 {
+            family.family().branch_point.unwrap_or(family.family().fold)
+        } else if k == U_AXIS.count - 1 {
+            family.family().contact
+        } else {
+            family.at_gap(g * rupture).ok()??
+        };
+        if !(state.first_integral > 0.0) {
+            return None;
+        }
+        curve[PER_U * k] = (state.first_integral / bridge.contact_angle().cos()).ln();
+        curve[PER_U * k + 1] = state.beta1_rad * volume.powf(-0.25);
+    }
+    curve.iter().all(|v| v.is_finite()).then_some(NodeValues {
+        rupture_v13: rupture * volume.powf(-1.0 / 3.0),
+        ruptures_at_fold: family.family().branch_point.is_none(),
+        curve,
+    })
+}
+
+/// (w, x, θ) indices of flat node k.
+pub fn node_of(k: usize) -> (usize, usize, usize) {
+    let it = k % THETA_AXIS.count;
+    let ix = (k / THETA_AXIS.count) % X_AXIS.count;
+    (k / (THETA_AXIS.count * X_AXIS.count), ix, it)
+}

@@ -1,0 +1,168 @@
+//! The coordinates in which the tabulated solutions are smooth.
+//!
+//! # Formula
+//! **Contact angle.** Near θ = 0 the solutions depend on θ through θ + β (β the filling angle,
+//! ∝ V^(1/4)): the rupture gap behaves like a + b√(θ² + β²), smooth but curved on the scale of β,
+//! which is 0.3° at V/R₁³ = 1e-9. The node coordinate σ ∈ [0, 1] has a node density
+//! ∝ 1/√(θ² + b²) + 1/Θ: σ(θ) = (asinh(θ/b) + θ/Θ)/(asinh(θ_max/b) + θ_max/Θ), with
+//! b = [`ANGLE_SCALE`]·V^(1/4) and Θ = [`ANGLE_SPREAD`] rad: nodes a fraction of b apart near 0,
+//! geometric up to Θ, uniform beyond.
+//!
+//! **Gap.** The force falls from contact over gaps of order √V (the immersion height of the
+//! meniscus) and ends at a fold at H_rup ∝ V^(1/3), where H_rup − H ∝ (s − s*)² along the
+//! family. With g = H/H_rup and ε = [`GAP_SCALE`]·V^(1/6) (the ratio of the two scales),
+//! τ = ln(1 + g/ε)/ln(1 + 1/ε) stretches the contact region, and z = √(1 − τ) ∈ [0, 1] makes the
+//! fold regular (τ is smooth and increasing through g = 1, so z ∝ √(1 − g) there): z = 1 at
+//! contact, 0 at rupture. The node coordinate is ζ = arccos(1 − 2z)/π ∈ [0, 1]: z = (1 − cos πζ)/2
+//! is even about both ends, so a function smooth in z (at rupture) and in τ = 1 − z² (at contact)
+//! stays smooth in ζ, with nodes clustered at both ends.
+
+/// ω = (1 − w)^(1/3) of w = R₁/R₂ ∈ [0, 1].
+///
+/// Equal spheres at large angles rupture at a subcritical symmetry-breaking branch point; a
+/// pair with R₁/R₂ = 1 − δ is its imperfect version, whose fold lies below the branch point by
+/// ∝ δ^(2/3): smooth in ω² = δ^(2/3), not in w. Where the fold is the rupture of the equal pair
+/// too, the dependence is smooth in δ = ω³. w = 0 (the plane) is ω = 1 and w = 1 is ω = 0, both
+/// exactly.
+#[inline]
+pub fn size_ratio_coordinate(w: f64) -> f64 {
+    (1.0 - w).cbrt()
+}
+
+/// b/V^(1/4) (rad): about the filling angle at rupture.
+pub const ANGLE_SCALE: f64 = 0.25;
+/// Θ (rad): above it the angle nodes are uniform.
+pub const ANGLE_SPREAD: f64 = 0.2;
+/// Largest angle of the table (rad): 80°.
+pub const THETA_MAX_RAD: f64 = 80.0 * core::f64::consts::PI / 180.0;
+/// ε/V^(1/6).
+pub const GAP_SCALE: f64 = 1.0;
+
+/// The angle coordinate's scales at one volume (V/R₁³).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AngleMap {
+    b: f64,
+    total: f64,
+}
+
+impl AngleMap {
+    /// The map at volume V/R₁³ = `volume`.
+    #[inline]
+    pub fn new(volume: f64) -> Self {
+        let b = ANGLE_SCALE * volume.sqrt().sqrt();
+        Self {
+            b,
+            total: (THETA_MAX_RAD / b).asinh() + THETA_MAX_RAD / ANGLE_SPREAD,
+        }
+    }
+
+    /// σ of θ (rad).
+    #[inline]
+    pub fn sigma(&self, theta_rad: f64) -> f64 {
+        ((theta_rad / self.b).asinh() + theta_rad / ANGLE_SPREAD) / self.total
+    }
+
+    /// θ (rad) of σ: Newton's method on the increasing, concave-then-linear σ(θ) from the
+    /// side where it cannot overshoot (a node computation, not on the query path).
+    pub fn theta_rad(&self, sigma: f64) -> f64 {
+        if sigma <= 0.0 {
+            return 0.0;
+        }
+        if sigma >= 1.0 {
+            return THETA_MAX_RAD;
+        }
+        let mut lo = 0.0;
+        let mut hi = THETA_MAX_RAD;
+        let mut theta = sigma * THETA_MAX_RAD;
+        for _ in 0..200 {
+            let f = self.sigma(theta) - sigma;
+            if f == 0.0 {
+                break;
+            }
+            if f > 0.0 {
+                hi = theta;
+            } else {
+                lo = theta;
+            }
+            let slope =
+                (1.0 / (theta * theta + self.b * self.b).sqrt() + 1.0 / ANGLE_SPREAD) / self.total;
+            let next = theta - f / slope;
+            theta = if next > lo && next < hi {
+                next
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= 4.0 * f64::EPSILON * hi {
+                break;
+            }
+        }
+        theta
+    }
+}
+
+/// The gap coordinate's scale at one volume (V/R₁³).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GapMap {
+    epsilon: f64,
+    log_span: f64,
+}
+
+impl GapMap {
+    /// The map at volume V/R₁³ = `volume`.
+    #[inline]
+    pub fn new(volume: f64) -> Self {
+        let epsilon = GAP_SCALE * volume.sqrt().cbrt();
+        Self {
+            epsilon,
+            log_span: (1.0 / epsilon).ln_1p(),
+        }
+    }
+
+    /// ζ of g = H/H_rup ∈ [0, 1].
+    #[inline]
+    pub fn zeta(&self, g: f64) -> f64 {
+        let z = (1.0 - (g / self.epsilon).ln_1p() / self.log_span)
+            .max(0.0)
+            .sqrt();
+        (1.0 - 2.0 * z).clamp(-1.0, 1.0).acos() * core::f64::consts::FRAC_1_PI
+    }
+
+    /// g = H/H_rup of ζ ∈ [0, 1].
+    pub fn gap_fraction(&self, zeta: f64) -> f64 {
+        if zeta <= 0.0 {
+            return 1.0;
+        }
+        if zeta >= 1.0 {
+            return 0.0;
+        }
+        let z = 0.5 * (1.0 - (core::f64::consts::PI * zeta).cos());
+        let tau = 1.0 - z * z;
+        (self.epsilon * (tau * self.log_span).exp_m1()).min(1.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_maps_invert_and_keep_their_ends() {
+        for volume in [1e-9, 1e-5, 1e-1] {
+            let a = AngleMap::new(volume);
+            assert_eq!(a.sigma(0.0), 0.0);
+            assert!((a.sigma(THETA_MAX_RAD) - 1.0).abs() < 1e-15);
+            for s in [0.0, 0.01, 0.3, 0.77, 1.0] {
+                let th = a.theta_rad(s);
+                assert!((a.sigma(th) - s).abs() < 1e-14, "{volume} {s} {th}");
+            }
+            let g = GapMap::new(volume);
+            assert_eq!(g.zeta(0.0), 1.0);
+            assert_eq!(g.zeta(1.0), 0.0);
+            assert_eq!(g.gap_fraction(0.0), 1.0);
+            assert_eq!(g.gap_fraction(1.0), 0.0);
+            for z in [0.05, 0.5, 0.97] {
+                assert!((g.zeta(g.gap_fraction(z)) - z).abs() < 1e-12);
+            }
+        }
+    }
+}

@@ -1,0 +1,171 @@
+//! Interpolating the table at one bridge and gap.
+//!
+//! # Formula
+//! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and Lagrange weights a_i(ω), b_j(x), c_k(σ):
+//! h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁; a gap H ≤ H_rup has u = √(1 − H/H_rup), and
+//! with 4-point weights d_l(u), C = Σ a_i b_j c_k d_l C_ijkl and β₁ = V^(1/4) Σ a_i b_j c_k d_l B_ijkl
+//! (F = 2πγR₁C). A zero weight (a query on a node of an axis) skips its nodes, so equal spheres
+//! (ω = 0) and the plane (ω = 1) read their own slab only. A query whose non-zero weights touch
+//! a node that did not trace declines.
+
+use super::axes::Axis;
+use super::coords::{AngleMap, GapMap, THETA_MAX_RAD};
+use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXIS, node_index};
+
+/// Points per node axis (w, x, θ) of the interpolant.
+const POINTS: usize = 4;
+/// Points on the gap axis.
+const GAP_POINTS: usize = 6;
+/// Points per node axis of the rupture gap (one value per node: a wider stencil is cheap).
+const RUPTURE_POINTS: usize = 6;
+
+/// A table query in the table's own variables.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Query {
+    /// ω = (1 − R₁/R₂)^(1/3) (0: equal spheres, 1: plane).
+    pub omega: f64,
+    /// log₁₀(V/R₁³).
+    pub log_v: f64,
+    /// V/R₁³.
+    pub volume: f64,
+    /// Contact angle (rad).
+    pub theta_rad: f64,
+}
+
+/// The table's answer at one gap.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TableAnswer {
+    /// The stable bridge: C = F/(2πγR₁), β₁ (rad), u = √(1 − H/H_rup).
+    Stable {
+        /// First integral C = F/(2πγR₁).
+        first_integral: f64,
+        /// Filling angle on sphere 1 (rad).
+        beta1_rad: f64,
+        /// u = √(1 − H/H_rup).
+        u: f64,
+    },
+    /// Beyond the rupture gap.
+    Ruptured,
+}
+
+/// The weights of the three node axes, with the nodes they start at.
+pub struct Stencil {
+    start: [usize; 3],
+    weights: [[f64; POINTS]; 3],
+    volume: f64,
+    cos_theta: f64,
+    gaps: GapMap,
+    /// (w, x, σ): the query on the node axes.
+    at: [f64; 3],
+}
+
+fn weights(axis: Axis, x: f64) -> (usize, [f64; POINTS]) {
+    axis.stencil::<POINTS>(x)
+}
+
+impl Query {
+    /// Whether the query lies in the grid (θ, V and w on their axes).
+    pub fn on_grid(&self) -> bool {
+        W_AXIS.covers(self.omega)
+            && X_AXIS.covers(self.log_v)
+            && self.theta_rad >= 0.0
+            && self.theta_rad <= THETA_MAX_RAD
+    }
+
+    /// The node stencil; `None` off the grid.
+    pub fn stencil(&self) -> Option<Stencil> {
+        if !self.on_grid() {
+            return None;
+        }
+        let (sw, ww) = weights(W_AXIS, self.omega);
+        let (sx, wx) = weights(X_AXIS, self.log_v);
+        let volume = self.volume;
+        let sigma = AngleMap::new(volume).sigma(self.theta_rad);
+        let (st, wt) = weights(THETA_AXIS, sigma);
+        Some(Stencil {
+            start: [sw, sx, st],
+            weights: [ww, wx, wt],
+            volume,
+            cos_theta: self.theta_rad.cos(),
+            gaps: GapMap::new(volume),
+            at: [self.omega, self.log_v, sigma],
+        })
+    }
+}
+
+impl Stencil {
+    /// Calls `f(node, weight)` for every node with a non-zero weight; `None` if one of them did
+    /// not trace.
+    #[inline]
+    fn for_nodes(&self, data: &TableData, mut f: impl FnMut(usize, f64)) -> Option<()> {
+        let [ww, wx, wt] = &self.weights;
+        for (a, &wa) in ww.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+            for (b, &wb) in wx.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+                let wab = wa * wb;
+                for (c, &wc) in wt.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+                    let node = node_index(self.start[0] + a, self.start[1] + b, self.start[2] + c);
+                    if data.kind[node] == 0 {
+                        return None;
+                    }
+                    f(node, wab * wc);
+                }
+            }
+        }
+        Some(())
+    }
+
+    /// H_rup/R₁ from the [`RUPTURE_POINTS`]-point stencil; `None` if one of its nodes did not
+    /// trace.
+    pub fn rupture_gap(&self, data: &TableData) -> Option<f64> {
+        let (sw, ww) = W_AXIS.stencil::<RUPTURE_POINTS>(self.at[0]);
+        let (sx, wx) = X_AXIS.stencil::<RUPTURE_POINTS>(self.at[1]);
+        let (st, wt) = THETA_AXIS.stencil::<RUPTURE_POINTS>(self.at[2]);
+        let mut h = 0.0;
+        for (a, &wa) in ww.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+            for (b, &wb) in wx.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+                let wab = wa * wb;
+                for (c, &wc) in wt.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+                    let node = node_index(sw + a, sx + b, st + c);
+                    if data.kind[node] == 0 {
+                        return None;
+                    }
+                    h += wab * wc * data.rupture_v13[node];
+                }
+            }
+        }
+        Some(h * self.volume.cbrt())
+    }
+
+    /// Whether every node of the stencil ruptures at its fold.
+    pub fn ruptures_at_fold(&self, data: &TableData) -> Option<bool> {
+        let mut all = true;
+        self.for_nodes(data, |node, _| all &= data.kind[node] == 1)?;
+        Some(all)
+    }
+
+    /// The bridge at gap H/R₁ = `gap` given its rupture gap.
+    pub fn at_gap(&self, data: &TableData, rupture_gap: f64, gap: f64) -> Option<TableAnswer> {
+        if gap > rupture_gap {
+            return Some(TableAnswer::Ruptured);
+        }
+        let u = self.gaps.zeta(gap / rupture_gap);
+        let (su, wu) = U_AXIS.stencil::<GAP_POINTS>(u);
+        let (mut c, mut b) = (0.0, 0.0);
+        self.for_nodes(data, |node, w| {
+            let base = node * CURVE_LEN + PER_U * su;
+            let values = &data.curve[base..base + PER_U * GAP_POINTS];
+            let (mut cn, mut bn) = (0.0, 0.0);
+            for (l, &wl) in wu.iter().enumerate() {
+                cn += wl * values[PER_U * l];
+                bn += wl * values[PER_U * l + 1];
+            }
+            c += w * cn;
+            b += w * bn;
+        })?;
+        Some(TableAnswer::Stable {
+            first_integral: c.exp() * self.cos_theta,
+            beta1_rad: b * self.volume.powf(0.25),
+            u,
+        })
+    }
+}

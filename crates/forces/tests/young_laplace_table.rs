@@ -1,0 +1,177 @@
+//! The interpolated exact solver: its table is the solver's own, it keeps its measured promise,
+//! and where it declines the exact solver answers.
+//!
+//! The 10⁵-point check on points the bounds were not measured on:
+//! `cargo test --release -p cohesion-forces --test young_laplace_table -- --ignored --nocapture`.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use cohesion_forces::capillary::auto::Auto;
+use cohesion_forces::capillary::model::CapillaryModelKind;
+use cohesion_forces::capillary::young_laplace::YoungLaplace;
+use cohesion_forces::capillary::young_laplace_table::bounds::{Bounds, Region, SAFETY_FACTOR};
+use cohesion_forces::capillary::young_laplace_table::builder::{node_bridge, node_of, trace_node};
+use cohesion_forces::capillary::young_laplace_table::grid::{CURVE_LEN, NODES, TableData};
+use cohesion_forces::capillary::young_laplace_table::measure::{
+    SplitMix, bridge_at, measure_region,
+};
+use cohesion_forces::capillary::young_laplace_table::{YoungLaplaceTable, committed, serve};
+use cohesion_forces::capillary::{Bridge, CapillaryModel};
+use cohesion_forces::{ContactAngle, Geometry};
+
+fn table() -> &'static TableData {
+    committed().expect("the committed table is this build's")
+}
+
+/// Re-traced nodes equal the committed ones (the committed file is the solver's own output;
+/// regenerate with the example named in the module docs if the solver changes).
+#[test]
+fn the_committed_table_is_the_solvers_own() {
+    let data = table();
+    let mut rng = SplitMix::new(11);
+    let mut checked = 0;
+    for _ in 0..12 {
+        let k = (rng.next_f64() * NODES as f64) as usize;
+        let (iw, ix, it) = node_of(k);
+        match trace_node(iw, ix, it) {
+            None => assert_eq!(
+                data.kind[k], 0,
+                "node {k} traces now but was stored untraced"
+            ),
+            Some(n) => {
+                checked += 1;
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
+                assert!(close(n.rupture_v13, data.rupture_v13[k]), "node {k}");
+                let stored = &data.curve[k * CURVE_LEN..(k + 1) * CURVE_LEN];
+                for (a, b) in n.curve.iter().zip(stored) {
+                    assert!(close(*a, *b), "node {k}: {a} vs {b}");
+                }
+            }
+        }
+    }
+    assert!(checked >= 10);
+}
+
+/// On a node of every axis (contact, the node's own V and θ) the table returns the traced
+/// contact force: the Lagrange weights are exact there.
+#[test]
+fn a_node_returns_its_traced_contact_force() {
+    for k in [0, 1234, 20_000, NODES - 1] {
+        let (iw, ix, it) = node_of(k);
+        if table().kind[k] == 0 {
+            continue;
+        }
+        let bridge = node_bridge(iw, ix, it).unwrap();
+        let point = cohesion_forces::capillary::young_laplace_table::interpolate(&bridge, 0.0)
+            .expect("on the grid");
+        let exact = YoungLaplace.force(&bridge, 0.0).unwrap();
+        let rel = (point.force.force_n / exact.force_n - 1.0).abs();
+        assert!(rel < 1e-12, "node {k}: {rel:e}");
+    }
+}
+
+/// The same inputs give the same bits, whichever route (model, kind, auto) asks.
+#[test]
+fn evaluations_repeat_bit_for_bit() {
+    let bridge = bridge_at(0.8, -4.3, 37.0).unwrap();
+    let h = 0.3 * YoungLaplaceTable.rupture_distance_m(&bridge).unwrap();
+    let a = YoungLaplaceTable.force(&bridge, h).unwrap();
+    let b = CapillaryModelKind::YoungLaplaceTable
+        .force(&bridge, h)
+        .unwrap();
+    assert_eq!(a.force_n.to_bits(), b.force_n.to_bits());
+    assert_eq!(
+        a.half_filling_angle_rad.to_bits(),
+        b.half_filling_angle_rad.to_bits()
+    );
+}
+
+/// Outside its domain (θ above 80°, V/R₁³ below 1e-9 or above 1e-1, one angle per solid) the
+/// table declines and the model's answer is the exact solver's, bit for bit.
+#[test]
+fn outside_the_domain_the_exact_solver_answers() {
+    let angle = |d: f64| ContactAngle::from_degrees(d).unwrap();
+    let sp = Geometry::sphere_sphere(1.0, 2.0).unwrap();
+    let cases = [
+        Bridge::new(sp, 1e-4, angle(85.0), 1.0).unwrap(),
+        Bridge::new(sp, 1e-10, angle(20.0), 1.0).unwrap(),
+        Bridge::new(sp, 0.2, angle(20.0), 1.0).unwrap(),
+        Bridge::new(sp, 1e-4, angle(20.0), 1.0)
+            .unwrap()
+            .with_second_contact_angle(angle(40.0)),
+    ];
+    for bridge in cases {
+        let h = 0.5 * YoungLaplace.rupture_distance_m(&bridge).unwrap();
+        assert!(serve(&bridge, h, 1.0).is_none());
+        assert_eq!(
+            YoungLaplaceTable.force(&bridge, h).unwrap(),
+            YoungLaplace.force(&bridge, h).unwrap()
+        );
+        assert_eq!(
+            YoungLaplaceTable.rupture_distance_m(&bridge).unwrap(),
+            YoungLaplace.rupture_distance_m(&bridge).unwrap()
+        );
+    }
+}
+
+/// Seeded random points of the whole domain: where the table serves, its error is within its
+/// promise; what it serves never exceeds 1e-4; auto never exceeds its tolerance.
+#[test]
+fn served_points_keep_the_promise_and_auto_its_tolerance() {
+    let mut rng = SplitMix::new(2027);
+    let (mut served, mut total) = (0, 0);
+    for _ in 0..240 {
+        let omega = [0.0, 0.4 * rng.next_f64(), 0.5 + 0.5 * rng.next_f64(), 1.0][total % 4];
+        let bridge = bridge_at(omega, -9.0 + 8.0 * rng.next_f64(), 80.0 * rng.next_f64()).unwrap();
+        let Ok(rupture) = YoungLaplace.rupture_distance_m(&bridge) else {
+            continue;
+        };
+        let h = rupture * rng.next_f64();
+        let Ok(exact) = YoungLaplace.force(&bridge, h) else {
+            continue;
+        };
+        total += 1;
+        let err = |f: f64| (f / exact.force_n - 1.0).abs();
+        if let Some((f, promised)) = serve(&bridge, h, 1e-4) {
+            served += 1;
+            assert!(promised <= 1e-4);
+            assert!(
+                err(f.force_n) <= promised,
+                "{:e} > {promised:e}",
+                err(f.force_n)
+            );
+        }
+        for tol in [1e-2, 1e-3, 1e-4] {
+            let auto = Auto::new(tol).unwrap().force(&bridge, h).unwrap();
+            assert!(
+                err(auto.force_n) <= tol,
+                "auto {tol}: {:e}",
+                err(auto.force_n)
+            );
+        }
+    }
+    assert!(total > 200 && served > total / 4, "{served} of {total}");
+}
+
+/// 10⁵ points with a seed the committed bounds were not measured with: every region's error is
+/// within its promise (SAFETY_FACTOR × the committed measurement) wherever the table serves.
+#[test]
+#[ignore = "10^5 exact solutions: about 10 s in release"]
+fn the_bounds_hold_on_fresh_points() {
+    let bounds = Bounds::committed();
+    let mut worst_ratio: f64 = 0.0;
+    let mut broken = Vec::new();
+    for region in Region::all() {
+        let Some(promised) = bounds.promised_force_error(region) else {
+            continue;
+        };
+        let fresh = measure_region(region, 160, 99);
+        let ratio = fresh.force / promised;
+        worst_ratio = worst_ratio.max(ratio);
+        if ratio > 1.0 {
+            broken.push(format!("{region:?}: {:e} > {promised:e}", fresh.force));
+        }
+    }
+    assert!(broken.is_empty(), "{}", broken.join("\n"));
+    println!("largest fresh error / promise: {worst_ratio:.3} (SAFETY_FACTOR {SAFETY_FACTOR})");
+}
