@@ -35,14 +35,14 @@ pub struct Query {
 /// The table's answer at one gap.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum TableAnswer {
-    /// The stable bridge: C = F/(2πγR₁), β₁ (rad), u = √(1 − H/H_rup).
+    /// The stable bridge: C = F/(2πγR₁), β₁ (rad) and the gap coordinate ζ of the point.
     Stable {
         /// First integral C = F/(2πγR₁).
         first_integral: f64,
         /// Filling angle on sphere 1 (rad).
         beta1_rad: f64,
-        /// u = √(1 − H/H_rup).
-        u: f64,
+        /// The gap coordinate ζ ([`super::coords::GapMap::zeta`]): 1 at contact, 0 at rupture.
+        zeta: f64,
     },
     /// Beyond the rupture gap.
     Ruptured,
@@ -64,7 +64,7 @@ fn weights(axis: Axis, x: f64) -> (usize, [f64; POINTS]) {
 }
 
 impl Query {
-    /// Whether the query lies in the grid (θ, V and w on their axes).
+    /// Whether the query lies in the grid (ω, V and θ on their axes).
     pub fn on_grid(&self) -> bool {
         W_AXIS.covers(self.omega)
             && X_AXIS.covers(self.log_v)
@@ -148,8 +148,8 @@ impl Stencil {
         if gap > rupture_gap {
             return Some(TableAnswer::Ruptured);
         }
-        let u = self.gaps.zeta(gap / rupture_gap);
-        let (su, wu) = U_AXIS.stencil::<GAP_POINTS>(u);
+        let zeta = self.gaps.zeta(gap / rupture_gap);
+        let (su, wu) = U_AXIS.stencil::<GAP_POINTS>(zeta);
         let (mut c, mut b) = (0.0, 0.0);
         self.for_nodes(data, |node, w| {
             let base = node * CURVE_LEN + PER_U * su;
@@ -165,7 +165,7 @@ impl Stencil {
         Some(TableAnswer::Stable {
             first_integral: c.exp() * self.cos_theta,
             beta1_rad: b * self.volume.powf(0.25),
-            u,
+            zeta,
         })
     }
 }
