@@ -64,6 +64,24 @@ impl Geometry {
         }
     }
 
+    /// The pair with its smaller body first: (smaller radius, larger radius (`+∞` for a
+    /// plane), whether the given order was swapped). Laws written for R₁ ≤ R₂ swap per-solid
+    /// data (contact angles) with the radii when `swapped`.
+    ///
+    /// ```
+    /// # use cohesion_forces::Geometry;
+    /// assert_eq!(Geometry::sphere_sphere(3.0, 1.0)?.smaller_first(), (1.0, 3.0, true));
+    /// assert_eq!(Geometry::sphere_plane(2.0)?.smaller_first(), (2.0, f64::INFINITY, false));
+    /// # Ok::<(), cohesion_forces::ForceError>(())
+    /// ```
+    pub fn smaller_first(self) -> (f64, f64, bool) {
+        match self {
+            Self::SpherePlane { radius_m } => (radius_m, f64::INFINITY, false),
+            Self::SphereSphere { r1_m, r2_m } if r1_m <= r2_m => (r1_m, r2_m, false),
+            Self::SphereSphere { r1_m, r2_m } => (r2_m, r1_m, true),
+        }
+    }
+
     /// True for a sphere–plane pair or a sphere–sphere pair with `r2_m = +∞`.
     pub fn is_plane(self) -> bool {
         match self {

@@ -67,6 +67,19 @@ impl Space<'_> {
     }
 }
 
+/// The cell of a point in a grid of `cells` cells over the box.
+fn cell_index(cells: [usize; 3], space: &Space<'_>, c: &[f64; 3]) -> [usize; 3] {
+    [0, 1, 2].map(|a| {
+        let t = (space.wrap(a, c[a]) - space.p.box_min[a]) / space.len[a] * cells[a] as f64;
+        (t.floor().max(0.0) as usize).min(cells[a] - 1)
+    })
+}
+
+/// The flat index of cell `c` in a grid of `cells` cells.
+fn flat_index(cells: [usize; 3], c: [usize; 3]) -> usize {
+    (c[0] * cells[1] + c[1]) * cells[2] + c[2]
+}
+
 impl CellGrid {
     /// The grid of `members` (indices, increasing) with cells at least `reach` wide.
     fn new(space: &Space<'_>, members: &[usize], reach: f64, r_max: f64) -> Self {
@@ -78,29 +91,23 @@ impl CellGrid {
                 *c = c.div_ceil(2);
             }
         }
-        let mut grid = Self {
-            cells,
-            bins: CellBins::new(0, std::iter::empty(), &[]),
-            r_max,
-        };
         let cell_of: Vec<usize> = members
             .iter()
-            .map(|&i| grid.flat(grid.cell_of(space, &space.p.centres[i])))
+            .map(|&i| flat_index(cells, cell_index(cells, space, &space.p.centres[i])))
             .collect();
-        grid.bins = CellBins::new(cells.iter().product(), members.iter().copied(), &cell_of);
-        grid
+        Self {
+            cells,
+            bins: CellBins::new(cells.iter().product(), members.iter().copied(), &cell_of),
+            r_max,
+        }
     }
 
     fn cell_of(&self, space: &Space<'_>, c: &[f64; 3]) -> [usize; 3] {
-        [0, 1, 2].map(|a| {
-            let t =
-                (space.wrap(a, c[a]) - space.p.box_min[a]) / space.len[a] * self.cells[a] as f64;
-            (t.floor().max(0.0) as usize).min(self.cells[a] - 1)
-        })
+        cell_index(self.cells, space, c)
     }
 
     fn flat(&self, c: [usize; 3]) -> usize {
-        (c[0] * self.cells[1] + c[1]) * self.cells[2] + c[2]
+        flat_index(self.cells, c)
     }
 
     /// The cell indices along axis `a` within `k` cells of `centre` (each once).

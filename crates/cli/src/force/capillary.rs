@@ -145,11 +145,19 @@ impl CapillaryChoice {
         }
     }
 
-    fn model(self, bridge: &Bridge, separation_m: f64) -> CapillaryModelKind {
+    /// The model used at a point and its force there.
+    fn evaluate(
+        self,
+        bridge: &Bridge,
+        separation_m: f64,
+    ) -> cohesion_forces::Result<(
+        CapillaryModelKind,
+        cohesion_forces::capillary::CapillaryForce,
+    )> {
         match self {
-            Self::Named(k) => k,
+            Self::Named(k) => Ok((k, k.force(bridge, separation_m)?)),
             Self::Tolerance(t) => {
-                cohesion_forces::capillary::auto::choose_model(bridge, separation_m, t)
+                cohesion_forces::capillary::auto::evaluate(bridge, separation_m, t)
             }
         }
     }
@@ -188,8 +196,7 @@ fn capillary_row(
         })?;
         bridge = bridge.with_second_contact_angle(second);
     }
-    let model = choice.model(&bridge, h);
-    let force = model.force(&bridge, h).map_err(ctx)?;
+    let (model, force) = choice.evaluate(&bridge, h).map_err(ctx)?;
     let rupture = model.rupture_distance_m(&bridge).map_err(ctx)?;
     let mut values = vec![
         Value::Str(name.into()),

@@ -170,6 +170,16 @@ impl RegionMap {
 /// # Ok::<(), cohesion_forces::ForceError>(())
 /// ```
 pub fn choose_model(bridge: &Bridge, separation_m: f64, tolerance: f64) -> CapillaryModelKind {
+    choose(bridge, separation_m, tolerance).0
+}
+
+/// The model `auto` uses at a point and, when it is the table, the table's force (so that the
+/// table is interpolated once, not once to choose and again to evaluate).
+fn choose(
+    bridge: &Bridge,
+    separation_m: f64,
+    tolerance: f64,
+) -> (CapillaryModelKind, Option<CapillaryForce>) {
     let map = RegionMap::committed();
     if let Some(region) = region_of(bridge, separation_m) {
         for model in CANDIDATES {
@@ -177,17 +187,34 @@ pub fn choose_model(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Capil
                 .max_error(region, model)
                 .is_some_and(|e| SAFETY_FACTOR * e <= tolerance)
             {
-                return model;
+                return (model, None);
             }
         }
     }
     // The interpolated exact solver, where its promised error is within the tolerance (it
-    // serves up to its own promise of 1e-4; a looser tolerance does not loosen that).
+    // serves up to its own promise of 1e-4; a looser tolerance does not loosen that, so its
+    // force is the `young-laplace-table` model's, bit for bit).
     let table_tolerance = tolerance.min(super::young_laplace_table::bounds::SERVED_TOLERANCE);
-    if super::young_laplace_table::serve(bridge, separation_m, table_tolerance).is_some() {
-        return CapillaryModelKind::YoungLaplaceTable;
+    match super::young_laplace_table::serve(bridge, separation_m, table_tolerance) {
+        Some((force, _)) => (CapillaryModelKind::YoungLaplaceTable, Some(force)),
+        None => (CapillaryModelKind::YoungLaplace, None),
     }
-    CapillaryModelKind::YoungLaplace
+}
+
+/// The model `auto` uses at a point and its force there (the force that model gives).
+///
+/// # Errors
+/// The chosen model's (a separation < 0, a bridge the exact solver cannot solve).
+pub fn evaluate(
+    bridge: &Bridge,
+    separation_m: f64,
+    tolerance: f64,
+) -> Result<(CapillaryModelKind, CapillaryForce)> {
+    let h = check_separation(separation_m)?;
+    match choose(bridge, h, tolerance) {
+        (model, Some(force)) => Ok((model, force)),
+        (model, None) => Ok((model, model.force(bridge, h)?)),
+    }
 }
 
 /// `auto` as a model: the chosen model's force; the rupture distance of the exact solver.
@@ -225,7 +252,6 @@ impl CapillaryModel for Auto {
     }
 
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
-        let h = check_separation(separation_m)?;
-        self.model_at(bridge, h).force(bridge, h)
+        Ok(evaluate(bridge, separation_m, self.tolerance)?.1)
     }
 }

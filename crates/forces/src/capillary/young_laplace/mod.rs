@@ -104,7 +104,6 @@ use trace::*;
 use crate::angle::ContactAngle;
 use crate::capillary::{Bridge, CapillaryForce, CapillaryModel, LastBridge, check_separation};
 use crate::error::{ForceError, Result};
-use crate::geometry::Geometry;
 use crate::numeric::gauss_legendre::GaussLegendre;
 use core::f64::consts::PI;
 
@@ -165,6 +164,7 @@ impl CapillaryModel for YoungLaplace {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::Geometry;
 
     fn traced(r2: f64, volume: f64, deg: f64) -> (Problem, TracedFamily) {
         let b = Bridge::new(

@@ -44,16 +44,13 @@ impl Problem {
     /// The bridge's contact angle on the first solid of its geometry, `second` on the second.
     pub(crate) fn with_angles(bridge: &Bridge, second: ContactAngle) -> Result<Self> {
         let first = bridge.contact_angle();
-        let (r1, rho, theta, theta2) = match bridge.geometry() {
-            Geometry::SpherePlane { radius_m } => (radius_m, f64::INFINITY, first, second),
-            Geometry::SphereSphere { r1_m, r2_m } => {
-                if r1_m <= r2_m {
-                    (r1_m, r2_m / r1_m, first, second)
-                } else {
-                    (r2_m, r1_m / r2_m, second, first)
-                }
-            }
+        let (r1, r2, swapped) = bridge.geometry().smaller_first();
+        let (theta, theta2) = if swapped {
+            (second, first)
+        } else {
+            (first, second)
         };
+        let rho = r2 / r1;
         let volume = bridge.volume_m3() / r1.powi(3);
         if !(volume > 0.0) {
             return Err(outside("the bridge has no volume"));

@@ -39,16 +39,13 @@ impl ConstantPressureFamily {
                 "contact angle >= 90 degrees is not supported by the solver yet",
             ));
         }
-        let (r1_m, rho, theta, theta2) = match geometry {
-            Geometry::SpherePlane { radius_m } => (radius_m, f64::INFINITY, first, second),
-            Geometry::SphereSphere { r1_m, r2_m } => {
-                if r1_m <= r2_m {
-                    (r1_m, r2_m / r1_m, first, second)
-                } else {
-                    (r2_m, r1_m / r2_m, second, first)
-                }
-            }
+        let (r1_m, r2_m, swapped) = geometry.smaller_first();
+        let (theta, theta2) = if swapped {
+            (second, first)
+        } else {
+            (first, second)
         };
+        let rho = r2_m / r1_m;
         let meniscus = Meniscus {
             r1_m,
             rho,

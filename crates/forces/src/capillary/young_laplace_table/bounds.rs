@@ -101,11 +101,10 @@ pub struct Measured {
     pub rupture: f64,
 }
 
-/// The measured errors of every region (kept by region index for an O(1) look-up on the
-/// query path).
+/// The measured errors of every region, by region index ([`Region::all`] order: an O(1)
+/// look-up on the query path).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Bounds {
-    regions: BTreeMap<Region, Measured>,
     flat: Vec<Option<Measured>>,
 }
 
@@ -139,7 +138,7 @@ impl Bounds {
                 flat[k] = Some(*m);
             }
         }
-        Self { regions, flat }
+        Self { flat }
     }
 
     /// The measurement of a region.
@@ -177,7 +176,10 @@ impl Bounds {
         );
         out.push_str(HEADER);
         out.push('\n');
-        for (r, m) in &self.regions {
+        for (r, m) in Region::all()
+            .zip(&self.flat)
+            .filter_map(|(r, m)| Some((r, m.as_ref()?)))
+        {
             out.push_str(&format!(
                 "{},{},{},{},{},{},{:e},{:e}\n",
                 r.geometry,

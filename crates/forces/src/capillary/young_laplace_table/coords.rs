@@ -17,6 +17,8 @@
 //! is even about both ends, so a function smooth in z (at rupture) and in τ = 1 − z² (at contact)
 //! stays smooth in ζ, with nodes clustered at both ends.
 
+use crate::numeric::root::find_root_brent;
+
 /// ω = (1 − w)^(1/3) of w = R₁/R₂ ∈ [0, 1].
 ///
 /// Equal spheres at large angles rupture at a subcritical symmetry-breaking branch point; a
@@ -62,8 +64,9 @@ impl AngleMap {
         ((theta_rad / self.b).asinh() + theta_rad / ANGLE_SPREAD) / self.total
     }
 
-    /// θ (rad) of σ: Newton's method on the increasing, concave-then-linear σ(θ) from the
-    /// side where it cannot overshoot (a node computation, not on the query path).
+    /// θ (rad) of σ, by Brent's method on [0, θ_max] (a node computation, not on the query
+    /// path). σ(0) = 0 < σ and σ(θ_max) = 1 ≥ σ bracket the root; where rounding puts
+    /// σ(θ_max) below a σ within an ulp of 1, the root is θ_max.
     pub fn theta_rad(&self, sigma: f64) -> f64 {
         if sigma <= 0.0 {
             return 0.0;
@@ -71,32 +74,14 @@ impl AngleMap {
         if sigma >= 1.0 {
             return THETA_MAX_RAD;
         }
-        let mut lo = 0.0;
-        let mut hi = THETA_MAX_RAD;
-        let mut theta = sigma * THETA_MAX_RAD;
-        for _ in 0..200 {
-            let f = self.sigma(theta) - sigma;
-            if f == 0.0 {
-                break;
-            }
-            if f > 0.0 {
-                hi = theta;
-            } else {
-                lo = theta;
-            }
-            let slope =
-                (1.0 / (theta * theta + self.b * self.b).sqrt() + 1.0 / ANGLE_SPREAD) / self.total;
-            let next = theta - f / slope;
-            theta = if next > lo && next < hi {
-                next
-            } else {
-                0.5 * (lo + hi)
-            };
-            if hi - lo <= 4.0 * f64::EPSILON * hi {
-                break;
-            }
-        }
-        theta
+        find_root_brent(
+            "contact-angle node",
+            |theta| self.sigma(theta) - sigma,
+            0.0,
+            THETA_MAX_RAD,
+            0.0,
+        )
+        .unwrap_or(THETA_MAX_RAD)
     }
 }
 

@@ -8,7 +8,6 @@
 //! (ω = 0) and the plane (ω = 1) read their own slab only. A query whose non-zero weights touch
 //! a node that did not trace declines.
 
-use super::axes::Axis;
 use super::coords::{AngleMap, GapMap, THETA_MAX_RAD};
 use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXIS, node_index};
 
@@ -59,10 +58,6 @@ pub struct Stencil {
     at: [f64; 3],
 }
 
-fn weights(axis: Axis, x: f64) -> (usize, [f64; POINTS]) {
-    axis.stencil::<POINTS>(x)
-}
-
 impl Query {
     /// Whether the query lies in the grid (ω, V and θ on their axes).
     pub fn on_grid(&self) -> bool {
@@ -77,11 +72,11 @@ impl Query {
         if !self.on_grid() {
             return None;
         }
-        let (sw, ww) = weights(W_AXIS, self.omega);
-        let (sx, wx) = weights(X_AXIS, self.log_v);
+        let (sw, ww) = W_AXIS.stencil::<POINTS>(self.omega);
+        let (sx, wx) = X_AXIS.stencil::<POINTS>(self.log_v);
         let volume = self.volume;
         let sigma = AngleMap::new(volume).sigma(self.theta_rad);
-        let (st, wt) = weights(THETA_AXIS, sigma);
+        let (st, wt) = THETA_AXIS.stencil::<POINTS>(sigma);
         Some(Stencil {
             start: [sw, sx, st],
             weights: [ww, wx, wt],
@@ -134,13 +129,6 @@ impl Stencil {
             }
         }
         Some(h * self.volume.cbrt())
-    }
-
-    /// Whether every node of the stencil ruptures at its fold.
-    pub fn ruptures_at_fold(&self, data: &TableData) -> Option<bool> {
-        let mut all = true;
-        self.for_nodes(data, |node, _| all &= data.kind[node] == 1)?;
-        Some(all)
     }
 
     /// The bridge at gap H/R₁ = `gap` given its rupture gap.

@@ -1,15 +1,17 @@
 //! Measuring the table against the exact solver: the points of a region and their errors
 //! (what the committed bounds are made of, and what the tests check them with).
 
+use super::Located;
 use super::bounds::{GAP_BANDS, Measured, Region, VOLUME_BANDS};
 use super::coords::size_ratio_coordinate;
-use super::interpolate;
 use crate::angle::ContactAngle;
 use crate::capillary::young_laplace::YoungLaplace;
 use crate::capillary::{Bridge, CapillaryModel};
 use crate::geometry::Geometry;
 
-/// A small deterministic generator (SplitMix64): the same points on every machine.
+/// A small deterministic generator (SplitMix64): the same points on every machine. (The
+/// packing crate's jamming generator has the same one; forces and packing depend on no
+/// sibling, and ten lines do not make a crate.)
 pub struct SplitMix(u64);
 
 impl SplitMix {
@@ -46,19 +48,20 @@ pub fn bridge_at(omega: f64, log_v: f64, theta_deg: f64) -> Option<Bridge> {
 
 /// One measured point: the relative force and rupture errors, `None` where the table declined.
 pub fn measure_point(bridge: &Bridge, gap_fraction: f64) -> Option<(f64, f64)> {
-    let table_rupture = interpolate(bridge, 0.0)?.rupture_distance_m;
+    let located = Located::at(bridge)?;
+    let table_rupture = located.rupture_distance_m();
     let h = gap_fraction * table_rupture;
-    let point = interpolate(bridge, h)?;
+    let table = located.force(bridge, h)?;
     let exact_rupture = YoungLaplace.rupture_distance_m(bridge).ok()?;
     let exact = YoungLaplace.force(bridge, h).ok()?;
-    let force = if exact.ruptured || point.force.ruptured {
-        if exact.ruptured == point.force.ruptured {
+    let force = if exact.ruptured || table.ruptured {
+        if exact.ruptured == table.ruptured {
             0.0
         } else {
             1.0
         }
     } else {
-        (point.force.force_n / exact.force_n - 1.0).abs()
+        (table.force_n / exact.force_n - 1.0).abs()
     };
     Some((force, (table_rupture / exact_rupture - 1.0).abs()))
 }

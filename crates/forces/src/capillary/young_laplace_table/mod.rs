@@ -56,7 +56,6 @@ pub mod measure;
 use super::young_laplace::YoungLaplace;
 use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
 use crate::error::Result;
-use crate::geometry::Geometry;
 use bounds::{Bounds, Region, SERVED_TOLERANCE};
 use core::f64::consts::PI;
 use grid::TableData;
@@ -78,20 +77,8 @@ pub fn query_of(bridge: &Bridge) -> Option<(Query, f64)> {
     if !bridge.has_one_contact_angle() {
         return None;
     }
-    let (r1, w) = match bridge.geometry() {
-        Geometry::SpherePlane { radius_m } => (radius_m, 0.0),
-        Geometry::SphereSphere { r1_m, r2_m } => {
-            let (small, large) = (r1_m.min(r2_m), r1_m.max(r2_m));
-            (
-                small,
-                if large.is_infinite() {
-                    0.0
-                } else {
-                    small / large
-                },
-            )
-        }
-    };
+    let (r1, r2, _) = bridge.geometry().smaller_first();
+    let w = if r2.is_infinite() { 0.0 } else { r1 / r2 };
     let volume = bridge.volume_m3() / (r1 * r1 * r1);
     let query = Query {
         omega: coords::size_ratio_coordinate(w),
@@ -115,37 +102,76 @@ pub struct Interpolated {
     pub gap_fraction: f64,
 }
 
-/// The interpolant at one point; `None` off the grid, for two contact angles, or where a node
-/// of the stencil did not trace. No bound is applied (see [`serve`]).
+/// The table located at one bridge: its variables, stencil and rupture gap (what every
+/// question about the bridge needs first).
+pub struct Located {
+    query: Query,
+    r1_m: f64,
+    stencil: lookup::Stencil,
+    /// H_rup/R₁ from the table.
+    rupture_gap: f64,
+}
+
+impl Located {
+    /// The table at `bridge`; `None` off the grid, for two contact angles, or where a node of
+    /// the rupture stencil did not trace (the force stencil's nodes are among them).
+    pub fn at(bridge: &Bridge) -> Option<Self> {
+        let data = committed()?;
+        let (query, r1_m) = query_of(bridge)?;
+        let stencil = query.stencil()?;
+        let rupture_gap = stencil.rupture_gap(data)?;
+        Some(Self {
+            query,
+            r1_m,
+            stencil,
+            rupture_gap,
+        })
+    }
+
+    /// The table's rupture distance (m).
+    pub fn rupture_distance_m(&self) -> f64 {
+        self.rupture_gap * self.r1_m
+    }
+
+    /// g = H/H_rup of a separation (m).
+    fn gap_fraction(&self, separation_m: f64) -> f64 {
+        separation_m / self.r1_m / self.rupture_gap
+    }
+
+    /// The region of gap fraction g (beyond rupture: the last gap band).
+    fn region(&self, g: f64) -> Region {
+        let q = &self.query;
+        Region::of(q.omega, q.log_v, q.theta_rad.to_degrees(), g.min(1.0))
+    }
+
+    /// The interpolated force at a separation (m), no bound applied.
+    pub fn force(&self, bridge: &Bridge, separation_m: f64) -> Option<CapillaryForce> {
+        let data = committed()?;
+        let gap = separation_m / self.r1_m;
+        Some(match self.stencil.at_gap(data, self.rupture_gap, gap)? {
+            TableAnswer::Ruptured => CapillaryForce::RUPTURED,
+            TableAnswer::Stable {
+                first_integral,
+                beta1_rad,
+                ..
+            } => CapillaryForce {
+                force_n: 2.0 * PI * bridge.surface_tension_n_m() * self.r1_m * first_integral,
+                half_filling_angle_rad: beta1_rad,
+                ruptured: false,
+            },
+        })
+    }
+}
+
+/// The interpolant at one point; `None` where [`Located::at`] is. No bound is applied (see
+/// [`serve`]).
 pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
-    let data = committed()?;
-    let (query, r1) = query_of(bridge)?;
-    let stencil = query.stencil()?;
-    let rupture = stencil.rupture_gap(data)?;
-    let gap = separation_m / r1;
-    let g = gap / rupture;
-    let region = Region::of(
-        query.omega,
-        query.log_v,
-        query.theta_rad.to_degrees(),
-        g.min(1.0),
-    );
-    let force = match stencil.at_gap(data, rupture, gap)? {
-        TableAnswer::Ruptured => CapillaryForce::RUPTURED,
-        TableAnswer::Stable {
-            first_integral,
-            beta1_rad,
-            ..
-        } => CapillaryForce {
-            force_n: 2.0 * PI * bridge.surface_tension_n_m() * r1 * first_integral,
-            half_filling_angle_rad: beta1_rad,
-            ruptured: false,
-        },
-    };
+    let located = Located::at(bridge)?;
+    let g = located.gap_fraction(separation_m);
     Some(Interpolated {
-        region,
-        force,
-        rupture_distance_m: rupture * r1,
+        region: located.region(g),
+        force: located.force(bridge, separation_m)?,
+        rupture_distance_m: located.rupture_distance_m(),
         gap_fraction: g,
     })
 }
@@ -153,30 +179,31 @@ pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
 /// The table's force where its promised error (SAFETY_FACTOR × the region's measured error)
 /// is within `tolerance`, with that promise; `None` where it declines. Beyond the table's
 /// rupture distance it answers "ruptured" (promise 0) only past the margin and where the
-/// region's rupture error is certain to lie inside it.
+/// region's rupture error is certain to lie inside it. The force is interpolated only once the
+/// region is known to be served.
 pub fn serve(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Option<(CapillaryForce, f64)> {
-    let point = interpolate(bridge, separation_m)?;
+    let located = Located::at(bridge)?;
+    let g = located.gap_fraction(separation_m);
+    let region = located.region(g);
     let bounds = Bounds::committed();
-    if point.gap_fraction > 1.0 {
-        return (point.gap_fraction > 1.0 + bounds::RUPTURE_MARGIN
-            && bounds.rupture_is_certain(point.region))
-        .then_some((CapillaryForce::RUPTURED, 0.0));
+    if g > 1.0 {
+        return (g > 1.0 + bounds::RUPTURE_MARGIN && bounds.rupture_is_certain(region))
+            .then_some((CapillaryForce::RUPTURED, 0.0));
     }
-    let promised = bounds.promised_force_error(point.region)?;
-    (promised <= tolerance).then_some((point.force, promised))
+    let promised = bounds.promised_force_error(region)?;
+    if promised > tolerance {
+        return None;
+    }
+    Some((located.force(bridge, separation_m)?, promised))
 }
 
 /// The table's rupture distance (m) where the region's measured rupture error (× the safety
 /// factor) is within 1e-6; `None` elsewhere.
 pub fn serve_rupture_distance_m(bridge: &Bridge) -> Option<f64> {
-    let point = interpolate(bridge, 0.0)?;
-    let last = Region {
-        gap_band: bounds::GAP_BANDS.len() as u8 - 1,
-        ..point.region
-    };
-    let measured = Bounds::committed().get(last)?;
+    let located = Located::at(bridge)?;
+    let measured = Bounds::committed().get(located.region(1.0))?;
     (measured.points > 0 && bounds::SAFETY_FACTOR * measured.rupture <= 1e-6)
-        .then_some(point.rupture_distance_m)
+        .then_some(located.rupture_distance_m())
 }
 
 /// The interpolated exact solver as a [`CapillaryModel`] (`young-laplace-table`): the table
