@@ -175,3 +175,26 @@ fn the_bounds_hold_on_fresh_points() {
     assert!(broken.is_empty(), "{}", broken.join("\n"));
     println!("largest fresh error / promise: {worst_ratio:.3} (SAFETY_FACTOR {SAFETY_FACTOR})");
 }
+
+/// A point a user's batch found (R₂/R₁ = 10, V/R₁³ = 1.3e-3, 70.4°, near contact): its region
+/// had 11 answered points of 800, and the table missed by 1.3e-4 under a promise of 9.4e-5.
+/// Such regions are no longer served; the answer is within 1e-4 of the exact solver.
+#[test]
+fn a_region_measured_on_few_points_is_not_served() {
+    let bridge = Bridge::new(
+        Geometry::sphere_sphere(1e-5, 1e-4).unwrap(),
+        1.2903097268429102e-18,
+        ContactAngle::from_degrees(70.43822174296768).unwrap(),
+        0.072,
+    )
+    .unwrap();
+    let h = 2.727628745601968e-8;
+    assert!(serve(&bridge, h, 1e-3).is_none());
+    let exact = YoungLaplace.force(&bridge, h).unwrap().force_n;
+    for tol in [1e-3, 1e-4] {
+        let f = Auto::new(tol).unwrap().force(&bridge, h).unwrap().force_n;
+        assert!((f / exact - 1.0).abs() <= 1e-4);
+    }
+    let f = YoungLaplaceTable.force(&bridge, h).unwrap().force_n;
+    assert!((f / exact - 1.0).abs() <= 1e-4);
+}

@@ -26,6 +26,11 @@ pub const SERVED_TOLERANCE: f64 = 1e-4;
 /// equal spheres' crossover from fold to branch point, the last degrees below 80°), and a fresh
 /// sample exceeded twice the measured maximum there.
 pub const MAX_PROMISE: f64 = 1e-3;
+/// A region is served only if at least this many of its measured points were answered (the
+/// rest declined at nodes that do not trace): a maximum over a handful of points is no bound.
+/// (Found by use: at 70-80° and V/R₁³ > 1e-3, 11 of 800 points answered and a user's point
+/// exceeded twice their maximum.)
+pub const MIN_ANSWERED: usize = 100;
 /// Relative margin beyond the table's rupture gap inside which the exact solver decides.
 pub const RUPTURE_MARGIN: f64 = 1e-5;
 /// Upper edges of the gap bands (g = H/H_rup).
@@ -147,12 +152,13 @@ impl Bounds {
         self.flat.get(region.index()?)?.as_ref()
     }
 
-    /// The promised force error of a region: SAFETY_FACTOR × measured; `None` if unmeasured or
-    /// above [`MAX_PROMISE`] (the region is not served).
+    /// The promised force error of a region: SAFETY_FACTOR × measured; `None` (the region is
+    /// not served) if fewer than [`MIN_ANSWERED`] points were answered or the promise is above
+    /// [`MAX_PROMISE`].
     #[inline]
     pub fn promised_force_error(&self, region: Region) -> Option<f64> {
         self.get(region)
-            .filter(|m| m.points > 0 && m.force.is_finite())
+            .filter(|m| m.points >= m.declined + MIN_ANSWERED && m.force.is_finite())
             .map(|m| SAFETY_FACTOR * m.force)
             .filter(|p| *p <= MAX_PROMISE)
     }
@@ -250,11 +256,21 @@ mod tests {
         assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).gap_band, 2);
         assert_eq!(Region::all().count(), 4 * 8 * 4 * 5);
         let mut m = BTreeMap::new();
+        let sparse = Region { gap_band: 1, ..r };
         m.insert(
             r,
             Measured {
-                points: 10,
+                points: 800,
                 declined: 1,
+                force: 3.5e-6,
+                rupture: 1e-9,
+            },
+        );
+        m.insert(
+            sparse,
+            Measured {
+                points: 800,
+                declined: 800 - MIN_ANSWERED + 1,
                 force: 3.5e-6,
                 rupture: 1e-9,
             },
@@ -262,6 +278,8 @@ mod tests {
         let b = Bounds::from_measured(m);
         assert_eq!(Bounds::parse(&b.to_csv()), Some(b.clone()));
         assert_eq!(b.promised_force_error(r), Some(7e-6));
+        // Too few answered points: no promise, not served.
+        assert_eq!(b.promised_force_error(sparse), None);
         assert!(b.rupture_is_certain(Region { gap_band: 0, ..r }));
         assert!(Bounds::parse("1,2,3\n").is_none());
     }

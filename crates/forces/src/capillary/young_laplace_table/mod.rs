@@ -16,7 +16,8 @@
 //! Validity: one contact angle on both solids, θ ≤ 80°, 1e-9 ≤ V/R₁³ ≤ 1e-1, any R₁/R₂ ≤ 1
 //! and the plane. Within that domain the table serves a point only where the error measured in
 //! its region ([`bounds`]: 640 regions, 800 stratified random points each, 512 000 in all),
-//! times a safety factor 2, is within 1e-4; elsewhere (and within 1e-4 of the rupture gap, and
+//! times a safety factor 2, is within 1e-4 (and at least 100 of its points were answered);
+//! elsewhere (and within 1e-4 of the rupture gap, and
 //! beyond it until the margin) the exact solver answers. A check with another seed
 //! (`the_bounds_hold_on_fresh_points`, 102 400 points) found at most 0.65 of the promise.
 //!
