@@ -156,7 +156,8 @@ fn csv_commands(data: &[u8], scratch: &Path) -> Result<(), String> {
         a.extend_from_slice(extra);
         run_checked(scratch, &a)
     };
-    let fmt = ["--format", "csv"];
+    // A command on the input file, with CSV output.
+    let as_csv = |args: &[&str]| run_checked(scratch, &[args, &["--format", "csv"]].concat());
     match selector % 14 {
         0 => capillary("rabinovich", &[]),
         1 => capillary("auto", &["--tolerance", "1e-2"]),
@@ -165,62 +166,44 @@ fn csv_commands(data: &[u8], scratch: &Path) -> Result<(), String> {
         4 => capillary("laplace-constant-volume", &[]),
         5 => capillary("laplace-constant-radius", &[]),
         6 => capillary("young-laplace", &[]),
-        7 => run_checked(
-            scratch,
-            &[&["force", "vdw", "--input", &csv][..], &fmt].concat(),
-        ),
-        8 => run_checked(
-            scratch,
-            &[
-                &["force", "vdw", "--input", &csv, "--form", "derjaguin"][..],
-                &fmt,
-            ]
-            .concat(),
-        ),
-        9 => run_checked(
-            scratch,
-            &[&["force", "viscous", "--input", &csv][..], &fmt].concat(),
-        ),
-        10 => run_checked(scratch, &[&["shear-test", &csv][..], &fmt].concat()),
-        11 => run_checked(scratch, &[&["fit", "perc", &csv][..], &fmt].concat()),
-        12 => run_checked(
-            scratch,
-            &[
-                &[
-                    "fit",
-                    "afm",
-                    &csv,
-                    "--radius-m",
-                    "1e-5",
-                    "--contact-angle-deg",
-                    "20",
-                ][..],
-                &fmt,
-            ]
-            .concat(),
-        ),
-        _ => {
-            // The same bytes as one sweep shard to merge, and as a sweep's partial file.
-            run_checked(scratch, &["merge", &csv])?;
-            let partial = scratch.join("out.partial");
-            std::fs::write(&partial, text).map_err(|e| format!("scratch partial file: {e}"))?;
-            let r = run_checked(
-                scratch,
-                &[
-                    "sweep",
-                    "--vary",
-                    "particles.diameter_m=1e-5:1e-4:4:log",
-                    "--threads",
-                    "1",
-                    "--format",
-                    "csv",
-                    "--resume",
-                ],
-            );
-            let _ = std::fs::remove_file(&partial);
-            r
-        }
+        7 => as_csv(&["force", "vdw", "--input", &csv]),
+        8 => as_csv(&["force", "vdw", "--input", &csv, "--form", "derjaguin"]),
+        9 => as_csv(&["force", "viscous", "--input", &csv]),
+        10 => as_csv(&["shear-test", &csv]),
+        11 => as_csv(&["fit", "perc", &csv]),
+        12 => as_csv(&[
+            "fit",
+            "afm",
+            &csv,
+            "--radius-m",
+            "1e-5",
+            "--contact-angle-deg",
+            "20",
+        ]),
+        _ => merge_and_resume(scratch, &csv, text),
     }
+}
+
+/// The same bytes as one sweep shard to merge, and as a sweep's partial file to resume.
+fn merge_and_resume(scratch: &Path, csv: &str, text: &[u8]) -> Result<(), String> {
+    run_checked(scratch, &["merge", csv])?;
+    let partial = scratch.join("out.partial");
+    std::fs::write(&partial, text).map_err(|e| format!("scratch partial file: {e}"))?;
+    let r = run_checked(
+        scratch,
+        &[
+            "sweep",
+            "--vary",
+            "particles.diameter_m=1e-5:1e-4:4:log",
+            "--threads",
+            "1",
+            "--format",
+            "csv",
+            "--resume",
+        ],
+    );
+    let _ = std::fs::remove_file(&partial);
+    r
 }
 
 fn packing(

@@ -216,6 +216,26 @@ fn tally(p: &Packing, counted: &[bool], degree: &[usize], class: &[usize], k: us
     }
 }
 
+/// Z_ij: contact ends of class i with class j per counted particle of class i (0 for an
+/// empty class).
+fn partial_coordination(pair_ends: &[Vec<usize>], classes: &[ClassInfo]) -> Vec<Vec<f64>> {
+    pair_ends
+        .iter()
+        .zip(classes)
+        .map(|(ends, c)| {
+            ends.iter()
+                .map(|&e| {
+                    if c.count > 0 {
+                        e as f64 / c.count as f64
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
 /// Contact statistics of a packing (see [`ContactStats`]).
 ///
 /// ```
@@ -264,19 +284,7 @@ pub fn contact_statistics(
         mech_n,
         rattlers,
     } = tally(p, &counted, &degree, &class, k);
-    let z: Vec<Vec<f64>> = (0..k)
-        .map(|i| {
-            (0..k)
-                .map(|j| {
-                    if classes[i].count > 0 {
-                        pair_ends[i][j] as f64 / classes[i].count as f64
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
-        })
-        .collect();
+    let z = partial_coordination(&pair_ends, &classes);
     let number: Vec<f64> = classes
         .iter()
         .map(|c| c.count as f64 / counted_n as f64)

@@ -54,59 +54,22 @@ pub fn fit_afm_curve(
         });
     }
     check_points(points)?;
-    // Unit-γ model curve at ln V.
-    let curve = |ln_v: f64| -> Option<Vec<f64>> {
-        let b = Bridge::new(geometry, ln_v.exp(), contact_angle, 1.0).ok()?;
-        points
-            .iter()
-            .map(|&(h, _)| model.force(&b, h).ok().map(|c| c.force_n))
-            .collect()
+    let fit = Curves {
+        geometry,
+        contact_angle,
+        model,
+        surface_tension,
+        points,
     };
-    let best_gamma = |f: &[f64]| -> f64 {
-        surface_tension.unwrap_or_else(|| {
-            let num: f64 = f.iter().zip(points).map(|(a, p)| a * p.1).sum();
-            let den: f64 = f.iter().map(|a| a * a).sum();
-            if den > 0.0 { num / den } else { f64::NAN }
-        })
-    };
-    let ssr = |ln_v: f64| -> f64 {
-        match curve(ln_v) {
-            Some(f) => {
-                let g = best_gamma(&f);
-                if !(g.is_finite() && g > 0.0) {
-                    return f64::INFINITY;
-                }
-                f.iter()
-                    .zip(points)
-                    .map(|(a, p)| (p.1 - g * a).powi(2))
-                    .sum()
-            }
-            None => f64::INFINITY,
-        }
-    };
-    let ln_v = minimise_ln_volume(&ssr)?;
-    let f = curve(ln_v).ok_or(PercError::Unsupported {
+    let ln_v = minimise_ln_volume(&|ln_v| fit.ssr(ln_v))?;
+    let f = fit.unit_curve(ln_v).ok_or(PercError::Unsupported {
         model: "fit afm",
         reason: "model failed at the optimum".into(),
     })?;
-    let gamma = best_gamma(&f);
-    let ssr_min: f64 = f
-        .iter()
-        .zip(points)
-        .map(|(m, p)| (p.1 - gamma * m).powi(2))
-        .sum();
+    let gamma = fit.best_gamma(&f);
+    let ssr_min = fit.residual_sum(&f, gamma);
     let dof = (points.len() - p) as f64;
-    // Jacobian of the fitted curve: ∂/∂lnV by central differences, ∂/∂γ = f.
-    let h = 1e-4;
-    let (fp, fm) = (curve(ln_v + h), curve(ln_v - h));
-    let dv: Vec<f64> = match (fp, fm) {
-        (Some(fp), Some(fm)) => fp
-            .iter()
-            .zip(&fm)
-            .map(|(a, b)| gamma * (a - b) / (2.0 * h))
-            .collect(),
-        _ => vec![0.0; points.len()],
-    };
+    let dv = fit.d_ln_v(ln_v, gamma);
     let t = student_t_quantile(0.975, dof)?;
     let (var_lnv, var_g) = variances(Optimum {
         ln_v,
@@ -128,6 +91,72 @@ pub fn fit_afm_curve(
         rms_residual_n: (ssr_min / points.len() as f64).sqrt(),
         points: points.len(),
     })
+}
+
+/// The model curves of one fit: the bridge's solids and liquid, the model, γ if it is given,
+/// and the measured (separation (m), force (N)) points.
+struct Curves<'a> {
+    geometry: Geometry,
+    contact_angle: ContactAngle,
+    model: CapillaryModelKind,
+    surface_tension: Option<f64>,
+    points: &'a [(f64, f64)],
+}
+
+impl Curves<'_> {
+    /// The unit-γ model force at each point for volume e^(ln V); `None` if the model fails.
+    fn unit_curve(&self, ln_v: f64) -> Option<Vec<f64>> {
+        let b = Bridge::new(self.geometry, ln_v.exp(), self.contact_angle, 1.0).ok()?;
+        self.points
+            .iter()
+            .map(|&(h, _)| self.model.force(&b, h).ok().map(|c| c.force_n))
+            .collect()
+    }
+
+    /// γ: the given one, or the least-squares scale Σ f·F / Σ f² of the unit curve f.
+    fn best_gamma(&self, f: &[f64]) -> f64 {
+        self.surface_tension.unwrap_or_else(|| {
+            let num: f64 = f.iter().zip(self.points).map(|(a, p)| a * p.1).sum();
+            let den: f64 = f.iter().map(|a| a * a).sum();
+            if den > 0.0 { num / den } else { f64::NAN }
+        })
+    }
+
+    /// Σ (F − γ f)² over the points.
+    fn residual_sum(&self, f: &[f64], gamma: f64) -> f64 {
+        f.iter()
+            .zip(self.points)
+            .map(|(a, p)| (p.1 - gamma * a).powi(2))
+            .sum()
+    }
+
+    /// The residual sum at ln V with its best γ; +∞ where the model fails or γ ≤ 0.
+    fn ssr(&self, ln_v: f64) -> f64 {
+        match self.unit_curve(ln_v) {
+            Some(f) => {
+                let g = self.best_gamma(&f);
+                if !(g.is_finite() && g > 0.0) {
+                    return f64::INFINITY;
+                }
+                self.residual_sum(&f, g)
+            }
+            None => f64::INFINITY,
+        }
+    }
+
+    /// ∂(γ f)/∂ln V at each point by central differences (step 1e-4); zeros where the model
+    /// fails on either side.
+    fn d_ln_v(&self, ln_v: f64, gamma: f64) -> Vec<f64> {
+        let h = 1e-4;
+        match (self.unit_curve(ln_v + h), self.unit_curve(ln_v - h)) {
+            (Some(fp), Some(fm)) => fp
+                .iter()
+                .zip(&fm)
+                .map(|(a, b)| gamma * (a - b) / (2.0 * h))
+                .collect(),
+            _ => vec![0.0; self.points.len()],
+        }
+    }
 }
 
 /// The fit at its optimum: what its covariance needs.

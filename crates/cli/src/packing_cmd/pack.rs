@@ -117,37 +117,7 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
             a.max_iterations, r.residual_force, r.pressure, a.pressure
         )));
     }
-    let summary = format!(
-        "jammed: packing fraction {:.5}, backbone coordination {:.4} (isostatic {:.4}), rattlers {:.2} %, {} contacts, mean/max relative overlap {:.1e}/{:.1e}, pressure {:.3e}, residual force {:.1e}, {} FIRE iterations",
-        r.packing_fraction,
-        r.backbone_coordination,
-        r.isostatic_coordination,
-        100.0 * r.rattler_fraction,
-        r.contacts,
-        r.mean_relative_overlap,
-        r.max_relative_overlap,
-        r.pressure,
-        r.residual_force,
-        r.iterations
-    );
-    let s = &r.stress;
-    let stress = format!(
-        "virial stress (k/d_min): principal {:.4e} {:.4e} {:.4e}, deviatoric q/p {:.3}; tensor xx yy zz xy xz yz {:.6e} {:.6e} {:.6e} {:.6e} {:.6e} {:.6e}",
-        s.principal[0],
-        s.principal[1],
-        s.principal[2],
-        if s.pressure > 0.0 {
-            s.deviatoric / s.pressure
-        } else {
-            0.0
-        },
-        s.tensor[0][0],
-        s.tensor[1][1],
-        s.tensor[2][2],
-        s.tensor[0][1],
-        s.tensor[0][2],
-        s.tensor[1][2]
-    );
+    let (summary, stress) = (summary_line(&r), stress_line(&r.stress));
     let stability = if a.check_stability {
         Some(stability_line(&packing, a.force_tolerance)?)
     } else {
@@ -172,6 +142,44 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
         eprintln!("{line}");
     }
     Ok(())
+}
+
+/// The report's one-line summary of a jammed packing.
+fn summary_line(r: &cohesion_packing::jamming::JammingReport) -> String {
+    format!(
+        "jammed: packing fraction {:.5}, backbone coordination {:.4} (isostatic {:.4}), rattlers {:.2} %, {} contacts, mean/max relative overlap {:.1e}/{:.1e}, pressure {:.3e}, residual force {:.1e}, {} FIRE iterations",
+        r.packing_fraction,
+        r.backbone_coordination,
+        r.isostatic_coordination,
+        100.0 * r.rattler_fraction,
+        r.contacts,
+        r.mean_relative_overlap,
+        r.max_relative_overlap,
+        r.pressure,
+        r.residual_force,
+        r.iterations
+    )
+}
+
+/// The report's line of the virial stress tensor (units of k/d_min).
+fn stress_line(s: &cohesion_packing::mechanics::virial::VirialStress) -> String {
+    format!(
+        "virial stress (k/d_min): principal {:.4e} {:.4e} {:.4e}, deviatoric q/p {:.3}; tensor xx yy zz xy xz yz {:.6e} {:.6e} {:.6e} {:.6e} {:.6e} {:.6e}",
+        s.principal[0],
+        s.principal[1],
+        s.principal[2],
+        if s.pressure > 0.0 {
+            s.deviatoric / s.pressure
+        } else {
+            0.0
+        },
+        s.tensor[0][0],
+        s.tensor[1][1],
+        s.tensor[2][2],
+        s.tensor[0][1],
+        s.tensor[0][2],
+        s.tensor[1][2]
+    )
 }
 
 /// Runs the generator with a spinner on an interactive stderr.

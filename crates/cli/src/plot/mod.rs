@@ -189,6 +189,17 @@ fn legend_width(series: &[Series]) -> u32 {
     (50 + 7 * longest as u32).clamp(120, 560)
 }
 
+/// The finite points of a series that its axes can show (positive on a log axis), in plot
+/// coordinates.
+fn plotted_points(s: &Series, x: &AxisSpec, y: &AxisSpec) -> Vec<(f64, f64)> {
+    s.points
+        .iter()
+        .filter(|p| (!x.log || p.0 > 0.0) && (!y.log || p.1 > 0.0))
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .map(|p| (to_plot(p.0, x.log), to_plot(p.1, y.log)))
+        .collect()
+}
+
 /// Draws the series into an SVG file (temporary file + rename).
 pub fn line_plot(
     path: &Path,
@@ -247,13 +258,7 @@ pub fn line_plot(
             .map_err(|e| fail(e.to_string()))?;
         for (i, s) in series.iter().enumerate() {
             let colour = COLOURS[i % COLOURS.len()];
-            let pts: Vec<(f64, f64)> = s
-                .points
-                .iter()
-                .filter(|p| (!x.log || p.0 > 0.0) && (!y.log || p.1 > 0.0))
-                .filter(|p| p.0.is_finite() && p.1.is_finite())
-                .map(|p| (to_plot(p.0, x.log), to_plot(p.1, y.log)))
-                .collect();
+            let pts = plotted_points(s, x, y);
             if !s.markers_only {
                 chart
                     .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))

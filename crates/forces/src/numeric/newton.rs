@@ -163,6 +163,14 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
             residual,
         }))
     };
+    // Ended without convergence: a residual already at rounding level counts as solved.
+    let stalled_or = |otherwise, norm: f64, y, state| {
+        if norm < o.stalled {
+            solved(Termination::Stalled, y, state)
+        } else {
+            unsolved(otherwise, norm)
+        }
+    };
     for _ in 0..o.max_iterations {
         let norm = norm1(&r);
         if norm < o.tolerance {
@@ -183,11 +191,7 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
             }
             if o.give_up_after_refresh && started_known && refreshed >= 1 {
                 // Hard going on a continuation step (or converged to rounding).
-                return if norm < o.stalled {
-                    solved(Termination::Stalled, y, state)
-                } else {
-                    unsolved(Termination::NeedsShorterStep, norm)
-                };
+                return stalled_or(Termination::NeedsShorterStep, norm, y, state);
             }
             j = system.model(&y, &r, &state)?;
             fresh = true;
@@ -205,22 +209,13 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
         let Some((yt, rt, st)) =
             backtrack(system, &mut j, (&y, &state), step, norm, o.backtracking)
         else {
-            return if norm < o.stalled {
-                solved(Termination::Stalled, y, state)
-            } else {
-                unsolved(Termination::NotConverged, norm)
-            };
+            return stalled_or(Termination::NotConverged, norm, y, state);
         };
         (y, r, state) = (yt, rt, st);
         // Go on with chord steps on this Jacobian.
         fresh = false;
     }
-    let norm = norm1(&r);
-    if norm < o.stalled {
-        solved(Termination::Stalled, y, state)
-    } else {
-        unsolved(Termination::NotConverged, norm)
-    }
+    stalled_or(Termination::NotConverged, norm1(&r), y, state)
 }
 
 /// The point y − t·step when its residual evaluates and ‖r‖₁ < `below` (the model updated for
