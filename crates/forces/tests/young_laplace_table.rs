@@ -198,3 +198,34 @@ fn a_region_measured_on_few_points_is_not_served() {
     let f = YoungLaplaceTable.force(&bridge, h).unwrap().force_n;
     assert!((f / exact - 1.0).abs() <= 1e-4);
 }
+
+/// A bridge asked at many gaps keeps its collapsed curve: the answers are those of a fresh
+/// evaluation, bit for bit, whatever was asked before and in whatever order.
+#[test]
+fn a_kept_bridge_answers_as_a_fresh_one() {
+    use cohesion_forces::capillary::young_laplace_table::{Located, interpolate};
+    let bridge = bridge_at(0.7, -5.2, 12.0).unwrap();
+    let other = bridge_at(1.0, -3.0, 45.0).unwrap();
+    let rupture = Located::at(&bridge).unwrap().rupture_distance_m();
+    let gaps: Vec<f64> = (0..40).map(|k| rupture * f64::from(k) / 39.5).collect();
+    let fresh: Vec<_> = gaps
+        .iter()
+        .map(|&h| Located::at(&bridge).unwrap().force(&bridge, h).unwrap())
+        .collect();
+    for order in [false, true] {
+        interpolate(&other, 0.0);
+        for k in 0..gaps.len() {
+            let k = if order { gaps.len() - 1 - k } else { k };
+            let kept = interpolate(&bridge, gaps[k]).unwrap().force;
+            assert_eq!(
+                kept.force_n.to_bits(),
+                fresh[k].force_n.to_bits(),
+                "gap {k}"
+            );
+            assert_eq!(
+                kept.half_filling_angle_rad.to_bits(),
+                fresh[k].half_filling_angle_rad.to_bits()
+            );
+        }
+    }
+}

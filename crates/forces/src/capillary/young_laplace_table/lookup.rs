@@ -1,12 +1,16 @@
 //! Interpolating the table at one bridge and gap.
 //!
 //! # Formula
-//! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and Lagrange weights a_i(ω), b_j(x), c_k(σ):
-//! h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁; a gap H ≤ H_rup has u = √(1 − H/H_rup), and
-//! with 4-point weights d_l(u), C = Σ a_i b_j c_k d_l C_ijkl and β₁ = V^(1/4) Σ a_i b_j c_k d_l B_ijkl
-//! (F = 2πγR₁C). A zero weight (a query on a node of an axis) skips its nodes, so equal spheres
-//! (ω = 0) and the plane (ω = 1) read their own slab only. A query whose non-zero weights touch
-//! a node that did not trace declines.
+//! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and 6-point Lagrange weights
+//! a_i(ω), b_j(x), c_k(σ): h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁. A gap H ≤ H_rup has
+//! ζ(H/H_rup) ([`super::coords::GapMap`]); with 4-point node weights A_i, B_j, C_k and 6-point
+//! weights d_l(ζ), the curve is first collapsed over the nodes at each ζ node l,
+//! q_l = Σ_ijk A_i B_j C_k (ln(C/cos θ), β₁V^(−1/4))_ijkl, and then C = cos θ exp(Σ_l d_l q_l,0),
+//! β₁ = V^(1/4) Σ_l d_l q_l,1 (F = 2πγR₁C). A bridge asked again keeps its q_l
+//! ([`super::Prepared`]): each q_l is the same sum in the same order either way, so a kept and a
+//! fresh evaluation agree bit for bit. A zero weight (a query on a node of an axis) skips its
+//! nodes, so equal spheres (ω = 0) and the plane (ω = 1) read their own slab only. A query
+//! whose non-zero weights touch a node that did not trace declines.
 
 use super::coords::{AngleMap, GapMap, THETA_MAX_RAD};
 use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXIS, node_index};
@@ -14,7 +18,7 @@ use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXI
 /// Points per node axis (w, x, θ) of the interpolant.
 const POINTS: usize = 4;
 /// Points on the gap axis.
-const GAP_POINTS: usize = 6;
+pub const GAP_POINTS: usize = 6;
 /// Points per node axis of the rupture gap (one value per node: a wider stencil is cheap).
 const RUPTURE_POINTS: usize = 6;
 
@@ -88,27 +92,36 @@ impl Query {
     }
 }
 
-impl Stencil {
-    /// Calls `f(node, weight)` for every node with a non-zero weight; `None` if one of them did
-    /// not trace.
-    #[inline]
-    fn for_nodes(&self, data: &TableData, mut f: impl FnMut(usize, f64)) -> Option<()> {
-        let [ww, wx, wt] = &self.weights;
-        for (a, &wa) in ww.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-            for (b, &wb) in wx.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-                let wab = wa * wb;
-                for (c, &wc) in wt.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-                    let node = node_index(self.start[0] + a, self.start[1] + b, self.start[2] + c);
-                    if data.kind[node] == 0 {
-                        return None;
-                    }
-                    f(node, wab * wc);
+/// Calls `f(node, weight)` for every node of an N-point stencil (first nodes `start`, weights
+/// per axis) with a non-zero weight, in a fixed order; `None` if one of them did not trace.
+#[inline]
+fn each_node<const N: usize>(
+    data: &TableData,
+    start: [usize; 3],
+    weights: &[[f64; N]; 3],
+    mut f: impl FnMut(usize, f64),
+) -> Option<()> {
+    let [ww, wx, wt] = weights;
+    for (a, &wa) in ww.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+        for (b, &wb) in wx.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+            let wab = wa * wb;
+            for (c, &wc) in wt.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+                let node = node_index(start[0] + a, start[1] + b, start[2] + c);
+                if data.kind[node] == 0 {
+                    return None;
                 }
+                f(node, wab * wc);
             }
         }
-        Some(())
     }
+    Some(())
+}
 
+/// The curve collapsed over the node stencil at the [`GAP_POINTS`] ζ nodes from `first`:
+/// (Σ w ln(C/cos θ), Σ w β₁V^(−1/4)) per ζ node.
+pub type Collapsed = [[f64; PER_U]; GAP_POINTS];
+
+impl Stencil {
     /// H_rup/R₁ from the [`RUPTURE_POINTS`]-point stencil; `None` if one of its nodes did not
     /// trace.
     pub fn rupture_gap(&self, data: &TableData) -> Option<f64> {
@@ -116,19 +129,48 @@ impl Stencil {
         let (sx, wx) = X_AXIS.stencil::<RUPTURE_POINTS>(self.at[1]);
         let (st, wt) = THETA_AXIS.stencil::<RUPTURE_POINTS>(self.at[2]);
         let mut h = 0.0;
-        for (a, &wa) in ww.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-            for (b, &wb) in wx.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-                let wab = wa * wb;
-                for (c, &wc) in wt.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-                    let node = node_index(sw + a, sx + b, st + c);
-                    if data.kind[node] == 0 {
-                        return None;
-                    }
-                    h += wab * wc * data.rupture_v13[node];
-                }
-            }
-        }
+        each_node(data, [sw, sx, st], &[ww, wx, wt], |node, w| {
+            h += w * data.rupture_v13[node];
+        })?;
         Some(h * self.volume.cbrt())
+    }
+
+    /// The ζ coordinate of a gap below rupture, its first ζ node and weights.
+    #[inline]
+    pub fn gap_stencil(&self, rupture_gap: f64, gap: f64) -> (f64, usize, [f64; GAP_POINTS]) {
+        let zeta = self.gaps.zeta(gap / rupture_gap);
+        let (su, wu) = U_AXIS.stencil::<GAP_POINTS>(zeta);
+        (zeta, su, wu)
+    }
+
+    /// The curve collapsed over the node stencil at ζ nodes `first` … `first` + 5; `None` if a
+    /// node did not trace.
+    pub fn collapse(&self, data: &TableData, first: usize) -> Option<Collapsed> {
+        let mut q = [[0.0; PER_U]; GAP_POINTS];
+        each_node(data, self.start, &self.weights, |node, w| {
+            let base = node * CURVE_LEN + PER_U * first;
+            let values = &data.curve[base..base + PER_U * GAP_POINTS];
+            for (l, ql) in q.iter_mut().enumerate() {
+                ql[0] += w * values[PER_U * l];
+                ql[1] += w * values[PER_U * l + 1];
+            }
+        })?;
+        Some(q)
+    }
+
+    /// The answer from the collapsed curve and the ζ weights.
+    #[inline]
+    pub fn finish(&self, q: &Collapsed, zeta: f64, wu: &[f64; GAP_POINTS]) -> TableAnswer {
+        let (mut c, mut b) = (0.0, 0.0);
+        for (ql, &wl) in q.iter().zip(wu) {
+            c += wl * ql[0];
+            b += wl * ql[1];
+        }
+        TableAnswer::Stable {
+            first_integral: c.exp() * self.cos_theta,
+            beta1_rad: b * self.volume.powf(0.25),
+            zeta,
+        }
     }
 
     /// The bridge at gap H/R₁ = `gap` given its rupture gap.
@@ -136,24 +178,7 @@ impl Stencil {
         if gap > rupture_gap {
             return Some(TableAnswer::Ruptured);
         }
-        let zeta = self.gaps.zeta(gap / rupture_gap);
-        let (su, wu) = U_AXIS.stencil::<GAP_POINTS>(zeta);
-        let (mut c, mut b) = (0.0, 0.0);
-        self.for_nodes(data, |node, w| {
-            let base = node * CURVE_LEN + PER_U * su;
-            let values = &data.curve[base..base + PER_U * GAP_POINTS];
-            let (mut cn, mut bn) = (0.0, 0.0);
-            for (l, &wl) in wu.iter().enumerate() {
-                cn += wl * values[PER_U * l];
-                bn += wl * values[PER_U * l + 1];
-            }
-            c += w * cn;
-            b += w * bn;
-        })?;
-        Some(TableAnswer::Stable {
-            first_integral: c.exp() * self.cos_theta,
-            beta1_rad: b * self.volume.powf(0.25),
-            zeta,
-        })
+        let (zeta, su, wu) = self.gap_stencil(rupture_gap, gap);
+        Some(self.finish(&self.collapse(data, su)?, zeta, &wu))
     }
 }

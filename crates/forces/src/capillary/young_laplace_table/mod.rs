@@ -9,7 +9,8 @@
 //! ln(C/cos θ) and β₁ V^(−1/4), C = F/(2πγR₁) (see [`coords`] for why these coordinates make the
 //! solutions smooth: the fold is regular in ζ, the branch point's imperfect version in ω², the
 //! θ + β structure near θ = 0 in σ, the contact scale √V in ζ). A query interpolates h with
-//! 6-point Lagrange stencils in (ω, x, σ) and the curve with 4 × 4 × 4 × 6 points ([`lookup`]).
+//! 6-point Lagrange stencils in (ω, x, σ) and the curve with 4 × 4 × 4 × 6 points ([`lookup`]);
+//! a bridge asked again keeps what it needs (`prepared`), with the same bits.
 //! Every node is a family traced by the exact solver ([`builder`]; 28 413 families, 93 of which
 //! do not trace at the largest volumes and angles: queries touching them decline).
 //!
@@ -53,6 +54,7 @@ pub mod coords;
 pub mod grid;
 pub mod lookup;
 pub mod measure;
+mod prepared;
 
 use super::young_laplace::YoungLaplace;
 use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
@@ -61,6 +63,7 @@ use bounds::{Bounds, Region, SERVED_TOLERANCE};
 use core::f64::consts::PI;
 use grid::TableData;
 use lookup::{Query, TableAnswer};
+use prepared::with_prepared;
 use std::sync::OnceLock;
 
 /// The committed table, read at first use; `None` if the committed file is not this build's.
@@ -148,8 +151,15 @@ impl Located {
     /// The interpolated force at a separation (m), no bound applied.
     pub fn force(&self, bridge: &Bridge, separation_m: f64) -> Option<CapillaryForce> {
         let data = committed()?;
-        let gap = separation_m / self.r1_m;
-        Some(match self.stencil.at_gap(data, self.rupture_gap, gap)? {
+        let answer = self
+            .stencil
+            .at_gap(data, self.rupture_gap, separation_m / self.r1_m)?;
+        Some(self.to_force(bridge, answer))
+    }
+
+    /// The force of a table answer.
+    fn to_force(&self, bridge: &Bridge, answer: TableAnswer) -> CapillaryForce {
+        match answer {
             TableAnswer::Ruptured => CapillaryForce::RUPTURED,
             TableAnswer::Stable {
                 first_integral,
@@ -160,20 +170,23 @@ impl Located {
                 half_filling_angle_rad: beta1_rad,
                 ruptured: false,
             },
-        })
+        }
     }
 }
 
 /// The interpolant at one point; `None` where [`Located::at`] is. No bound is applied (see
 /// [`serve`]).
 pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
-    let located = Located::at(bridge)?;
-    let g = located.gap_fraction(separation_m);
-    Some(Interpolated {
-        region: located.region(g),
-        force: located.force(bridge, separation_m)?,
-        rupture_distance_m: located.rupture_distance_m(),
-        gap_fraction: g,
+    with_prepared(bridge, |p| {
+        let located = p.located()?;
+        let g = located.gap_fraction(separation_m);
+        let (region, rupture_distance_m) = (located.region(g), located.rupture_distance_m());
+        Some(Interpolated {
+            region,
+            force: p.force(bridge, separation_m)?,
+            rupture_distance_m,
+            gap_fraction: g,
+        })
     })
 }
 
@@ -183,28 +196,32 @@ pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
 /// region's rupture error is certain to lie inside it. The force is interpolated only once the
 /// region is known to be served.
 pub fn serve(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Option<(CapillaryForce, f64)> {
-    let located = Located::at(bridge)?;
-    let g = located.gap_fraction(separation_m);
-    let region = located.region(g);
-    let bounds = Bounds::committed();
-    if g > 1.0 {
-        return (g > 1.0 + bounds::RUPTURE_MARGIN && bounds.rupture_is_certain(region))
-            .then_some((CapillaryForce::RUPTURED, 0.0));
-    }
-    let promised = bounds.promised_force_error(region)?;
-    if promised > tolerance {
-        return None;
-    }
-    Some((located.force(bridge, separation_m)?, promised))
+    with_prepared(bridge, |p| {
+        let located = p.located()?;
+        let g = located.gap_fraction(separation_m);
+        let region = located.region(g);
+        let bounds = Bounds::committed();
+        if g > 1.0 {
+            return (g > 1.0 + bounds::RUPTURE_MARGIN && bounds.rupture_is_certain(region))
+                .then_some((CapillaryForce::RUPTURED, 0.0));
+        }
+        let promised = bounds.promised_force_error(region)?;
+        if promised > tolerance {
+            return None;
+        }
+        Some((p.force(bridge, separation_m)?, promised))
+    })
 }
 
 /// The table's rupture distance (m) where the region's measured rupture error (× the safety
 /// factor) is within 1e-6; `None` elsewhere.
 pub fn serve_rupture_distance_m(bridge: &Bridge) -> Option<f64> {
-    let located = Located::at(bridge)?;
-    let measured = Bounds::committed().get(located.region(1.0))?;
-    (measured.points > 0 && bounds::SAFETY_FACTOR * measured.rupture <= 1e-6)
-        .then_some(located.rupture_distance_m())
+    with_prepared(bridge, |p| {
+        let located = p.located()?;
+        let measured = Bounds::committed().get(located.region(1.0))?;
+        (measured.points > 0 && bounds::SAFETY_FACTOR * measured.rupture <= 1e-6)
+            .then_some(located.rupture_distance_m())
+    })
 }
 
 /// The interpolated exact solver as a [`CapillaryModel`] (`young-laplace-table`): the table
