@@ -229,3 +229,18 @@ fn a_kept_bridge_answers_as_a_fresh_one() {
         }
     }
 }
+
+/// The committed bounds are this table's: regions re-measured with the committed seed and
+/// count give the committed rows exactly (a table regenerated without its bounds fails here).
+#[test]
+fn the_committed_bounds_are_the_committed_tables() {
+    let bounds = Bounds::committed();
+    for region in [
+        Region::of(1.0, -6.0, 15.0, 0.3),
+        Region::of(0.7, -2.0, 45.0, 0.95),
+        Region::of(0.0, -8.0, 35.0, 0.6),
+    ] {
+        let fresh = measure_region(region, 800, 1);
+        assert_eq!(Some(&fresh), bounds.get(region), "{region:?}");
+    }
+}
