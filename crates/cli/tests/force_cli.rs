@@ -490,3 +490,73 @@ fn a_contact_angle_per_solid_from_a_flag_or_a_column_goes_to_the_exact_solver() 
         stderr(&bad)
     );
 }
+
+/// A batch longer than one chunk, evaluated on 1, 2 and 3 threads: the same bytes out, the same
+/// warnings (each naming the first implausible line of its column), and a bad row's error is
+/// the first in input order even when a later row of its chunk fails too.
+#[test]
+fn batches_do_not_depend_on_the_thread_count() {
+    let mut input = String::from(
+        "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m\n",
+    );
+    for k in 0..5000 {
+        let (geometry, r2) = if k % 3 == 0 {
+            ("sphere-plane", String::new())
+        } else {
+            ("sphere-sphere", format!("{}e-6", 10 + k % 7))
+        };
+        let r1 = if k == 4500 { "10" } else { "10e-6" };
+        let volume = 1e-21 * f64::from(1 + k % 97);
+        let theta = f64::from(k % 80);
+        let gap = 1e-9 * f64::from(k % 113);
+        input.push_str(&format!(
+            "{geometry},{r1},{r2},{volume:e},{theta},0.072,{gap:e}\n"
+        ));
+    }
+    let run = |threads: &str, text: &str| {
+        cohesion(
+            &[
+                "force",
+                "capillary",
+                "--input",
+                "-",
+                "--format",
+                "csv",
+                "--threads",
+                threads,
+            ],
+            Some(text),
+        )
+    };
+    let one = run("1", &input);
+    assert!(one.status.success(), "{}", stderr(&one));
+    assert_eq!(stdout(&one).lines().count(), 5001);
+    assert!(
+        stderr(&one).contains("line 4502: r1_m = 10 m"),
+        "{}",
+        stderr(&one)
+    );
+    for threads in ["2", "3"] {
+        let other = run(threads, &input);
+        assert_eq!(other.stdout, one.stdout, "--threads {threads}");
+        assert_eq!(other.stderr, one.stderr, "--threads {threads}");
+    }
+    // Two bad rows in one chunk: the earlier one is named, whatever the threads.
+    let mut lines: Vec<&str> = input.lines().collect();
+    lines[3001] = "sphere-plane,10e-6,,1e-20,20,0.072,-1e-9";
+    lines[3500] = "sphere-plane,10e-6,,-1e-20,20,0.072,1e-9";
+    let bad = lines.join("\n") + "\n";
+    let first = run("1", &bad);
+    assert_eq!(first.status.code(), Some(2));
+    assert!(stderr(&first).contains("line 3002"), "{}", stderr(&first));
+    assert!(!stderr(&first).contains("line 3501"), "{}", stderr(&first));
+    // Standard output streams (buffered) rows before the error, the same ones for any thread
+    // count (a file --output is not written at all).
+    assert!(stdout(&first).lines().count() <= 3001);
+    let other = run("2", &bad);
+    assert_eq!((other.stdout, other.stderr), (first.stdout, first.stderr));
+    // (No input to write: the command refuses the flag before it reads.)
+    let zero = run("0", "");
+    assert_eq!(zero.status.code(), Some(2));
+    assert!(stderr(&zero).contains("--threads = 0"), "{}", stderr(&zero));
+}

@@ -64,7 +64,8 @@ pub fn run(a: CapillaryArgs, warn: &WarnOnce) -> Result<(), CliError> {
         &flags,
         &CAPILLARY_IN,
         &capillary_columns,
-        |row| capillary_row(row, model, warn),
+        warn,
+        |row, w| capillary_row(row, model, w),
     )
 }
 

@@ -14,7 +14,7 @@ pub(crate) use vdw::vdw_quantities;
 pub use viscous::ViscousArgs;
 
 use crate::error::CliError;
-use crate::input::{Fields, Header, Row, Schema, for_each_csv_row_with};
+use crate::input::{Fields, Header, Row, Schema, for_each_csv_chunk_with};
 use crate::output::{Format, RecordWriter, Sink, Value};
 use crate::warn_once::WarnOnce;
 use clap::{Args, Subcommand};
@@ -45,6 +45,10 @@ pub struct Common {
     /// Write the result to FILE (atomically) instead of stdout.
     #[arg(long, value_name = "FILE")]
     pub output: Option<PathBuf>,
+    /// Worker threads for an --input batch (default: every core). The output is the same,
+    /// byte for byte, for any count.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
 }
 
 /// The two bodies, shared by every force command.
@@ -86,14 +90,23 @@ pub fn run(command: ForceCommand) -> Result<(), CliError> {
     }
 }
 
+/// Rows of a batch evaluated together (in parallel), then written in input order: the memory
+/// a batch holds, whatever its length.
+const CHUNK_ROWS: usize = 4096;
+
 /// Evaluates the flag point or every CSV row and streams the records; `columns` gives the
-/// output columns from the input's header (the flags' names for a single point).
+/// output columns from the input's header (the flags' names for a single point). A batch is
+/// evaluated by chunks of [`CHUNK_ROWS`] rows on `--threads` workers; each row's warnings are
+/// collected and said in input order with its record, and the first error in input order ends
+/// the batch (nothing is written), so the output and the warnings do not depend on the thread
+/// count.
 fn drive(
     common: &Common,
     flags: &[(&'static str, Option<String>)],
     schema: &Schema<'_>,
     columns: &dyn Fn(&Header) -> Vec<&'static str>,
-    eval: impl Fn(&Row<'_>) -> Result<Vec<Value>, CliError>,
+    warn: &WarnOnce,
+    eval: impl Fn(&Row<'_>, &WarnOnce) -> Result<Vec<Value>, CliError> + Sync,
 ) -> Result<(), CliError> {
     if common.input.is_some()
         && let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some())
@@ -103,6 +116,8 @@ fn drive(
             name.replace('_', "-")
         )));
     }
+    // A bad --threads is refused with or without --input.
+    let pool = crate::threads::pool(common.threads)?;
     let mut sink = Sink::open(common.output.as_deref())?;
     {
         let out = match &common.input {
@@ -114,23 +129,28 @@ fn drive(
                 let mut out =
                     RecordWriter::new(sink.writer(), common.format, columns(&header), true)?;
                 let row = Row::new(&header, &fields, None);
-                out.write(&eval(&row)?)?;
+                out.write(&eval(&row, warn)?)?;
                 out
             }
             Some(path) => {
                 let progress = batch_progress();
-                let out = for_each_csv_row_with(
+                let out = for_each_csv_chunk_with(
                     path,
                     schema,
+                    CHUNK_ROWS,
                     |header| {
                         RecordWriter::new(sink.writer(), common.format, columns(header), false)
                     },
-                    |out, row| {
-                        let values = eval(row)?;
-                        if let Some(bar) = &progress {
-                            bar.inc(1);
+                    |out, header, rows| {
+                        let results = evaluate_chunk(&pool, header, rows, &eval);
+                        for (values, row_warnings) in results {
+                            warn.replay(row_warnings);
+                            out.write(&values?)?;
                         }
-                        out.write(&values)
+                        if let Some(bar) = &progress {
+                            bar.inc(rows.len() as u64);
+                        }
+                        Ok(())
                     },
                 )?;
                 if let Some(bar) = progress {
@@ -142,6 +162,25 @@ fn drive(
         out.finish()?;
     }
     sink.finish()
+}
+
+/// Every row of a chunk evaluated on the pool, in input order, each with its own warnings.
+fn evaluate_chunk(
+    pool: &rayon::ThreadPool,
+    header: &Header,
+    rows: &[(Fields, u64)],
+    eval: &(impl Fn(&Row<'_>, &WarnOnce) -> Result<Vec<Value>, CliError> + Sync),
+) -> Vec<(Result<Vec<Value>, CliError>, WarnOnce)> {
+    use rayon::prelude::*;
+    pool.install(|| {
+        rows.par_iter()
+            .map(|(fields, line)| {
+                let row_warnings = WarnOnce::collecting();
+                let values = eval(&Row::new(header, fields, Some(*line)), &row_warnings);
+                (values, row_warnings)
+            })
+            .collect()
+    })
 }
 
 /// A row counter on an interactive stderr (a long batch shows that it is working and how

@@ -63,15 +63,22 @@ pub fn run(a: VdwArgs, warn: &WarnOnce) -> Result<(), CliError> {
         None
     };
     let wanted = vdw_columns(single.as_deref());
-    drive(&a.common, &flags, &VDW_IN, &|_| wanted.clone(), |row| {
-        let values = vdw_row(row, form, defaults, warn)?;
-        Ok(VDW_OUT
-            .iter()
-            .zip(values)
-            .filter(|(c, _)| wanted.contains(c))
-            .map(|(_, v)| v)
-            .collect())
-    })
+    drive(
+        &a.common,
+        &flags,
+        &VDW_IN,
+        &|_| wanted.clone(),
+        warn,
+        |row, w| {
+            let values = vdw_row(row, form, defaults, w)?;
+            Ok(VDW_OUT
+                .iter()
+                .zip(values)
+                .filter(|(c, _)| wanted.contains(c))
+                .map(|(_, v)| v)
+                .collect())
+        },
+    )
 }
 
 /// The input columns of `force vdw --input`.

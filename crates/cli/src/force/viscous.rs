@@ -39,7 +39,8 @@ pub fn run(a: ViscousArgs, warn: &WarnOnce) -> Result<(), CliError> {
         &flags,
         &VISCOUS_IN,
         &|_| VISCOUS_OUT.to_vec(),
-        |row| viscous_row(row, warn),
+        warn,
+        viscous_row,
     )
 }
 

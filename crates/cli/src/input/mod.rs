@@ -38,14 +38,72 @@ pub fn for_each_csv_row_with<S>(
     start: impl FnOnce(&Header) -> Result<S, CliError>,
     mut each: impl FnMut(&mut S, &Row<'_>) -> Result<(), CliError>,
 ) -> Result<S, CliError> {
+    let file = path.display().to_string();
+    let (mut records, header) = open_records(path, &file, schema)?;
+    let mut state = start(&header)?;
+    let mut fields = Fields::default();
+    while records.next_checked(&mut fields, &header)? {
+        each(
+            &mut state,
+            &Row::new(&header, &fields, Some(records.line())),
+        )?;
+    }
+    Ok(state)
+}
+
+/// [`for_each_csv_row_with`] by chunks of at most `chunk` rows (each with its file line), for
+/// callers that evaluate a chunk in parallel and write it in input order: memory stays bounded
+/// by the chunk. A record with the wrong number of fields ends the chunk before it, so the rows
+/// before it are handed on (and their errors come first) before its own error.
+pub fn for_each_csv_chunk_with<S>(
+    path: &Path,
+    schema: &Schema<'_>,
+    chunk: usize,
+    start: impl FnOnce(&Header) -> Result<S, CliError>,
+    mut each: impl FnMut(&mut S, &Header, &[(Fields, u64)]) -> Result<(), CliError>,
+) -> Result<S, CliError> {
+    let file = path.display().to_string();
+    let (mut records, header) = open_records(path, &file, schema)?;
+    let mut state = start(&header)?;
+    let mut rows: Vec<(Fields, u64)> = Vec::with_capacity(chunk.max(1));
+    loop {
+        rows.clear();
+        let mut fields = Fields::default();
+        let mut ended = Ok(false);
+        while rows.len() < chunk.max(1) {
+            ended = records.next_checked(&mut fields, &header);
+            match ended {
+                Ok(true) => rows.push((std::mem::take(&mut fields), records.line())),
+                _ => break,
+            }
+        }
+        if !rows.is_empty() {
+            each(&mut state, &header, &rows)?;
+        }
+        match ended {
+            Ok(true) => {}
+            Ok(false) => return Ok(state),
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+/// The records of an input file or stdin.
+type FileRecords<'f> = Records<'f, BufReader<Box<dyn Read>>>;
+
+/// The records of `path` (or stdin, `-`) after its header, resolved against `schema`.
+fn open_records<'f>(
+    path: &Path,
+    file: &'f str,
+    schema: &Schema<'_>,
+) -> Result<(FileRecords<'f>, Header), CliError> {
     let what = format!("--input {}", path.display());
     let reader: Box<dyn Read> = if path.as_os_str() == "-" {
         Box::new(std::io::stdin().lock())
     } else {
         Box::new(std::fs::File::open(path).map_err(|e| CliError::io(&what, e))?)
     };
-    let file = path.display().to_string();
-    let mut records = Records::new(BufReader::with_capacity(1 << 16, reader), &file);
+    let mut records = Records::new(BufReader::with_capacity(1 << 16, reader), file);
     let mut fields = Fields::default();
     if !records.next_into(&mut fields)? {
         return Err(CliError::input(format!(
@@ -53,23 +111,8 @@ pub fn for_each_csv_row_with<S>(
         )));
     }
     let names: Vec<&str> = (0..fields.len()).filter_map(|i| fields.get(i)).collect();
-    let header = Header::resolve(&names, schema, &file, records.line())?;
-    let mut state = start(&header)?;
-    while records.next_into(&mut fields)? {
-        if fields.len() != header.len() {
-            return Err(CliError::input(format!(
-                "{file}: line {}: {} fields where the header has {}",
-                records.line(),
-                fields.len(),
-                header.len()
-            )));
-        }
-        each(
-            &mut state,
-            &Row::new(&header, &fields, Some(records.line())),
-        )?;
-    }
-    Ok(state)
+    let header = Header::resolve(&names, schema, file, records.line())?;
+    Ok((records, header))
 }
 
 /// CSV records, one per non-blank, non-comment physical line.
@@ -97,6 +140,24 @@ impl<'f, R: BufRead> Records<'f, R> {
     /// The line of the last record.
     fn line(&self) -> u64 {
         self.lines.number()
+    }
+
+    /// Reads the next record into `fields` and checks its field count against `header`;
+    /// `false` at the end of the input.
+    fn next_checked(&mut self, fields: &mut Fields, header: &Header) -> Result<bool, CliError> {
+        if !self.next_into(fields)? {
+            return Ok(false);
+        }
+        if fields.len() != header.len() {
+            return Err(CliError::input(format!(
+                "{}: line {}: {} fields where the header has {}",
+                self.file,
+                self.line(),
+                fields.len(),
+                header.len()
+            )));
+        }
+        Ok(true)
     }
 
     /// Reads the next record into `fields`; `false` at the end of the input.
