@@ -192,10 +192,9 @@ fn choose(
         }
     }
     // The interpolated exact solver, where its promised error is within the tolerance (it
-    // serves up to its own promise of 1e-4; a looser tolerance does not loosen that, so its
-    // force is the `young-laplace-table` model's, bit for bit).
-    let table_tolerance = tolerance.min(super::young_laplace_table::bounds::SERVED_TOLERANCE);
-    match super::young_laplace_table::serve(bridge, separation_m, table_tolerance) {
+    // promises at most 1e-4, so a looser tolerance serves what `young-laplace-table` serves,
+    // with the same bits).
+    match super::young_laplace_table::serve(bridge, separation_m, tolerance) {
         Some((force, _)) => (CapillaryModelKind::YoungLaplaceTable, Some(force)),
         None => (CapillaryModelKind::YoungLaplace, None),
     }

@@ -20,12 +20,11 @@ use std::sync::OnceLock;
 /// Measured errors are multiplied by this before they are compared with a tolerance (as in the
 /// closed forms' region map).
 pub const SAFETY_FACTOR: f64 = 2.0;
-/// The largest promised force error with which `young-laplace-table` serves a point.
+/// The largest promised force error with which the table serves a point (for
+/// `young-laplace-table` and for `auto` at any tolerance). Above it regions are not served at
+/// all: their errors are spiky (the equal spheres' crossover from fold to branch point, the last
+/// degrees below 80°), and a fresh sample exceeded twice their measured maximum.
 pub const SERVED_TOLERANCE: f64 = 1e-4;
-/// Regions whose promise would exceed this are not served at all: their errors are spiky (the
-/// equal spheres' crossover from fold to branch point, the last degrees below 80°), and a fresh
-/// sample exceeded twice the measured maximum there.
-pub const MAX_PROMISE: f64 = 1e-3;
 /// A region is served only if at least this many of its measured points were answered (the
 /// rest declined at nodes that do not trace): a maximum over a handful of points is no bound.
 /// (Found by use: at 70-80° and V/R₁³ > 1e-3, 11 of 800 points answered and a user's point
@@ -154,13 +153,13 @@ impl Bounds {
 
     /// The promised force error of a region: SAFETY_FACTOR × measured; `None` (the region is
     /// not served) if fewer than [`MIN_ANSWERED`] points were answered or the promise is above
-    /// [`MAX_PROMISE`].
+    /// [`SERVED_TOLERANCE`].
     #[inline]
     pub fn promised_force_error(&self, region: Region) -> Option<f64> {
         self.get(region)
             .filter(|m| m.points >= m.declined + MIN_ANSWERED && m.force.is_finite())
             .map(|m| SAFETY_FACTOR * m.force)
-            .filter(|p| *p <= MAX_PROMISE)
+            .filter(|p| *p <= SERVED_TOLERANCE)
     }
 
     /// Whether the table may answer "ruptured" in a region's volume and angle (its last gap

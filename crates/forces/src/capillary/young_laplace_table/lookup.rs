@@ -3,11 +3,11 @@
 //! # Formula
 //! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and 6-point Lagrange weights
 //! a_i(ω), b_j(x), c_k(σ): h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁. A gap H ≤ H_rup has
-//! ζ(H/H_rup) ([`super::coords::GapMap`]); with 4-point node weights A_i, B_j, C_k and 6-point
+//! ζ(H/H_rup) ([`super::coords::GapMap`]); with 6-point node weights A_i, B_j, C_k and 6-point
 //! weights d_l(ζ), the curve is first collapsed over the nodes at each ζ node l,
 //! q_l = Σ_ijk A_i B_j C_k (ln(C/cos θ), β₁V^(−1/4))_ijkl, and then C = cos θ exp(Σ_l d_l q_l,0),
 //! β₁ = V^(1/4) Σ_l d_l q_l,1 (F = 2πγR₁C). A bridge asked again keeps its q_l
-//! ([`super::Prepared`]): each q_l is the same sum in the same order either way, so a kept and a
+//! (`prepared.rs`): each q_l is the same sum in the same order either way, so a kept and a
 //! fresh evaluation agree bit for bit. A zero weight (a query on a node of an axis) skips its
 //! nodes, so equal spheres (ω = 0) and the plane (ω = 1) read their own slab only. A query
 //! whose non-zero weights touch a node that did not trace declines.
@@ -15,12 +15,11 @@
 use super::coords::{AngleMap, GapMap, THETA_MAX_RAD};
 use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXIS, node_index};
 
-/// Points per node axis (w, x, θ) of the interpolant.
-const POINTS: usize = 4;
+/// Points per node axis (ω, x, σ) of the curve's interpolant (4 points served 275 of the 640
+/// measured regions, 6 points 394; a fresh evaluation costs 1.7 and 3.8 µs).
+const POINTS: usize = 6;
 /// Points on the gap axis.
 pub const GAP_POINTS: usize = 6;
-/// Points per node axis of the rupture gap (one value per node: a wider stencil is cheap).
-const RUPTURE_POINTS: usize = 6;
 
 /// A table query in the table's own variables.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,8 +57,6 @@ pub struct Stencil {
     volume: f64,
     cos_theta: f64,
     gaps: GapMap,
-    /// (w, x, σ): the query on the node axes.
-    at: [f64; 3],
 }
 
 impl Query {
@@ -87,7 +84,6 @@ impl Query {
             volume,
             cos_theta: self.theta_rad.cos(),
             gaps: GapMap::new(volume),
-            at: [self.omega, self.log_v, sigma],
         })
     }
 }
@@ -122,14 +118,10 @@ fn each_node<const N: usize>(
 pub type Collapsed = [[f64; PER_U]; GAP_POINTS];
 
 impl Stencil {
-    /// H_rup/R₁ from the [`RUPTURE_POINTS`]-point stencil; `None` if one of its nodes did not
-    /// trace.
+    /// H_rup/R₁ from the node stencil; `None` if one of its nodes did not trace.
     pub fn rupture_gap(&self, data: &TableData) -> Option<f64> {
-        let (sw, ww) = W_AXIS.stencil::<RUPTURE_POINTS>(self.at[0]);
-        let (sx, wx) = X_AXIS.stencil::<RUPTURE_POINTS>(self.at[1]);
-        let (st, wt) = THETA_AXIS.stencil::<RUPTURE_POINTS>(self.at[2]);
         let mut h = 0.0;
-        each_node(data, [sw, sx, st], &[ww, wx, wt], |node, w| {
+        each_node(data, self.start, &self.weights, |node, w| {
             h += w * data.rupture_v13[node];
         })?;
         Some(h * self.volume.cbrt())

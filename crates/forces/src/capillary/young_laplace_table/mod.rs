@@ -9,7 +9,7 @@
 //! ln(C/cos θ) and β₁ V^(−1/4), C = F/(2πγR₁) (see [`coords`] for why these coordinates make the
 //! solutions smooth: the fold is regular in ζ, the branch point's imperfect version in ω², the
 //! θ + β structure near θ = 0 in σ, the contact scale √V in ζ). A query interpolates h with
-//! 6-point Lagrange stencils in (ω, x, σ) and the curve with 4 × 4 × 4 × 6 points ([`lookup`]);
+//! 6-point Lagrange stencils in (ω, x, σ) and the curve with 6 × 6 × 6 × 6 points ([`lookup`]);
 //! a bridge asked again keeps what it needs (`prepared`), with the same bits.
 //! Every node is a family traced by the exact solver ([`builder`]; 28 413 families, 93 of which
 //! do not trace at the largest volumes and angles: queries touching them decline).
@@ -20,7 +20,7 @@
 //! times a safety factor 2, is within 1e-4 (and at least 100 of its points were answered);
 //! elsewhere (and within 1e-4 of the rupture gap, and
 //! beyond it until the margin) the exact solver answers. A check with another seed
-//! (`the_bounds_hold_on_fresh_points`, 102 400 points) found at most 0.65 of the promise.
+//! (`the_bounds_hold_on_fresh_points`, 102 400 points) found at most 0.93 of the promise.
 //!
 //! # Errors
 //! As [`YoungLaplace`]: the table itself never fails (it declines).
@@ -118,7 +118,7 @@ pub struct Located {
 
 impl Located {
     /// The table at `bridge`; `None` off the grid, for two contact angles, or where a node of
-    /// the rupture stencil did not trace (the force stencil's nodes are among them).
+    /// its stencil did not trace.
     pub fn at(bridge: &Bridge) -> Option<Self> {
         let data = committed()?;
         let (query, r1_m) = query_of(bridge)?;
