@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release -p cohesion-forces --example young_laplace_table_bounds > crates/forces/data/young_laplace_table_bounds.csv`
 //!
-//! An optional argument sets the points per region (default 160: 102 400 points in all) and a
+//! An optional argument sets the points per region (default 2 000: 1 280 000 points in all) and a
 //! second one the seed (default 1); the report of a run with another seed is the check that the
 //! committed bounds hold on points they were not measured on.
 
@@ -16,7 +16,7 @@ fn main() {
     let per_region: usize = std::env::args()
         .nth(1)
         .and_then(|s| s.parse().ok())
-        .unwrap_or(160);
+        .unwrap_or(2000);
     let seed: u64 = std::env::args()
         .nth(2)
         .and_then(|s| s.parse().ok())

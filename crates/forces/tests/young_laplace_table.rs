@@ -1,7 +1,7 @@
 //! The interpolated exact solver: its table is the solver's own, it keeps its measured promise,
 //! and where it declines the exact solver answers.
 //!
-//! The 10⁵-point check on points the bounds were not measured on:
+//! The 512 000-point check on points the bounds were not measured on:
 //! `cargo test --release -p cohesion-forces --test young_laplace_table -- --ignored --nocapture`.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -153,10 +153,10 @@ fn served_points_keep_the_promise_and_auto_its_tolerance() {
     assert!(total > 200 && served > total / 4, "{served} of {total}");
 }
 
-/// 10⁵ points with a seed the committed bounds were not measured with: every region's error is
+/// 512 000 points (800 per region) with a seed the committed bounds were not measured with: every region's error is
 /// within its promise (SAFETY_FACTOR × the committed measurement) wherever the table serves.
 #[test]
-#[ignore = "10^5 exact solutions: about 10 s in release"]
+#[ignore = "512 000 exact solutions: about 45 s in release"]
 fn the_bounds_hold_on_fresh_points() {
     let bounds = Bounds::committed();
     let mut worst_ratio: f64 = 0.0;
@@ -165,7 +165,7 @@ fn the_bounds_hold_on_fresh_points() {
         let Some(promised) = bounds.promised_force_error(region) else {
             continue;
         };
-        let fresh = measure_region(region, 160, 99);
+        let fresh = measure_region(region, 800, 99);
         let ratio = fresh.force / promised;
         worst_ratio = worst_ratio.max(ratio);
         if ratio > 1.0 {
@@ -240,7 +240,7 @@ fn the_committed_bounds_are_the_committed_tables() {
         Region::of(0.7, -2.0, 45.0, 0.95),
         Region::of(0.0, -8.0, 35.0, 0.6),
     ] {
-        let fresh = measure_region(region, 800, 1);
+        let fresh = measure_region(region, 2000, 1);
         assert_eq!(Some(&fresh), bounds.get(region), "{region:?}");
     }
 }

@@ -5,7 +5,7 @@
 //! [−9, −7), [−7, −5), [−5, −3), [−3, −1] × band of g = H/H_rup (the table's H_rup):
 //! [0, 0.5), [0.5, 0.9), [0.9, 0.99), [0.99, 0.9999), [0.9999, 1]. For every region the largest
 //! relative error of the force and of the rupture distance against the exact solver is measured
-//! over stratified random points (`cargo run --release -p cohesion-forces --example
+//! over 2 000 stratified random points each, a tenth on each edge of the gap band (`cargo run --release -p cohesion-forces --example
 //! young_laplace_table_bounds`), committed in `crates/forces/data/young_laplace_table_bounds.csv`.
 //!
 //! The table serves a point when [`SAFETY_FACTOR`] × its region's measured force error is at
@@ -17,13 +17,15 @@
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
-/// Measured errors are multiplied by this before they are compared with a tolerance (as in the
-/// closed forms' region map).
-pub const SAFETY_FACTOR: f64 = 2.0;
+/// Measured errors are multiplied by this before they are compared with a tolerance. Measured:
+/// with 2 000 points per region, a fresh sample (800 per region, another seed) reached up to
+/// 2.46 × a region's committed maximum where it is served (the closed forms' map uses 2; with 2
+/// here three regions broke their promise, all within 1e-4).
+pub const SAFETY_FACTOR: f64 = 3.0;
 /// The largest promised force error with which the table serves a point (for
 /// `young-laplace-table` and for `auto` at any tolerance). Above it regions are not served at
 /// all: their errors are spiky (the equal spheres' crossover from fold to branch point, the last
-/// degrees below 80°), and a fresh sample exceeded twice their measured maximum.
+/// degrees below 80°), and a fresh sample exceeded their promise.
 pub const SERVED_TOLERANCE: f64 = 1e-4;
 /// A region is served only if at least this many of its measured points were answered (the
 /// rest declined at nodes that do not trace): a maximum over a handful of points is no bound.
@@ -274,9 +276,22 @@ mod tests {
                 rupture: 1e-9,
             },
         );
+        // A region whose promise would pass the served tolerance.
+        let loose = Region { gap_band: 2, ..r };
+        let force = 1.01 * SERVED_TOLERANCE / SAFETY_FACTOR;
+        m.insert(
+            loose,
+            Measured {
+                points: 800,
+                declined: 0,
+                force,
+                rupture: 1e-9,
+            },
+        );
         let b = Bounds::from_measured(m);
         assert_eq!(Bounds::parse(&b.to_csv()), Some(b.clone()));
-        assert_eq!(b.promised_force_error(r), Some(7e-6));
+        assert_eq!(b.promised_force_error(loose), None);
+        assert_eq!(b.promised_force_error(r), Some(SAFETY_FACTOR * 3.5e-6));
         // Too few answered points: no promise, not served.
         assert_eq!(b.promised_force_error(sparse), None);
         assert!(b.rupture_is_certain(Region { gap_band: 0, ..r }));

@@ -66,8 +66,8 @@ pub fn measure_point(bridge: &Bridge, gap_fraction: f64) -> Option<(f64, f64)> {
     Some((force, (table_rupture / exact_rupture - 1.0).abs()))
 }
 
-/// A point of a region: (ω, log₁₀V, θ°, g). One in ten lies on an edge of its gap band (the
-/// lower one; the upper one for the last band, which ends at the rupture).
+/// A point of a region: (ω, log₁₀V, θ°, g). One in ten lies on the lower edge of its gap band
+/// and one in ten on its upper edge (the rupture itself for the last band).
 pub fn point_in(region: Region, rng: &mut SplitMix, k: usize) -> (f64, f64, f64, f64) {
     let omega = match region.geometry {
         0 => 0.0,
@@ -85,9 +85,16 @@ pub fn point_in(region: Region, rng: &mut SplitMix, k: usize) -> (f64, f64, f64,
     let band = region.gap_band as usize;
     let g0 = if band == 0 { 0.0 } else { GAP_BANDS[band - 1] };
     let g1 = GAP_BANDS[band];
+    // The last band ends at the rupture itself; the others just below their upper edge (the
+    // next band's first gap), where the error near rupture is largest.
+    let upper = if band + 1 == GAP_BANDS.len() {
+        g1
+    } else {
+        g1 * (1.0 - 1e-12)
+    };
     let g = match k % 10 {
-        0 if band + 1 == GAP_BANDS.len() => g1,
         0 => g0,
+        5 => upper,
         _ => g0 + (g1 - g0) * rng.next_f64(),
     };
     (omega, log_v, theta, g)

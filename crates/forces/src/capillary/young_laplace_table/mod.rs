@@ -11,16 +11,16 @@
 //! θ + β structure near θ = 0 in σ, the contact scale √V in ζ). A query interpolates h with
 //! 6-point Lagrange stencils in (ω, x, σ) and the curve with 6 × 6 × 6 × 6 points ([`lookup`]);
 //! a bridge asked again keeps what it needs (`prepared`), with the same bits.
-//! Every node is a family traced by the exact solver ([`builder`]; 28 413 families, 93 of which
+//! Every node is a family traced by the exact solver ([`builder`]; 28 413 families, 94 of which
 //! do not trace at the largest volumes and angles: queries touching them decline).
 //!
 //! Validity: one contact angle on both solids, θ ≤ 80°, 1e-9 ≤ V/R₁³ ≤ 1e-1, any R₁/R₂ ≤ 1
 //! and the plane. Within that domain the table serves a point only where the error measured in
-//! its region ([`bounds`]: 640 regions, 800 stratified random points each, 512 000 in all),
-//! times a safety factor 2, is within 1e-4 (and at least 100 of its points were answered);
-//! elsewhere (and within 1e-4 of the rupture gap, and
-//! beyond it until the margin) the exact solver answers. A check with another seed
-//! (`the_bounds_hold_on_fresh_points`, 102 400 points) found at most 0.93 of the promise.
+//! its region ([`bounds`]: 640 regions, 2 000 stratified random points each, 1 280 000 in all),
+//! times a safety factor 3, is within 1e-4 (and at least 100 of its points were answered);
+//! elsewhere (and within 1e-4 of the rupture gap, and beyond it until the margin) the exact
+//! solver answers. A check with another seed (`the_bounds_hold_on_fresh_points`, 512 000
+//! points) found at most 0.82 of the promise.
 //!
 //! # Errors
 //! As [`YoungLaplace`]: the table itself never fails (it declines).
