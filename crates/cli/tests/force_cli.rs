@@ -560,3 +560,34 @@ fn batches_do_not_depend_on_the_thread_count() {
     assert_eq!(zero.status.code(), Some(2));
     assert!(stderr(&zero).contains("--threads = 0"), "{}", stderr(&zero));
 }
+
+/// `--model young-laplace-table` names the model that answered each row: the table where it
+/// serves, the exact solver (with its bits) where the table declines.
+#[test]
+fn the_table_says_when_the_exact_solver_answered() {
+    let input = "geometry,r1_m,r2_m,volume_m3,contact_angle_deg,surface_tension_n_m,separation_m\n\
+                 sphere-plane,1e-5,,1e-19,15,0.072,2e-8\n\
+                 sphere-plane,1e-5,,1e-19,85,0.072,2e-8\n";
+    let run = |model: &str| {
+        let o = cohesion(
+            &[
+                "force",
+                "capillary",
+                "--input",
+                "-",
+                "--format",
+                "csv",
+                "--model",
+                model,
+            ],
+            Some(input),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        stdout(&o).lines().map(str::to_owned).collect::<Vec<_>>()
+    };
+    let table = run("young-laplace-table");
+    let exact = run("young-laplace");
+    assert!(table[1].ends_with(",young-laplace-table"), "{}", table[1]);
+    assert_eq!(table[2], exact[2]);
+    assert!(table[2].ends_with(",young-laplace"), "{}", table[2]);
+}

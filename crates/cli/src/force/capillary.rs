@@ -156,7 +156,7 @@ impl CapillaryChoice {
         cohesion_forces::capillary::CapillaryForce,
     )> {
         match self {
-            Self::Named(k) => Ok((k, k.force(bridge, separation_m)?)),
+            Self::Named(k) => k.evaluate(bridge, separation_m),
             Self::Tolerance(t) => {
                 cohesion_forces::capillary::auto::evaluate(bridge, separation_m, t)
             }

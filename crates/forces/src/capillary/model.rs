@@ -84,6 +84,43 @@ impl CapillaryModelKind {
     }
 }
 
+impl CapillaryModelKind {
+    /// The force at `separation_m` and the model that answered it: the model itself, except
+    /// for `young-laplace-table` where the table declines the point and the exact solver
+    /// answers (then `young-laplace`, with its force, bit for bit).
+    ///
+    /// # Errors
+    /// The answering model's (a separation < 0, a bridge outside its domain).
+    ///
+    /// ```
+    /// # use cohesion_forces::{Bridge, ContactAngle, Geometry};
+    /// # use cohesion_forces::capillary::model::CapillaryModelKind;
+    /// let table = CapillaryModelKind::YoungLaplaceTable;
+    /// let angle = |d: f64| ContactAngle::from_degrees(d).unwrap();
+    /// let b = Bridge::new(Geometry::sphere_plane(1e-5)?, 1e-19, angle(15.0), 0.072)?;
+    /// assert_eq!(table.evaluate(&b, 2e-8)?.0, table);
+    /// // Above 80° the table declines: the exact solver answers, and says so.
+    /// let wide = Bridge::new(Geometry::sphere_plane(1e-5)?, 1e-19, angle(85.0), 0.072)?;
+    /// assert_eq!(table.evaluate(&wide, 2e-8)?.0, CapillaryModelKind::YoungLaplace);
+    /// # Ok::<(), cohesion_forces::ForceError>(())
+    /// ```
+    pub fn evaluate(self, bridge: &Bridge, separation_m: f64) -> Result<(Self, CapillaryForce)> {
+        if self == Self::YoungLaplaceTable {
+            let h = super::check_separation(separation_m)?;
+            let served = super::young_laplace_table::serve(
+                bridge,
+                h,
+                super::young_laplace_table::bounds::SERVED_TOLERANCE,
+            );
+            return match served {
+                Some((force, _)) => Ok((self, force)),
+                None => Ok((Self::YoungLaplace, YoungLaplace.force(bridge, h)?)),
+            };
+        }
+        Ok((self, self.force(bridge, separation_m)?))
+    }
+}
+
 impl CapillaryModel for CapillaryModelKind {
     fn name(&self) -> &'static str {
         CapillaryModelKind::name(*self)
