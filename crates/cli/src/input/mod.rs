@@ -65,12 +65,13 @@ pub fn for_each_csv_chunk_with<S>(
     let file = path.display().to_string();
     let (mut records, header) = open_records(path, &file, schema)?;
     let mut state = start(&header)?;
-    let mut rows: Vec<(Fields, u64)> = Vec::with_capacity(chunk.max(1));
+    let chunk = chunk.max(1);
+    let mut rows: Vec<(Fields, u64)> = Vec::with_capacity(chunk);
     loop {
         rows.clear();
         let mut fields = Fields::default();
         let mut ended = Ok(false);
-        while rows.len() < chunk.max(1) {
+        while rows.len() < chunk {
             ended = records.next_checked(&mut fields, &header);
             match ended {
                 Ok(true) => rows.push((std::mem::take(&mut fields), records.line())),
@@ -80,10 +81,8 @@ pub fn for_each_csv_chunk_with<S>(
         if !rows.is_empty() {
             each(&mut state, &header, &rows)?;
         }
-        match ended {
-            Ok(true) => {}
-            Ok(false) => return Ok(state),
-            Err(e) => return Err(e),
+        if !ended? {
+            return Ok(state);
         }
     }
 }
