@@ -45,14 +45,18 @@ fn compute_loop(n: u64) -> f64 {
     x
 }
 
+fn pool_of(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+}
+
 fn scaling(c: &mut Criterion) {
     let mut g = c.benchmark_group("scaling");
     g.sample_size(20);
     for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
+        let pool = pool_of(threads);
         g.bench_function(format!("compute_loop_{threads}_threads"), |b| {
             b.iter(|| {
                 pool.install(|| {
@@ -69,10 +73,7 @@ fn scaling(c: &mut Criterion) {
     let mut g = c.benchmark_group("batch");
     g.sample_size(10);
     for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
+        let pool = pool_of(threads);
         g.bench_function(format!("auto_1e-3_100k_rows_{threads}_threads"), |b| {
             b.iter(|| {
                 let mut sum = 0.0;
