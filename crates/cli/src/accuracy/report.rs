@@ -91,6 +91,29 @@ pub(super) fn write_plot(m: &Measured, path: &Path) -> Result<(), CliError> {
     Ok(())
 }
 
+/// One Markdown table of models' errors, a line per row.
+fn error_table<'a>(
+    w: &mut dyn std::io::Write,
+    rows: impl Iterator<Item = &'a Row>,
+) -> Result<(), CliError> {
+    let io = |e| CliError::io("output", e);
+    writeln!(
+        w,
+        "| model | regime | points | refused | median rel. error | max rel. error |"
+    )
+    .map_err(io)?;
+    writeln!(w, "|---|---|---:|---:|---:|---:|").map_err(io)?;
+    for r in rows {
+        writeln!(
+            w,
+            "| {} | {} | {} | {} | {:.2e} | {:.2e} |",
+            r.model, r.regime, r.answered, r.refused, r.median, r.max
+        )
+        .map_err(io)?;
+    }
+    Ok(())
+}
+
 /// The Markdown tables of the report.
 fn write_text(w: &mut dyn std::io::Write, m: &Measured) -> Result<(), CliError> {
     let Measured {
@@ -108,20 +131,7 @@ fn write_text(w: &mut dyn std::io::Write, m: &Measured) -> Result<(), CliError> 
         .filter(|(f, _)| f.solver == "young-laplace")
         .count();
     writeln!(w, "Grid: {} families (geometry x V/R*^3 x theta) x {} gaps; the exact fixed-volume solution failed for {} families, the constant-pressure one for {} (left out, listed below).\n", families, cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len(), fixed_volume_failures, failed.len() - fixed_volume_failures).map_err(io)?;
-    writeln!(
-        w,
-        "| model | regime | points | refused | median rel. error | max rel. error |"
-    )
-    .map_err(io)?;
-    writeln!(w, "|---|---|---:|---:|---:|---:|").map_err(io)?;
-    for r in rows.iter().filter(|r| r.reference == "young-laplace") {
-        writeln!(
-            w,
-            "| {} | {} | {} | {} | {:.2e} | {:.2e} |",
-            r.model, r.regime, r.answered, r.refused, r.median, r.max
-        )
-        .map_err(io)?;
-    }
+    error_table(w, rows.iter().filter(|r| r.reference == "young-laplace"))?;
     writeln!(
         w,
         "\nConstant radius (volatile liquids), against the exact constant-pressure family \
@@ -130,20 +140,7 @@ fn write_text(w: &mut dyn std::io::Write, m: &Measured) -> Result<(), CliError> 
          Eq. 3-6 over |r_K|/R1 = 1e-6 ... 1e-2 x theta x geometry (regimes also by |r_K|/R1).\n"
     )
     .map_err(io)?;
-    writeln!(
-        w,
-        "| model | regime | points | refused | median rel. error | max rel. error |"
-    )
-    .map_err(io)?;
-    writeln!(w, "|---|---|---:|---:|---:|---:|").map_err(io)?;
-    for r in rows.iter().filter(|r| r.reference != "young-laplace") {
-        writeln!(
-            w,
-            "| {} | {} | {} | {} | {:.2e} | {:.2e} |",
-            r.model, r.regime, r.answered, r.refused, r.median, r.max
-        )
-        .map_err(io)?;
-    }
+    error_table(w, rows.iter().filter(|r| r.reference != "young-laplace"))?;
     writeln!(w, "\n| model | time per evaluation |").map_err(io)?;
     writeln!(w, "|---|---:|").map_err(io)?;
     for (m, t, _) in times {

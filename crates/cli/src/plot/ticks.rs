@@ -136,6 +136,33 @@ pub fn linear(lo: f64, hi: f64, prefixed: bool) -> Ticks {
 /// there are few decades; within less than two decades, labels at 1, 2 and 5 × 10ⁿ, or at every
 /// integer multiple where that gives fewer than three, and linear labels within a narrow span.
 pub fn log(lo: f64, hi: f64, prefixed: bool) -> Ticks {
+    let (major, minor) = log_values(lo, hi);
+    // One prefix for the axis while the labels stay short (none below 0.01 of the prefix),
+    // else a prefix on each label.
+    let (power, prefix) = if prefixed { prefix_for(hi) } else { (0, "") };
+    let lowest = major.iter().copied().fold(f64::INFINITY, f64::min);
+    let common = !prefixed || lowest / 10f64.powi(power) >= 0.5e-2;
+    let major = major
+        .into_iter()
+        .map(|v| {
+            let text = if common {
+                label(v, power)
+            } else {
+                let (p, name) = prefix_for(v);
+                format!("{}{name}", label(v, p))
+            };
+            (v.log10(), text)
+        })
+        .collect();
+    Ticks {
+        major,
+        minor: minor.into_iter().map(f64::log10).collect(),
+        prefix: common.then_some(prefix),
+    }
+}
+
+/// The major and minor tick values of [`log`], before labelling.
+fn log_values(lo: f64, hi: f64) -> (Vec<f64>, Vec<f64>) {
     let (a, b) = (lo.log10(), hi.log10());
     let first = (a - 1e-9).ceil() as i32;
     let last = (b + 1e-9).floor() as i32;
@@ -194,28 +221,7 @@ pub fn log(lo: f64, hi: f64, prefixed: bool) -> Ticks {
             minor.clear();
         }
     }
-    // One prefix for the axis while the labels stay short (none below 0.01 of the prefix),
-    // else a prefix on each label.
-    let (power, prefix) = if prefixed { prefix_for(hi) } else { (0, "") };
-    let lowest = major.iter().copied().fold(f64::INFINITY, f64::min);
-    let common = !prefixed || lowest / 10f64.powi(power) >= 0.5e-2;
-    let major = major
-        .into_iter()
-        .map(|v| {
-            let text = if common {
-                label(v, power)
-            } else {
-                let (p, name) = prefix_for(v);
-                format!("{}{name}", label(v, p))
-            };
-            (v.log10(), text)
-        })
-        .collect();
-    Ticks {
-        major,
-        minor: minor.into_iter().map(f64::log10).collect(),
-        prefix: common.then_some(prefix),
-    }
+    (major, minor)
 }
 
 #[cfg(test)]

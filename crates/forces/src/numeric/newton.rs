@@ -129,6 +129,27 @@ pub(crate) fn norm1<const N: usize>(r: &SVector<f64, N>) -> f64 {
     r.iter().fold(0.0, |s, v| s + v.abs())
 }
 
+/// A solution reached by `termination`.
+fn solved<const N: usize, S>(
+    termination: Termination,
+    y: SVector<f64, N>,
+    state: S,
+) -> Result<Outcome<N, S>> {
+    Ok(Ok(Solved {
+        y,
+        state,
+        termination,
+    }))
+}
+
+/// A solve ended by `termination` at ‖r‖₁ = `residual`.
+fn unsolved<const N: usize, S>(termination: Termination, residual: f64) -> Result<Outcome<N, S>> {
+    Ok(Err(Unsolved {
+        termination,
+        residual,
+    }))
+}
+
 /// Solves `system` from `y`: chord steps on `known` (or a fresh model), fresh Newton steps with
 /// backtracking when a chord step does not halve the residual (module docs).
 ///
@@ -150,19 +171,6 @@ pub(crate) fn chord_newton<const N: usize, S: System<N>>(
     let mut fresh = !started_known;
     let mut refreshed = usize::from(fresh);
     let mut last = f64::INFINITY;
-    let solved = |termination, y, state| {
-        Ok(Ok(Solved {
-            y,
-            state,
-            termination,
-        }))
-    };
-    let unsolved = |termination, residual| {
-        Ok(Err(Unsolved {
-            termination,
-            residual,
-        }))
-    };
     // Ended without convergence: a residual already at rounding level counts as solved.
     let stalled_or = |otherwise, norm: f64, y, state| {
         if norm < o.stalled {

@@ -60,33 +60,20 @@ pub fn find_root_brent(
         if m.abs() <= tol || fb == 0.0 {
             return Ok(b);
         }
-        if e.abs() >= tol && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {
-                let qa = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
-                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+        let interpolated = if e.abs() >= tol && fa.abs() > fb.abs() {
+            interpolated_step([a, b, c], [fa, fb, fc], m, tol, e)
+        } else {
+            None
+        };
+        match interpolated {
+            Some(step) => {
                 e = d;
-                d = p / q;
-            } else {
+                d = step;
+            }
+            None => {
                 d = m;
                 e = m;
             }
-        } else {
-            d = m;
-            e = m;
         }
         a = b;
         fa = fb;
@@ -100,6 +87,34 @@ pub fn find_root_brent(
         what,
         estimated_error: (c - b).abs(),
     })
+}
+
+/// Brent's inverse-quadratic (or secant, when `a == c`) step from `b`, if it stays well inside
+/// the bracket and shrinks faster than the step before last (`e`); `None` asks for bisection.
+fn interpolated_step(
+    [a, b, c]: [f64; 3],
+    [fa, fb, fc]: [f64; 3],
+    m: f64,
+    tol: f64,
+    e: f64,
+) -> Option<f64> {
+    let s = fb / fa;
+    let (mut p, mut q);
+    if a == c {
+        p = 2.0 * m * s;
+        q = 1.0 - s;
+    } else {
+        let qa = fa / fc;
+        let r = fb / fc;
+        p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
+        q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+    }
+    if p > 0.0 {
+        q = -q;
+    } else {
+        p = -p;
+    }
+    (2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs())).then(|| p / q)
 }
 
 #[cfg(test)]

@@ -79,42 +79,9 @@ const RANK_TOLERANCE: f64 = 1e-10;
 /// assert_eq!(fit.degrees_of_freedom, 2);
 /// ```
 pub fn lstsq(rows: &[&[f64]], y: &[f64], weights: Option<&[f64]>) -> Result<LeastSquares, Rank> {
-    let m = rows.len();
-    let n = rows.first().map_or(0, |r| r.len());
-    if m < n || n == 0 || y.len() != m || rows.iter().any(|r| r.len() != n) {
-        return Err(Rank::TooFewRows {
-            rows: m,
-            columns: n,
-        });
-    }
+    let norm = checked_column_norms(rows, y, weights)?;
+    let (m, n) = (rows.len(), norm.len());
     let w = |i: usize| weights.map_or(1.0, |w| w[i]);
-    if weights.is_some_and(|w| w.len() != m || w.iter().any(|v| !(v.is_finite() && *v >= 0.0)))
-        || rows
-            .iter()
-            .flat_map(|r| r.iter())
-            .chain(y)
-            .any(|v| !v.is_finite())
-    {
-        return Err(Rank::NotFinite);
-    }
-    // Columns scaled to unit norm first: the rank test then compares directions, not units
-    // (a column in N beside one in N/m), and the scaling is undone on β and its covariance.
-    let norm: Vec<f64> = (0..n)
-        .map(|j| {
-            (0..m)
-                .map(|i| w(i) * rows[i][j] * rows[i][j])
-                .sum::<f64>()
-                .sqrt()
-        })
-        .collect();
-    if norm.iter().any(|v| !v.is_finite()) {
-        return Err(Rank::NotFinite);
-    }
-    // A zero column stays zero (its pivot is 0: deficient below).
-    let norm: Vec<f64> = norm
-        .into_iter()
-        .map(|v| if v > 0.0 { v } else { 1.0 })
-        .collect();
     let a = Mat::from_fn(m, n, |i, j| w(i).sqrt() * rows[i][j] / norm[j]);
     let b = Mat::from_fn(m, 1, |i, _| w(i).sqrt() * y[i]);
     let qr = a.col_piv_qr();
@@ -158,6 +125,52 @@ pub fn lstsq(rows: &[&[f64]], y: &[f64], weights: Option<&[f64]>) -> Result<Leas
         degrees_of_freedom: dof,
         residuals,
     })
+}
+
+/// The weighted norms of the design's columns (1 for a zero column), after checking the shapes
+/// and that every input is finite.
+fn checked_column_norms(
+    rows: &[&[f64]],
+    y: &[f64],
+    weights: Option<&[f64]>,
+) -> Result<Vec<f64>, Rank> {
+    let m = rows.len();
+    let n = rows.first().map_or(0, |r| r.len());
+    if m < n || n == 0 || y.len() != m || rows.iter().any(|r| r.len() != n) {
+        return Err(Rank::TooFewRows {
+            rows: m,
+            columns: n,
+        });
+    }
+    let w = |i: usize| weights.map_or(1.0, |w| w[i]);
+    if weights.is_some_and(|w| w.len() != m || w.iter().any(|v| !(v.is_finite() && *v >= 0.0)))
+        || rows
+            .iter()
+            .flat_map(|r| r.iter())
+            .chain(y)
+            .any(|v| !v.is_finite())
+    {
+        return Err(Rank::NotFinite);
+    }
+    // Columns scaled to unit norm first: the rank test then compares directions, not units
+    // (a column in N beside one in N/m), and the scaling is undone on β and its covariance.
+    let norm: Vec<f64> = (0..n)
+        .map(|j| {
+            (0..m)
+                .map(|i| w(i) * rows[i][j] * rows[i][j])
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect();
+    if norm.iter().any(|v| !v.is_finite()) {
+        return Err(Rank::NotFinite);
+    }
+    // A zero column stays zero (its pivot is 0: deficient below).
+    let norm: Vec<f64> = norm
+        .into_iter()
+        .map(|v| if v > 0.0 { v } else { 1.0 })
+        .collect();
+    Ok(norm)
 }
 
 /// s²(XᵀWX)⁻¹ from the pivoted R of the scaled design: D P R⁻¹R⁻ᵀ Pᵀ D, row-major.

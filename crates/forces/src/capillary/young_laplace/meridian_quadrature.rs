@@ -59,53 +59,10 @@ pub(crate) fn piece(
     } else {
         (other, anchor)
     };
-    let (mut dz, mut vol) = (0.0, 0.0);
     if rs.len() == 2 && p != 0.0 {
-        // Root nearest to the interval, and the other one.
-        let dist = |x: f64| {
-            if x < lo {
-                lo - x
-            } else if x > hi {
-                x - hi
-            } else {
-                0.0
-            }
-        };
-        let (e, o) = if dist(rs[0]) <= dist(rs[1]) {
-            (rs[0], rs[1])
-        } else {
-            (rs[1], rs[0])
-        };
-        let side = if lo >= e { 1.0 } else { -1.0 }; // interval above or below e
-        if (o - e) * side > 0.0 {
-            // Both roots on one side: an unduloid (P > 0), which this piece does not handle.
-            return Err(outside(
-                "a positive-pressure meridian reached the negative-pressure quadrature",
-            ));
-        }
-        let span = (e - o).abs();
-        // (r, dr/dt / √|(r − e)(r − o)|) = (r, 2)
-        let map = |t: f64| -> (f64, f64) { (e + side * span * t.sinh().powi(2), 2.0) };
-        let t_of = |r: f64| (((r - e).abs() / span).max(0.0)).sqrt().asinh();
-        let (ta, tb) = (t_of(lo), t_of(hi));
-        let (t0, t1) = if ta <= tb { (ta, tb) } else { (tb, ta) };
-        let width = t1 - t0;
-        for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
-            let t = t0 + width * u;
-            let (r, jac) = map(t);
-            let g = cos_phi(c, p, r)?;
-            let denom = 0.5 * p.abs() * (1.0 + g) / r;
-            if !(denom > 0.0) {
-                return Err(outside(
-                    "no meridian joins the contact lines (|cos(phi)| > 1)",
-                ));
-            }
-            let f = width * jac * g / denom.sqrt();
-            dz += w * f;
-            vol += w * f * r * r;
-        }
-        return Ok((dz, PI * vol));
+        return piece_between_roots(c, p, (lo, hi), (rs[0], rs[1]), gl);
     }
+    let (mut dz, mut vol) = (0.0, 0.0);
     // P = 0 (or no real roots): r = anchor + (other − anchor)u².
     let span = other - anchor;
     for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
@@ -124,6 +81,62 @@ pub(crate) fn piece(
             ));
         }
         let f = g / s2.sqrt() * 2.0 * span.abs() * u;
+        dz += w * f;
+        vol += w * f * r * r;
+    }
+    Ok((dz, PI * vol))
+}
+
+/// [`piece`] for P < 0 with the two real roots `roots` of Pr²/2 − r + C = 0: the sinh²
+/// substitution about the root nearer to the interval `(lo, hi)`.
+fn piece_between_roots(
+    c: f64,
+    p: f64,
+    (lo, hi): (f64, f64),
+    roots: (f64, f64),
+    gl: &GaussLegendre,
+) -> Result<(f64, f64)> {
+    let (mut dz, mut vol) = (0.0, 0.0);
+    // Root nearest to the interval, and the other one.
+    let dist = |x: f64| {
+        if x < lo {
+            lo - x
+        } else if x > hi {
+            x - hi
+        } else {
+            0.0
+        }
+    };
+    let (e, o) = if dist(roots.0) <= dist(roots.1) {
+        roots
+    } else {
+        (roots.1, roots.0)
+    };
+    let side = if lo >= e { 1.0 } else { -1.0 }; // interval above or below e
+    if (o - e) * side > 0.0 {
+        // Both roots on one side: an unduloid (P > 0), which this piece does not handle.
+        return Err(outside(
+            "a positive-pressure meridian reached the negative-pressure quadrature",
+        ));
+    }
+    let span = (e - o).abs();
+    // (r, dr/dt / √|(r − e)(r − o)|) = (r, 2)
+    let map = |t: f64| -> (f64, f64) { (e + side * span * t.sinh().powi(2), 2.0) };
+    let t_of = |r: f64| (((r - e).abs() / span).max(0.0)).sqrt().asinh();
+    let (ta, tb) = (t_of(lo), t_of(hi));
+    let (t0, t1) = if ta <= tb { (ta, tb) } else { (tb, ta) };
+    let width = t1 - t0;
+    for (&u, &w) in gl.nodes.iter().zip(&gl.weights) {
+        let t = t0 + width * u;
+        let (r, jac) = map(t);
+        let g = cos_phi(c, p, r)?;
+        let denom = 0.5 * p.abs() * (1.0 + g) / r;
+        if !(denom > 0.0) {
+            return Err(outside(
+                "no meridian joins the contact lines (|cos(phi)| > 1)",
+            ));
+        }
+        let f = width * jac * g / denom.sqrt();
         dz += w * f;
         vol += w * f * r * r;
     }
