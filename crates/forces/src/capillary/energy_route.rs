@@ -5,7 +5,7 @@
 //! closed forms; they deviate from exact Young–Laplace solutions by tens of per cent at large
 //! V/R³, large θ and near rupture.
 
-use super::rupture::lian_rupture_distance_m;
+use super::rupture::{beyond_lian_rupture, lian_rupture_distance_m};
 use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
 use crate::error::{ForceError, Result};
 use crate::geometry::Geometry;
@@ -172,11 +172,7 @@ impl CapillaryModel for EnergyRoute {
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
         bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
-        // H > (1 + θ/2)V^{1/3}, compared as cubes (no cube root on the hot path); the margin
-        // of 8ε keeps H = rupture_distance_m() itself on the bridge side despite rounding.
-        let k = 1.0 + 0.5 * bridge.contact_angle().radians();
-        let limit = k * k * k * bridge.volume_m3() * (1.0 + 8.0 * f64::EPSILON);
-        if h > 0.0 && (bridge.volume_m3() == 0.0 || h * h * h > limit) {
+        if beyond_lian_rupture(bridge.volume_m3(), bridge.contact_angle(), h) {
             return Ok(CapillaryForce::RUPTURED);
         }
         let (force_n, alpha) = evaluate(bridge, h)?;
