@@ -27,6 +27,7 @@ pub mod mixture;
 pub mod packing_fraction;
 pub mod periodic;
 pub mod psd;
+pub mod psd_file;
 
 /// Errors of the packing crate.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
