@@ -6,8 +6,20 @@ use super::*;
 #[derive(Debug, Args)]
 pub struct MixtureArgs {
     /// A size class D:MASS_FRACTION (repeatable), D in m.
-    #[arg(long = "class", value_name = "D:MASS_FRACTION", required = true)]
+    #[arg(
+        long = "class",
+        value_name = "D:MASS_FRACTION",
+        required_unless_present = "psd",
+        conflicts_with = "psd"
+    )]
     pub classes: Vec<String>,
+    /// A measured size distribution (PSD CSV file, docs/cli.md), discretised into classes.
+    #[arg(long, value_name = "FILE")]
+    pub psd: Option<PathBuf>,
+    /// At most this many classes from --psd (default: the fewest that keep d32, d43 and the
+    /// span within 1 %).
+    #[arg(long, value_name = "K", requires = "psd")]
+    pub psd_classes: Option<usize>,
     /// Mixture model for the partial coordination numbers: shell-area, surface-area or number.
     #[arg(long, default_value = "shell-area")]
     pub model: String,
@@ -46,11 +58,19 @@ pub fn parse_class(spec: &str) -> Result<(f64, f64), CliError> {
 
 /// Runs `mixture`.
 pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
-    let classes = a
-        .classes
-        .iter()
-        .map(|s| parse_class(s))
-        .collect::<Result<Vec<_>, _>>()?;
+    let (classes, discretised) = match &a.psd {
+        Some(path) => {
+            let (c, d) = super::psd::psd_classes(path, a.psd_classes)?;
+            (c, Some((path, d)))
+        }
+        None => (
+            a.classes
+                .iter()
+                .map(|s| parse_class(s))
+                .collect::<Result<Vec<_>, _>>()?,
+            None,
+        ),
+    };
     let psd = SizeDistribution::from_mass_fractions(&classes)
         .map_err(|e| CliError::input(e.to_string()))?;
     let model = MixtureModel::from_name(&a.model).map_err(|_| {
@@ -61,6 +81,9 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         ))
     })?;
     let mut models = vec![format!("partial coordination: {}", model.name())];
+    if let Some((path, d)) = &discretised {
+        models.insert(0, super::psd::psd_note(path, d));
+    }
     let phi = packing_fraction(&a, &classes, &mut models)?;
     let z = mean_coordination(&a, phi, &mut models)?;
     let m = predict_mixture_contacts(&psd, model, z).map_err(|e| CliError::input(e.to_string()))?;
@@ -78,6 +101,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         "contact_fractions": fractions_json(&fractions),
         "number_fractions": psd.number_fractions(),
         "furnas_limit": upper_bound,
+        "size_distribution": discretised.as_ref().map(|(p, d)| super::psd::psd_json(p, d)),
         "models": models,
     });
     let mut sink = Sink::open(a.output.as_deref())?;

@@ -14,6 +14,7 @@ use std::path::PathBuf;
 
 mod mixture;
 mod pack;
+mod psd;
 
 pub use mixture::{MixtureArgs, mixture, parse_class};
 pub use pack::{PackArgs, pack};

@@ -17,6 +17,13 @@ pub struct PackArgs {
     /// A size class D:MASS_FRACTION (repeatable), D in m.
     #[arg(long = "class", value_name = "D:MASS_FRACTION")]
     pub classes: Vec<String>,
+    /// A measured size distribution (PSD CSV file, docs/cli.md), discretised into classes.
+    #[arg(long, value_name = "FILE")]
+    pub psd: Option<PathBuf>,
+    /// At most this many classes from --psd (default: the fewest that keep d32, d43 and the
+    /// span within 1 %).
+    #[arg(long, value_name = "K", requires = "psd")]
+    pub psd_classes: Option<usize>,
     /// Take the size classes from a scene file.
     #[arg(long, value_name = "SCENE.toml")]
     pub scene: Option<PathBuf>,
@@ -46,13 +53,18 @@ pub struct PackArgs {
 fn pack_classes(a: &PackArgs) -> Result<Vec<(f64, f64)>, CliError> {
     let given = usize::from(a.diameter.is_some())
         + usize::from(!a.classes.is_empty())
-        + usize::from(a.scene.is_some());
+        + usize::from(a.scene.is_some())
+        + usize::from(a.psd.is_some());
     if given != 1 {
         return Err(CliError::input(
-            "give exactly one of --diameter D, --class D:MASS_FRACTION (repeatable) or --scene FILE",
+            "give exactly one of --diameter D, --class D:MASS_FRACTION (repeatable), --psd FILE or --scene FILE",
         ));
     }
-    let mass: Vec<(f64, f64)> = if let Some(d) = a.diameter {
+    let mass: Vec<(f64, f64)> = if let Some(path) = &a.psd {
+        let (classes, d) = super::psd::psd_classes(path, a.psd_classes)?;
+        eprintln!("cohesion: {}", super::psd::psd_note(path, &d));
+        classes
+    } else if let Some(d) = a.diameter {
         if !(d.is_finite() && d > 0.0) {
             return Err(CliError::input(format!(
                 "--diameter = {d} is out of range: must be finite and > 0 (m)"
@@ -86,6 +98,29 @@ fn pack_classes(a: &PackArgs) -> Result<Vec<(f64, f64)>, CliError> {
         .collect())
 }
 
+/// Warns of classes with fewer than 100 spheres: one line each, or one line for all when a
+/// measured distribution gives many.
+fn warn_thin_classes(classes: &[(f64, f64)], n: usize) {
+    let thin: Vec<(f64, f64)> = classes
+        .iter()
+        .map(|&(d, x)| (d, x * n as f64))
+        .filter(|&(_, count)| count > 0.0 && count < 100.0)
+        .collect();
+    if thin.len() <= 3 {
+        for (d, count) in thin {
+            eprintln!(
+                "cohesion: warning: class {d:e} m gets about {count:.0} spheres of --n {n}: its contacts and the skeleton it forms are statistically thin; raise --n"
+            );
+        }
+    } else if let Some(&(d, count)) = thin.iter().min_by(|a, b| a.1.total_cmp(&b.1)) {
+        eprintln!(
+            "cohesion: warning: {} of the {} classes get fewer than 100 spheres of --n {n} (the thinnest, {d:e} m, about {count:.0}): their contacts are statistically thin; raise --n or ask for fewer classes (--psd-classes)",
+            thin.len(),
+            classes.len()
+        );
+    }
+}
+
 /// Runs `pack`.
 pub fn pack(a: PackArgs) -> Result<(), CliError> {
     use cohesion_packing::io::write_packing;
@@ -100,15 +135,7 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
         .validate()
         .map_err(|e| CliError::input(e.to_string()))?;
     let pool = crate::threads::pool(a.threads)?;
-    for &(d, x) in &classes {
-        let count = x * a.n as f64;
-        if x > 0.0 && count < 100.0 {
-            eprintln!(
-                "cohesion: warning: class {d:e} m gets about {count:.0} spheres of --n {}: its contacts and the skeleton it forms are statistically thin; raise --n",
-                a.n
-            );
-        }
-    }
+    warn_thin_classes(&classes, a.n);
     let result = pool.install(|| generate_with_spinner(&options));
     let (packing, r) = result.map_err(|e| CliError::input(e.to_string()))?;
     if !r.converged {

@@ -12,7 +12,7 @@ mod columns;
 mod discretise;
 
 pub use columns::{Basis, Form, Layout, Sizes};
-pub use discretise::{Discretised, Moments};
+pub use discretise::{Discretised, MOMENT_TOLERANCE, Moments};
 
 use crate::PackingError;
 

@@ -1,0 +1,178 @@
+//! Measured size distributions (`--psd FILE`) through `mixture` and `pack`.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+mod common;
+
+use common::{cohesion, text};
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let o = cohesion(args);
+    assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+    serde_json::from_str(&text(&o.stdout)).unwrap()
+}
+
+#[test]
+fn a_two_bin_file_is_the_same_two_classes() {
+    let dir = tempfile::tempdir().unwrap();
+    let psd = dir.path().join("two.csv");
+    std::fs::write(
+        &psd,
+        "# sieve fractions\ndiameter_um,mass_percent\n45,60\n130,40\n",
+    )
+    .unwrap();
+    let from_file = json(&[
+        "mixture",
+        "--psd",
+        psd.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let given = json(&[
+        "mixture",
+        "--class",
+        "45e-6:0.6",
+        "--class",
+        "130e-6:0.4",
+        "--format",
+        "json",
+    ]);
+    for key in [
+        "packing_fraction",
+        "mean_coordination",
+        "partial_coordination",
+        "contact_fractions",
+        "number_fractions",
+    ] {
+        assert_eq!(from_file[key], given[key], "{key}");
+    }
+    assert_eq!(from_file["size_distribution"]["classes"], 2);
+    assert!(given["size_distribution"].is_null());
+    // pack --psd writes the same packing as pack --class.
+    let (a, b) = (dir.path().join("a.txt"), dir.path().join("b.txt"));
+    for (out, sizes) in [
+        (&a, vec!["--psd", psd.to_str().unwrap()]),
+        (&b, vec!["--class", "45e-6:0.6", "--class", "130e-6:0.4"]),
+    ] {
+        let mut args = vec![
+            "pack",
+            "--n",
+            "200",
+            "--seed",
+            "2",
+            "--output",
+            out.to_str().unwrap(),
+        ];
+        args.extend(sizes);
+        let o = cohesion(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}
+
+#[test]
+fn a_laser_diffraction_export_is_discretised_and_its_mistakes_named() {
+    let dir = tempfile::tempdir().unwrap();
+    // A cumulative undersize curve, largest size first, as some instruments list it.
+    let psd = dir.path().join("ld.csv");
+    let mut text_csv = String::from("diameter_um,cumulative_volume_percent\n");
+    let sizes: Vec<f64> = (0..40).map(|i| 5.0 * 1.15f64.powi(i)).collect();
+    for d in sizes.iter().rev() {
+        let p = 50.0 * (1.0 + libm_erf((d / 60.0f64).ln() / (0.5 * 2f64.sqrt())));
+        text_csv.push_str(&format!("{d},{p}\n"));
+    }
+    std::fs::write(&psd, &text_csv).unwrap();
+    let v = json(&[
+        "mixture",
+        "--psd",
+        psd.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let s = &v["size_distribution"];
+    let classes = s["classes"].as_u64().unwrap();
+    assert!((3..30).contains(&classes), "{s}");
+    for m in ["d32_m", "d43_m", "span"] {
+        let (kept, measured) = (
+            s["kept"][m].as_f64().unwrap(),
+            s["measured"][m].as_f64().unwrap(),
+        );
+        assert!(
+            (kept / measured - 1.0).abs() <= 0.01,
+            "{m}: {kept} vs {measured}"
+        );
+    }
+    assert!(
+        v["models"][0]
+            .as_str()
+            .unwrap()
+            .contains("equal volume share")
+    );
+    // Asked for two classes: the moments are not kept, and the user is told.
+    let o = cohesion(&[
+        "mixture",
+        "--psd",
+        psd.to_str().unwrap(),
+        "--psd-classes",
+        "2",
+    ]);
+    assert!(o.status.success());
+    assert!(
+        text(&o.stderr).contains("keep the moments only within"),
+        "{}",
+        text(&o.stderr)
+    );
+
+    let bad = dir.path().join("bad.csv");
+    for (content, expected) in [
+        (
+            "Size (µm),Volume Density (%)\n10,100\n",
+            "unknown column 'Size (µm)'",
+        ),
+        (
+            "diameter_um,volume_percent\n10,0.4\n20,0.6\n",
+            "fractions, not per cent",
+        ),
+        ("diameter_um,volume_percent\n10,40\n20,-60\n", "line 3"),
+    ] {
+        std::fs::write(&bad, content).unwrap();
+        let o = cohesion(&["mixture", "--psd", bad.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{content}");
+        let e = text(&o.stderr);
+        assert!(e.contains(expected) && e.contains("bad.csv"), "{e}");
+        assert!(text(&o.stdout).is_empty());
+    }
+    let o = cohesion(&["mixture", "--psd", "no/such.csv"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("--psd no/such.csv"));
+    let o = cohesion(&[
+        "mixture",
+        "--psd",
+        psd.to_str().unwrap(),
+        "--class",
+        "1e-5:1",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "100",
+        "--psd",
+        psd.to_str().unwrap(),
+        "--diameter",
+        "1e-5",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("exactly one of"));
+}
+
+/// erf (Abramowitz–Stegun 7.1.26, error below 1.5e-7): a smooth test distribution.
+fn libm_erf(x: f64) -> f64 {
+    let t = 1.0 / (1.0 + 0.327_591_1 * x.abs());
+    let y = 1.0
+        - (((((1.061_405_429 * t - 1.453_152_027) * t) + 1.421_413_741) * t - 0.284_496_736) * t
+            + 0.254_829_592)
+            * t
+            * (-x * x).exp();
+    y.copysign(x)
+}
