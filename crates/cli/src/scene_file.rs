@@ -15,9 +15,10 @@ pub fn load_scene(path: Option<&Path>) -> Result<Scene, CliError> {
             let text = crate::error::read_utf8_file(p, "scene")?;
             let name = p.display().to_string();
             let mut scene = Scene::from_toml_str(&text).map_err(|e| scene_error(&name, e))?;
-            // A packing file named by the scene is read once, from the scene's directory.
+            // Files named by the scene (size distribution, packing) are read once, from its
+            // directory.
             scene
-                .load_measured_packing(p.parent())
+                .load_referenced_files(p.parent())
                 .map_err(|e| scene_error(&name, e))?;
             Ok(scene)
         }

@@ -176,3 +176,81 @@ fn libm_erf(x: f64) -> f64 {
             * (-x * x).exp();
     y.copysign(x)
 }
+
+#[test]
+fn a_scene_takes_its_classes_from_a_size_distribution_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let example = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/bimodal_glass_beads.toml"
+    ))
+    .unwrap();
+    let (a, b) = (
+        example.find("[[particles.classes]]").unwrap(),
+        example.find("[binder]").unwrap(),
+    );
+    let with_file = format!(
+        "{}size_distribution_file = \"sieve.csv\"\n\n{}",
+        &example[..a],
+        &example[b..]
+    );
+    let scene = dir.path().join("scene.toml");
+    std::fs::write(&scene, &with_file).unwrap();
+    std::fs::write(
+        dir.path().join("sieve.csv"),
+        "diameter_um,mass_percent\n45,60\n130,40\n",
+    )
+    .unwrap();
+    let from_file = json(&["strength", scene.to_str().unwrap(), "--format", "json"]);
+    let classes = dir.path().join("classes.toml");
+    std::fs::write(&classes, &example).unwrap();
+    let given = json(&["strength", classes.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(from_file["fc_pa"], given["fc_pa"]);
+    assert_eq!(from_file["terms"], given["terms"]);
+    let used = from_file["models_used"].to_string();
+    assert!(used.contains("2 bins of sieve.csv in 2 classes"), "{used}");
+    // The scene's mistakes: a missing file, both classes and a file, varying the fines.
+    std::fs::write(&scene, with_file.replace("sieve.csv", "nosuch.csv")).unwrap();
+    let o = cohesion(&["strength", scene.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("particles.size_distribution_file")
+            && text(&o.stderr).contains("nosuch.csv")
+    );
+    std::fs::write(
+        &scene,
+        example.replace(
+            "friction_dry = 0.2\n",
+            "friction_dry = 0.2\nsize_distribution_file = \"sieve.csv\"\n",
+        ),
+    )
+    .unwrap();
+    let o = cohesion(&["strength", scene.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr)
+            .contains("particles.classes and particles.size_distribution_file are both given"),
+        "{}",
+        text(&o.stderr)
+    );
+    std::fs::write(&scene, &with_file).unwrap();
+    let o = cohesion(&[
+        "sweep",
+        scene.to_str().unwrap(),
+        "--vary",
+        "particles.fines_mass_fraction=0:1:3",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("come from particles.size_distribution_file"));
+    // pack --scene takes the file's classes too.
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "600",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--output",
+        dir.path().join("p.txt").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}

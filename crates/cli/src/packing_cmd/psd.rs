@@ -24,8 +24,7 @@ pub(crate) fn psd_classes(
     let d = psd
         .discretise(classes)
         .map_err(|e| CliError::input(format!("--psd-classes: {e}")))?;
-    let deviation = d.classes_moments.largest_deviation(&d.measured);
-    if deviation > cohesion_packing::psd_file::MOMENT_TOLERANCE {
+    if let Some(deviation) = d.moments_moved() {
         eprintln!(
             "cohesion: warning: --psd {}: {} classes keep the moments only within {:.1} % (d32, d43, span); more classes keep them within 1 %",
             path.display(),
@@ -38,17 +37,7 @@ pub(crate) fn psd_classes(
 
 /// One line on the discretisation, for the report's notes.
 pub(crate) fn psd_note(path: &Path, d: &Discretised) -> String {
-    format!(
-        "size classes: {} bins of {} in {} classes of equal volume share (d32 {:.4e} m kept; d43 {:.4e} m against {:.4e} m measured, span {:.4} against {:.4})",
-        d.bins,
-        path.display(),
-        d.classes.len(),
-        d.classes_moments.d32_m,
-        d.classes_moments.d43_m,
-        d.measured.d43_m,
-        d.classes_moments.span,
-        d.measured.span
-    )
+    d.note(&path.display().to_string())
 }
 
 /// The discretisation as JSON.

@@ -65,6 +65,29 @@ pub struct Discretised {
     pub classes_moments: Moments,
 }
 
+impl Discretised {
+    /// One line on the discretisation of the distribution in `file`, for a report's notes.
+    pub fn note(&self, file: &str) -> String {
+        format!(
+            "size classes: {} bins of {file} in {} classes of equal volume share (d32 {:.4e} m kept; d43 {:.4e} m against {:.4e} m measured, span {:.4} against {:.4})",
+            self.bins,
+            self.classes.len(),
+            self.classes_moments.d32_m,
+            self.classes_moments.d43_m,
+            self.measured.d43_m,
+            self.classes_moments.span,
+            self.measured.span
+        )
+    }
+
+    /// The moments' largest relative change, when above [`MOMENT_TOLERANCE`] (a count was
+    /// asked for, or no count keeps them).
+    pub fn moments_moved(&self) -> Option<f64> {
+        let d = self.classes_moments.largest_deviation(&self.measured);
+        (d > MOMENT_TOLERANCE).then_some(d)
+    }
+}
+
 /// The size at which a cumulative curve (x ascending, p rising to 1) reaches `p`.
 fn quantile(points: &[(f64, f64)], p: f64) -> f64 {
     let j = points

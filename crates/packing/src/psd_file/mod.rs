@@ -90,9 +90,9 @@ impl MeasuredPsd {
     /// # Errors
     /// [`PackingError::Parse`] with the line: an unknown, repeated or missing column, a cell
     /// that is not a number, a size ≤ 0, sizes out of order or bins that overlap, a negative
-    /// amount, a cumulative curve that falls, amounts that do not sum (or rise) to 100 % within
-    /// 1 % (fractions summing to 1 are named as such), a cumulative curve with more than 1 %
-    /// below its smallest size.
+    /// amount, a cumulative curve that falls or has more than 1 % below its smallest size;
+    /// [`PackingError::Invalid`] naming the amount column: amounts that do not sum (or rise) to
+    /// 100 % within 1 % (fractions summing to 1 are named as such), or all zero.
     ///
     /// ```
     /// # use cohesion_packing::psd_file::MeasuredPsd;
@@ -243,23 +243,19 @@ fn check_hundred(
     what: &str,
     warnings: &mut Vec<String>,
 ) -> Result<(), PackingError> {
+    let invalid = |reason: String| PackingError::Invalid {
+        parameter: layout.amount_name,
+        reason,
+    };
     if (sum - 1.0).abs() <= 0.01 {
-        return Err(parse_error(
-            2,
-            format!(
-                "'{}' {what} {sum}: fractions, not per cent; multiply by 100 (the column is in %)",
-                layout.amount_name
-            ),
-        ));
+        return Err(invalid(format!(
+            "{what} {sum}: fractions, not per cent; multiply by 100 (the column is in %)"
+        )));
     }
     if (sum - 100.0).abs() > 1.0 {
-        return Err(parse_error(
-            2,
-            format!(
-                "'{}' {what} {sum} %, not 100 % within 1 %: a truncated export or another column",
-                layout.amount_name
-            ),
-        ));
+        return Err(invalid(format!(
+            "{what} {sum} %, not 100 % within 1 %: a truncated export or another column"
+        )));
     }
     if (sum - 100.0).abs() > 0.05 {
         warnings.push(format!(

@@ -53,6 +53,15 @@ impl<'s> Plan<'s> {
     /// Decides a scene, collecting the notes of each decision.
     pub(crate) fn new(scene: &'s Scene, notes: &mut Notes) -> Result<Self> {
         let classes = classes(scene)?;
+        if let Some(sd) = &scene.size_distribution {
+            notes.used(|| sd.discretised.note(&sd.file));
+            for w in &sd.warnings {
+                notes.warn(|| format!("particles.size_distribution_file: {w}"));
+            }
+            if let Some(moved) = sd.discretised.moments_moved() {
+                notes.warn(|| format!("particles.size_distribution_classes: {} classes keep the moments (d32, d43, span) only within {:.1} %", sd.discretised.classes.len(), 100.0 * moved));
+            }
+        }
         let model = choose_model(scene, classes.as_slice().len())?;
         let class_model = match model {
             StrengthModel::Perc => StrengthModel::Perc,
@@ -112,7 +121,12 @@ fn classes(scene: &Scene) -> Result<Classes> {
         (None, Some(d)) => Ok(Classes::One([(0.5 * d, 1.0)])),
         (None, None) => Err(PercError::Scene {
             location: String::new(),
-            message: "particles: missing diameter_m (or a [[particles.classes]] list)".into(),
+            message: match &scene.particles.size_distribution_file {
+                Some(f) => format!(
+                    "particles.size_distribution_file = '{f}' was not read (Scene::load_size_distribution)"
+                ),
+                None => "particles: missing diameter_m (or a [[particles.classes]] list)".into(),
+            },
         }),
     }
 }

@@ -49,6 +49,14 @@ impl Scene {
             "particles.asperity_spacing_m" => self.particles.asperity_spacing_m = Some(value),
             "particles.closest_approach_m" => self.particles.closest_approach_m = Some(value),
             "particles.friction_dry" => self.particles.friction_dry = Some(value),
+            "particles.fines_mass_fraction" if self.particles.size_distribution_file.is_some() => {
+                return Err(PercError::Scene {
+                    location: String::new(),
+                    message: format!(
+                        "{key}: the classes come from particles.size_distribution_file; give two [[particles.classes]] to vary their fractions"
+                    ),
+                });
+            }
             "particles.fines_mass_fraction" => match self.particles.classes.as_mut() {
                 Some(c) if c.len() == 2 => {
                     c[0].mass_fraction = value;

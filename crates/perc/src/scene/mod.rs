@@ -49,6 +49,22 @@ pub struct Scene {
     /// read it (not part of the TOML).
     #[serde(skip)]
     pub measured_packing: Option<std::sync::Arc<MeasuredPacking>>,
+    /// The discretisation of `particles.size_distribution_file`, once
+    /// [`Scene::load_size_distribution`] has read it into `particles.classes` (not part of the
+    /// TOML).
+    #[serde(skip)]
+    pub size_distribution: Option<std::sync::Arc<SizeDistributionFile>>,
+}
+
+/// A measured size distribution read for a scene: its file name and discretisation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SizeDistributionFile {
+    /// The file as the scene names it.
+    pub file: String,
+    /// Its classes and moments.
+    pub discretised: cohesion_packing::psd_file::Discretised,
+    /// What the reader warned about.
+    pub warnings: Vec<String>,
 }
 
 /// 1-based line of a byte offset.
@@ -90,7 +106,12 @@ impl Scene {
     /// assert_eq!(Scene::from_toml_str(&s.to_toml().unwrap()).unwrap(), s);
     /// ```
     pub fn to_toml(&self) -> Result<String> {
-        toml::to_string(self).map_err(|e| PercError::Scene {
+        // Classes read from a size-distribution file are the file's, not the scene's.
+        let mut own = self.clone();
+        if own.size_distribution.is_some() {
+            own.particles.classes = None;
+        }
+        toml::to_string(&own).map_err(|e| PercError::Scene {
             location: String::new(),
             message: format!("the scene cannot be written as TOML: {e}"),
         })
@@ -114,6 +135,58 @@ impl Scene {
                 ),
             }),
         }
+    }
+
+    /// Reads every file the scene names (`particles.size_distribution_file`,
+    /// `packing.contacts_file`), relative paths from `base_dir` (the scene file's directory).
+    pub fn load_referenced_files(&mut self, base_dir: Option<&std::path::Path>) -> Result<()> {
+        self.load_size_distribution(base_dir)?;
+        self.load_measured_packing(base_dir)
+    }
+
+    /// Reads and discretises `particles.size_distribution_file` (if the scene names one and it
+    /// is not read yet) into `particles.classes`, a relative path taken from `base_dir`.
+    pub fn load_size_distribution(&mut self, base_dir: Option<&std::path::Path>) -> Result<()> {
+        let Some(name) = self.particles.size_distribution_file.clone() else {
+            return Ok(());
+        };
+        if self.size_distribution.is_some() {
+            return Ok(());
+        }
+        let path = std::path::Path::new(&name);
+        let full = match base_dir {
+            Some(dir) if path.is_relative() => dir.join(path),
+            _ => path.to_path_buf(),
+        };
+        let file_error = |e: cohesion_packing::PackingError| PercError::Scene {
+            location: String::new(),
+            message: match e {
+                cohesion_packing::PackingError::Invalid { reason, .. } => {
+                    format!("particles.size_distribution_file: {reason}")
+                }
+                other => format!("particles.size_distribution_file: {other}"),
+            },
+        };
+        let psd = cohesion_packing::psd_file::MeasuredPsd::read(&full).map_err(file_error)?;
+        let discretised = psd
+            .discretise(self.particles.size_distribution_classes)
+            .map_err(file_error)?;
+        self.particles.classes = Some(
+            discretised
+                .classes
+                .iter()
+                .map(|&(diameter_m, mass_fraction)| SizeClass {
+                    diameter_m,
+                    mass_fraction,
+                })
+                .collect(),
+        );
+        self.size_distribution = Some(std::sync::Arc::new(SizeDistributionFile {
+            file: name,
+            discretised,
+            warnings: psd.warnings,
+        }));
+        self.validate()
     }
 
     /// Reads and analyses `packing.contacts_file` (if the scene names one and it is not read

@@ -12,9 +12,17 @@ pub struct Particles {
     /// Diameter of a monosize powder (m); or give `classes`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub diameter_m: Option<f64>,
-    /// Size classes of a polydisperse powder.
+    /// Size classes of a polydisperse powder (from `size_distribution_file` once it is read).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub classes: Option<Vec<SizeClass>>,
+    /// A measured size distribution (PSD CSV file, docs/cli.md), relative to the scene's
+    /// directory; its classes replace `classes` when the scene is loaded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size_distribution_file: Option<String>,
+    /// At most this many classes from `size_distribution_file` (default: the fewest that keep
+    /// d32, d43 and the span within 1 %).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size_distribution_classes: Option<usize>,
     /// Hamaker constant of the solid in air (J).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hamaker_j: Option<f64>,

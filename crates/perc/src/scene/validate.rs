@@ -6,7 +6,7 @@ use crate::error::{PercError, Result, out_of_range};
 impl Scene {
     /// Checks every value against its range; the error names the dotted path.
     pub fn validate(&self) -> Result<()> {
-        validate_particles(&self.particles)?;
+        validate_particles(&self.particles, self.size_distribution.is_some())?;
         if let Some(b) = &self.binder {
             validate_binder(b)?;
         }
@@ -25,25 +25,56 @@ impl Scene {
 }
 
 /// `[particles]`.
-fn validate_particles(p: &Particles) -> Result<()> {
+/// `loaded`: the classes of `size_distribution_file` have been read into `classes`.
+fn validate_particles(p: &Particles, loaded: bool) -> Result<()> {
     positive("particles.density_kg_m3", p.density_kg_m3)?;
-    match (&p.diameter_m, &p.classes) {
-        (Some(d), None) => positive("particles.diameter_m", *d)?,
-        (None, Some(classes)) => validate_classes(classes)?,
-        (Some(_), Some(_)) => {
+    match (&p.diameter_m, &p.classes, &p.size_distribution_file, loaded) {
+        (Some(d), None, None, _) => positive("particles.diameter_m", *d)?,
+        (None, Some(classes), None, _) | (None, Some(classes), Some(_), true) => {
+            validate_classes(classes)?;
+        }
+        (None, None, Some(_), _) => {}
+        (None, None, None, _) => {
             return Err(PercError::Scene {
                 location: String::new(),
-                message:
-                    "particles.diameter_m and particles.classes are both given: give one of them"
-                        .into(),
+                message: "particles: missing diameter_m (or a [[particles.classes]] list, or a size_distribution_file)".into(),
             });
         }
-        (None, None) => {
+        _ => {
+            let given: Vec<&str> = [
+                (p.diameter_m.is_some(), "particles.diameter_m"),
+                (p.classes.is_some(), "particles.classes"),
+                (
+                    p.size_distribution_file.is_some(),
+                    "particles.size_distribution_file",
+                ),
+            ]
+            .iter()
+            .filter_map(|&(is, name)| is.then_some(name))
+            .collect();
             return Err(PercError::Scene {
                 location: String::new(),
-                message: "particles: missing diameter_m (or a [[particles.classes]] list)".into(),
+                message: format!(
+                    "{} are {} given: give one of particles.diameter_m, [[particles.classes]] and particles.size_distribution_file",
+                    given.join(" and "),
+                    if given.len() == 2 { "both" } else { "all" }
+                ),
             });
         }
+    }
+    if p.size_distribution_classes == Some(0) {
+        return Err(out_of_range(
+            "particles.size_distribution_classes",
+            0.0,
+            ">= 1",
+        ));
+    }
+    if p.size_distribution_classes.is_some() && p.size_distribution_file.is_none() {
+        return Err(PercError::Scene {
+            location: String::new(),
+            message: "particles.size_distribution_classes needs particles.size_distribution_file"
+                .into(),
+        });
     }
     if let Some(a) = p.hamaker_j {
         finite("particles.hamaker_j", a)?;
