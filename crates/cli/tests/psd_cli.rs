@@ -68,6 +68,21 @@ fn a_two_bin_file_is_the_same_two_classes() {
         assert!(o.status.success(), "{}", text(&o.stderr));
     }
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    // contacts --psd bins the packing into the file's classes: here its two sizes.
+    let binned = json(&[
+        "contacts",
+        a.to_str().unwrap(),
+        "--psd",
+        psd.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let distinct = json(&["contacts", a.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(
+        binned["partial_coordination"],
+        distinct["partial_coordination"]
+    );
+    assert_eq!(binned["classes"].as_array().unwrap().len(), 2);
 }
 
 #[test]

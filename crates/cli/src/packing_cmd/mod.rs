@@ -52,8 +52,15 @@ pub struct ContactsArgs {
     #[arg(long, default_value_t = 1e-3)]
     pub gap_tolerance: f64,
     /// Class edges as comma-separated diameters (m), for continuous distributions.
-    #[arg(long, value_delimiter = ',')]
+    #[arg(long, value_delimiter = ',', conflicts_with = "psd")]
     pub classes: Option<Vec<f64>>,
+    /// Bin the spheres into the classes of a measured size distribution (PSD CSV file,
+    /// docs/cli.md), as `mixture --psd` and `pack --psd` discretise it.
+    #[arg(long, value_name = "FILE")]
+    pub psd: Option<PathBuf>,
+    /// At most this many classes from --psd.
+    #[arg(long, value_name = "K", requires = "psd")]
+    pub psd_classes: Option<usize>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -202,9 +209,13 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
             a.gap_tolerance
         )));
     }
+    let class_edges_m = match &a.psd {
+        Some(path) => Some(psd::psd_classes(path, a.psd_classes)?.1.class_edges_m),
+        None => a.classes.clone(),
+    };
     let opts = ContactOptions {
         gap_tolerance: a.gap_tolerance,
-        class_edges_m: a.classes.clone(),
+        class_edges_m,
         ..Default::default()
     };
     let s =

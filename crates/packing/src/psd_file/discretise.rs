@@ -57,6 +57,9 @@ impl Moments {
 pub struct Discretised {
     /// (diameter m, mass fraction) of each class, ascending.
     pub classes: Vec<(f64, f64)>,
+    /// The diameters between consecutive classes (m): edges for binning a packing or dump of
+    /// this distribution (`contacts`).
+    pub class_edges_m: Vec<f64>,
     /// Bins with volume in the file.
     pub bins: usize,
     /// The file's moments.
@@ -132,11 +135,13 @@ fn moments(classes: &[(f64, f64)], curve: &[(f64, f64)]) -> Moments {
     }
 }
 
-/// The bins merged into `k` classes by the module's rule.
-fn merge(bins: &[(f64, f64)], k: usize) -> Vec<(f64, f64)> {
+/// The bins merged into `k` classes by the module's rule, and the boundaries between the classes
+/// (the geometric mean of the last bin of one and the first of the next).
+fn merge(bins: &[(f64, f64)], k: usize) -> (Vec<(f64, f64)>, Vec<f64>) {
     let total: f64 = bins.iter().map(|b| b.1).sum();
     let mut below = 0.0;
-    let mut classes: Vec<(usize, f64, f64, usize, f64)> = Vec::new(); // (interval, W, Σw/d, count, d)
+    // (interval, W, Σw/d, bins, first bin's d, last bin's d)
+    let mut classes: Vec<(usize, f64, f64, usize, f64, f64)> = Vec::new();
     for &(d, w) in bins {
         // The interval of equal volume the bin's middle falls in.
         let middle = (below + 0.5 * w) / total;
@@ -147,14 +152,20 @@ fn merge(bins: &[(f64, f64)], k: usize) -> Vec<(f64, f64)> {
                 c.1 += w;
                 c.2 += w / d;
                 c.3 += 1;
+                c.5 = d;
             }
-            _ => classes.push((i, w, w / d, 1, d)),
+            _ => classes.push((i, w, w / d, 1, d, d)),
         }
     }
-    classes
+    let boundaries = classes
+        .windows(2)
+        .map(|p| (p[0].5 * p[1].4).sqrt())
+        .collect();
+    let classes = classes
         .into_iter()
-        .map(|(_, w, s, n, d)| (if n == 1 { d } else { w / s }, w))
-        .collect()
+        .map(|(_, w, s, n, d, _)| (if n == 1 { d } else { w / s }, w))
+        .collect();
+    (classes, boundaries)
 }
 
 impl MeasuredPsd {
@@ -201,19 +212,20 @@ impl MeasuredPsd {
         let measured = moments(&bins, &curve);
         let most = bins.len().min(MAX_CLASSES);
         let chosen = |k: usize| {
-            let c = merge(&bins, k);
+            let (c, edges) = merge(&bins, k);
             let m = moments(&c, &midpoint_curve(&c));
-            (c, m)
+            (c, edges, m)
         };
-        let (classes, classes_moments) = match classes {
+        let (classes, class_edges_m, classes_moments) = match classes {
             Some(k) => chosen(k.min(most)),
             None => (1..=most)
                 .map(chosen)
-                .find(|(_, m)| m.largest_deviation(&measured) <= MOMENT_TOLERANCE)
+                .find(|(.., m)| m.largest_deviation(&measured) <= MOMENT_TOLERANCE)
                 .unwrap_or_else(|| chosen(most)),
         };
         Ok(Discretised {
             classes,
+            class_edges_m,
             bins: bins.len(),
             measured,
             classes_moments,

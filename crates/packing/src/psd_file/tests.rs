@@ -45,6 +45,7 @@ fn two_bins_are_the_same_two_classes() {
     let psd = MeasuredPsd::from_csv("diameter_um,mass_percent\n45,30\n130,70\n").unwrap();
     let d = psd.discretise(None).unwrap();
     assert_eq!(d.classes, vec![(45e-6, 0.3), (130e-6, 0.7)]);
+    assert_eq!(d.class_edges_m, vec![(45e-6f64 * 130e-6).sqrt()]);
     let from_file = SizeDistribution::from_mass_fractions(&d.classes).unwrap();
     let given = SizeDistribution::from_mass_fractions(&[(45e-6, 0.3), (130e-6, 0.7)]).unwrap();
     assert_eq!(from_file, given);
