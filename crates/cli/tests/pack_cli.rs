@@ -172,3 +172,61 @@ fn pack_checks_mechanical_stability_and_reports_the_virial_stress() {
     );
     assert!(file.contains("# mechanically stable"), "{file}");
 }
+
+#[test]
+fn a_lammps_data_file_round_trips_through_contacts() {
+    let dir = tempfile::tempdir().unwrap();
+    let (packing, data) = (dir.path().join("p.txt"), dir.path().join("p.data"));
+    for (out, extra) in [
+        (&packing, vec![]),
+        (&data, vec!["--format", "lammps-data", "--density", "2500"]),
+    ] {
+        let mut args = vec![
+            "pack", "--n", "300", "--seed", "5", "--class", "4e-5:0.5", "--class", "8e-5:0.5",
+            "--output",
+        ];
+        args.push(out.to_str().unwrap());
+        args.extend(extra);
+        let o = cohesion(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+    let written = std::fs::read_to_string(&data).unwrap();
+    assert!(written.contains("300 atoms") && written.contains("Atoms # sphere"));
+    let from_packing = cohesion(&["contacts", packing.to_str().unwrap(), "--format", "json"]);
+    let from_data = cohesion(&[
+        "contacts",
+        data.to_str().unwrap(),
+        "--format-in",
+        "lammps-data",
+        "--format",
+        "json",
+    ]);
+    assert!(from_data.status.success(), "{}", text(&from_data.stderr));
+    assert_eq!(text(&from_packing.stdout), text(&from_data.stdout));
+    // A data file needs a density; a packing file takes none.
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "100",
+        "--diameter",
+        "1e-4",
+        "--format",
+        "lammps-data",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("needs --density"));
+    for bad in ["0", "-2500", "nan"] {
+        let o = cohesion(&[
+            "pack",
+            "--n",
+            "100",
+            "--diameter",
+            "1e-4",
+            "--format",
+            "lammps-data",
+            "--density",
+            bad,
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+    }
+}

@@ -26,6 +26,18 @@ pub enum InputFormat {
     Packing,
     /// LAMMPS/LIGGGHTS text dump (last frame).
     LammpsDump,
+    /// LAMMPS/LIGGGHTS data file, atom_style sphere (read as periodic unless its title says
+    /// walls).
+    LammpsData,
+}
+
+/// `pack --format`: the file written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PackingFormat {
+    /// `x y z r` lines with a `# box ...` header and the report in comments.
+    Packing,
+    /// LAMMPS/LIGGGHTS data file (`read_data`), atom_style sphere, SI units; needs --density.
+    LammpsData,
 }
 
 /// `mixture --packing-model`: how the packing fraction of a mixture is predicted.
@@ -201,6 +213,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
     let packing = match a.format_in {
         InputFormat::Packing => read_packing(reader),
         InputFormat::LammpsDump => read_lammps_dump(reader),
+        InputFormat::LammpsData => cohesion_packing::io::read_lammps_data(reader),
     }
     .map_err(|e| CliError::input(format!("{name}: {e}")))?;
     if !(a.gap_tolerance.is_finite() && a.gap_tolerance >= 0.0) {

@@ -44,6 +44,12 @@ pub struct PackArgs {
     /// definite, naming the first failing sphere otherwise.
     #[arg(long)]
     pub check_stability: bool,
+    /// What to write: a packing file, or a LAMMPS/LIGGGHTS data file to start a DEM run from.
+    #[arg(long, value_enum, default_value_t = PackingFormat::Packing)]
+    pub format: PackingFormat,
+    /// Solid density (kg/m³) of every sphere in a lammps-data file (default: the --scene's).
+    #[arg(long, value_name = "KG_M3")]
+    pub density: Option<f64>,
     /// Packing file to write (atomically); stdout when absent.
     #[arg(long, value_name = "FILE")]
     pub output: Option<PathBuf>,
@@ -98,6 +104,37 @@ fn pack_classes(a: &PackArgs) -> Result<Vec<(f64, f64)>, CliError> {
         .collect())
 }
 
+/// The density a lammps-data file needs (None for a packing file): --density, else the scene's.
+fn data_density(a: &PackArgs) -> Result<Option<f64>, CliError> {
+    if a.format == PackingFormat::Packing {
+        if a.density.is_some() {
+            return Err(CliError::input(
+                "--density is written only with --format lammps-data",
+            ));
+        }
+        return Ok(None);
+    }
+    let density = match (a.density, &a.scene) {
+        (Some(d), _) => d,
+        (None, Some(path)) => {
+            crate::scene_file::load_scene(Some(path))?
+                .particles
+                .density_kg_m3
+        }
+        (None, None) => {
+            return Err(CliError::input(
+                "--format lammps-data needs --density KG_M3 (the Atoms section gives each sphere's density) or --scene FILE",
+            ));
+        }
+    };
+    if !(density.is_finite() && density > 0.0) {
+        return Err(CliError::input(format!(
+            "--density = {density} is out of range: must be finite and > 0 (kg/m³)"
+        )));
+    }
+    Ok(Some(density))
+}
+
 /// Warns of classes with fewer than 100 spheres: one line each, or one line for all when a
 /// measured distribution gives many.
 fn warn_thin_classes(classes: &[(f64, f64)], n: usize) {
@@ -126,6 +163,7 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
     use cohesion_packing::io::write_packing;
     use cohesion_packing::jamming::JammingOptions;
     let classes = pack_classes(&a)?;
+    let density = data_density(&a)?;
     let mut options = JammingOptions::new(a.n, a.seed, classes.clone());
     options.target_pressure = a.pressure;
     options.force_tolerance = a.force_tolerance;
@@ -152,6 +190,17 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
     };
     let mut sink = Sink::open(a.output.as_deref())?;
     let w = sink.writer();
+    if let Some(density) = density {
+        cohesion_packing::io::write_lammps_data(&mut *w, &packing, density)
+            .map_err(|e| CliError::io("output", e))?;
+        sink.finish()?;
+        eprintln!("{summary}");
+        eprintln!("{stress}");
+        if let Some(line) = &stability {
+            eprintln!("{line}");
+        }
+        return Ok(());
+    }
     let mut header = format!(
         "# cohesion pack --n {} --seed {} --pressure {:e} --force-tolerance {:e}\n# {summary}\n# {stress}\n",
         a.n, a.seed, a.pressure, a.force_tolerance

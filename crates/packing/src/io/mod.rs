@@ -8,8 +8,10 @@
 use crate::PackingError;
 use std::io::{BufRead, Read, Write};
 
+mod lammps_data;
 mod lammps_dump;
 
+pub use lammps_data::{read_lammps_data, write_lammps_data};
 pub use lammps_dump::read_lammps_dump;
 
 /// The longest line a packing file or dump may have (1 MiB; a sphere's line is under 200
