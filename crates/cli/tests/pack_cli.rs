@@ -230,3 +230,87 @@ fn a_lammps_data_file_round_trips_through_contacts() {
         assert_eq!(o.status.code(), Some(2), "{bad}");
     }
 }
+
+#[test]
+fn every_contact_of_a_packing_goes_through_force_capillary() {
+    let dir = tempfile::tempdir().unwrap();
+    let (packing, pairs) = (dir.path().join("p.txt"), dir.path().join("pairs.csv"));
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "250",
+        "--seed",
+        "6",
+        "--diameter",
+        "1e-4",
+        "--output",
+        packing.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = cohesion(&[
+        "contacts",
+        packing.to_str().unwrap(),
+        "--format",
+        "json",
+        "--pairs",
+        pairs.to_str().unwrap(),
+        "--volume-m3",
+        "1e-15",
+        "--contact-angle-deg",
+        "10",
+        "--surface-tension-n-m",
+        "0.03",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let stats: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let csv = std::fs::read_to_string(&pairs).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        rows[0],
+        "i,j,geometry,r1_m,r2_m,separation_m,volume_m3,contact_angle_deg,surface_tension_n_m"
+    );
+    assert_eq!(rows.len() - 1, stats["contacts"].as_u64().unwrap() as usize);
+    let o = cohesion(&[
+        "force",
+        "capillary",
+        "--input",
+        pairs.to_str().unwrap(),
+        "--model",
+        "rabinovich",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    let lines: Vec<&str> = out.lines().collect();
+    assert!(lines[0].starts_with("i,j,geometry,"), "{}", lines[0]);
+    assert_eq!(lines.len(), rows.len());
+    // The labels are echoed as they were read.
+    for (a, b) in rows.iter().zip(&lines).skip(1).take(20) {
+        let ij = |s: &str| s.split(',').take(2).collect::<Vec<_>>().join(",");
+        assert_eq!(ij(a), ij(b));
+    }
+    // Without the bridge columns the file is geometry only; a bad label is named.
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(
+        &bad,
+        "i,j,geometry,r1_m,r2_m,separation_m,volume_m3,contact_angle_deg,surface_tension_n_m\n-1,2,sphere-sphere,5e-5,5e-5,0,1e-15,10,0.03\n",
+    )
+    .unwrap();
+    let o = cohesion(&["force", "capillary", "--input", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("i = '-1'") && text(&o.stderr).contains("line 2"));
+    let o = cohesion(&[
+        "contacts",
+        packing.to_str().unwrap(),
+        "--pairs",
+        pairs.to_str().unwrap(),
+        "--volume-m3",
+        "1e-15",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "the three bridge flags go together"
+    );
+}

@@ -318,3 +318,46 @@ pub fn contact_statistics(
         fabric_by_pair: fabric_by_pair(p, &contacts, &class, k),
     })
 }
+
+/// One contact of a packing: the two spheres (0-based, in file order) and their gap.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactPair {
+    /// Index of the first sphere (the lower).
+    pub i: usize,
+    /// Index of the second sphere.
+    pub j: usize,
+    /// Surface-to-surface gap h = |x_j − x_i| − r_i − r_j (m), minimum image on periodic axes;
+    /// negative where soft spheres overlap.
+    pub gap_m: f64,
+}
+
+/// Every contact of `p` by the rule of [`find_contacts`], with its gap, ordered by (i, j).
+///
+/// # Errors
+/// Those of [`find_contacts`].
+///
+/// ```
+/// # use cohesion_packing::{io::read_packing, contacts::{contact_pairs, ContactOptions}};
+/// let text = "# box 0 1 0 1 0 1 periodic\n0.25 0.5 0.5 0.125\n0.5 0.5 0.5 0.125\n";
+/// let p = read_packing(text.as_bytes()).unwrap();
+/// let pairs = contact_pairs(&p, &ContactOptions::default()).unwrap();
+/// assert_eq!((pairs[0].i, pairs[0].j), (0, 1));
+/// assert!(pairs[0].gap_m.abs() < 1e-15);
+/// ```
+pub fn contact_pairs(p: &Packing, opts: &ContactOptions) -> Result<Vec<ContactPair>, PackingError> {
+    let mut pairs: Vec<ContactPair> = find_contacts(p, opts)?
+        .into_iter()
+        .map(|(a, b)| {
+            let (i, j) = (a.min(b), a.max(b));
+            let d = p.branch_vector(i, j);
+            let distance = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            ContactPair {
+                i,
+                j,
+                gap_m: distance - p.radii[i] - p.radii[j],
+            }
+        })
+        .collect();
+    pairs.sort_by_key(|c| (c.i, c.j));
+    Ok(pairs)
+}

@@ -108,6 +108,23 @@ fn drive(
     warn: &WarnOnce,
     eval: impl Fn(&Row<'_>, &WarnOnce) -> Result<Vec<Value>, CliError> + Sync,
 ) -> Result<(), CliError> {
+    // Every batch also takes the pair labels `i` and `j` (as `contacts --pairs` writes them),
+    // echoed first.
+    let optional: Vec<&str> = schema.optional.iter().copied().chain(LABELS).collect();
+    let schema = &Schema {
+        required: schema.required,
+        optional: &optional,
+    };
+    let columns = &|header: &Header| {
+        let mut c: Vec<&'static str> = LABELS.into_iter().filter(|l| header.has(l)).collect();
+        c.extend(columns(header));
+        c
+    };
+    let eval = |row: &Row<'_>, warn: &WarnOnce| {
+        let mut values = labels(row)?;
+        values.extend(eval(row, warn)?);
+        Ok(values)
+    };
     if common.input.is_some()
         && let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some())
     {
@@ -162,6 +179,27 @@ fn drive(
         out.finish()?;
     }
     sink.finish()
+}
+
+/// The optional pair-label columns of every batch: indices of the two spheres of a contact.
+const LABELS: [&str; 2] = ["i", "j"];
+
+/// A row's pair labels, each a non-negative integer.
+fn labels(row: &Row<'_>) -> Result<Vec<Value>, CliError> {
+    LABELS
+        .into_iter()
+        .filter(|l| row.has_column(l))
+        .map(|l| {
+            let text = row.text(l).unwrap_or("");
+            text.parse::<u32>()
+                .map(|v| Value::Int(i64::from(v)))
+                .map_err(|_| {
+                    row.context(CliError::input(format!(
+                        "{l} = '{text}': a pair label must be a non-negative integer (a sphere's index)"
+                    )))
+                })
+        })
+        .collect()
 }
 
 /// Every row of a chunk evaluated on the pool, in input order, each with its own warnings.

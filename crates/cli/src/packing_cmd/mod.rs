@@ -14,6 +14,7 @@ use std::path::PathBuf;
 
 mod mixture;
 mod pack;
+mod pairs;
 mod psd;
 
 pub use mixture::{MixtureArgs, mixture, parse_class};
@@ -73,6 +74,19 @@ pub struct ContactsArgs {
     /// At most this many classes from --psd.
     #[arg(long, value_name = "K", requires = "psd")]
     pub psd_classes: Option<usize>,
+    /// Also write every contact to FILE (CSV, atomically), one row per pair in the columns
+    /// `force --input` reads: i, j (sphere indices from 0), geometry, r1_m, r2_m, separation_m.
+    #[arg(long, value_name = "FILE")]
+    pub pairs: Option<PathBuf>,
+    /// With --pairs: the bridge volume of every pair (m³), for `force capillary --input`.
+    #[arg(long, requires_all = ["pairs", "contact_angle_deg", "surface_tension_n_m"])]
+    pub volume_m3: Option<f64>,
+    /// With --pairs: the contact angle of every bridge (degrees).
+    #[arg(long, requires = "volume_m3")]
+    pub contact_angle_deg: Option<f64>,
+    /// With --pairs: the surface tension of every bridge (N/m).
+    #[arg(long, requires = "volume_m3")]
+    pub surface_tension_n_m: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -199,6 +213,33 @@ fn write_long_csv(w: &mut dyn Write, v: &Value) -> Result<(), CliError> {
     out.finish()
 }
 
+/// The bridge columns of `--pairs`, checked (a value a bridge cannot have is refused here, not
+/// on every row of a later batch).
+fn bridge_columns(a: &ContactsArgs) -> Result<Option<pairs::BridgeColumns>, CliError> {
+    let (Some(v), Some(theta), Some(gamma)) =
+        (a.volume_m3, a.contact_angle_deg, a.surface_tension_n_m)
+    else {
+        return Ok(None);
+    };
+    let bad = |flag: &str, value: f64, valid: &str| {
+        CliError::input(format!("{flag} = {value} is out of range: must be {valid}"))
+    };
+    if !(v.is_finite() && v >= 0.0) {
+        return Err(bad("--volume-m3", v, "finite and >= 0 (m³)"));
+    }
+    if !(0.0..=180.0).contains(&theta) {
+        return Err(bad("--contact-angle-deg", theta, "in [0, 180] (degrees)"));
+    }
+    if !(gamma.is_finite() && gamma > 0.0) {
+        return Err(bad("--surface-tension-n-m", gamma, "finite and > 0 (N/m)"));
+    }
+    Ok(Some(pairs::BridgeColumns {
+        volume_m3: v,
+        contact_angle_deg: theta,
+        surface_tension_n_m: gamma,
+    }))
+}
+
 /// Runs `contacts`.
 pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
     let name = a.file.display().to_string();
@@ -233,6 +274,16 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
     };
     let s =
         contact_statistics(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    if let Some(path) = &a.pairs {
+        let bridge = bridge_columns(&a)?;
+        let (n, overlapping, deepest) = pairs::write_pairs(path, &packing, &opts, bridge)?;
+        eprintln!("cohesion: {n} contacts written to {}", path.display());
+        if overlapping > 0 {
+            eprintln!(
+                "cohesion: {overlapping} of them overlap (soft spheres; the deepest by {deepest:.1e} of the smaller diameter): written at separation_m = 0"
+            );
+        }
+    }
     let v = stats_json(&s);
     let mut sink = Sink::open(a.output.as_deref())?;
     write_value(&mut sink, a.format, &v, |w| {
