@@ -17,6 +17,17 @@ fn next(lines: &mut Lines<'_>) -> Result<Option<(usize, String)>, PackingError> 
     }
 }
 
+/// Which frames of a dump to read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Frames {
+    /// The last (the state a run ended in).
+    Last,
+    /// The frame at this index, from 0 in file order.
+    Index(usize),
+    /// Every frame, in file order.
+    All,
+}
+
 /// Reads the last frame of a LAMMPS/LIGGGHTS text dump.
 ///
 /// ```
@@ -27,11 +38,40 @@ fn next(lines: &mut Lines<'_>) -> Result<Option<(usize, String)>, PackingError> 
 /// assert_eq!(p.periodic, [true, true, false]);
 /// ```
 pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
+    let mut frames = read_lammps_dump_frames(reader, Frames::Last)?;
+    Ok(frames.remove(0).1)
+}
+
+/// Reads the chosen frames of a dump, each with its timestep. Only the frames asked for are kept
+/// (the last one: one frame's memory).
+///
+/// # Errors
+/// [`PackingError::Parse`] with the line: an item out of order or unknown, a count or timestep
+/// that is not an integer, a frame cut short (also the last frame begun but not finished: it is
+/// never replaced by the one before), a triclinic box, missing columns; an index beyond the
+/// frames; the checks of [`Packing::validate`] on every frame returned.
+///
+/// ```
+/// # use cohesion_packing::io::{read_lammps_dump_frames, Frames};
+/// let frame = |t: u32, x: f64| format!("ITEM: TIMESTEP\n{t}\nITEM: NUMBER OF ATOMS\n1\n\
+///     ITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 {x} 0.5 0.5 0.1\n");
+/// let dump = frame(0, 0.2) + &frame(1000, 0.3);
+/// let all = read_lammps_dump_frames(dump.as_bytes(), Frames::All).unwrap();
+/// assert_eq!((all[0].0, all[1].0), (0, 1000));
+/// let first = read_lammps_dump_frames(dump.as_bytes(), Frames::Index(0)).unwrap();
+/// assert_eq!(first[0].1.centres[0][0], 0.2);
+/// ```
+pub fn read_lammps_dump_frames(
+    reader: impl BufRead,
+    which: Frames,
+) -> Result<Vec<(u64, Packing)>, PackingError> {
     let mut lines = bounded_lines(reader);
-    let mut last: Option<Packing> = None;
+    let mut kept: Vec<(u64, Packing)> = Vec::new();
+    let mut frame_count = 0usize;
     // The line of a frame begun (TIMESTEP) whose ATOMS have not been read yet: a dump cut short
     // there is refused, not silently read as its previous frame.
     let mut open_frame: Option<usize> = None;
+    let mut timestep = 0u64;
     let mut atoms_expected: Option<usize> = None;
     let mut box_min = [0.0; 3];
     let mut box_max = [0.0; 3];
@@ -50,7 +90,14 @@ pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
         let item = item.trim();
         if item.starts_with("TIMESTEP") {
             open_frame = Some(n);
-            next(&mut lines)?;
+            let (m, v) = next(&mut lines)?.ok_or(PackingError::Parse {
+                line: n,
+                reason: "missing timestep".into(),
+            })?;
+            timestep = v.trim().parse().map_err(|_| PackingError::Parse {
+                line: m,
+                reason: format!("timestep '{}' is not an integer", v.trim()),
+            })?;
         } else if item.starts_with("NUMBER OF ATOMS") {
             let (m, v) = next(&mut lines)?.ok_or(PackingError::Parse {
                 line: n,
@@ -77,7 +124,19 @@ pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
                 radii: Vec::new(),
                 lines: Vec::new(),
             };
-            last = Some(columns.read_frame(frame, count, n, &mut lines)?);
+            let p = columns.read_frame(frame, count, n, &mut lines)?;
+            match which {
+                Frames::Last => kept = vec![(timestep, p)],
+                Frames::All => kept.push((timestep, p)),
+                Frames::Index(k) if k == frame_count => {
+                    kept.push((timestep, p));
+                    frame_count += 1;
+                    open_frame = None;
+                    break;
+                }
+                Frames::Index(_) => {}
+            }
+            frame_count += 1;
             open_frame = None;
         } else {
             return Err(PackingError::Parse {
@@ -86,18 +145,27 @@ pub fn read_lammps_dump(reader: impl BufRead) -> Result<Packing, PackingError> {
             });
         }
     }
-    if let (Some(line), Some(_)) = (open_frame, &last) {
+    if let (Some(line), true) = (open_frame, frame_count > 0) {
         return Err(PackingError::Parse {
             line,
             reason: "the last frame, begun here, ends before its ATOMS (a dump cut short?): refusing to read the previous frame in its place".into(),
         });
     }
-    let p = last.ok_or(PackingError::Parse {
-        line: 1,
-        reason: "no ITEM: ATOMS frame in the dump".into(),
-    })?;
-    p.validate()?;
-    Ok(p)
+    if kept.is_empty() {
+        return Err(PackingError::Parse {
+            line: 1,
+            reason: match which {
+                Frames::Index(k) if frame_count > 0 => format!(
+                    "frame {k} asked for, the dump has {frame_count} (frames count from 0)"
+                ),
+                _ => "no ITEM: ATOMS frame in the dump".into(),
+            },
+        });
+    }
+    for (_, p) in &kept {
+        p.validate()?;
+    }
+    Ok(kept)
 }
 
 /// An orthogonal box: bounds and periodicity per axis.

@@ -12,7 +12,7 @@ mod lammps_data;
 mod lammps_dump;
 
 pub use lammps_data::{read_lammps_data, write_lammps_data};
-pub use lammps_dump::read_lammps_dump;
+pub use lammps_dump::{Frames, read_lammps_dump, read_lammps_dump_frames};
 
 /// The longest line a packing file or dump may have (1 MiB; a sphere's line is under 200
 /// bytes): an input without line breaks is refused at the limit instead of filling memory.

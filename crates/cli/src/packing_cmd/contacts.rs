@@ -1,0 +1,194 @@
+//! `cohesion contacts FILE`: the contact statistics of a packing, a dump (one frame or every
+//! frame) or a data file, and its pairs for `force --input`.
+
+use super::*;
+
+/// `cohesion contacts`.
+#[derive(Debug, Args)]
+pub struct ContactsArgs {
+    /// Packing file or dump ('-' for stdin).
+    pub file: PathBuf,
+    /// Input format.
+    #[arg(long, value_enum, default_value_t = InputFormat::Packing)]
+    pub format_in: InputFormat,
+    /// A gap below REL × the smaller diameter of a pair is a contact.
+    #[arg(long, default_value_t = 1e-3)]
+    pub gap_tolerance: f64,
+    /// Class edges as comma-separated diameters (m), for continuous distributions.
+    #[arg(long, value_delimiter = ',', conflicts_with = "psd")]
+    pub classes: Option<Vec<f64>>,
+    /// Bin the spheres into the classes of a measured size distribution (PSD CSV file,
+    /// docs/cli.md), as `mixture --psd` and `pack --psd` discretise it.
+    #[arg(long, value_name = "FILE")]
+    pub psd: Option<PathBuf>,
+    /// At most this many classes from --psd.
+    #[arg(long, value_name = "K", requires = "psd")]
+    pub psd_classes: Option<usize>,
+    /// Also write every contact to FILE (CSV, atomically), one row per pair in the columns
+    /// `force --input` reads: i, j (sphere indices from 0), geometry, r1_m, r2_m, separation_m.
+    #[arg(long, value_name = "FILE")]
+    pub pairs: Option<PathBuf>,
+    /// With --pairs: the bridge volume of every pair (m³), for `force capillary --input`.
+    #[arg(long, requires_all = ["pairs", "contact_angle_deg", "surface_tension_n_m"])]
+    pub volume_m3: Option<f64>,
+    /// With --pairs: the contact angle of every bridge (degrees).
+    #[arg(long, requires = "volume_m3")]
+    pub contact_angle_deg: Option<f64>,
+    /// With --pairs: the surface tension of every bridge (N/m).
+    #[arg(long, requires = "volume_m3")]
+    pub surface_tension_n_m: Option<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Write the result to FILE (atomically) instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+fn stats_json(s: &ContactStats) -> Value {
+    json!({
+        "particles": s.particles,
+        "particles_total": s.particles_total,
+        "packing_fraction": s.packing_fraction,
+        "mean_coordination": s.mean_coordination,
+        "mechanical_coordination": s.mechanical_coordination,
+        "rattler_fraction": s.rattler_fraction,
+        "contacts": s.contacts,
+        "classes": s.classes,
+        "partial_coordination": s.partial_coordination,
+        "contact_fractions": fractions_json(&s.contact_fractions),
+        "coordination_histogram": s.coordination_histogram,
+        "fabric_tensor": s.fabric.as_ref().map(|f| f.tensor),
+        "fabric_eigenvalues": s.fabric.as_ref().map(|f| f.eigenvalues),
+        "fabric_deviatoric_anisotropy": s.fabric.as_ref().map(|f| f.deviatoric_anisotropy),
+        "fabric_by_pair": s
+            .fabric_by_pair
+            .iter()
+            .map(|(k, f)| (k.clone(), json!(f)))
+            .collect::<Map<String, Value>>(),
+    })
+}
+
+/// The bridge columns of `--pairs`, checked (a value a bridge cannot have is refused here, not
+/// on every row of a later batch).
+fn bridge_columns(a: &ContactsArgs) -> Result<Option<pairs::BridgeColumns>, CliError> {
+    let (Some(v), Some(theta), Some(gamma)) =
+        (a.volume_m3, a.contact_angle_deg, a.surface_tension_n_m)
+    else {
+        return Ok(None);
+    };
+    let bad = |flag: &str, value: f64, valid: &str| {
+        CliError::input(format!("{flag} = {value} is out of range: must be {valid}"))
+    };
+    if !(v.is_finite() && v >= 0.0) {
+        return Err(bad("--volume-m3", v, "finite and >= 0 (m³)"));
+    }
+    if !(0.0..=180.0).contains(&theta) {
+        return Err(bad("--contact-angle-deg", theta, "in [0, 180] (degrees)"));
+    }
+    if !(gamma.is_finite() && gamma > 0.0) {
+        return Err(bad("--surface-tension-n-m", gamma, "finite and > 0 (N/m)"));
+    }
+    Ok(Some(pairs::BridgeColumns {
+        volume_m3: v,
+        contact_angle_deg: theta,
+        surface_tension_n_m: gamma,
+    }))
+}
+
+/// Runs `contacts`.
+pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
+    let name = a.file.display().to_string();
+    let reader: Box<dyn std::io::BufRead> = if a.file.as_os_str() == "-" {
+        Box::new(std::io::BufReader::new(std::io::stdin().lock()))
+    } else {
+        Box::new(std::io::BufReader::with_capacity(
+            1 << 16,
+            std::fs::File::open(&a.file).map_err(|e| CliError::io(&name, e))?,
+        ))
+    };
+    let packing = match a.format_in {
+        InputFormat::Packing => read_packing(reader),
+        InputFormat::LammpsDump => read_lammps_dump(reader),
+        InputFormat::LammpsData => cohesion_packing::io::read_lammps_data(reader),
+    }
+    .map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    if !(a.gap_tolerance.is_finite() && a.gap_tolerance >= 0.0) {
+        return Err(CliError::input(format!(
+            "--gap-tolerance = {} is out of range: must be >= 0",
+            a.gap_tolerance
+        )));
+    }
+    let class_edges_m = match &a.psd {
+        Some(path) => Some(psd::psd_classes(path, a.psd_classes)?.1.class_edges_m),
+        None => a.classes.clone(),
+    };
+    let opts = ContactOptions {
+        gap_tolerance: a.gap_tolerance,
+        class_edges_m,
+        ..Default::default()
+    };
+    let s =
+        contact_statistics(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    if let Some(path) = &a.pairs {
+        let bridge = bridge_columns(&a)?;
+        let (n, overlapping, deepest) = pairs::write_pairs(path, &packing, &opts, bridge)?;
+        eprintln!("cohesion: {n} contacts written to {}", path.display());
+        if overlapping > 0 {
+            eprintln!(
+                "cohesion: {overlapping} of them overlap (soft spheres; the deepest by {deepest:.1e} of the smaller diameter): written at separation_m = 0"
+            );
+        }
+    }
+    let v = stats_json(&s);
+    let mut sink = Sink::open(a.output.as_deref())?;
+    write_value(&mut sink, a.format, &v, |w| {
+        writeln!(
+            w,
+            "Contacts of {name}: {} particles counted of {}, {} contacts",
+            s.particles, s.particles_total, s.contacts
+        )?;
+        writeln!(w, "  packing fraction        {:.5}", s.packing_fraction)?;
+        writeln!(
+            w,
+            "  mean coordination       {:.4} (rattlers included)",
+            s.mean_coordination
+        )?;
+        writeln!(
+            w,
+            "  mechanical coordination {:.4} (rattler fraction {:.4})",
+            s.mechanical_coordination, s.rattler_fraction
+        )?;
+        for (i, c) in s.classes.iter().enumerate() {
+            writeln!(
+                w,
+                "  class {i}: radius {:.4e} m, {} particles, Z_i{} = {:?}",
+                c.radius_m, c.count, i, s.partial_coordination[i]
+            )?;
+        }
+        for (k, f) in &s.contact_fractions {
+            writeln!(w, "  f_{k} = {f:.5}")?;
+        }
+        writeln!(w, "  histogram {:?}", s.coordination_histogram)?;
+        if let Some(f) = &s.fabric {
+            writeln!(
+                w,
+                "  fabric <n n>: eigenvalues {:.4} {:.4} {:.4}, deviatoric anisotropy {:.4} (0 isotropic, 0.5 planar, 1 uniaxial)",
+                f.eigenvalues[0], f.eigenvalues[1], f.eigenvalues[2], f.deviatoric_anisotropy
+            )?;
+        }
+        for (k, f) in &s.fabric_by_pair {
+            writeln!(
+                w,
+                "  fabric {k}: eigenvalues {:.4} {:.4} {:.4}, anisotropy {:.4} ({} contacts)",
+                f.eigenvalues[0],
+                f.eigenvalues[1],
+                f.eigenvalues[2],
+                f.deviatoric_anisotropy,
+                f.contacts
+            )?;
+        }
+        Ok(())
+    })?;
+    sink.finish()
+}
