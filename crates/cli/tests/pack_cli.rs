@@ -314,3 +314,69 @@ fn every_contact_of_a_packing_goes_through_force_capillary() {
         "the three bridge flags go together"
     );
 }
+
+#[test]
+fn every_frame_of_a_dump_or_the_one_asked_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let frame = |t: u32, r: f64| {
+        format!(
+            "ITEM: TIMESTEP\n{t}\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 2\n0 2\n0 2\nITEM: ATOMS id type x y z radius\n1 1 0.25 0.5 0.5 {r}\n2 1 0.75 0.5 0.5 {r}\n"
+        )
+    };
+    // Apart at the first frame, touching at the second.
+    let dump = dir.path().join("run.dump");
+    std::fs::write(&dump, frame(0, 0.2) + &frame(2000, 0.25)).unwrap();
+    let d = dump.to_str().unwrap();
+    let json = |extra: &[&str]| {
+        let mut args = vec![
+            "contacts",
+            d,
+            "--format-in",
+            "lammps-dump",
+            "--format",
+            "json",
+        ];
+        args.extend(extra);
+        let o = cohesion(&args);
+        assert!(o.status.success(), "{extra:?}: {}", text(&o.stderr));
+        serde_json::from_str::<serde_json::Value>(&text(&o.stdout)).unwrap()
+    };
+    assert_eq!(json(&[])["contacts"], 1);
+    assert_eq!(json(&["--frame", "last"])["contacts"], 1);
+    assert_eq!(json(&["--frame", "0"])["contacts"], 0);
+    let all = json(&["--frame", "all"]);
+    let frames = all["frames"].as_array().unwrap();
+    assert_eq!(frames.len(), 2);
+    assert_eq!(
+        (frames[0]["timestep"].clone(), frames[1]["timestep"].clone()),
+        (0.into(), 2000.into())
+    );
+    assert_eq!(
+        (frames[0]["contacts"].clone(), frames[1]["contacts"].clone()),
+        (0.into(), 1.into())
+    );
+    let o = cohesion(&[
+        "contacts",
+        d,
+        "--format-in",
+        "lammps-dump",
+        "--frame",
+        "all",
+        "--format",
+        "csv",
+    ]);
+    assert!(text(&o.stdout).starts_with("timestep,quantity,i,j,value\n0,particles,,,2\n"));
+    for (args, expected) in [
+        (vec!["--frame", "2"], "frame 2 asked for, the dump has 2"),
+        (
+            vec!["--frame", "first"],
+            "expected a frame index from 0, last or all",
+        ),
+    ] {
+        let mut all_args = vec!["contacts", d, "--format-in", "lammps-dump"];
+        all_args.extend(args);
+        let o = cohesion(&all_args);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(text(&o.stderr).contains(expected), "{}", text(&o.stderr));
+    }
+}

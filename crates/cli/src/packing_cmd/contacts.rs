@@ -11,6 +11,10 @@ pub struct ContactsArgs {
     /// Input format.
     #[arg(long, value_enum, default_value_t = InputFormat::Packing)]
     pub format_in: InputFormat,
+    /// The frame of a lammps-dump: its index from 0, `last` (the default) or `all` (one
+    /// report per frame, with its timestep).
+    #[arg(long, value_name = "N|last|all")]
+    pub frame: Option<String>,
     /// A gap below REL × the smaller diameter of a pair is a contact.
     #[arg(long, default_value_t = 1e-3)]
     pub gap_tolerance: f64,
@@ -96,9 +100,99 @@ fn bridge_columns(a: &ContactsArgs) -> Result<Option<pairs::BridgeColumns>, CliE
     }))
 }
 
+/// `--frame`, checked against the input format.
+fn frame_choice(a: &ContactsArgs) -> Result<Frames, CliError> {
+    let Some(text) = a.frame.as_deref() else {
+        return Ok(Frames::Last);
+    };
+    if a.format_in != InputFormat::LammpsDump {
+        return Err(CliError::input(
+            "--frame applies to --format-in lammps-dump (a packing or data file has one frame)",
+        ));
+    }
+    match text {
+        "last" => Ok(Frames::Last),
+        "all" => Ok(Frames::All),
+        n => n.parse().map(Frames::Index).map_err(|_| {
+            CliError::input(format!(
+                "--frame {n}: expected a frame index from 0, last or all"
+            ))
+        }),
+    }
+}
+
+/// The packing (or the chosen frames of a dump, with their timesteps) in the input.
+fn read_frames(
+    a: &ContactsArgs,
+    reader: Box<dyn std::io::BufRead>,
+    name: &str,
+) -> Result<Vec<(Option<u64>, Packing)>, CliError> {
+    let one = |p: Packing| vec![(None, p)];
+    match a.format_in {
+        InputFormat::Packing => read_packing(reader).map(one),
+        InputFormat::LammpsData => cohesion_packing::io::read_lammps_data(reader).map(one),
+        InputFormat::LammpsDump => read_lammps_dump_frames(reader, frame_choice(a)?)
+            .map(|frames| frames.into_iter().map(|(t, p)| (Some(t), p)).collect()),
+    }
+    .map_err(|e| CliError::input(format!("{name}: {e}")))
+}
+
+/// One report per frame of a dump: JSON `frames` (each with its `timestep`), CSV with a
+/// `timestep` column, text one line per frame.
+fn write_frames(
+    a: &ContactsArgs,
+    name: &str,
+    frames: &[(Option<u64>, Packing)],
+    opts: &ContactOptions,
+) -> Result<(), CliError> {
+    let mut reports = Vec::with_capacity(frames.len());
+    for (t, p) in frames {
+        let s = contact_statistics(p, opts)
+            .map_err(|e| CliError::input(format!("{name}: timestep {}: {e}", t.unwrap_or(0))))?;
+        reports.push((*t, s));
+    }
+    let values: Vec<(Option<u64>, Value)> =
+        reports.iter().map(|(t, s)| (*t, stats_json(s))).collect();
+    let mut sink = Sink::open(a.output.as_deref())?;
+    let w = sink.writer();
+    match a.format {
+        Format::Json => {
+            let list: Vec<Value> = values
+                .iter()
+                .map(|(t, v)| {
+                    let mut v = v.clone();
+                    if let Value::Object(m) = &mut v {
+                        m.insert("timestep".into(), json!(t));
+                    }
+                    v
+                })
+                .collect();
+            write_json_pretty(w, &json!({ "frames": list }))?;
+        }
+        Format::Csv => {
+            let tables: Vec<(Option<u64>, &Value)> = values.iter().map(|(t, v)| (*t, v)).collect();
+            write_long_tables(w, &tables)?;
+        }
+        Format::Text => {
+            let io = |e| CliError::io("output", e);
+            writeln!(w, "Contacts of {name}, {} frames:", reports.len()).map_err(io)?;
+            for (t, s) in &reports {
+                writeln!(
+                    w,
+                    "  timestep {}: {} particles, {} contacts, packing fraction {:.5}, mean coordination {:.4}, mechanical {:.4} (rattlers {:.4})",
+                    t.unwrap_or(0), s.particles, s.contacts, s.packing_fraction, s.mean_coordination, s.mechanical_coordination, s.rattler_fraction
+                )
+                .map_err(io)?;
+            }
+        }
+    }
+    sink.finish()
+}
+
 /// Runs `contacts`.
 pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
     let name = a.file.display().to_string();
+    let which = frame_choice(&a)?;
     let reader: Box<dyn std::io::BufRead> = if a.file.as_os_str() == "-" {
         Box::new(std::io::BufReader::new(std::io::stdin().lock()))
     } else {
@@ -107,12 +201,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
             std::fs::File::open(&a.file).map_err(|e| CliError::io(&name, e))?,
         ))
     };
-    let packing = match a.format_in {
-        InputFormat::Packing => read_packing(reader),
-        InputFormat::LammpsDump => read_lammps_dump(reader),
-        InputFormat::LammpsData => cohesion_packing::io::read_lammps_data(reader),
-    }
-    .map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    let mut frames = read_frames(&a, reader, &name)?;
     if !(a.gap_tolerance.is_finite() && a.gap_tolerance >= 0.0) {
         return Err(CliError::input(format!(
             "--gap-tolerance = {} is out of range: must be >= 0",
@@ -128,6 +217,15 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
         class_edges_m,
         ..Default::default()
     };
+    if which == Frames::All {
+        if a.pairs.is_some() {
+            return Err(CliError::input(
+                "--pairs writes the contacts of one frame: give --frame N or last",
+            ));
+        }
+        return write_frames(&a, &name, &frames, &opts);
+    }
+    let (_, packing) = frames.remove(0);
     let s =
         contact_statistics(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
     if let Some(path) = &a.pairs {

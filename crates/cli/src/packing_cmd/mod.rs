@@ -6,7 +6,7 @@ use crate::output::{Format, Sink, write_json_pretty};
 use clap::Args;
 use cohesion_packing::contacts::{ContactOptions, ContactStats, contact_statistics};
 use cohesion_packing::coordination::monosize::MonosizeCoordination;
-use cohesion_packing::io::{read_lammps_dump, read_packing};
+use cohesion_packing::io::{Frames, Packing, read_lammps_dump_frames, read_packing};
 use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
 use cohesion_packing::psd::SizeDistribution;
 use serde_json::{Map, Value, json};
@@ -83,8 +83,37 @@ fn write_value(
 /// scalar; a histogram's `i` is the contact count. Text notes (the models used) are in the text
 /// and JSON formats only.
 fn write_long_csv(w: &mut dyn Write, v: &Value) -> Result<(), CliError> {
+    write_long_tables(w, &[(None, v)])
+}
+
+/// Several reports in one long table; where a report has a timestep (a dump's frames), a first
+/// column `timestep` says which.
+fn write_long_tables(w: &mut dyn Write, tables: &[(Option<u64>, &Value)]) -> Result<(), CliError> {
     use crate::output::{RecordWriter, Value as Cell};
-    let mut out = RecordWriter::new(w, Format::Csv, ["quantity", "i", "j", "value"], false)?;
+    let timesteps = tables.iter().any(|t| t.0.is_some());
+    let mut columns = vec!["quantity", "i", "j", "value"];
+    if timesteps {
+        columns.insert(0, "timestep");
+    }
+    let mut out = RecordWriter::new(w, Format::Csv, columns, false)?;
+    for (timestep, v) in tables {
+        for row in long_rows(v) {
+            if timesteps {
+                let t = timestep.map_or(Cell::Missing, |t| Cell::Int(t as i64));
+                let [q, i, j, x] = row;
+                out.write(&[t, q, i, j, x])?;
+            } else {
+                out.write(&row)?;
+            }
+        }
+    }
+    out.finish()
+}
+
+/// The rows `quantity, i, j, value` of one report ([`write_long_csv`]).
+fn long_rows(v: &Value) -> Vec<[crate::output::Value; 4]> {
+    use crate::output::Value as Cell;
+    let mut rows = Vec::new();
     let cell = |x: &Value| match x {
         Value::Number(n) => match (n.as_i64(), n.as_f64()) {
             (Some(i), _) => Some(Cell::Int(i)),
@@ -103,7 +132,7 @@ fn write_long_csv(w: &mut dyn Write, v: &Value) -> Result<(), CliError> {
                     if let Value::Array(row) = item {
                         for (j, x) in row.iter().enumerate() {
                             if let Some(c) = cell(x) {
-                                out.write(&[q(), index(i), index(j), c])?;
+                                rows.push([q(), index(i), index(j), c]);
                             }
                         }
                     } else if let Value::Object(fields) = item {
@@ -115,19 +144,19 @@ fn write_long_csv(w: &mut dyn Write, v: &Value) -> Result<(), CliError> {
                                 Value::Array(xs) => {
                                     for (j, x) in xs.iter().enumerate() {
                                         if let Some(c) = cell(x) {
-                                            out.write(&[fq(), index(i), index(j), c])?;
+                                            rows.push([fq(), index(i), index(j), c]);
                                         }
                                     }
                                 }
                                 x => {
                                     if let Some(c) = cell(x) {
-                                        out.write(&[fq(), index(i), Cell::Missing, c])?;
+                                        rows.push([fq(), index(i), Cell::Missing, c]);
                                     }
                                 }
                             }
                         }
                     } else if let Some(c) = cell(item) {
-                        out.write(&[q(), index(i), Cell::Missing, c])?;
+                        rows.push([q(), index(i), Cell::Missing, c]);
                     }
                 }
             }
@@ -136,16 +165,16 @@ fn write_long_csv(w: &mut dyn Write, v: &Value) -> Result<(), CliError> {
                     let (i, j) = key.split_once('-').unwrap_or((key.as_str(), ""));
                     let parse = |t: &str| t.parse::<i64>().map_or(Cell::Missing, Cell::Int);
                     if let Some(c) = cell(x) {
-                        out.write(&[q(), parse(i), parse(j), c])?;
+                        rows.push([q(), parse(i), parse(j), c]);
                     }
                 }
             }
             scalar => {
                 if let Some(c) = cell(scalar) {
-                    out.write(&[q(), Cell::Missing, Cell::Missing, c])?;
+                    rows.push([q(), Cell::Missing, Cell::Missing, c]);
                 }
             }
         }
     }
-    out.finish()
+    rows
 }

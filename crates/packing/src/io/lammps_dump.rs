@@ -152,13 +152,16 @@ pub fn read_lammps_dump_frames(
         });
     }
     if kept.is_empty() {
-        return Err(PackingError::Parse {
-            line: 1,
-            reason: match which {
-                Frames::Index(k) if frame_count > 0 => format!(
+        return Err(match which {
+            Frames::Index(k) if frame_count > 0 => PackingError::Invalid {
+                parameter: "frame",
+                reason: format!(
                     "frame {k} asked for, the dump has {frame_count} (frames count from 0)"
                 ),
-                _ => "no ITEM: ATOMS frame in the dump".into(),
+            },
+            _ => PackingError::Parse {
+                line: 1,
+                reason: "no ITEM: ATOMS frame in the dump".into(),
             },
         });
     }
