@@ -269,3 +269,69 @@ fn a_scene_takes_its_classes_from_a_size_distribution_file() {
     ]);
     assert!(o.status.success(), "{}", text(&o.stderr));
 }
+
+#[test]
+fn mixture_accuracy_reports_each_model_against_the_simulations_it_reads() {
+    let dir = tempfile::tempdir().unwrap();
+    let sims = dir.path().join("sims.json");
+    // One simulated 45 + 130 µm mixture at 60 % fines (the numbers of a 4 000-sphere packing).
+    std::fs::write(
+        &sims,
+        r#"[{"classes": [[4.5e-5, 0.6], [1.3e-4, 0.4]], "spheres": 4000, "seed": 1,
+            "counts": [3900, 100], "packing_fraction": 0.6877, "mean_coordination": 6.064,
+            "mechanical_coordination": 6.2, "rattler_fractions": [0.03, 0.0],
+            "partial_coordination": [[5.0, 0.8], [30.0, 10.0]],
+            "contact_fractions": [["0-0", 0.779], ["0-1", 0.215], ["1-1", 0.006]],
+            "seconds": 9.0}]"#,
+    )
+    .unwrap();
+    let o = cohesion(&[
+        "mixture",
+        "--accuracy",
+        "--simulations",
+        sims.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let report = text(&o.stdout);
+    assert!(report.starts_with("# Mixture models against simulated packings"));
+    // The report's errors are those of `mixture` itself at the simulated coordination.
+    for model in ["shell-area", "surface-area", "number"] {
+        let v = json(&[
+            "mixture",
+            "--class",
+            "45e-6:0.6",
+            "--class",
+            "130e-6:0.4",
+            "--coordination",
+            "6.064",
+            "--model",
+            model,
+            "--format",
+            "json",
+        ]);
+        let f = &v["contact_fractions"];
+        let err = [("0-0", 0.779), ("0-1", 0.215), ("1-1", 0.006)]
+            .iter()
+            .map(|(k, s)| (f[*k].as_f64().unwrap() - s).abs())
+            .fold(0.0, f64::max);
+        let line = report
+            .lines()
+            .find(|l| l.starts_with(&format!("| {model} |")))
+            .unwrap_or_else(|| panic!("{model}: {report}"));
+        assert!(
+            line.contains(&format!("{err:.3}")),
+            "{model}: {err:.3} in {line}"
+        );
+    }
+    std::fs::write(&sims, "[{\"classes\": 3}]").unwrap();
+    let o = cohesion(&[
+        "mixture",
+        "--accuracy",
+        "--simulations",
+        sims.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("--regenerate packs them again"));
+    let o = cohesion(&["mixture", "--accuracy", "--class", "1e-5:1"]);
+    assert_eq!(o.status.code(), Some(2));
+}

@@ -9,13 +9,27 @@ pub struct MixtureArgs {
     #[arg(
         long = "class",
         value_name = "D:MASS_FRACTION",
-        required_unless_present = "psd",
-        conflicts_with = "psd"
+        required_unless_present_any = ["psd", "accuracy"],
+        conflicts_with_all = ["psd", "accuracy"]
     )]
     pub classes: Vec<String>,
     /// A measured size distribution (PSD CSV file, docs/cli.md), discretised into classes.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "accuracy")]
     pub psd: Option<PathBuf>,
+    /// Measure every mixture and packing-fraction model against jammed packings of a grid of
+    /// binary (size ratios 1.5-5, 10-90 % fines) and three-class mixtures (Markdown report).
+    #[arg(long)]
+    pub accuracy: bool,
+    /// With --accuracy: the simulations, read from FILE, or packed and written there when it is
+    /// absent (JSON).
+    #[arg(long, value_name = "FILE", requires = "accuracy")]
+    pub simulations: Option<PathBuf>,
+    /// With --accuracy: pack the simulations again even if --simulations exists.
+    #[arg(long, requires = "accuracy")]
+    pub regenerate: bool,
+    /// With --accuracy: the most spheres of one packing.
+    #[arg(long, default_value_t = 20_000, requires = "accuracy")]
+    pub n_max: usize,
     /// At most this many classes from --psd (default: the fewest that keep d32, d43 and the
     /// span within 1 %).
     #[arg(long, value_name = "K", requires = "psd")]
@@ -58,6 +72,14 @@ pub fn parse_class(spec: &str) -> Result<(f64, f64), CliError> {
 
 /// Runs `mixture`.
 pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
+    if a.accuracy {
+        return super::mixture_accuracy::run(
+            a.simulations.as_deref(),
+            a.regenerate,
+            a.n_max,
+            a.output.as_deref(),
+        );
+    }
     let (classes, discretised) = match &a.psd {
         Some(path) => {
             let (c, d) = super::psd::psd_classes(path, a.psd_classes)?;

@@ -15,6 +15,7 @@ use std::path::PathBuf;
 
 mod contacts;
 mod mixture;
+mod mixture_accuracy;
 mod pack;
 mod pairs;
 mod psd;

@@ -91,28 +91,29 @@ fn evaluate_classes(plan: &Plan<'_>, notes: &mut Notes) -> Result<Classwise> {
             notes.skipped.append(&mut class_notes.skipped);
             notes.warnings.append(&mut class_notes.warnings);
         }
-        let d = &mono.details;
-        let porosity = 1.0 - d.packing_fraction;
-        let mean_force =
-            d.wet_fraction * mono.wet_force_n + (1.0 - d.wet_fraction) * mono.dry_force_n;
-        let t =
-            rumpf::rumpf_tensile_strength_pa(porosity, d.coordination, mean_force, 2.0 * radius);
-        let c = &mut out.comparators;
-        c.rumpf_tensile_pa += fraction * t;
-        c.rumpf_fc_pa += fraction * mohr_coulomb::fc_from_tensile_pa(t, phi_rad);
-        if let (Some(gamma), true) = (mono.surface_tension_n_m, scene.binder.is_some()) {
-            let s =
-                schubert::schubert_tensile_strength_pa(d.saturation, porosity, gamma, 2.0 * radius);
-            *c.schubert_tensile_pa.get_or_insert(0.0) += fraction * s;
+        // The comparators are the report's; the Rumpf model needs its tensile strength anyway.
+        let rumpf_model = plan.model == StrengthModel::Rumpf;
+        let t = (notes.enabled || rumpf_model).then(|| rumpf_tensile(&mono, radius));
+        if notes.enabled
+            && let Some(t) = t
+        {
+            add_comparators(
+                &mut out.comparators,
+                scene,
+                &mono,
+                radius,
+                fraction,
+                t,
+                phi_rad,
+            );
         }
-        let class_terms = if plan.model == StrengthModel::Rumpf {
-            rumpf_terms(
+        let class_terms = match t {
+            Some(t) if rumpf_model => rumpf_terms(
                 mohr_coulomb::fc_from_tensile_pa(t, phi_rad),
                 &mono,
-                mean_force,
-            )
-        } else {
-            mono.terms
+                mean_bond_force(&mono),
+            ),
+            _ => mono.terms,
         };
         out.total.add_scaled(&class_terms, fraction);
         if classes.len() > 1 {
@@ -122,7 +123,7 @@ fn evaluate_classes(plan: &Plan<'_>, notes: &mut Notes) -> Result<Classwise> {
                 fc_pa: class_terms.total_pa(),
             });
         }
-        if out.first.is_none() {
+        if notes.enabled && out.first.is_none() {
             out.first = Some(mono);
         }
     }
@@ -131,6 +132,43 @@ fn evaluate_classes(plan: &Plan<'_>, notes: &mut Notes) -> Result<Classwise> {
         .schubert_tensile_pa
         .map(|t| mohr_coulomb::fc_from_tensile_pa(t, phi_rad));
     Ok(out)
+}
+
+/// The mean bond force of a class: wet and dry contacts weighted by their shares.
+fn mean_bond_force(mono: &Mono) -> f64 {
+    let d = &mono.details;
+    d.wet_fraction * mono.wet_force_n + (1.0 - d.wet_fraction) * mono.dry_force_n
+}
+
+/// Rumpf's tensile strength of a class of radius `radius`.
+fn rumpf_tensile(mono: &Mono, radius: f64) -> f64 {
+    let d = &mono.details;
+    rumpf::rumpf_tensile_strength_pa(
+        1.0 - d.packing_fraction,
+        d.coordination,
+        mean_bond_force(mono),
+        2.0 * radius,
+    )
+}
+
+/// Adds a class's Rumpf (tensile `t`) and Schubert strengths, weighted by its mass fraction.
+fn add_comparators(
+    c: &mut Comparators,
+    scene: &Scene,
+    mono: &Mono,
+    radius: f64,
+    fraction: f64,
+    t: f64,
+    phi_rad: f64,
+) {
+    let d = &mono.details;
+    c.rumpf_tensile_pa += fraction * t;
+    c.rumpf_fc_pa += fraction * mohr_coulomb::fc_from_tensile_pa(t, phi_rad);
+    if let (Some(gamma), true) = (mono.surface_tension_n_m, scene.binder.is_some()) {
+        let porosity = 1.0 - d.packing_fraction;
+        let s = schubert::schubert_tensile_strength_pa(d.saturation, porosity, gamma, 2.0 * radius);
+        *c.schubert_tensile_pa.get_or_insert(0.0) += fraction * s;
+    }
 }
 
 /// Rumpf's f_c split into its capillary and van der Waals shares by the mean bond force.

@@ -76,6 +76,9 @@ pub(crate) fn evaluate_monosize(plan: &Plan<'_>, radius_m: f64, notes: &mut Note
 
 /// Warnings where the class leaves the pendular model's domain or friction dominates.
 fn validity_notes(laws: &Laws, terms: &StrengthTerms, step: f64, notes: &mut Notes) {
+    if !notes.enabled {
+        return;
+    }
     let alpha = laws.alpha;
     if alpha > BRIDGE_COALESCENCE_RAD {
         notes.warn(|| format!("half-filling angle {alpha:.3} rad exceeds {BRIDGE_COALESCENCE_RAD:.3}: neighbouring bridges merge (funicular regime); the pendular model does not apply"));

@@ -19,11 +19,13 @@ impl Notes {
             warnings: Vec::new(),
         }
     }
+    #[inline]
     pub(crate) fn used(&mut self, f: impl FnOnce() -> String) {
         if self.enabled {
             self.used.push(f());
         }
     }
+    #[inline]
     pub(crate) fn skip(&mut self, term: &str, f: impl FnOnce() -> String) {
         if self.enabled {
             self.skipped.push(Skipped {
@@ -32,6 +34,7 @@ impl Notes {
             });
         }
     }
+    #[inline]
     pub(crate) fn warn(&mut self, f: impl FnOnce() -> String) {
         if self.enabled {
             self.warnings.push(f());

@@ -1,0 +1,113 @@
+//! The simulated side of `mixture --accuracy`: frictionless jammed packings of a grid of
+//! mixtures by `cohesion pack`'s generator, and their contact statistics.
+
+use crate::error::CliError;
+use cohesion_packing::contacts::{ContactOptions, contact_statistics};
+use cohesion_packing::jamming::{JammingOptions, generate_jammed_packing};
+use cohesion_packing::psd::SizeDistribution;
+use serde::{Deserialize, Serialize};
+
+/// The largest diameter of every simulated mixture (m); frictionless packings are scale-free.
+pub(super) const COARSE_DIAMETER_M: f64 = 100e-6;
+/// Size ratios of the binary mixtures.
+pub(super) const RATIOS: [f64; 4] = [1.5, 2.0, 3.0, 5.0];
+/// Fines mass fractions of the binary mixtures.
+pub(super) const FINES: [f64; 7] = [0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9];
+/// Three-class mixtures: diameters relative to the coarsest, and mass fractions.
+pub(super) const TERNARY: [([f64; 3], [f64; 3]); 3] = [
+    ([0.25, 0.5, 1.0], [1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0]),
+    ([0.25, 0.5, 1.0], [0.5, 0.3, 0.2]),
+    ([0.5, 0.75, 1.0], [0.2, 0.3, 0.5]),
+];
+/// Spheres of the coarsest class a packing aims at (fewer where `--n-max` caps the count).
+const COARSE_SPHERES: f64 = 150.0;
+/// The fewest spheres of any packing.
+const MIN_SPHERES: usize = 3000;
+
+/// One simulated packing and its statistics.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(super) struct Simulation {
+    /// (diameter m, mass fraction) of each class, finest first.
+    pub(super) classes: Vec<(f64, f64)>,
+    pub(super) spheres: usize,
+    pub(super) seed: u64,
+    /// Spheres of each class.
+    pub(super) counts: Vec<usize>,
+    pub(super) packing_fraction: f64,
+    /// 2C/N, rattlers included.
+    pub(super) mean_coordination: f64,
+    pub(super) mechanical_coordination: f64,
+    /// Fraction of each class with fewer than 2 contacts.
+    pub(super) rattler_fractions: Vec<f64>,
+    /// Z_ij.
+    pub(super) partial_coordination: Vec<Vec<f64>>,
+    /// f_ij keyed "i-j" (i ≤ j).
+    pub(super) contact_fractions: Vec<(String, f64)>,
+    /// Wall-clock time of the packing (s).
+    pub(super) seconds: f64,
+}
+
+/// The grid: every binary mixture, then the three-class ones, as (diameter, mass fraction).
+pub(super) fn grid() -> Vec<Vec<(f64, f64)>> {
+    let mut g = Vec::new();
+    for &ratio in &RATIOS {
+        for &x in &FINES {
+            g.push(vec![
+                (COARSE_DIAMETER_M / ratio, x),
+                (COARSE_DIAMETER_M, 1.0 - x),
+            ]);
+        }
+    }
+    for (d, x) in TERNARY {
+        g.push((0..3).map(|i| (d[i] * COARSE_DIAMETER_M, x[i])).collect());
+    }
+    g
+}
+
+/// Spheres for a mixture: enough for [`COARSE_SPHERES`] of the coarsest class, within
+/// [`MIN_SPHERES`] and `n_max`.
+fn spheres_for(numbers: &[f64], n_max: usize) -> usize {
+    let coarse = numbers.last().copied().unwrap_or(1.0);
+    ((COARSE_SPHERES / coarse).ceil() as usize).clamp(MIN_SPHERES, n_max.max(MIN_SPHERES))
+}
+
+/// Packs one mixture (seed 1) and measures its contacts.
+pub(super) fn simulate(classes: &[(f64, f64)], n_max: usize) -> Result<Simulation, CliError> {
+    let bad =
+        |e: cohesion_packing::PackingError| CliError::Failure(format!("mixture --accuracy: {e}"));
+    let psd = SizeDistribution::from_mass_fractions(classes).map_err(bad)?;
+    let numbers = psd.number_fractions().to_vec();
+    let spheres = spheres_for(&numbers, n_max);
+    let by_number: Vec<(f64, f64)> = psd.diameters_m().iter().copied().zip(numbers).collect();
+    let options = JammingOptions::new(spheres, 1, by_number);
+    let started = std::time::Instant::now();
+    let (packing, report) = generate_jammed_packing(&options, &mut |_| {}).map_err(bad)?;
+    if !report.converged {
+        return Err(CliError::Failure(format!(
+            "mixture --accuracy: the packing of {classes:?} did not converge"
+        )));
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    let s = contact_statistics(&packing, &ContactOptions::default()).map_err(bad)?;
+    let rattler_fractions = s
+        .classes
+        .iter()
+        .map(|c| {
+            let loose: usize = c.coordination_histogram.iter().take(2).sum();
+            loose as f64 / c.count.max(1) as f64
+        })
+        .collect();
+    Ok(Simulation {
+        classes: classes.to_vec(),
+        spheres,
+        seed: 1,
+        counts: s.classes.iter().map(|c| c.count).collect(),
+        packing_fraction: s.packing_fraction,
+        mean_coordination: s.mean_coordination,
+        mechanical_coordination: s.mechanical_coordination,
+        rattler_fractions,
+        partial_coordination: s.partial_coordination,
+        contact_fractions: s.contact_fractions,
+        seconds,
+    })
+}
