@@ -578,3 +578,46 @@ proptest! {
         }
     }
 }
+
+/// The terms-only evaluation (sweeps, calibration) skips what only the report reads: it must
+/// give the report's f_c to the bit, for every example under every strength model it accepts.
+#[test]
+fn the_terms_alone_are_the_reports_terms_under_every_model() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
+    let mut compared = 0;
+    for file in [
+        "bimodal_glass_beads",
+        "dry_glass_beads",
+        "humid_quartz",
+        "oiled_glass_beads",
+    ] {
+        let text = std::fs::read_to_string(format!("{root}/{file}.toml")).unwrap();
+        for model in [
+            "",
+            "perc",
+            "perc-extended",
+            "rumpf",
+            "perc-weighted",
+            "perc-contact-resolved",
+        ] {
+            let scene_text = if model.is_empty() {
+                text.clone()
+            } else {
+                format!("{text}\n[model]\nstrength = \"{model}\"\n")
+            };
+            let Ok(s) = Scene::from_toml_str(&scene_text) else {
+                continue;
+            };
+            let (Ok(terms), Ok(report)) = (evaluate_terms(&s), evaluate_scene(&s)) else {
+                continue;
+            };
+            assert_eq!(terms, report.terms, "{file} {model}");
+            assert_eq!(
+                terms.total_pa().to_bits(),
+                report.terms.total_pa().to_bits()
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared >= 10, "{compared} scene-model pairs compared");
+}
