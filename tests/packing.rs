@@ -353,3 +353,57 @@ fn random_mixing_refuses_inputs_it_cannot_weigh() {
     }
     assert!(random_mixing(&[1.0], &[3e-5], 6.0, shell).unwrap()[0][0] == 6.0);
 }
+
+/// The rattler-aware mixture model against the committed simulations it was not fitted to
+/// (docs/mixture_vs_simulation.md): every load-bearing contact fraction within 0.03 wherever
+/// fewer than half of the fines rattle (the 1:5 mixture at 10 % fines, whose fines nearly all
+/// rattle, is outside the model's reach and is reported, not hidden).
+#[test]
+fn shell_area_rattlers_meets_its_tolerance_on_held_out_simulations() {
+    use cohesion::packing::mixture::{MixtureModel, predict_mixture_contacts};
+    use cohesion::packing::psd::SizeDistribution;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/data/mixture_simulations.json"
+    ))
+    .unwrap();
+    let sims: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut checked = 0;
+    for s in sims.as_array().unwrap() {
+        let classes: Vec<(f64, f64)> = s["classes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| (c[0].as_f64().unwrap(), c[1].as_f64().unwrap()))
+            .collect();
+        let ratio = classes.last().unwrap().0 / classes[0].0;
+        let fitted = (classes.len() == 2
+            && ((ratio - 1.5).abs() < 1e-9 || (ratio - 3.0).abs() < 1e-9))
+            || (classes.len() == 3 && (classes[0].1 - 1.0 / 3.0).abs() < 1e-9);
+        let fine_rattlers = s["rattler_fractions"][0].as_f64().unwrap();
+        if fitted || fine_rattlers > 0.5 {
+            continue;
+        }
+        let psd = SizeDistribution::from_mass_fractions(&classes).unwrap();
+        let z = s["mean_coordination"].as_f64().unwrap();
+        let m = predict_mixture_contacts(&psd, MixtureModel::ShellAreaRattlers, z).unwrap();
+        for pair in s["load_bearing_contact_fractions"].as_array().unwrap() {
+            let key = pair[0].as_str().unwrap();
+            let (i, j) = key.split_once('-').unwrap();
+            let (i, j): (usize, usize) = (i.parse().unwrap(), j.parse().unwrap());
+            let predicted = m
+                .contact_fractions
+                .iter()
+                .find(|c| c.0 == (i, j))
+                .unwrap()
+                .1;
+            let simulated = pair[1].as_f64().unwrap();
+            assert!(
+                (predicted - simulated).abs() < 0.03,
+                "{classes:?} f_{key}: {predicted:.3} predicted, {simulated:.3} simulated"
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked >= 14, "{checked} held-out mixtures");
+}

@@ -122,6 +122,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         "partial_coordination": m.partial_coordination,
         "contact_fractions": fractions_json(&fractions),
         "number_fractions": psd.number_fractions(),
+        "rattler_fractions": m.rattler_fractions,
         "furnas_limit": upper_bound,
         "size_distribution": discretised.as_ref().map(|(p, d)| super::psd::psd_json(p, d)),
         "models": models,
@@ -137,10 +138,13 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         for (i, (d, x)) in classes.iter().enumerate() {
             writeln!(
                 w,
-                "  class {i}: d = {d:e} m, mass {x}, number {:.5}, Z_i = {:.4}, Z_ij = {:?}",
+                "  class {i}: d = {d:e} m, mass {x}, number {:.5}, Z_i = {:.4}, Z_ij = {:?}{}",
                 psd.number_fractions()[i],
                 m.class_coordination[i],
-                m.partial_coordination[i]
+                m.partial_coordination[i],
+                m.rattler_fractions
+                    .as_ref()
+                    .map_or(String::new(), |r| format!(", rattlers {:.4}", r[i]))
             )?;
         }
         for (k, f) in &fractions {

@@ -11,6 +11,7 @@
 //! docs/mixture_vs_simulation.md; [`MixtureModel::default`] is that one.
 
 pub mod number;
+pub mod rattlers;
 pub mod shell_area;
 pub mod surface_area;
 
@@ -28,11 +29,20 @@ pub enum MixtureModel {
     SurfaceArea,
     /// Number random mixing, w_ij = 1 ([`number`]; a size-blind baseline).
     Number,
+    /// Contact-shell mixing of the load-bearing spheres, with more unlike-size contacts and
+    /// each class's rattlers found from its coordination ([`rattlers`]; fitted to our jammed
+    /// packings).
+    ShellAreaRattlers,
 }
 
 impl MixtureModel {
     /// Every model, in the order the command line lists them.
-    pub const ALL: [Self; 3] = [Self::ShellArea, Self::SurfaceArea, Self::Number];
+    pub const ALL: [Self; 4] = [
+        Self::ShellArea,
+        Self::SurfaceArea,
+        Self::Number,
+        Self::ShellAreaRattlers,
+    ];
 
     /// The command-line name.
     pub fn name(self) -> &'static str {
@@ -40,6 +50,7 @@ impl MixtureModel {
             Self::ShellArea => "shell-area",
             Self::SurfaceArea => "surface-area",
             Self::Number => "number",
+            Self::ShellAreaRattlers => "shell-area-rattlers",
         }
     }
 
@@ -63,6 +74,7 @@ impl MixtureModel {
             Self::ShellArea => shell_area::shell_area_weight(diameter_i, diameter_j),
             Self::SurfaceArea => surface_area::surface_area_weight(diameter_i, diameter_j),
             Self::Number => number::number_weight(diameter_i, diameter_j),
+            Self::ShellAreaRattlers => rattlers::load_bearing_weight(diameter_i, diameter_j),
         }
     }
 }
@@ -78,6 +90,10 @@ pub struct MixtureContacts {
     pub contact_fractions: Vec<((usize, usize), f64)>,
     /// Number-weighted mean coordination Σ n_i Z_i.
     pub mean_coordination: f64,
+    /// Fraction of each class that rattles (fewer than 2 contacts, no load): predicted by
+    /// [`MixtureModel::ShellAreaRattlers`]; `None` from the random-mixing models, which do not
+    /// say.
+    pub rattler_fractions: Option<Vec<f64>>,
 }
 
 /// Contact fractions over unordered pairs from Z_ij and number fractions.
@@ -204,6 +220,9 @@ pub fn predict_mixture_contacts(
             valid: "> 0 and finite",
         });
     }
+    if model == MixtureModel::ShellAreaRattlers {
+        return rattlers::load_bearing_contacts(distribution, mean_coordination);
+    }
     let n = distribution.number_fractions();
     let z = random_mixing(n, distribution.diameters_m(), mean_coordination, |a, b| {
         model.pair_weight(a, b)
@@ -213,6 +232,7 @@ pub fn predict_mixture_contacts(
     Ok(MixtureContacts {
         contact_fractions: contact_fractions(n, &z),
         class_coordination: zi,
+        rattler_fractions: None,
         partial_coordination: z,
         mean_coordination: mean,
     })

@@ -11,6 +11,11 @@ use std::fmt::Write as _;
 /// The monosize packing fraction both packing models start from.
 const MONOSIZE: f64 = 0.64;
 
+/// Contact fractions keyed "i-j".
+type Fractions = Vec<(String, f64)>;
+/// Every model's errors against all and load-bearing contacts.
+type ModelErrors = Vec<[FractionErrors; 2]>;
+
 /// One model's errors on one simulation: the largest |Δf_ij| and the squares summed.
 #[derive(Debug, Clone, Copy, Default)]
 struct FractionErrors {
@@ -19,16 +24,53 @@ struct FractionErrors {
     count: usize,
 }
 
-/// The contact fractions a mixture model predicts for a simulated mixture at its simulated mean
-/// coordination, keyed like the simulation's.
-fn predicted(s: &Simulation, model: MixtureModel) -> Result<Vec<(String, f64)>, CliError> {
+impl FractionErrors {
+    fn add(&mut self, e: &Self) {
+        self.max = self.max.max(e.max);
+        self.sum_sq += e.sum_sq;
+        self.count += e.count;
+    }
+
+    fn rms(&self) -> f64 {
+        (self.sum_sq / self.count.max(1) as f64).sqrt()
+    }
+}
+
+/// Whether a simulation is among those `shell-area-rattlers`' three constants were fitted to:
+/// the binary mixtures of size ratio 1.5 and 3 and the first three-class one (equal masses); the
+/// others are held out.
+fn in_fit(s: &Simulation) -> bool {
+    match s.classes.as_slice() {
+        [(fine, _), (coarse, _)] => {
+            let ratio = coarse / fine;
+            (ratio - 1.5).abs() < 1e-9 || (ratio - 3.0).abs() < 1e-9
+        }
+        [a, b, c] => [a.1, b.1, c.1].iter().all(|x| (x - 1.0 / 3.0).abs() < 1e-9),
+        _ => false,
+    }
+}
+
+/// Whether most of the finest class rattles (a coarse skeleton with loose fines in its voids).
+fn mostly_rattling(s: &Simulation) -> bool {
+    s.rattler_fractions.first().is_some_and(|r| *r > 0.5)
+}
+
+/// The contact fractions (keyed like the simulation's) and, where the model predicts them, the
+/// rattler fractions of a mixture model for a simulated mixture at its simulated mean
+/// coordination.
+fn predicted(
+    s: &Simulation,
+    model: MixtureModel,
+) -> Result<(Fractions, Option<Vec<f64>>), CliError> {
     let bad = |e: cohesion_packing::PackingError| CliError::Failure(e.to_string());
     let psd = SizeDistribution::from_mass_fractions(&s.classes).map_err(bad)?;
     let m = predict_mixture_contacts(&psd, model, s.mean_coordination.max(1e-9)).map_err(bad)?;
-    Ok(m.contact_fractions
+    let f = m
+        .contact_fractions
         .iter()
         .map(|((i, j), f)| (format!("{i}-{j}"), *f))
-        .collect())
+        .collect();
+    Ok((f, m.rattler_fractions))
 }
 
 fn errors(sim: &[(String, f64)], model: &[(String, f64)]) -> FractionErrors {
@@ -53,7 +95,7 @@ fn packing_fractions(s: &Simulation) -> Result<(f64, f64), CliError> {
     ))
 }
 
-/// A mixture's name in the tables: `1:r x% fines` or the three classes.
+/// A mixture's name in the tables: `1:r at x % fines` or the three classes.
 fn label(s: &Simulation) -> String {
     let coarse = s.classes.last().map_or(1.0, |c| c.0);
     match s.classes.as_slice() {
@@ -70,21 +112,80 @@ fn f3(x: f64) -> String {
     format!("{x:.3}")
 }
 
-/// The report: one row per simulation, then every model's rms and worst case.
+fn pairs(f: &[(String, f64)]) -> String {
+    f.iter()
+        .map(|(k, f)| format!("{k} {}", f3(*f)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Every model's errors on `s` against all contacts and the load-bearing ones, and the rattler
+/// fractions of the model that predicts them.
+fn model_errors(s: &Simulation) -> Result<(ModelErrors, Option<Vec<f64>>), CliError> {
+    let lb = if s.load_bearing_contact_fractions.is_empty() {
+        &s.contact_fractions
+    } else {
+        &s.load_bearing_contact_fractions
+    };
+    let mut out = Vec::new();
+    let mut rattlers = None;
+    for m in MixtureModel::ALL {
+        let (f, r) = predicted(s, m)?;
+        rattlers = rattlers.or(r);
+        out.push([errors(&s.contact_fractions, &f), errors(lb, &f)]);
+    }
+    Ok((out, rattlers))
+}
+
+/// One table row of a simulation.
+fn row(
+    s: &Simulation,
+    e: &[[FractionErrors; 2]],
+    rattlers: Option<&[f64]>,
+) -> Result<String, CliError> {
+    let (cpm_phi, lpm_phi) = packing_fractions(s)?;
+    let r = s
+        .rattler_fractions
+        .iter()
+        .enumerate()
+        .map(|(i, r)| match rattlers {
+            Some(p) => format!("{} ({})", f3(*r), f3(p[i])),
+            None => f3(*r),
+        })
+        .collect::<Vec<_>>()
+        .join(" / ");
+    let cells: Vec<String> = e
+        .iter()
+        .map(|x| format!("{}; {}", f3(x[0].max), f3(x[1].max)))
+        .collect();
+    Ok(format!(
+        "| {}{} | {} ({}) | {:.4} | {cpm_phi:.4} | {lpm_phi:.4} | {:.3} | {r} | {}; {} | {} |",
+        label(s),
+        if in_fit(s) { " (fit)" } else { "" },
+        s.spheres,
+        s.counts.last().copied().unwrap_or(0),
+        s.packing_fraction,
+        s.mean_coordination,
+        pairs(&s.contact_fractions),
+        pairs(&s.load_bearing_contact_fractions),
+        cells.join(" | ")
+    ))
+}
+
+/// The report: one row per simulation, then every model's rms and worst cases.
 pub(super) fn report(sims: &[Simulation], source: &str) -> Result<String, CliError> {
-    let mut out = String::new();
-    let w = &mut out;
+    let mut w = String::new();
+    let models = MixtureModel::ALL;
     let _ = writeln!(w, "# Mixture models against simulated packings\n");
     let _ = writeln!(
         w,
-        "Generated by `cohesion mixture --accuracy --simulations {source}` (the simulations: `--regenerate` packs them again, about 15 min on 2 cores). Every mixture is packed by `cohesion pack`'s generator (frictionless spheres jammed at p = 1e-4, seed 1, enough spheres for 150 of the coarsest class up to `--n-max`), its contacts counted at gap tolerance 1e-3; each mixture model predicts the contact fractions f_ij at the simulated mean coordination (so the models are compared on how they split contacts between classes, not on Z); the packing models predict φ from the monosize 0.64. Rattlers: the fraction of each class with fewer than 2 contacts.\n"
+        "Generated by `cohesion mixture --accuracy --simulations {source}` (the simulations: `--regenerate` packs them again, about 15 min on 2 cores). Every mixture is packed by `cohesion pack`'s generator (frictionless spheres jammed at p = 1e-4, seed 1, enough spheres for 150 of the coarsest class up to `--n-max`), its contacts counted at gap tolerance 1e-3; each mixture model predicts the contact fractions f_ij at the simulated mean coordination (so the models are compared on how they split contacts between classes, not on Z); the packing models predict φ from the monosize 0.64. Rattlers: the fraction of each class with fewer than 2 contacts; load-bearing contacts: those between two spheres with at least 2 contacts each (a rattler's contact carries no load). `shell-area-rattlers` predicts the load-bearing contacts; its three constants were fitted to the rows marked (fit), the others are held out.\n"
     );
-    let models = MixtureModel::ALL;
     let _ = writeln!(
         w,
-        "| mixture | spheres (coarsest) | φ sim | φ CPM | φ LPM | Z sim | rattlers by class | f_ij sim | {} |",
+        "| mixture | spheres (coarsest) | φ sim | φ CPM | φ LPM | Z sim | rattlers by class, sim (predicted) | f_ij sim: all contacts; load-bearing | {} |",
         models
-            .map(|m| format!("max \\|Δf\\| {}", m.name()))
+            .map(|m| format!("max \\|Δf\\| {} (all; load-bearing)", m.name()))
             .join(" | ")
     );
     let _ = writeln!(
@@ -92,60 +193,64 @@ pub(super) fn report(sims: &[Simulation], source: &str) -> Result<String, CliErr
         "|---|---|---|---|---|---|---|---|{}",
         "---|".repeat(models.len())
     );
-    let mut totals = vec![FractionErrors::default(); models.len()];
-    let mut worst: Vec<(f64, String)> = vec![(0.0, String::new()); models.len()];
+    // Per model: all contacts, load-bearing, load-bearing on held-out mixtures; worst cases.
+    let mut totals = vec![[FractionErrors::default(); 4]; models.len()];
+    let mut worst: Vec<[(f64, String); 2]> = vec![Default::default(); models.len()];
+    for s in sims {
+        let (e, rattlers) = model_errors(s)?;
+        for (k, ek) in e.iter().enumerate() {
+            for x in 0..2 {
+                totals[k][x].add(&ek[x]);
+                if ek[x].max > worst[k][x].0 {
+                    worst[k][x] = (ek[x].max, label(s));
+                }
+            }
+            if !in_fit(s) {
+                totals[k][2].add(&ek[1]);
+                if !mostly_rattling(s) {
+                    totals[k][3].add(&ek[1]);
+                }
+            }
+        }
+        let _ = writeln!(w, "{}", row(s, &e, rattlers.as_deref())?);
+    }
+    let _ = writeln!(
+        w,
+        "\n| mixture model | rms Δf, all contacts | max \\|Δf\\| | worst at | rms Δf, load-bearing | max \\|Δf\\| | worst at | load-bearing, held-out mixtures: rms; max | the same where fewer than half the fines rattle |\n|---|---|---|---|---|---|---|---|---|"
+    );
+    for (k, m) in models.iter().enumerate() {
+        let t = &totals[k];
+        let _ = writeln!(
+            w,
+            "| {} | {} | {} | {} | {} | {} | {} | {}; {} | {}; {} |",
+            m.name(),
+            f3(t[0].rms()),
+            f3(t[0].max),
+            worst[k][0].1,
+            f3(t[1].rms()),
+            f3(t[1].max),
+            worst[k][1].1,
+            f3(t[2].rms()),
+            f3(t[2].max),
+            f3(t[3].rms()),
+            f3(t[3].max)
+        );
+    }
+    packing_summary(&mut w, sims)?;
+    let _ = writeln!(
+        w,
+        "\nTargets (issue 20): every f_ij within 0.03 (rms ≤ 0.015), φ within 0.01. Rows with fewer than 50 spheres of the coarsest class are statistically thin: their f_ij involving that class carry a sampling error of several hundredths."
+    );
+    Ok(w)
+}
+
+/// The packing-fraction models' rms and largest error.
+fn packing_summary(w: &mut String, sims: &[Simulation]) -> Result<(), CliError> {
     let (mut dphi_cpm, mut dphi_lpm) = (Vec::new(), Vec::new());
     for s in sims {
         let (cpm_phi, lpm_phi) = packing_fractions(s)?;
         dphi_cpm.push((cpm_phi - s.packing_fraction, label(s)));
         dphi_lpm.push((lpm_phi - s.packing_fraction, label(s)));
-        let mut cells = Vec::new();
-        for (k, &m) in models.iter().enumerate() {
-            let e = errors(&s.contact_fractions, &predicted(s, m)?);
-            totals[k].max = totals[k].max.max(e.max);
-            totals[k].sum_sq += e.sum_sq;
-            totals[k].count += e.count;
-            if e.max > worst[k].0 {
-                worst[k] = (e.max, label(s));
-            }
-            cells.push(f3(e.max));
-        }
-        let _ = writeln!(
-            w,
-            "| {} | {} ({}) | {:.4} | {cpm_phi:.4} | {lpm_phi:.4} | {:.3} | {} | {} | {} |",
-            label(s),
-            s.spheres,
-            s.counts.last().copied().unwrap_or(0),
-            s.packing_fraction,
-            s.mean_coordination,
-            s.rattler_fractions
-                .iter()
-                .map(|r| f3(*r))
-                .collect::<Vec<_>>()
-                .join("/"),
-            s.contact_fractions
-                .iter()
-                .map(|(k, f)| format!("{k} {}", f3(*f)))
-                .collect::<Vec<_>>()
-                .join(", "),
-            cells.join(" | ")
-        );
-    }
-    let _ = writeln!(
-        w,
-        "\n| mixture model | rms Δf | max \\|Δf\\| | worst at |\n|---|---|---|---|"
-    );
-    for (k, m) in models.iter().enumerate() {
-        let t = totals[k];
-        let rms = (t.sum_sq / t.count.max(1) as f64).sqrt();
-        let _ = writeln!(
-            w,
-            "| {} | {} | {} | {} |",
-            m.name(),
-            f3(rms),
-            f3(t.max),
-            worst[k].1
-        );
     }
     let _ = writeln!(
         w,
@@ -162,9 +267,5 @@ pub(super) fn report(sims: &[Simulation], source: &str) -> Result<String, CliErr
             .map_or((0.0, String::new()), |x| (x.0, x.1.clone()));
         let _ = writeln!(w, "| {name} | {rms:.4} | {dmax:+.4} | {at} |");
     }
-    let _ = writeln!(
-        w,
-        "\nTargets (issue 20): every f_ij within 0.03 (rms ≤ 0.015), φ within 0.01. Rows with fewer than 50 spheres of the coarsest class are statistically thin: their f_ij involving that class carry a sampling error of several hundredths."
-    );
-    Ok(out)
+    Ok(())
 }

@@ -43,6 +43,10 @@ pub(super) struct Simulation {
     pub(super) partial_coordination: Vec<Vec<f64>>,
     /// f_ij keyed "i-j" (i ≤ j).
     pub(super) contact_fractions: Vec<(String, f64)>,
+    /// f_ij of the load-bearing contacts: both spheres with at least 2 contacts (a rattler's
+    /// contact carries no load). Empty in simulations written before it was recorded.
+    #[serde(default)]
+    pub(super) load_bearing_contact_fractions: Vec<(String, f64)>,
     /// Wall-clock time of the packing (s).
     pub(super) seconds: f64,
 }
@@ -89,6 +93,8 @@ pub(super) fn simulate(classes: &[(f64, f64)], n_max: usize) -> Result<Simulatio
     }
     let seconds = started.elapsed().as_secs_f64();
     let s = contact_statistics(&packing, &ContactOptions::default()).map_err(bad)?;
+    let load_bearing_contact_fractions =
+        load_bearing_fractions(&packing, psd.diameters_m()).map_err(bad)?;
     let rattler_fractions = s
         .classes
         .iter()
@@ -108,6 +114,51 @@ pub(super) fn simulate(classes: &[(f64, f64)], n_max: usize) -> Result<Simulatio
         rattler_fractions,
         partial_coordination: s.partial_coordination,
         contact_fractions: s.contact_fractions,
+        load_bearing_contact_fractions,
         seconds,
     })
+}
+
+/// f_ij over the contacts whose two spheres both have at least 2 contacts, classes by the
+/// nearest of `diameters_m` (a packing of these classes has exactly these diameters).
+fn load_bearing_fractions(
+    packing: &cohesion_packing::io::Packing,
+    diameters_m: &[f64],
+) -> Result<Vec<(String, f64)>, cohesion_packing::PackingError> {
+    let pairs = cohesion_packing::contacts::contact_pairs(packing, &ContactOptions::default())?;
+    let mut degree = vec![0usize; packing.radii.len()];
+    for c in &pairs {
+        degree[c.i] += 1;
+        degree[c.j] += 1;
+    }
+    let class_of = |r: f64| {
+        (0..diameters_m.len())
+            .min_by(|&a, &b| {
+                (diameters_m[a] - 2.0 * r)
+                    .abs()
+                    .total_cmp(&(diameters_m[b] - 2.0 * r).abs())
+            })
+            .unwrap_or(0)
+    };
+    let k = diameters_m.len();
+    let mut counts = vec![vec![0usize; k]; k];
+    let mut total = 0usize;
+    for c in pairs
+        .iter()
+        .filter(|c| degree[c.i] >= 2 && degree[c.j] >= 2)
+    {
+        let (a, b) = (class_of(packing.radii[c.i]), class_of(packing.radii[c.j]));
+        counts[a.min(b)][a.max(b)] += 1;
+        total += 1;
+    }
+    let mut out = Vec::new();
+    for i in 0..k {
+        for j in i..k {
+            out.push((
+                format!("{i}-{j}"),
+                counts[i][j] as f64 / total.max(1) as f64,
+            ));
+        }
+    }
+    Ok(out)
 }
