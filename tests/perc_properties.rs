@@ -288,7 +288,7 @@ fn planner_decisions_for_each_kind_of_scene() {
         "{:?}",
         r.models_used
     );
-    assert_used(&r, "shell-area mixture model");
+    assert_used(&r, "shell-area-rattlers mixture model");
     assert_eq!(r.classes.len(), 2);
     let weighted = format!("{bimodal}\n[model]\nstrength = \"perc-weighted\"\n");
     let r = evaluate_scene(&scene(&weighted)).unwrap();

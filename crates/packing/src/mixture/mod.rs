@@ -21,9 +21,7 @@ use crate::psd::SizeDistribution;
 /// The analytic mixture models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum MixtureModel {
-    /// Contact-shell random mixing, w_ij = (d_i + d_j)² ([`shell_area`]); the closest to our
-    /// simulated packings, hence the default.
-    #[default]
+    /// Contact-shell random mixing, w_ij = (d_i + d_j)² ([`shell_area`]).
     ShellArea,
     /// Surface-area random mixing, w_ij = d_i² d_j² ([`surface_area`]).
     SurfaceArea,
@@ -31,7 +29,8 @@ pub enum MixtureModel {
     Number,
     /// Contact-shell mixing of the load-bearing spheres, with more unlike-size contacts and
     /// each class's rattlers found from its coordination ([`rattlers`]; fitted to our jammed
-    /// packings).
+    /// packings, the closest to them on held-out mixtures, hence the default).
+    #[default]
     ShellAreaRattlers,
 }
 
