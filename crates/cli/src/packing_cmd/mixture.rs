@@ -27,15 +27,15 @@ pub struct MixtureArgs {
     /// With --accuracy: pack the simulations again even if --simulations exists.
     #[arg(long, requires = "accuracy")]
     pub regenerate: bool,
-    /// With --accuracy: the most spheres of one packing.
-    #[arg(long, default_value_t = 20_000, requires = "accuracy")]
-    pub n_max: usize,
+    /// With --accuracy: the most spheres of one packing (default 20 000).
+    #[arg(long, requires = "accuracy")]
+    pub n_max: Option<usize>,
     /// At most this many classes from --psd (default: the fewest that keep d32, d43 and the
     /// span within 1 %).
     #[arg(long, value_name = "K", requires = "psd")]
     pub psd_classes: Option<usize>,
     /// Mixture model for the partial coordination numbers: shell-area, surface-area or number.
-    #[arg(long, default_value = "shell-area")]
+    #[arg(long, default_value = "shell-area-rattlers")]
     pub model: String,
     /// Packing fraction (default: predicted by --packing-model).
     #[arg(long)]
@@ -72,11 +72,20 @@ pub fn parse_class(spec: &str) -> Result<(f64, f64), CliError> {
 
 /// Runs `mixture`.
 pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
+    // clap's `requires` is not enforced beside --class's conflicts: checked here.
+    if a.psd_classes.is_some() && a.psd.is_none() {
+        return Err(CliError::input("--psd-classes needs --psd FILE"));
+    }
+    if !a.accuracy && (a.simulations.is_some() || a.regenerate || a.n_max.is_some()) {
+        return Err(CliError::input(
+            "--simulations, --regenerate and --n-max go with --accuracy",
+        ));
+    }
     if a.accuracy {
         return super::mixture_accuracy::run(
             a.simulations.as_deref(),
             a.regenerate,
-            a.n_max,
+            a.n_max.unwrap_or(20_000),
             a.output.as_deref(),
         );
     }

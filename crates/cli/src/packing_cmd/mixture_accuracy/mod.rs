@@ -19,6 +19,12 @@ pub(super) fn run(
     output: Option<&Path>,
 ) -> Result<(), CliError> {
     let existing = simulations.filter(|p| p.exists() && !regenerate);
+    // Where the report and new simulations go is checked before 15 minutes of packing.
+    let mut report_sink = Sink::open(output)?;
+    let mut data_sink = match (existing, simulations) {
+        (None, Some(path)) => Some(Sink::open_for("--simulations", Some(path))?),
+        _ => None,
+    };
     let sims: Vec<Simulation> = match existing {
         Some(path) => {
             let text = crate::error::read_utf8_file(path, "simulations")?;
@@ -43,8 +49,7 @@ pub(super) fn run(
                 );
                 sims.push(s);
             }
-            if let Some(path) = simulations {
-                let mut sink = Sink::open_for("--simulations", Some(path))?;
+            if let Some(mut sink) = data_sink.take() {
                 let text = serde_json::to_string_pretty(&sims)
                     .map_err(|e| CliError::Failure(format!("simulations: {e}")))?;
                 sink.writer()
@@ -57,9 +62,9 @@ pub(super) fn run(
     };
     let source = simulations.map_or("FILE".into(), |p| p.display().to_string());
     let text = report::report(&sims, &source)?;
-    let mut sink = Sink::open(output)?;
-    sink.writer()
+    report_sink
+        .writer()
         .write_all(text.as_bytes())
         .map_err(|e| CliError::io("output", e))?;
-    sink.finish()
+    report_sink.finish()
 }
