@@ -295,7 +295,12 @@ fn mixture_accuracy_reports_each_model_against_the_simulations_it_reads() {
     let report = text(&o.stdout);
     assert!(report.starts_with("# Mixture models against simulated packings"));
     // The report's errors are those of `mixture` itself at the simulated coordination.
-    for model in ["shell-area", "surface-area", "number", "shell-area-rattlers"] {
+    for model in [
+        "shell-area",
+        "surface-area",
+        "number",
+        "shell-area-rattlers",
+    ] {
         let v = json(&[
             "mixture",
             "--class",
@@ -335,8 +340,14 @@ fn mixture_accuracy_reports_each_model_against_the_simulations_it_reads() {
     let o = cohesion(&["mixture", "--accuracy", "--class", "1e-5:1"]);
     assert_eq!(o.status.code(), Some(2));
     for (args, expected) in [
-        (vec!["--class", "1e-5:1", "--psd-classes", "3"], "--psd-classes needs --psd"),
-        (vec!["--class", "1e-5:1", "--regenerate"], "go with --accuracy"),
+        (
+            vec!["--class", "1e-5:1", "--psd-classes", "3"],
+            "--psd-classes needs --psd",
+        ),
+        (
+            vec!["--class", "1e-5:1", "--regenerate"],
+            "go with --accuracy",
+        ),
     ] {
         let mut all = vec!["mixture"];
         all.extend(args);
