@@ -376,10 +376,7 @@ fn shell_area_rattlers_meets_its_tolerance_on_held_out_simulations() {
             .iter()
             .map(|c| (c[0].as_f64().unwrap(), c[1].as_f64().unwrap()))
             .collect();
-        let ratio = classes.last().unwrap().0 / classes[0].0;
-        let fitted = (classes.len() == 2
-            && ((ratio - 1.5).abs() < 1e-9 || (ratio - 3.0).abs() < 1e-9))
-            || (classes.len() == 3 && (classes[0].1 - 1.0 / 3.0).abs() < 1e-9);
+        let fitted = cohesion::packing::mixture::rattlers::in_fitted_set(&classes);
         let fine_rattlers = s["rattler_fractions"][0].as_f64().unwrap();
         if fitted || fine_rattlers > 0.5 {
             continue;

@@ -333,6 +333,10 @@ pub struct ContactPair {
 
 /// Every contact of `p` by the rule of [`find_contacts`], with its gap, ordered by (i, j).
 ///
+/// # Formula
+/// h_ij = |x_j − x_i| − r_i − r_j, x_j − x_i by minimum image on periodic axes
+/// ([`Packing::branch_vector`]).
+///
 /// # Errors
 /// Those of [`find_contacts`].
 ///

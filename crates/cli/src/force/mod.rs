@@ -122,6 +122,10 @@ fn drive(
     };
     let eval = |row: &Row<'_>, warn: &WarnOnce| {
         let mut values = labels(row)?;
+        if values.is_empty() {
+            // No labels: the row's values as they are (no second vector per row).
+            return eval(row, warn);
+        }
         values.extend(eval(row, warn)?);
         Ok(values)
     };

@@ -190,27 +190,22 @@ pub fn pack(a: PackArgs) -> Result<(), CliError> {
     };
     let mut sink = Sink::open(a.output.as_deref())?;
     let w = sink.writer();
-    if let Some(density) = density {
-        cohesion_packing::io::write_lammps_data(&mut *w, &packing, density)
-            .map_err(|e| CliError::io("output", e))?;
-        sink.finish()?;
-        eprintln!("{summary}");
-        eprintln!("{stress}");
-        if let Some(line) = &stability {
-            eprintln!("{line}");
+    let written = match density {
+        // A data file has no comment lines for the report: it goes to stderr only.
+        Some(density) => cohesion_packing::io::write_lammps_data(&mut *w, &packing, density),
+        None => {
+            let mut header = format!(
+                "# cohesion pack --n {} --seed {} --pressure {:e} --force-tolerance {:e}\n# {summary}\n# {stress}\n",
+                a.n, a.seed, a.pressure, a.force_tolerance
+            );
+            if let Some(line) = &stability {
+                header.push_str(&format!("# {line}\n"));
+            }
+            w.write_all(header.as_bytes())
+                .and_then(|()| write_packing(&mut *w, &packing))
         }
-        return Ok(());
-    }
-    let mut header = format!(
-        "# cohesion pack --n {} --seed {} --pressure {:e} --force-tolerance {:e}\n# {summary}\n# {stress}\n",
-        a.n, a.seed, a.pressure, a.force_tolerance
-    );
-    if let Some(line) = &stability {
-        header.push_str(&format!("# {line}\n"));
-    }
-    w.write_all(header.as_bytes())
-        .and_then(|()| write_packing(&mut *w, &packing))
-        .map_err(|e| CliError::io("output", e))?;
+    };
+    written.map_err(|e| CliError::io("output", e))?;
     sink.finish()?;
     eprintln!("{summary}");
     eprintln!("{stress}");

@@ -23,6 +23,21 @@ pub const RATTLER_STEEPNESS: f64 = 0.886;
 /// The class coordination Z_half at which half of a class rattles.
 pub const RATTLER_HALF_COORDINATION: f64 = 2.106;
 
+/// Whether a mixture, (diameter, mass fraction) finest first, is one of those the three
+/// constants were fitted to: a binary mixture of size ratio 1.5 or 3, or the three-class mixture
+/// of equal masses. Every other simulated mixture is held out (`cohesion mixture --accuracy`
+/// marks the fitted rows).
+pub fn in_fitted_set(classes: &[(f64, f64)]) -> bool {
+    match classes {
+        [(fine, _), (coarse, _)] => {
+            let ratio = coarse / fine;
+            (ratio - 1.5).abs() < 1e-9 || (ratio - 3.0).abs() < 1e-9
+        }
+        [a, b, c] => [a.1, b.1, c.1].iter().all(|x| (x - 1.0 / 3.0).abs() < 1e-9),
+        _ => false,
+    }
+}
+
 /// The pair weight of the load-bearing spheres.
 ///
 /// # Formula
@@ -55,6 +70,19 @@ pub fn load_bearing_weight(diameter_i: f64, diameter_j: f64) -> f64 {
 ///
 /// # Errors
 /// [`PackingError::Invalid`] when the iteration does not settle within 2 000 steps.
+///
+/// # References
+/// The contact shell of N. Ouchiyama, T. Tanaka, Ind. Eng. Chem. Fundam. 19 (1980) 338; the
+/// cross-contact factor, the rattler law and their constants are fitted here to frictionless
+/// jammed packings of `cohesion pack` (docs/packing.md, docs/mixture_vs_simulation.md).
+///
+/// ```
+/// # use cohesion_packing::{psd::SizeDistribution, mixture::rattlers::load_bearing_contacts};
+/// let d = SizeDistribution::bimodal(20e-6, 100e-6, 0.5).unwrap();
+/// let m = load_bearing_contacts(&d, 6.0).unwrap();
+/// let r = m.rattler_fractions.unwrap();
+/// assert!(r[0] > r[1] && r[0] < 0.1);
+/// ```
 pub fn load_bearing_contacts(
     distribution: &SizeDistribution,
     mean_coordination: f64,

@@ -121,37 +121,36 @@ impl Layout {
                 valid_columns()
             )));
         };
-        let find = |n: &str| sizes.iter().find(|s| s.0 == n).map(|s| (s.1, s.2));
-        let layout = |kind, first: (f64, usize), upper: Option<usize>| Self {
+        let layout = |kind, (_, per_metre, first): (&str, f64, usize), upper: Option<usize>| Self {
             sizes: kind,
-            size_columns: (first.1, upper),
-            per_metre: first.0,
+            size_columns: (first, upper),
+            per_metre,
             amount_column,
             amount_name,
             basis,
             form,
         };
+        let edges_error = |a: &str, b: &str| {
+            header_error(format!(
+                "size columns '{a}' and '{b}': give diameter_m, diameter_um, lower_m with upper_m, or lower_um with upper_um"
+            ))
+        };
         let names: Vec<&str> = sizes.iter().map(|s| s.0).collect();
-        match names.as_slice() {
-            [d] if d.starts_with("diameter") => {
-                Ok(layout(Sizes::Diameter, find(d).unwrap_or((1.0, 0)), None))
-            }
+        match sizes.as_slice() {
+            [d] if d.0.starts_with("diameter") => Ok(layout(Sizes::Diameter, *d, None)),
             [a, b] => {
-                let (lower, upper) = if a.starts_with("lower") {
+                let (lower, upper) = if a.0.starts_with("lower") {
                     (a, b)
                 } else {
                     (b, a)
                 };
-                let unit = |n: &str| n.rsplit('_').next().unwrap_or("").to_owned();
-                if !(lower.starts_with("lower") && upper.starts_with("upper"))
-                    || unit(lower) != unit(upper)
+                // Same unit: the factors agree (lower_um with upper_um, lower_m with upper_m).
+                if !(lower.0.starts_with("lower") && upper.0.starts_with("upper"))
+                    || lower.1 != upper.1
                 {
-                    return Err(header_error(format!(
-                        "size columns '{a}' and '{b}': give diameter_m, diameter_um, lower_m with upper_m, or lower_um with upper_um"
-                    )));
+                    return Err(edges_error(a.0, b.0));
                 }
-                let l = find(lower).unwrap_or((1.0, 0));
-                Ok(layout(Sizes::Edges, l, find(upper).map(|u| u.1)))
+                Ok(layout(Sizes::Edges, *lower, Some(upper.2)))
             }
             [] => Err(header_error(format!("no size column: {}", valid_columns()))),
             _ => Err(header_error(format!(

@@ -36,18 +36,9 @@ impl FractionErrors {
     }
 }
 
-/// Whether a simulation is among those `shell-area-rattlers`' three constants were fitted to:
-/// the binary mixtures of size ratio 1.5 and 3 and the first three-class one (equal masses); the
-/// others are held out.
+/// Whether a simulation is among those `shell-area-rattlers`' constants were fitted to.
 fn in_fit(s: &Simulation) -> bool {
-    match s.classes.as_slice() {
-        [(fine, _), (coarse, _)] => {
-            let ratio = coarse / fine;
-            (ratio - 1.5).abs() < 1e-9 || (ratio - 3.0).abs() < 1e-9
-        }
-        [a, b, c] => [a.1, b.1, c.1].iter().all(|x| (x - 1.0 / 3.0).abs() < 1e-9),
-        _ => false,
-    }
+    cohesion_packing::mixture::rattlers::in_fitted_set(&s.classes)
 }
 
 /// Whether most of the finest class rattles (a coarse skeleton with loose fines in its voids).
