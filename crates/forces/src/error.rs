@@ -25,6 +25,32 @@ pub enum ForceError {
         /// Why, in one line.
         reason: String,
     },
+    /// A parameter the configuration needs was not given.
+    #[error("{parameter} is required {needed_by}")]
+    Missing {
+        /// Name of the missing parameter (`r2_m`).
+        parameter: &'static str,
+        /// What needs it, as a phrase (`for geometry sphere-sphere`, `with roughness_rms_m`).
+        needed_by: String,
+    },
+    /// A name that is none of the accepted ones.
+    #[error("{parameter} = '{value}' is not valid: must be {valid}")]
+    UnknownName {
+        /// Name of the parameter (`geometry`).
+        parameter: &'static str,
+        /// The rejected name.
+        value: String,
+        /// The accepted names, in words.
+        valid: &'static str,
+    },
+    /// A parameter given where it does not apply.
+    #[error("{parameter}: {reason}")]
+    Inapplicable {
+        /// Name of the parameter.
+        parameter: &'static str,
+        /// Why it does not apply, in one line.
+        reason: String,
+    },
     /// A bracketed root search was given an interval without a sign change.
     #[error("no root of {what} in [{}, {}]", crate::error::brief(*.lower), crate::error::brief(*.upper))]
     NoRoot {

@@ -43,6 +43,49 @@ impl Geometry {
         Ok(Self::SphereSphere { r1_m, r2_m })
     }
 
+    /// The geometry named `sphere-plane` or `sphere-sphere` (the names of the command line and
+    /// of batch files), with its radii: a plane has no second radius, so `r2_m` is not used
+    /// there; two spheres need it.
+    ///
+    /// # Errors
+    /// [`ForceError::UnknownName`] for another name, [`ForceError::Missing`] for two spheres
+    /// without `r2_m`, and the range errors of [`Geometry::sphere_plane`] and
+    /// [`Geometry::sphere_sphere`].
+    ///
+    /// ```
+    /// # use cohesion_forces::Geometry;
+    /// let g = Geometry::from_name("sphere-sphere", 10e-6, Some(20e-6)).unwrap();
+    /// assert_eq!(g.smaller_radius_m(), 10e-6);
+    /// let e = Geometry::from_name("sphere-sphere", 10e-6, None).unwrap_err();
+    /// assert_eq!(e.to_string(), "r2_m is required for geometry sphere-sphere");
+    /// assert!(Geometry::from_name("sphere-cube", 1.0, None).is_err());
+    /// ```
+    pub fn from_name(name: &str, r1_m: f64, r2_m: Option<f64>) -> Result<Self> {
+        match name {
+            "sphere-plane" => Self::sphere_plane(r1_m),
+            "sphere-sphere" => {
+                let r2_m = r2_m.ok_or_else(|| ForceError::Missing {
+                    parameter: "r2_m",
+                    needed_by: "for geometry sphere-sphere".into(),
+                })?;
+                Self::sphere_sphere(r1_m, r2_m)
+            }
+            other => Err(ForceError::UnknownName {
+                parameter: "geometry",
+                value: other.into(),
+                valid: "sphere-sphere or sphere-plane",
+            }),
+        }
+    }
+
+    /// The name [`Geometry::from_name`] takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::SpherePlane { .. } => "sphere-plane",
+            Self::SphereSphere { .. } => "sphere-sphere",
+        }
+    }
+
     /// Reduced radius R₁R₂/(R₁+R₂) (sphere–plane: R), the Derjaguin radius of two spheres.
     pub fn reduced_radius_m(self) -> f64 {
         match self {

@@ -292,6 +292,31 @@ fn short(v: f64) -> String {
     crate::error::brief(v)
 }
 
+/// A bridge volume beside the particle: a bridge holds far less liquid than a particle
+/// (V/R³ ≤ 0.1 over the exact solver's whole domain); a volume of the order of the particle's or
+/// larger was probably given in µm³.
+///
+/// ```
+/// # use cohesion_forces::plausible::bridge_volume_warning;
+/// assert!(bridge_volume_warning(1e-18, 10e-6).is_none());
+/// let w = bridge_volume_warning(5.0, 10e-6).unwrap();
+/// assert!(w.contains("did you mean 5e-18 m3"), "{w}");
+/// ```
+pub fn bridge_volume_warning(volume_m3: f64, radius_m: f64) -> Option<String> {
+    let ratio = volume_m3 / radius_m.powi(3);
+    if !(ratio.is_finite() && ratio > 0.1) {
+        return None;
+    }
+    let hint = if (1e-9..=0.1).contains(&(volume_m3 * 1e-18 / radius_m.powi(3))) {
+        format!(": did you mean {volume_m3}e-18 m3 (µm³)?")
+    } else {
+        String::new()
+    };
+    Some(format!(
+        "volume_m3 = {volume_m3:e} m3 is {ratio:.3e} times the cube of the smaller radius: a pendular bridge holds far less liquid than its particle (V/R³ <= 0.1){hint}"
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

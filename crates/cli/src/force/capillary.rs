@@ -4,10 +4,11 @@ use super::{Common, PairArgs, check_radii, drive, num, number_field, opt_num, sp
 use crate::error::CliError;
 use crate::input::{Header, Row, Schema};
 use crate::output::Value;
-use crate::warn_once::{WarnOnce, bridge_volume_warning};
+use crate::warn_once::WarnOnce;
 use clap::Args;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::plausible::Quantity;
+use cohesion_forces::plausible::bridge_volume_warning;
 use cohesion_forces::{Bridge, CapillaryModel, ContactAngle};
 
 /// `cohesion force capillary`.
@@ -109,10 +110,8 @@ const CAPILLARY_IN: Schema<'static> = Schema {
     ],
     optional: &["r2_m", SECOND_ANGLE],
 };
-/// The tolerance of `--model auto` when none is given: 0.1 %, below every closed form's
-/// measured error nearly everywhere, so the default answer is exact unless a closed form is
-/// measured to be that close (docs/accuracy.md).
-pub const DEFAULT_AUTO_TOLERANCE: f64 = 1e-3;
+/// The tolerance of `--model auto` when none is given (the library's).
+pub const DEFAULT_AUTO_TOLERANCE: f64 = cohesion_forces::capillary::auto::DEFAULT_TOLERANCE;
 
 /// The capillary model a command asked for.
 #[derive(Debug, Clone, Copy)]

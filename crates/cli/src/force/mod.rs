@@ -251,28 +251,17 @@ fn opt_num(x: Option<f64>) -> Value {
 fn sphere_geometry(row: &Row<'_>) -> Result<(Geometry, &'static str, Option<f64>), CliError> {
     let name = row.required_text("geometry")?;
     let r1 = row.number("r1_m")?;
-    match name {
-        // A plane has no second radius: a value in the column is checked, not used, not echoed.
-        "sphere-plane" => {
-            row.optional_number("r2_m")?;
-            Ok((
-                Geometry::sphere_plane(r1).map_err(|e| row.context(e))?,
-                "sphere-plane",
-                None,
-            ))
-        }
-        "sphere-sphere" => {
-            let r2 = row.number("r2_m")?;
-            Ok((
-                Geometry::sphere_sphere(r1, r2).map_err(|e| row.context(e))?,
-                "sphere-sphere",
-                Some(r2),
-            ))
-        }
-        other => Err(row.context(CliError::input(format!(
-            "geometry = '{other}' is not valid: must be sphere-sphere or sphere-plane"
-        )))),
-    }
+    // A plane has no second radius: a value in the column is checked, not used, not echoed.
+    let r2 = if name == "sphere-plane" {
+        row.optional_number("r2_m")?;
+        None
+    } else if name == "sphere-sphere" {
+        Some(row.number("r2_m")?)
+    } else {
+        None
+    };
+    let geometry = Geometry::from_name(name, r1, r2).map_err(|e| row.context(e))?;
+    Ok((geometry, geometry.name(), r2))
 }
 
 /// Warns (once per column) about radii that look like unit slips.

@@ -7,8 +7,8 @@ use crate::output::Value;
 use crate::warn_once::WarnOnce;
 use clap::Args;
 use cohesion_forces::plausible::Quantity;
-use cohesion_forces::vdw::roughness::{Roughness, rabinovich_rough_sphere_plane};
-use cohesion_forces::vdw::{VdwForm, VdwGeometry, evaluate_vdw};
+use cohesion_forces::vdw::named::{evaluate_named_vdw, vdw_law_name};
+use cohesion_forces::vdw::{VdwForm, VdwGeometry};
 
 /// `cohesion force vdw`.
 #[derive(Debug, Args)]
@@ -133,76 +133,6 @@ fn vdw_columns(single: Option<&str>) -> Vec<&'static str> {
         }
     }
 }
-/// The geometry of a row, with the radii it needs.
-fn vdw_geometry(
-    row: &Row<'_>,
-    name: &str,
-    r1: Option<f64>,
-    r2: Option<f64>,
-) -> Result<VdwGeometry, CliError> {
-    let need = |v: Option<f64>, n: &str| {
-        v.ok_or_else(|| {
-            row.context(CliError::input(format!(
-                "{n} is required for geometry {name}"
-            )))
-        })
-    };
-    Ok(match name {
-        "plate-plate" => VdwGeometry::PlatePlate,
-        "sphere-plane" => VdwGeometry::SpherePlane {
-            radius_m: need(r1, "r1_m")?,
-        },
-        "sphere-sphere" => VdwGeometry::SphereSphere {
-            r1_m: need(r1, "r1_m")?,
-            r2_m: need(r2, "r2_m")?,
-        },
-        "crossed-cylinders" => VdwGeometry::CrossedCylinders {
-            r1_m: need(r1, "r1_m")?,
-            r2_m: need(r2, "r2_m")?,
-        },
-        "parallel-cylinders" => VdwGeometry::ParallelCylinders {
-            r1_m: need(r1, "r1_m")?,
-            r2_m: need(r2, "r2_m")?,
-        },
-        other => {
-            return Err(row.context(CliError::input(format!(
-                "geometry = '{other}' is not valid: must be plate-plate, sphere-plane, \
-                 sphere-sphere, crossed-cylinders or parallel-cylinders"
-            ))));
-        }
-    })
-}
-
-/// The interaction of a smooth or (sphere-plane, Rabinovich) rough pair.
-fn vdw_interaction(
-    row: &Row<'_>,
-    geometry: VdwGeometry,
-    form: VdwForm,
-    (a, h): (f64, f64),
-    roughness: (Option<f64>, Option<f64>),
-) -> Result<cohesion_forces::vdw::VdwInteraction, CliError> {
-    let ctx = |e: cohesion_forces::ForceError| row.context(e);
-    match roughness {
-        (None, None) => evaluate_vdw(geometry, form, a, h).map_err(ctx),
-        (Some(rms), Some(spacing)) => match geometry {
-            VdwGeometry::SpherePlane { radius_m } => {
-                let roughness = Roughness::new(rms, spacing).map_err(ctx)?;
-                rabinovich_rough_sphere_plane(a, radius_m, roughness, h).map_err(ctx)
-            }
-            other => Err(row.context(CliError::input(format!(
-                "roughness_rms_m: the Rabinovich roughness model applies to sphere-plane, not {}",
-                other.name()
-            )))),
-        },
-        (Some(_), None) => Err(row.context(CliError::input(
-            "asperity_spacing_m is required with roughness_rms_m",
-        ))),
-        (None, Some(_)) => Err(row.context(CliError::input(
-            "roughness_rms_m is required with asperity_spacing_m",
-        ))),
-    }
-}
-
 fn vdw_row(
     row: &Row<'_>,
     form: VdwForm,
@@ -221,7 +151,7 @@ fn vdw_row(
     {
         check_radii(row, r1, r2.filter(|_| name != "sphere-plane"), warn);
     }
-    let geometry = vdw_geometry(row, name, r1, r2)?;
+    let geometry = VdwGeometry::from_name(name, r1, r2).map_err(|e| row.context(e))?;
     let rms = row.optional_number("roughness_rms_m")?.or(rms_default);
     let spacing = row
         .optional_number("asperity_spacing_m")?
@@ -236,13 +166,9 @@ fn vdw_row(
             row.line(),
         );
     }
-    let form_name = match (geometry, form, rms) {
-        (_, _, Some(_)) => "rabinovich-rough",
-        (VdwGeometry::PlatePlate, _, None) => "exact",
-        (_, VdwForm::Full, None) => "full",
-        (_, VdwForm::Derjaguin, None) => "derjaguin",
-    };
-    let interaction = vdw_interaction(row, geometry, form, (a, h), (rms, spacing))?;
+    let form_name = vdw_law_name(geometry, form, rms.is_some());
+    let interaction =
+        evaluate_named_vdw(geometry, form, a, h, (rms, spacing)).map_err(|e| row.context(e))?;
     // Radii a geometry does not use are not echoed (plate-plate has none, sphere-plane one).
     let (r1, r2) = match geometry {
         VdwGeometry::PlatePlate => (None, None),

@@ -18,6 +18,10 @@ use crate::error::{ForceError, Result};
 use crate::geometry::Geometry;
 use std::sync::OnceLock;
 
+/// The tolerance of `auto` when none is given: 0.1 %, below every closed form's measured error
+/// nearly everywhere, so the default answer is exact unless a closed form is measured to be that
+/// close (docs/accuracy.md).
+pub const DEFAULT_TOLERANCE: f64 = 1e-3;
 /// Errors in the map are multiplied by this before comparing with the tolerance.
 pub const SAFETY_FACTOR: f64 = 2.0;
 /// Gap bands (upper edges, as fractions of Lian's rupture distance); 0 is its own band.

@@ -14,6 +14,7 @@
 pub mod cylinders;
 pub mod derjaguin;
 pub mod hamaker;
+pub mod named;
 pub mod plates;
 pub mod roughness;
 pub mod sphere_plane;

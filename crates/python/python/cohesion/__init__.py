@@ -1,0 +1,14 @@
+"""cohesion: cohesive powder flow from the forces between particles.
+
+numpy in, numpy out, the same numbers as the ``cohesion`` command line (the same library
+calls, so the same bits). Every quantity carries its unit in its name (``radius_m``,
+``surface_tension_n_m``), SI throughout.
+"""
+
+from ._forces import capillary_force, vdw_force, viscous_force
+
+__all__ = [
+    "capillary_force",
+    "vdw_force",
+    "viscous_force",
+]

@@ -1,0 +1,21 @@
+//! `cohesion._cohesion`: the extension module of the Python package `cohesion`
+//! (`python/cohesion`). It calls the library crates exactly as the command line does, so a
+//! Python result and a CLI result for the same inputs are the same bits; the Python layer
+//! broadcasts arrays, turns reports into dicts and says the warnings.
+//!
+//! - [`batch`]: broadcast columns, ordered parallel evaluation, element-naming errors;
+//! - [`forces`]: the capillary, van der Waals and viscous laws over arrays.
+
+mod batch;
+mod forces;
+
+use pyo3::prelude::*;
+
+/// The module's functions (the Python layer wraps each one).
+#[pymodule]
+fn _cohesion(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(forces::capillary_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(forces::vdw_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(forces::viscous_batch, m)?)?;
+    Ok(())
+}
