@@ -37,8 +37,11 @@ pub struct ClassInfo {
     pub coordination_histogram: Vec<usize>,
 }
 
-/// The statistics of `cohesion contacts`.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+/// The statistics of `cohesion contacts`. Serialized as its report (`contacts --format json`):
+/// the fields in order, `contact_fractions` and `fabric_by_pair` as maps keyed "i-j", the
+/// fabric of every contact as `fabric_tensor`, `fabric_eigenvalues` and
+/// `fabric_deviatoric_anisotropy`.
+#[derive(Debug, Clone, PartialEq)]
 pub struct ContactStats {
     /// Particles counted in the statistics (those not within one largest diameter of a wall).
     pub particles: usize,
@@ -364,4 +367,39 @@ pub fn contact_pairs(p: &Packing, opts: &ContactOptions) -> Result<Vec<ContactPa
         .collect();
     pairs.sort_by_key(|c| (c.i, c.j));
     Ok(pairs)
+}
+/// Pairs keyed "i-j", serialized as a map.
+struct KeyedPairs<'a, T>(&'a [(String, T)]);
+
+impl<T: serde::Serialize> serde::Serialize for KeyedPairs<'_, T> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_map(self.0.iter().map(|(k, v)| (k, v)))
+    }
+}
+
+impl serde::Serialize for ContactStats {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut m = s.serialize_struct("ContactStats", 15)?;
+        m.serialize_field("particles", &self.particles)?;
+        m.serialize_field("particles_total", &self.particles_total)?;
+        m.serialize_field("packing_fraction", &self.packing_fraction)?;
+        m.serialize_field("mean_coordination", &self.mean_coordination)?;
+        m.serialize_field("mechanical_coordination", &self.mechanical_coordination)?;
+        m.serialize_field("rattler_fraction", &self.rattler_fraction)?;
+        m.serialize_field("contacts", &self.contacts)?;
+        m.serialize_field("classes", &self.classes)?;
+        m.serialize_field("partial_coordination", &self.partial_coordination)?;
+        m.serialize_field("contact_fractions", &KeyedPairs(&self.contact_fractions))?;
+        m.serialize_field("coordination_histogram", &self.coordination_histogram)?;
+        let fabric = self.fabric.as_ref();
+        m.serialize_field("fabric_tensor", &fabric.map(|f| f.tensor))?;
+        m.serialize_field("fabric_eigenvalues", &fabric.map(|f| f.eigenvalues))?;
+        m.serialize_field(
+            "fabric_deviatoric_anisotropy",
+            &fabric.map(|f| f.deviatoric_anisotropy),
+        )?;
+        m.serialize_field("fabric_by_pair", &KeyedPairs(&self.fabric_by_pair))?;
+        m.end()
+    }
 }

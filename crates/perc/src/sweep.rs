@@ -311,6 +311,62 @@ pub fn evaluate_points(base: &Scene, grid: &Grid, indices: &[usize]) -> Result<V
         .collect()
 }
 
+/// What a sweep says before its first row: the scene's unit slips, axis values that look like
+/// unit slips (`--vary KEY: ...`), and a varied key that changes nothing in this scene (the
+/// same terms at both ends of its axis), with why.
+pub fn axis_warnings(scene: &Scene, grid: &Grid) -> Vec<String> {
+    use crate::plausibility::scene_warnings;
+    let base = scene_warnings(scene);
+    let mut out = base.clone();
+    for axis in &grid.axes {
+        let (Some(&first), Some(&last)) = (axis.values.first(), axis.values.last()) else {
+            continue;
+        };
+        let at = |v: f64| {
+            let mut s = scene.clone();
+            s.set_number(&axis.key, v).ok()?;
+            Some(s)
+        };
+        let (Some(a), Some(b)) = (at(first), at(last)) else {
+            continue;
+        };
+        let mut said = std::collections::HashSet::new();
+        for s in [&a, &b] {
+            for w in scene_warnings(s) {
+                if !base.contains(&w) && said.insert(w.clone()) {
+                    out.push(format!("--vary {}: {w}", axis.key));
+                }
+            }
+        }
+        if first != last
+            && let (Ok(ta), Ok(tb)) = (evaluate_terms(&a), evaluate_terms(&b))
+            && ta == tb
+        {
+            let why = if axis.key.starts_with("environment.") && scene.binder.is_some() {
+                "the scene has a binder, whose bridges fill the contacts: humidity and temperature enter no model it uses"
+            } else {
+                "the key enters no model this scene uses (`cohesion strength` lists the models used and the skipped terms)"
+            };
+            out.push(format!(
+                "--vary {}: changes nothing in this scene (f_c and its terms are the same at {first} and {last}): {why}",
+                axis.key
+            ));
+        }
+    }
+    out
+}
+
+/// The flow state of a point whose σ₁ is known, as `strength` gives it: ffc (None without
+/// cohesion), its flowability class, and whether it is a valid Mohr state (f_c ≤ σ₁).
+pub fn flow_state(sigma1_pa: f64, fc_pa: f64) -> (Option<f64>, String, bool) {
+    let ffc = crate::comparators::jenike::flow_factor(sigma1_pa, fc_pa);
+    (
+        ffc,
+        crate::plan::model_flowability(ffc),
+        ffc.is_none_or(|f| f >= 1.0),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

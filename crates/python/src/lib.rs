@@ -4,10 +4,12 @@
 //! broadcasts arrays, turns reports into dicts and says the warnings.
 //!
 //! - [`batch`]: broadcast columns, ordered parallel evaluation, element-naming errors;
-//! - [`forces`]: the capillary, van der Waals and viscous laws over arrays.
+//! - [`forces`]: the capillary, van der Waals and viscous laws over arrays;
+//! - [`scene`]: scenes, their strength report and sweeps.
 
 mod batch;
 mod forces;
+mod scene;
 
 use pyo3::prelude::*;
 
@@ -17,5 +19,8 @@ fn _cohesion(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(forces::capillary_batch, m)?)?;
     m.add_function(wrap_pyfunction!(forces::vdw_batch, m)?)?;
     m.add_function(wrap_pyfunction!(forces::viscous_batch, m)?)?;
+    m.add_class::<scene::PyScene>()?;
+    m.add_function(wrap_pyfunction!(scene::strength_json, m)?)?;
+    m.add_function(wrap_pyfunction!(scene::sweep_batch, m)?)?;
     Ok(())
 }

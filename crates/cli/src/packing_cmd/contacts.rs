@@ -50,27 +50,8 @@ pub struct ContactsArgs {
 }
 
 fn stats_json(s: &ContactStats) -> Value {
-    json!({
-        "particles": s.particles,
-        "particles_total": s.particles_total,
-        "packing_fraction": s.packing_fraction,
-        "mean_coordination": s.mean_coordination,
-        "mechanical_coordination": s.mechanical_coordination,
-        "rattler_fraction": s.rattler_fraction,
-        "contacts": s.contacts,
-        "classes": s.classes,
-        "partial_coordination": s.partial_coordination,
-        "contact_fractions": fractions_json(&s.contact_fractions),
-        "coordination_histogram": s.coordination_histogram,
-        "fabric_tensor": s.fabric.as_ref().map(|f| f.tensor),
-        "fabric_eigenvalues": s.fabric.as_ref().map(|f| f.eigenvalues),
-        "fabric_deviatoric_anisotropy": s.fabric.as_ref().map(|f| f.deviatoric_anisotropy),
-        "fabric_by_pair": s
-            .fabric_by_pair
-            .iter()
-            .map(|(k, f)| (k.clone(), json!(f)))
-            .collect::<Map<String, Value>>(),
-    })
+    // The library's serialization is the report (field order and all).
+    serde_json::to_value(s).unwrap_or(Value::Null)
 }
 
 /// The bridge columns of `--pairs`, checked (a value a bridge cannot have is refused here, not

@@ -102,8 +102,6 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
             None,
         ),
     };
-    let psd = SizeDistribution::from_mass_fractions(&classes)
-        .map_err(|e| CliError::input(e.to_string()))?;
     let model = MixtureModel::from_name(&a.model).map_err(|_| {
         CliError::input(format!(
             "--model {}: unknown mixture model; expected one of {}",
@@ -111,31 +109,34 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
             MixtureModel::ALL.map(MixtureModel::name).join(", ")
         ))
     })?;
-    let mut models = vec![format!("partial coordination: {}", model.name())];
+    let request = MixtureRequest {
+        model,
+        packing_fraction: a.packing_fraction,
+        packing_model: match a.packing_model {
+            PackingModel::Cpm => PackingFractionModel::Cpm,
+            PackingModel::YuStandish => PackingFractionModel::YuStandish,
+        },
+        coordination: a.coordination,
+    };
+    let mut report = mixture_report(&classes, &request).map_err(flag_error)?;
     if let Some((path, d)) = &discretised {
-        models.insert(0, super::psd::psd_note(path, d));
+        report.models.insert(0, super::psd::psd_note(path, d));
     }
-    let phi = packing_fraction(&a, &classes, &mut models)?;
-    let z = mean_coordination(&a, phi, &mut models)?;
-    let m = predict_mixture_contacts(&psd, model, z).map_err(|e| CliError::input(e.to_string()))?;
-    let upper_bound = furnas_upper_bound(&classes)?;
-    let fractions: Vec<(String, f64)> = m
-        .contact_fractions
-        .iter()
-        .map(|((i, j), f)| (format!("{i}-{j}"), *f))
-        .collect();
-    let v = json!({
-        "packing_fraction": phi,
-        "mean_coordination": m.mean_coordination,
-        "class_coordination": m.class_coordination,
-        "partial_coordination": m.partial_coordination,
-        "contact_fractions": fractions_json(&fractions),
-        "number_fractions": psd.number_fractions(),
-        "rattler_fractions": m.rattler_fractions,
-        "furnas_limit": upper_bound,
-        "size_distribution": discretised.as_ref().map(|(p, d)| super::psd::psd_json(p, d)),
-        "models": models,
-    });
+    let m = &report;
+    let (phi, fractions, models) = (m.packing_fraction, &m.contact_fractions, &m.models);
+    let upper_bound = m.furnas_limit;
+    let mut v = serde_json::to_value(m).unwrap_or(Value::Null);
+    if let Some(o) = v.as_object_mut() {
+        // The distribution read (with --psd) goes before the models, as it always has.
+        let models = o.remove("models").unwrap_or(Value::Null);
+        o.insert(
+            "size_distribution".into(),
+            discretised
+                .as_ref()
+                .map_or(Value::Null, |(p, d)| super::psd::psd_json(p, d)),
+        );
+        o.insert("models".into(), models);
+    }
     let mut sink = Sink::open(a.output.as_deref())?;
     write_value(&mut sink, a.format, &v, |w| {
         writeln!(
@@ -148,7 +149,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
             writeln!(
                 w,
                 "  class {i}: d = {d:e} m, mass {x}, number {:.5}, Z_i = {:.4}, Z_ij = {:?}{}",
-                psd.number_fractions()[i],
+                m.number_fractions[i],
                 m.class_coordination[i],
                 m.partial_coordination[i],
                 m.rattler_fractions
@@ -156,7 +157,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
                     .map_or(String::new(), |r| format!(", rattlers {:.4}", r[i]))
             )?;
         }
-        for (k, f) in &fractions {
+        for (k, f) in fractions {
             writeln!(w, "  f_{k} = {f:.5}")?;
         }
         if let Some(b) = upper_bound {
@@ -165,7 +166,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
                 "  Furnas limit (infinite size ratio, monosize 0.64): packing fraction <= {b:.5}"
             )?;
         }
-        for s in &models {
+        for s in models {
             writeln!(w, "  - {s}")?;
         }
         Ok(())
@@ -173,85 +174,20 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
     sink.finish()
 }
 
-/// The mixture's packing fraction: given, or by the chosen packing model (noted in `models`).
-fn packing_fraction(
-    a: &MixtureArgs,
-    classes: &[(f64, f64)],
-    models: &mut Vec<String>,
-) -> Result<f64, CliError> {
-    Ok(match a.packing_fraction {
-        Some(p) => {
-            if !(p.is_finite() && p > 0.0 && p < 0.7405) {
-                return Err(CliError::input(format!(
-                    "--packing-fraction = {p} is out of range: must be in (0, 0.7405)"
-                )));
-            }
-            models.push("packing fraction: given".into());
-            p
+/// A library error, its parameter named as the flag that gave it (`--packing-fraction = 0.9
+/// is out of range`).
+fn flag_error(e: cohesion_packing::PackingError) -> CliError {
+    use cohesion_packing::PackingError;
+    match e {
+        PackingError::OutOfRange { parameter, .. }
+            if matches!(parameter, "packing_fraction" | "coordination") =>
+        {
+            CliError::input(format!(
+                "--{}",
+                e.to_string()
+                    .replace(parameter, &parameter.replace('_', "-"))
+            ))
         }
-        None => {
-            use cohesion_packing::packing_fraction::{cpm, yu_standish};
-            let (phi, name) = match a.packing_model {
-                PackingModel::Cpm => (
-                    cpm::cpm_packing_fraction(
-                        classes,
-                        MONOSIZE_PACKING_FRACTION,
-                        cpm::COMPACTION_VIBRATED_COMPRESSED,
-                    ),
-                    "de Larrard's compressible packing model (monosize 0.64, K = 9)",
-                ),
-                PackingModel::YuStandish => (
-                    yu_standish::yu_standish_packing_fraction(classes, MONOSIZE_PACKING_FRACTION),
-                    "Yu and Standish's linear packing model (monosize 0.64)",
-                ),
-            };
-            let phi = phi.map_err(|e| CliError::input(e.to_string()))?;
-            models.push(format!("packing fraction: {name}"));
-            phi
-        }
-    })
-}
-
-/// The mean coordination: given, or Rumpf's Z = π/porosity at `phi` (noted in `models`).
-fn mean_coordination(a: &MixtureArgs, phi: f64, models: &mut Vec<String>) -> Result<f64, CliError> {
-    Ok(match a.coordination {
-        Some(z) => {
-            // A mean coordination beyond 100 contacts per particle describes no packing (even a
-            // 1:10 mixture's coarse class has about 300, its mean far below).
-            if !(z.is_finite() && z > 0.0 && z <= 100.0) {
-                return Err(CliError::input(format!(
-                    "--coordination = {} is out of range: must be in (0, 100]",
-                    cohesion_forces::error::brief(z)
-                )));
-            }
-            models.push("mean coordination: given".into());
-            z
-        }
-        None => {
-            let c = MonosizeCoordination::Rumpf;
-            models.push(format!("mean coordination: {}", c.name()));
-            if phi > 0.7405 {
-                models.push(format!("mean coordination: Rumpf's Z = pi/porosity extrapolated to the mixture's packing fraction {phi:.4}, above monosize close packing"));
-            }
-            c.coordination(phi)
-                .map_err(|e| CliError::input(e.to_string()))?
-        }
-    })
-}
-
-/// The Furnas limit of a binary mixture (both classes at the monosize packing fraction), the
-/// upper bound of its packing fraction at any size ratio; `None` for other than two classes.
-fn furnas_upper_bound(classes: &[(f64, f64)]) -> Result<Option<f64>, CliError> {
-    let [a, b] = classes else {
-        return Ok(None);
-    };
-    let (fine, coarse) = if a.0 <= b.0 { (a, b) } else { (b, a) };
-    let fines_fraction = fine.1 / (fine.1 + coarse.1);
-    cohesion_packing::packing_fraction::furnas::furnas_binary_limit(
-        MONOSIZE_PACKING_FRACTION,
-        MONOSIZE_PACKING_FRACTION,
-        fines_fraction,
-    )
-    .map(Some)
-    .map_err(|e| CliError::input(e.to_string()))
+        other => CliError::input(other.to_string()),
+    }
 }

@@ -5,11 +5,11 @@ use crate::error::CliError;
 use crate::output::{Format, Sink, write_json_pretty};
 use clap::Args;
 use cohesion_packing::contacts::{ContactOptions, ContactStats, contact_statistics};
-use cohesion_packing::coordination::monosize::MonosizeCoordination;
 use cohesion_packing::io::{Frames, Packing, read_lammps_dump_frames, read_packing};
-use cohesion_packing::mixture::{MixtureModel, predict_mixture_contacts};
+use cohesion_packing::mixture::MixtureModel;
+use cohesion_packing::mixture::report::{MixtureRequest, PackingFractionModel, mixture_report};
 use cohesion_packing::psd::SizeDistribution;
-use serde_json::{Map, Value, json};
+use serde_json::{Value, json};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -52,17 +52,6 @@ pub enum PackingModel {
     Cpm,
     /// Yu and Standish's linear packing model (monosize 0.64).
     YuStandish,
-}
-
-/// Monosize packing fraction both packing models start from: frictionless random close packing.
-const MONOSIZE_PACKING_FRACTION: f64 = 0.64;
-
-fn fractions_json(f: &[(String, f64)]) -> Value {
-    Value::Object(
-        f.iter()
-            .map(|(k, v)| (k.clone(), json!(v)))
-            .collect::<Map<String, Value>>(),
-    )
 }
 
 fn write_value(

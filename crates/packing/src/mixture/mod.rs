@@ -12,6 +12,7 @@
 
 pub mod number;
 pub mod rattlers;
+pub mod report;
 pub mod shell_area;
 pub mod surface_area;
 

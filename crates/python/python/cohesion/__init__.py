@@ -6,8 +6,12 @@ calls, so the same bits). Every quantity carries its unit in its name (``radius_
 """
 
 from ._forces import capillary_force, vdw_force, viscous_force
+from ._scene import Scene, strength, sweep
 
 __all__ = [
+    "Scene",
+    "strength",
+    "sweep",
     "capillary_force",
     "vdw_force",
     "viscous_force",
