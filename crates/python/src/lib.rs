@@ -5,10 +5,12 @@
 //!
 //! - [`batch`]: broadcast columns, ordered parallel evaluation, element-naming errors;
 //! - [`forces`]: the capillary, van der Waals and viscous laws over arrays;
-//! - [`scene`]: scenes, their strength report and sweeps.
+//! - [`scene`]: scenes, their strength report and sweeps;
+//! - [`packing`]: jammed packings, contact statistics, dumps and mixtures.
 
 mod batch;
 mod forces;
+mod packing;
 mod scene;
 
 use pyo3::prelude::*;
@@ -22,5 +24,9 @@ fn _cohesion(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<scene::PyScene>()?;
     m.add_function(wrap_pyfunction!(scene::strength_json, m)?)?;
     m.add_function(wrap_pyfunction!(scene::sweep_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(packing::pack_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(packing::contacts_json, m)?)?;
+    m.add_function(wrap_pyfunction!(packing::read_dump_frames, m)?)?;
+    m.add_function(wrap_pyfunction!(packing::mixture_json, m)?)?;
     Ok(())
 }

@@ -6,6 +6,7 @@ calls, so the same bits). Every quantity carries its unit in its name (``radius_
 """
 
 from ._forces import capillary_force, vdw_force, viscous_force
+from ._packing import contacts, mixture, pack, read_dump
 from ._scene import Scene, strength, sweep
 
 __all__ = [
@@ -15,4 +16,8 @@ __all__ = [
     "capillary_force",
     "vdw_force",
     "viscous_force",
+    "pack",
+    "contacts",
+    "read_dump",
+    "mixture",
 ]
