@@ -105,21 +105,7 @@ pub fn run(a: ShearTestArgs) -> Result<(), CliError> {
 }
 
 /// The columns of `shear-test --format csv` (also read back by `fit perc`).
-pub const SHEAR_TEST_OUT: [&str; 13] = [
-    "consolidation_id",
-    "yield_locus_angle_deg",
-    "cohesion_pa",
-    "tensile_strength_pa",
-    "fc_pa",
-    "fc_ci_low_pa",
-    "fc_ci_high_pa",
-    "sigma1_pa",
-    "sigma2_pa",
-    "effective_angle_deg",
-    "ffc",
-    "flowability",
-    "r_squared",
-];
+pub const SHEAR_TEST_OUT: [&str; 13] = cohesion_perc::calibrate::columns::SHEAR_TEST_COLUMNS;
 
 fn write_csv(w: &mut dyn Write, r: &ShearTest) -> Result<(), CliError> {
     let mut out = RecordWriter::new(w, Format::Csv, SHEAR_TEST_OUT, false)?;

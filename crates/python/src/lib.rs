@@ -6,8 +6,10 @@
 //! - [`batch`]: broadcast columns, ordered parallel evaluation, element-naming errors;
 //! - [`forces`]: the capillary, van der Waals and viscous laws over arrays;
 //! - [`scene`]: scenes, their strength report and sweeps;
-//! - [`packing`]: jammed packings, contact statistics, dumps and mixtures.
+//! - [`packing`]: jammed packings, contact statistics, dumps and mixtures;
+//! - [`analysis`]: shear-cell analysis and calibration.
 
+mod analysis;
 mod batch;
 mod forces;
 mod packing;
@@ -28,5 +30,7 @@ fn _cohesion(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(packing::contacts_json, m)?)?;
     m.add_function(wrap_pyfunction!(packing::read_dump_frames, m)?)?;
     m.add_function(wrap_pyfunction!(packing::mixture_json, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::shear_test_json, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::fit_perc_json, m)?)?;
     Ok(())
 }

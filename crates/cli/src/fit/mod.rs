@@ -14,17 +14,11 @@ use crate::error::CliError;
 use crate::input::{Schema, for_each_csv_row};
 use crate::output::Format;
 use crate::scene_file::{load_scene, scene_error};
-use crate::shear_test::SHEAR_TEST_OUT;
 use clap::{Args, Subcommand};
 use cohesion_perc::calibrate::{FitParameter, Point, Weighting, fit_parameters, fit_shear_layers};
-use cohesion_perc::scene::Scene;
 use std::path::PathBuf;
 
 /// Columns of `cohesion shear-test --format csv` that set scene keys.
-const SHEAR_TEST_KEYS: [(&str, &str); 2] = [
-    ("yield_locus_angle_deg", "stress.yield_locus_angle_deg"),
-    ("sigma1_pa", "stress.major_principal_stress_pa"),
-];
 
 /// What to fit.
 #[derive(Debug, Subcommand)]
@@ -108,13 +102,12 @@ pub fn run(command: FitCommand) -> Result<(), CliError> {
 
 /// The measured points of `DATA.csv`: scene keys and fc_pa, or `shear-test` output.
 fn read_points(a: &FitPercArgs) -> Result<Vec<Point>, CliError> {
+    use cohesion_perc::calibrate::columns::{SHEAR_TEST_COLUMNS, point_key, point_keys};
     let mut points: Vec<Point> = Vec::new();
     // Either measured points (numeric scene keys and fc_pa) or `shear-test --format csv`
     // output, whose yield locus angle and σ₁ set each consolidation's stress state.
-    let mut scene_keys: Vec<&str> = Scene::NUMERIC_KEYS.to_vec();
-    scene_keys.push("particles.fines_mass_fraction");
-    let mut optional = scene_keys.clone();
-    optional.extend(SHEAR_TEST_OUT.iter().filter(|c| **c != "fc_pa"));
+    let mut optional = point_keys();
+    optional.extend(SHEAR_TEST_COLUMNS.iter().filter(|c| **c != "fc_pa"));
     let schema = Schema {
         required: &["fc_pa"],
         optional: &optional,
@@ -123,26 +116,11 @@ fn read_points(a: &FitPercArgs) -> Result<Vec<Point>, CliError> {
         let shear_test = row.has_column("consolidation_id");
         let mut values = Vec::new();
         for column in row.header().names().filter(|c| *c != "fc_pa") {
-            let key = if shear_test {
-                match SHEAR_TEST_KEYS.iter().find(|(col, _)| *col == column) {
-                    Some((_, key)) => *key,
-                    None if SHEAR_TEST_OUT.contains(&column) => continue,
-                    None => {
-                        return Err(CliError::input(format!(
-                            "{}: column {column} cannot be mixed with shear-test output columns (consolidation_id, ...)",
-                            a.data.display()
-                        )));
-                    }
-                }
-            } else if scene_keys.contains(&column) {
-                column
-            } else {
-                return Err(CliError::input(format!(
-                    "{}: column {column} is shear-test output, but the file has no consolidation_id column",
-                    a.data.display()
-                )));
-            };
-            values.push((key.to_owned(), row.number(column)?));
+            let key = point_key(column, shear_test)
+                .map_err(|e| CliError::input(format!("{}: {e}", a.data.display())))?;
+            if let Some(key) = key {
+                values.push((key.to_owned(), row.number(column)?));
+            }
         }
         points.push((values, row.number("fc_pa")?));
         Ok(())
@@ -150,8 +128,6 @@ fn read_points(a: &FitPercArgs) -> Result<Vec<Point>, CliError> {
     Ok(points)
 }
 
-/// The text report's closing lines, shared by the one-parameter and joint fits: each point's
-/// predicted f_c and relative residual, then the warnings.
 fn write_points_and_warnings(
     w: &mut dyn std::io::Write,
     predicted_pa: &[f64],

@@ -11,6 +11,7 @@
 //! friction coefficients together (faer's least squares), with intervals and correlations by
 //! the delta method.
 
+pub mod columns;
 mod design;
 mod joint;
 

@@ -5,6 +5,7 @@ calls, so the same bits). Every quantity carries its unit in its name (``radius_
 ``surface_tension_n_m``), SI throughout.
 """
 
+from ._analysis import fit_perc, shear_test
 from ._forces import capillary_force, vdw_force, viscous_force
 from ._packing import contacts, mixture, pack, read_dump
 from ._scene import Scene, strength, sweep
@@ -20,4 +21,6 @@ __all__ = [
     "contacts",
     "read_dump",
     "mixture",
+    "shear_test",
+    "fit_perc",
 ]
