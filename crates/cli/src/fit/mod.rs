@@ -18,7 +18,6 @@ use clap::{Args, Subcommand};
 use cohesion_perc::calibrate::{FitParameter, Point, Weighting, fit_parameters, fit_shear_layers};
 use std::path::PathBuf;
 
-/// Columns of `cohesion shear-test --format csv` that set scene keys.
 
 /// What to fit.
 #[derive(Debug, Subcommand)]
