@@ -155,6 +155,19 @@ pub fn slip(shape: &Shape, column: &Column<'_>, quantity: Quantity) -> Option<St
     })
 }
 
+/// Says `warnings` as Python `UserWarning`s pointing at the user's call (two frames up: the
+/// package's wrapper, then its caller); said before a call's error too, since a unit slip often
+/// explains it.
+pub fn say(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
+    let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+    for w in warnings {
+        let text = std::ffi::CString::new(w.replace('\0', " "))
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        PyErr::warn(py, category.as_any(), &text, 2)?;
+    }
+    Ok(())
+}
+
 /// A vector as a numpy array (moved, not copied).
 pub fn array(py: Python<'_>, v: Vec<f64>) -> Bound<'_, PyArray1<f64>> {
     PyArray1::from_vec(py, v)

@@ -2,7 +2,7 @@
 //! element by element as `cohesion force ... --input` evaluates rows (the same library calls in
 //! the same order, so the same bits), in parallel with the GIL released.
 
-use crate::batch::{Column, Shape, array, evaluate, optional, slip, values};
+use crate::batch::{Column, Shape, array, evaluate, optional, say, slip, values};
 use cohesion_forces::capillary::auto;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::plausible::{Quantity, bridge_volume_warning};
@@ -199,6 +199,7 @@ pub fn capillary_batch<'py>(
         let result = evaluate(n, |i| inputs.point(i, choice).map_err(|e| e.to_string()));
         (result, inputs.warnings(&shape))
     });
+    say(py, &warnings)?;
     let points = result.map_err(|(i, e)| shape.error(i, e))?;
     let out = PyDict::new(py);
     out.set_item("force_n", array(py, points.iter().map(|p| p.0).collect()))?;
@@ -220,7 +221,6 @@ pub fn capillary_batch<'py>(
             .map(CapillaryModelKind::name)
             .to_vec(),
     )?;
-    out.set_item("warnings", warnings)?;
     Ok(out)
 }
 
@@ -352,6 +352,7 @@ pub fn vdw_batch<'py>(
         let result = evaluate(n, |i| inputs.point(i).map_err(|e| e.to_string()));
         (result, inputs.warnings(&shape))
     });
+    say(py, &warnings)?;
     let points = result.map_err(|(i, e)| shape.error(i, e))?;
     let out = PyDict::new(py);
     // The quantity columns of the geometries present, NaN where an element is of another.
@@ -370,7 +371,6 @@ pub fn vdw_batch<'py>(
     }
     let forms: Vec<&str> = points.iter().map(|p| p.2).collect();
     out.set_item("form", forms)?;
-    out.set_item("warnings", warnings)?;
     Ok(out)
 }
 
@@ -423,9 +423,9 @@ pub fn viscous_batch<'py>(
         .collect();
         (result, warnings)
     });
+    say(py, &warnings)?;
     let force = result.map_err(|(i, e)| shape.error(i, e))?;
     let out = PyDict::new(py);
     out.set_item("force_n", array(py, force))?;
-    out.set_item("warnings", warnings)?;
     Ok(out)
 }

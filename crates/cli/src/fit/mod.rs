@@ -18,7 +18,6 @@ use clap::{Args, Subcommand};
 use cohesion_perc::calibrate::{FitParameter, Point, Weighting, fit_parameters, fit_shear_layers};
 use std::path::PathBuf;
 
-
 /// What to fit.
 #[derive(Debug, Subcommand)]
 pub enum FitCommand {

@@ -2,19 +2,9 @@
 
 from __future__ import annotations
 
-import warnings as _warnings
-
 import numpy as np
 
 from . import _cohesion
-
-_WARNING_STACKLEVEL = 3
-
-
-def _say(warnings):
-    for w in warnings:
-        _warnings.warn(w, UserWarning, stacklevel=_WARNING_STACKLEVEL + 1)
-
 
 def _broadcast(function, names, arrays):
     """The broadcast shape of ``arrays`` (None entries skipped) and each as a flat float64
@@ -116,7 +106,6 @@ def capillary_force(
         str(model),
         None if tolerance is None else float(tolerance),
     )
-    _say(out["warnings"])
     result = _shaped(out, shape, ["force_n", "rupture_distance_m", "half_filling_angle_rad"])
     names = np.array(out["model_names"])
     result["model"] = names[out["model_code"]].reshape(shape)
@@ -173,7 +162,6 @@ def vdw_force(
         c["roughness_rms_m"],
         c["asperity_spacing_m"],
     )
-    _say(out["warnings"])
     keys = [
         "force_n",
         "energy_j",
@@ -216,5 +204,4 @@ def viscous_force(geometry, r1_m, r2_m, viscosity_pa_s, speed_m_s, separation_m)
         c["speed_m_s"],
         c["separation_m"],
     )
-    _say(out["warnings"])
     return _shaped(out, shape, ["force_n"])
