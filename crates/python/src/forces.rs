@@ -224,24 +224,25 @@ pub fn capillary_batch<'py>(
     Ok(out)
 }
 
-/// The van der Waals quantity columns, in the command line's order, and the geometry whose
-/// force and energy each is.
-const VDW_QUANTITIES: [(&str, &str, bool); 6] = [
-    ("force_n", "body", true),
-    ("energy_j", "body", false),
-    ("pressure_pa", "plate-plate", true),
-    ("energy_per_area_j_m2", "plate-plate", false),
-    ("force_per_length_n_m", "parallel-cylinders", true),
-    ("energy_per_length_j_m", "parallel-cylinders", false),
+/// The van der Waals quantity columns (force, energy), in the command line's order: between
+/// bodies, per area between plates, per length between parallel cylinders.
+const VDW_QUANTITIES: [[&str; 2]; 3] = [
+    ["force_n", "energy_j"],
+    ["pressure_pa", "energy_per_area_j_m2"],
+    ["force_per_length_n_m", "energy_per_length_j_m"],
 ];
 
-/// Whether quantity column `owner` is that of geometry `name`.
-fn owns(owner: &str, name: &str) -> bool {
-    match owner {
-        "body" => !matches!(name, "plate-plate" | "parallel-cylinders"),
-        other => other == name,
+/// Which pair of [`VDW_QUANTITIES`] a geometry's results are.
+fn quantity_slot(geometry: VdwGeometry) -> u8 {
+    match geometry {
+        VdwGeometry::PlatePlate => 1,
+        VdwGeometry::ParallelCylinders { .. } => 2,
+        _ => 0,
     }
 }
+
+/// One van der Waals element: force, energy, the law's name and the quantity slot.
+type VdwPoint = (f64, f64, &'static str, u8);
 
 /// The van der Waals inputs of one call.
 struct VdwInputs<'a> {
@@ -256,8 +257,8 @@ struct VdwInputs<'a> {
 }
 
 impl VdwInputs<'_> {
-    /// Element `i` as `force vdw` evaluates a row: force, energy and the law's name.
-    fn point(&self, i: usize) -> cohesion_forces::Result<(f64, f64, &'static str)> {
+    /// Element `i` as `force vdw` evaluates a row.
+    fn point(&self, i: usize) -> cohesion_forces::Result<VdwPoint> {
         let r1 = Column::given_at(self.r1.as_ref(), i);
         let r2 = Column::given_at(self.r2.as_ref(), i);
         let geometry = VdwGeometry::from_name(self.geometry.at(i), r1, r2)?;
@@ -274,6 +275,7 @@ impl VdwInputs<'_> {
             interaction.force_n,
             interaction.energy_j,
             vdw_law_name(geometry, self.form, rms.is_some()),
+            quantity_slot(geometry),
         ))
     }
 
@@ -356,21 +358,34 @@ pub fn vdw_batch<'py>(
     let points = result.map_err(|(i, e)| shape.error(i, e))?;
     let out = PyDict::new(py);
     // The quantity columns of the geometries present, NaN where an element is of another.
-    for (column, owner, is_force) in VDW_QUANTITIES {
-        if !(0..n).any(|i| owns(owner, geometry.at(i))) {
+    for (slot, columns) in VDW_QUANTITIES.iter().enumerate() {
+        let slot = slot as u8;
+        if !points.iter().any(|p| p.3 == slot) {
             continue;
         }
-        let v = (0..n)
-            .map(|i| match (owns(owner, geometry.at(i)), is_force) {
-                (false, _) => f64::NAN,
-                (true, true) => points[i].0,
-                (true, false) => points[i].1,
-            })
-            .collect();
-        out.set_item(column, array(py, v))?;
+        let pick = |f: fn(&VdwPoint) -> f64| {
+            points
+                .iter()
+                .map(|p| if p.3 == slot { f(p) } else { f64::NAN })
+                .collect::<Vec<f64>>()
+        };
+        out.set_item(columns[0], array(py, pick(|p| p.0)))?;
+        out.set_item(columns[1], array(py, pick(|p| p.1)))?;
     }
-    let forms: Vec<&str> = points.iter().map(|p| p.2).collect();
-    out.set_item("form", forms)?;
+    // The law of each element as a code into `form_names` (no string object per element).
+    let mut names: Vec<&'static str> = Vec::new();
+    let codes: Vec<u8> = points
+        .iter()
+        .map(|p| match names.iter().position(|n| *n == p.2) {
+            Some(k) => k as u8,
+            None => {
+                names.push(p.2);
+                (names.len() - 1) as u8
+            }
+        })
+        .collect();
+    out.set_item("form_code", PyArray1::from_vec(py, codes))?;
+    out.set_item("form_names", names)?;
     Ok(out)
 }
 

@@ -171,7 +171,7 @@ def vdw_force(
         "energy_per_length_j_m",
     ]
     result = _shaped(out, shape, keys)
-    result["form"] = np.array(out["form"], dtype=str).reshape(shape)
+    result["form"] = np.array(out["form_names"], dtype=str)[out["form_code"]].reshape(shape)
     return result
 
 
