@@ -444,3 +444,12 @@ pub fn viscous_batch<'py>(
     out.set_item("force_n", array(py, force))?;
     Ok(out)
 }
+
+/// The accuracy report of the capillary models as JSON text (`cohesion accuracy --format
+/// json`'s): every model's errors against the exact solvers on the accuracy grid, and its time
+/// per evaluation measured in this run.
+#[pyfunction]
+pub fn accuracy_json(py: Python<'_>) -> PyResult<String> {
+    let measured = py.detach(cohesion_forces::capillary::accuracy_measure::measure);
+    serde_json::to_string(&measured).map_err(|e| PyValueError::new_err(format!("accuracy: {e}")))
+}

@@ -23,6 +23,7 @@ fn _cohesion(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(forces::capillary_batch, m)?)?;
     m.add_function(wrap_pyfunction!(forces::vdw_batch, m)?)?;
     m.add_function(wrap_pyfunction!(forces::viscous_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(forces::accuracy_json, m)?)?;
     m.add_class::<scene::PyScene>()?;
     m.add_function(wrap_pyfunction!(scene::strength_json, m)?)?;
     m.add_function(wrap_pyfunction!(scene::sweep_batch, m)?)?;

@@ -214,3 +214,13 @@ def test_a_long_call_releases_the_gil():
     assert end - start > 0.05, "the call was too short to tell"
     # With the GIL held the counter could not run at all during the call.
     assert len(during) >= 5, (len(during), end - start)
+
+
+def test_accuracy_is_the_cli_report(cli):
+    expected = cli.json("accuracy")
+    got = cohesion.accuracy()
+    # The errors are the same bits; the times are measured anew (they vary run to run).
+    assert got["grid"] == expected["grid"] and got["rows"] == expected["rows"]
+    assert got["exact_failures"] == expected["exact_failures"]
+    assert [t["model"] for t in got["time_per_evaluation_ns"]] == [t["model"] for t in expected["time_per_evaluation_ns"]]
+    assert all(t["ns"] > 0 for t in got["time_per_evaluation_ns"])

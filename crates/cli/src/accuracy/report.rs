@@ -1,34 +1,19 @@
 //! The accuracy report (Markdown text, JSON, CSV) and its Pareto chart.
 
-use super::measure::Measured;
 use super::*;
 use crate::output::{Sink, write_json_pretty};
 use crate::plot::{AxisSpec, Series, line_plot};
-use serde_json::json;
+use cohesion_forces::capillary::accuracy_measure::{Measured, Row};
 use std::path::Path;
 
 /// Writes the report in `format`.
 pub(super) fn write(m: &Measured, format: Format, output: Option<&Path>) -> Result<(), CliError> {
-    let Measured {
-        families,
-        rows,
-        failed,
-        times,
-        exact_ns,
-        exact_cp_ns,
-    } = m;
-    let (exact_ns, exact_cp_ns) = (*exact_ns, *exact_cp_ns);
+    let rows = &m.rows;
     let mut sink = Sink::open(output)?;
     let w = sink.writer();
     match format {
         Format::Json => {
-            let v = json!({
-                "grid": {"families": families, "exact_failures": failed.len(), "points_per_family": cohesion_forces::capillary::accuracy::GAP_FRACTIONS.len()},
-                "rows": rows.iter().map(|r| json!({"model": r.model, "reference": r.reference, "regime": r.regime, "points": r.answered, "refused": r.refused, "median_relative_error": r.median, "max_relative_error": r.max})).collect::<Vec<_>>(),
-                "time_per_evaluation_ns": times.iter().map(|(m, t, _)| json!({"model": m.name(), "ns": t})).chain([json!({"model": "young-laplace", "ns": exact_ns}), json!({"model": "young-laplace-constant-pressure", "ns": exact_cp_ns})]).collect::<Vec<_>>(),
-                "exact_failures": failed.iter().map(|(s, e)| json!({"geometry": s.geometry, "family": format!("{} ({})", s.parameter, s.solver), "theta_deg": s.theta_deg, "error": e})).collect::<Vec<_>>(),
-            });
-            write_json_pretty(w, &v)?;
+            write_json_pretty(w, m)?;
         }
         Format::Csv => {
             use crate::output::{RecordWriter, Value};

@@ -11,6 +11,7 @@
 //! Forces are positive when attractive and exactly 0 beyond rupture.
 
 pub mod accuracy;
+pub mod accuracy_measure;
 pub mod auto;
 pub mod droplet;
 pub mod energy_route;

@@ -6,7 +6,7 @@ calls, so the same bits). Every quantity carries its unit in its name (``radius_
 """
 
 from ._analysis import fit_perc, shear_test
-from ._forces import capillary_force, vdw_force, viscous_force
+from ._forces import accuracy, capillary_force, vdw_force, viscous_force
 from ._packing import contacts, mixture, pack, read_dump
 from ._scene import Scene, strength, sweep
 
@@ -17,6 +17,7 @@ __all__ = [
     "capillary_force",
     "vdw_force",
     "viscous_force",
+    "accuracy",
     "pack",
     "contacts",
     "read_dump",

@@ -73,6 +73,11 @@ def viscous_force(
 ) -> dict[str, _FloatArray]:
     """Key: force_n (N)."""
 
+def accuracy() -> dict[str, Any]:
+    """Keys as `cohesion accuracy --format json`: grid, rows (model, reference, regime, points,
+    refused, median_relative_error, max_relative_error), time_per_evaluation_ns (model, ns),
+    exact_failures."""
+
 class Scene:
     def __init__(self, inner: Any) -> None: ...
     @classmethod
@@ -165,6 +170,7 @@ __all__ = [
     "capillary_force",
     "vdw_force",
     "viscous_force",
+    "accuracy",
     "pack",
     "contacts",
     "read_dump",

@@ -36,6 +36,7 @@ def viscous_batch(
     shape: list[int], geometry: str | list[str], r1_m: _F, r2_m: _F | None,
     viscosity_pa_s: _F, speed_m_s: _F, separation_m: _F,
 ) -> dict[str, Any]: ...
+def accuracy_json() -> str: ...
 def strength_json(scene: Scene) -> str: ...
 def sweep_batch(scene: Scene, keys: list[str], values: list[list[float]]) -> dict[str, Any]: ...
 def pack_batch(
@@ -64,6 +65,7 @@ __all__ = [
     "capillary_batch",
     "vdw_batch",
     "viscous_batch",
+    "accuracy_json",
     "strength_json",
     "sweep_batch",
     "pack_batch",

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
 from . import _cohesion
@@ -205,3 +207,14 @@ def viscous_force(geometry, r1_m, r2_m, viscosity_pa_s, speed_m_s, separation_m)
         c["separation_m"],
     )
     return _shaped(out, shape, ["force_n"])
+
+
+def accuracy() -> dict:
+    """Speed against error of the capillary models: exactly ``cohesion accuracy --format
+    json``'s report. ``rows`` give each model's median and largest relative error against the
+    exact solver (fixed volume, or constant pressure for the constant-radius models) per regime
+    (contact, mid-range, near-rupture, all) on the accuracy grid; ``time_per_evaluation_ns``
+    each model's time per evaluation, measured in this call (single thread; it varies with the
+    machine, the errors do not); ``exact_failures`` the grid families the exact solver could not
+    solve (left out). Takes about a second."""
+    return json.loads(_cohesion.accuracy_json())

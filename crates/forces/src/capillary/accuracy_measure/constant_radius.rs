@@ -1,32 +1,32 @@
 //! The constant-radius models (volatile liquids) against the exact constant-pressure family.
 
-use super::*;
-use cohesion_forces::capillary::accuracy::{
-    COMPARED_CONSTANT_RADIUS, compare_family_constant_pressure, compare_kelvin, kelvin_grid,
+use super::{Failed, Row, summarise, summarise_errors};
+use crate::capillary::accuracy::{
+    COMPARED_CONSTANT_RADIUS, FamilySpec, KelvinSpec, PointError, Regime,
+    compare_family_constant_pressure, compare_kelvin, kelvin_grid,
 };
 use rayon::prelude::*;
 
-pub(super) struct ConstantRadius {
-    pub(super) rows: Vec<Row>,
-    pub(super) failed: Vec<(Failed, String)>,
+/// The constant-radius rows and the families whose exact solution failed.
+pub struct ConstantRadius {
+    /// The rows.
+    pub rows: Vec<Row>,
+    /// The failed families, with why.
+    pub failed: Vec<(Failed, String)>,
 }
 
 /// Rows of the constant-radius models against the exact constant-pressure family.
-pub(super) fn constant_radius_rows(
-    grid: &[FamilySpec],
-    pool: &rayon::ThreadPool,
-) -> ConstantRadius {
+pub fn constant_radius_rows(grid: &[FamilySpec]) -> ConstantRadius {
     const REFERENCE: &str = "young-laplace-constant-pressure";
     let mut rows = Vec::new();
     let mut failed = Vec::new();
-    let results: Vec<Result<Vec<PointError>, String>> = pool.install(|| {
-        grid.par_iter()
-            .map(|spec| {
-                compare_family_constant_pressure(*spec, &COMPARED_CONSTANT_RADIUS)
-                    .map_err(|e| e.to_string())
-            })
-            .collect()
-    });
+    let results: Vec<Result<Vec<PointError>, String>> = grid
+        .par_iter()
+        .map(|spec| {
+            compare_family_constant_pressure(*spec, &COMPARED_CONSTANT_RADIUS)
+                .map_err(|e| e.to_string())
+        })
+        .collect();
     let mut points = Vec::new();
     for (spec, r) in grid.iter().zip(results) {
         match r {
@@ -59,21 +59,19 @@ pub(super) fn constant_radius_rows(
             });
         }
     }
-    kelvin_rows(pool, &mut rows, &mut failed);
+    kelvin_rows(&mut rows, &mut failed);
     ConstantRadius { rows, failed }
 }
 
 /// Rows of seed Eq. 3-6 (the Kelvin meniscus) against the exact constant-pressure family, per
 /// regime overall and per |r_K|/R₁; the families whose exact solution failed go to `failed`.
-fn kelvin_rows(pool: &rayon::ThreadPool, rows: &mut Vec<Row>, failed: &mut Vec<(Failed, String)>) {
+fn kelvin_rows(rows: &mut Vec<Row>, failed: &mut Vec<(Failed, String)>) {
     const REFERENCE: &str = "young-laplace-constant-pressure";
     let kelvin = kelvin_grid();
-    let results: Vec<Result<Vec<(f64, f64)>, String>> = pool.install(|| {
-        kelvin
-            .par_iter()
-            .map(|spec| compare_kelvin(*spec).map_err(|e| e.to_string()))
-            .collect()
-    });
+    let results: Vec<Result<Vec<(f64, f64)>, String>> = kelvin
+        .par_iter()
+        .map(|spec| compare_kelvin(*spec).map_err(|e| e.to_string()))
+        .collect();
     let mut errors: Vec<(KelvinSpec, f64, f64)> = Vec::new();
     for (spec, r) in kelvin.iter().zip(results) {
         match r {
@@ -106,7 +104,7 @@ fn kelvin_rows(pool: &rayon::ThreadPool, rows: &mut Vec<Row>, failed: &mut Vec<(
         );
     }
     push("all".to_owned(), errors.iter().map(|e| e.2).collect());
-    for ratio in cohesion_forces::capillary::accuracy::KELVIN_RATIOS {
+    for ratio in crate::capillary::accuracy::KELVIN_RATIOS {
         for regime in regimes {
             let label = format!("{}, |r_K|/R1 = {ratio:e}", regime.name());
             push(
