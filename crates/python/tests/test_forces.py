@@ -224,3 +224,24 @@ def test_accuracy_is_the_cli_report(cli):
     assert got["exact_failures"] == expected["exact_failures"]
     assert [t["model"] for t in got["time_per_evaluation_ns"]] == [t["model"] for t in expected["time_per_evaluation_ns"]]
     assert all(t["ns"] > 0 for t in got["time_per_evaluation_ns"])
+
+
+def test_results_do_not_depend_on_the_thread_count(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    script = (
+        "import sys, numpy as np, cohesion\n"
+        "h = np.linspace(0, 2e-6, 5000)\n"
+        "f = cohesion.capillary_force('sphere-sphere', 2e-5, 1e-5, 1e-17, 20.0, 0.072, h)\n"
+        "v = cohesion.vdw_force('sphere-plane', 6.5e-20, np.geomspace(4e-10, 1e-7, 5000), r1_m=1e-5)\n"
+        "sys.stdout.write(f['force_n'].tobytes().hex() + v['force_n'].tobytes().hex())\n"
+    )
+    outputs = set()
+    for threads in ("1", "2", "3"):
+        env = {**os.environ, "RAYON_NUM_THREADS": threads}
+        r = subprocess.run([sys.executable, "-W", "ignore", "-c", script], capture_output=True, text=True, env=env)
+        assert r.returncode == 0, r.stderr
+        outputs.add(r.stdout)
+    assert len(outputs) == 1
