@@ -34,7 +34,8 @@ pub struct CapillaryArgs {
     #[arg(long = "separation-m")]
     pub separation_m: Option<f64>,
     /// auto (default: the cheapest model within --tolerance), rabinovich (the seed's energy
-    /// route), laplace-constant-volume, laplace-constant-radius, willett, willett-simple, toroidal,
+    /// route), laplace-constant-volume, laplace-constant-radius, willett, willett-simple, soulie
+    /// (Soulié et al. 2006, two spheres: LIGGGHTS' easo/capillary/viscous law), toroidal,
     /// toroidal-boundary, young-laplace (exact) or young-laplace-constant-pressure (exact, Laplace
     /// pressure fixed at its contact value). The `model` output column names the one used.
     #[arg(long, default_value = "auto")]

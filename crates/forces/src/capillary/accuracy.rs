@@ -252,12 +252,13 @@ pub fn compare_kelvin(spec: KelvinSpec) -> Result<Vec<(f64, f64)>> {
 
 /// The closed-form models the report compares (fixed volume; the constant-radius model answers
 /// a different boundary condition and is left out).
-pub const COMPARED: [CapillaryModelKind; 7] = [
+pub const COMPARED: [CapillaryModelKind; 8] = [
     CapillaryModelKind::YoungLaplaceTable,
     CapillaryModelKind::Rabinovich,
     CapillaryModelKind::LaplaceConstantVolume,
     CapillaryModelKind::Willett,
     CapillaryModelKind::WillettSimple,
+    CapillaryModelKind::Soulie,
     CapillaryModelKind::Toroidal,
     CapillaryModelKind::ToroidalBoundary,
 ];

@@ -20,6 +20,7 @@ pub mod kelvin_meniscus;
 pub mod model;
 pub mod pressure_difference;
 pub mod rupture;
+pub mod soulie;
 pub mod toroidal;
 pub mod willett;
 pub mod work;

@@ -2,6 +2,7 @@
 
 use super::energy_route::EnergyRoute;
 use super::pressure_difference::{Boundary, PressureDifference};
+use super::soulie::Soulie;
 use super::toroidal::{Toroidal, ToroidalForce};
 use super::willett::{Willett, WillettForm};
 use super::young_laplace::YoungLaplace;
@@ -24,6 +25,9 @@ pub enum CapillaryModelKind {
     Willett,
     /// Willett et al. (2000) simple form.
     WillettSimple,
+    /// Soulié et al. (2006) fit for two spheres, with Lian's rupture distance: LIGGGHTS'
+    /// `easo/capillary/viscous` capillary force.
+    Soulie,
     /// Toroidal approximation, force at the gorge (neck).
     Toroidal,
     /// Toroidal approximation, force at the contact line.
@@ -40,12 +44,13 @@ pub enum CapillaryModelKind {
 
 impl CapillaryModelKind {
     /// Every selectable model, in the order they are listed to users.
-    pub const ALL: [Self; 10] = [
+    pub const ALL: [Self; 11] = [
         Self::Rabinovich,
         Self::LaplaceConstantVolume,
         Self::LaplaceConstantRadius,
         Self::Willett,
         Self::WillettSimple,
+        Self::Soulie,
         Self::Toroidal,
         Self::ToroidalBoundary,
         Self::YoungLaplace,
@@ -61,6 +66,7 @@ impl CapillaryModelKind {
             Self::LaplaceConstantRadius => "laplace-constant-radius",
             Self::Willett => "willett",
             Self::WillettSimple => "willett-simple",
+            Self::Soulie => "soulie",
             Self::Toroidal => "toroidal",
             Self::ToroidalBoundary => "toroidal-boundary",
             Self::YoungLaplace => "young-laplace",
@@ -138,6 +144,7 @@ impl CapillaryModel for CapillaryModelKind {
             }
             Self::Willett => Willett::new(WillettForm::Full).rupture_distance_m(bridge),
             Self::WillettSimple => Willett::new(WillettForm::Simple).rupture_distance_m(bridge),
+            Self::Soulie => Soulie.rupture_distance_m(bridge),
             Self::Toroidal => Toroidal::new(ToroidalForce::Gorge).rupture_distance_m(bridge),
             Self::ToroidalBoundary => {
                 Toroidal::new(ToroidalForce::Boundary).rupture_distance_m(bridge)
@@ -162,6 +169,7 @@ impl CapillaryModel for CapillaryModelKind {
             }
             Self::Willett => Willett::new(WillettForm::Full).force(bridge, separation_m),
             Self::WillettSimple => Willett::new(WillettForm::Simple).force(bridge, separation_m),
+            Self::Soulie => Soulie.force(bridge, separation_m),
             Self::Toroidal => Toroidal::new(ToroidalForce::Gorge).force(bridge, separation_m),
             Self::ToroidalBoundary => {
                 Toroidal::new(ToroidalForce::Boundary).force(bridge, separation_m)

@@ -20,6 +20,7 @@ _CapillaryModel = Literal[
     "laplace-constant-radius",
     "willett",
     "willett-simple",
+    "soulie",
     "toroidal",
     "toroidal-boundary",
     "young-laplace",
