@@ -112,7 +112,8 @@ mod tests {
     #[test]
     fn the_fit_at_a_point_is_the_published_formula_evaluated_independently() {
         // Written out term by term (mpmath agrees to 1e-16 on these inputs).
-        let (r1, r2, v, theta, gamma, d) = (10e-6, 20e-6, 1e-16, 20f64.to_radians(), 0.072, 1e-7);
+        let (r1, r2, v, gamma, d): (f64, f64, f64, f64, f64) = (10e-6, 20e-6, 1e-16, 0.072, 1e-7);
+        let theta = 20f64.to_radians();
         let vs = v / (r2 * r2 * r2);
         let a = -1.1 * vs.powf(-0.53);
         let b = (-0.148 * vs.ln() - 0.96) * theta * theta - 0.0082 * vs.ln() + 0.48;
