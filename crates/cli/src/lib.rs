@@ -6,6 +6,7 @@
 //! failure. Results go to stdout or `--output FILE` (written atomically).
 
 mod accuracy;
+mod dem;
 mod error;
 mod fit;
 mod force;
@@ -63,6 +64,9 @@ enum Command {
     /// Calibrate model parameters against measurements.
     #[command(subcommand)]
     Fit(fit::FitCommand),
+    /// Drive the DEM engine LIGGGHTS (decks, runs, cross-checks of its contact laws).
+    #[command(subcommand)]
+    Dem(dem::DemCommand),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -78,6 +82,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Accuracy(a) => accuracy::run(a),
         Command::Profile(p) => profile::run(p),
         Command::Mixture(a) => packing_cmd::mixture(a),
+        Command::Dem(d) => dem::run(d),
     }
 }
 
