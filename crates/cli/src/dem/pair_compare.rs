@@ -170,6 +170,12 @@ pub fn summarise(rows: &[Compared]) -> Summary {
 /// One paragraph for the terminal.
 pub fn summary(rows: &[Compared], lian_rupture_m: f64) -> String {
     let s = summarise(rows);
+    if s.engine_rupture_m == 0.0 && rows.iter().all(|r| r.engine_n == 0.0) {
+        return format!(
+            "{} gaps compared: LIGGGHTS computed no bridge force at all (it skips bridges below 1e-17 m3 of liquid); `--model soulie` gives one up to Lian's rupture distance {:.4e} m. Table: pair_vs_cohesion.csv",
+            s.rows, lian_rupture_m
+        );
+    }
     format!(
         "{} gaps compared: LIGGGHTS against `--model soulie`, largest relative difference {:.2e} where both have a bridge; {} rows bridged in one and not the other (within one output step of rupture); the engine's last bridged gap {:.4e} m, Lian's rupture distance {:.4e} m. soulie against the exact solution: median relative error {:.2e}, largest {:.2e}. Table: pair_vs_cohesion.csv",
         s.rows,
