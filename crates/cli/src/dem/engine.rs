@@ -36,8 +36,8 @@ fn on_path(name: &str) -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
-/// The command that runs `deck` in `dir` on `np` ranks (`mpirun -np K liggghts ...` for K > 1),
-/// its screen output to `screen` in `dir`.
+/// The command that runs `deck` in `dir` on `np` ranks (`mpirun -np K liggghts ...` for K > 1;
+/// the pair deck runs on one), the engine's log in `dir/log.liggghts`.
 pub fn engine_command(
     liggghts: &Path,
     dir: &Path,
