@@ -21,6 +21,25 @@ pub fn scene_error(origin: &str, e: PercError) -> PyErr {
     PyValueError::new_err(format!("{origin}: {}", e.to_string().replace('\n', " ")))
 }
 
+/// `text` without its "line N: " locations.
+fn without_line_numbers(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find("line ") {
+        let after = &rest[at + 5..];
+        let digits = after.chars().take_while(char::is_ascii_digit).count();
+        if digits > 0 && after[digits..].starts_with(": ") {
+            out.push_str(&rest[..at]);
+            rest = &after[digits + 2..];
+        } else {
+            out.push_str(&rest[..at + 5]);
+            rest = after;
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
 /// A validated scene (`cohesion strength SCENE.toml`'s input).
 #[pyclass(name = "Scene", module = "cohesion._cohesion", from_py_object)]
 #[derive(Debug, Clone)]
@@ -60,7 +79,12 @@ impl PyScene {
             .map_err(|e| PyValueError::new_err(format!("{origin}: {e}")))?;
         let toml_text = toml::to_string(&value)
             .map_err(|e| PyValueError::new_err(format!("{origin}: not a scene table: {e}")))?;
-        Self::from_toml_text(&toml_text, base_dir, Some(origin.into()))
+        // The line numbers of a TOML error are those of the text made from the dict: not said.
+        Self::from_toml_text(&toml_text, base_dir, Some(origin.into())).map_err(|e| {
+            let text = e.to_string();
+            let text = text.trim_start_matches("ValueError: ");
+            PyValueError::new_err(without_line_numbers(text))
+        })
     }
 
     /// The scene of file `path` (files it names are read from its directory).

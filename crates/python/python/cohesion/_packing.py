@@ -78,6 +78,8 @@ def _box(function, box, periodic):
     array of corners, or three edge lengths (a box from the origin)."""
     box_periodic = None
     if isinstance(box, dict):
+        if "min" not in box or "max" not in box:
+            raise ValueError(f"{function}: a box dict needs min and max (corners, m), as pack and read_dump give it")
         lo, hi = box["min"], box["max"]
         box_periodic = box.get("periodic")
     else:
