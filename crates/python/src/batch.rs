@@ -121,38 +121,45 @@ impl Shape {
 }
 
 /// `f` of every element on the rayon pool, in input order; the first failing element (in input
-/// order, whatever the thread count) is the error.
-pub fn evaluate<T: Send>(
+/// order, whatever the thread count) is the error. The results are written in place, chunk by
+/// chunk (no per-chunk vectors to join: a tenth of a vdW element's cost, callgrind).
+pub fn evaluate<T: Copy + Default + Send>(
     n: usize,
     f: impl Fn(usize) -> Result<T, String> + Sync,
 ) -> Result<Vec<T>, (usize, String)> {
-    let chunks: Vec<Result<Vec<T>, (usize, String)>> = (0..n.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            (c * CHUNK..((c + 1) * CHUNK).min(n))
-                .map(|i| f(i).map_err(|e| (i, e)))
-                .collect()
+    let mut out = vec![T::default(); n];
+    let failures: Vec<Option<(usize, String)>> = out
+        .par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(c, chunk)| {
+            for (k, slot) in chunk.iter_mut().enumerate() {
+                let i = c * CHUNK + k;
+                match f(i) {
+                    Ok(v) => *slot = v,
+                    Err(e) => return Some((i, e)),
+                }
+            }
+            None
         })
         .collect();
-    let mut out = Vec::with_capacity(n);
-    for chunk in chunks {
-        out.extend(chunk?);
+    match failures.into_iter().flatten().next() {
+        Some(e) => Err(e),
+        None => Ok(out),
     }
-    Ok(out)
 }
 
-/// The first unit slip of a column (`Quantity::check`), as one warning naming the element.
+/// The first unit slip of a column (`Quantity::check`), as one warning naming the element; the
+/// column is scanned in parallel, the first slip in input order found whatever the threads.
 pub fn slip(shape: &Shape, column: &Column<'_>, quantity: Quantity) -> Option<String> {
-    let n = if column.values.len() == 1 {
-        1
-    } else {
-        shape.len()
-    };
-    (0..n).find_map(|i| {
-        quantity
-            .check(column.at(i))
-            .map(|w| format!("{}{w}", shape.at(i, n == 1)))
-    })
+    let one = column.values.len() == 1;
+    let n = if one { 1 } else { shape.len() };
+    let first = (0..n)
+        .into_par_iter()
+        .with_min_len(CHUNK)
+        .position_first(|i| quantity.check(column.at(i)).is_some())?;
+    quantity
+        .check(column.at(first))
+        .map(|w| format!("{}{w}", shape.at(first, one)))
 }
 
 /// Says `warnings` as Python `UserWarning`s pointing at the user's call (two frames up: the

@@ -6,7 +6,7 @@ use crate::batch::{Column, Shape, array, evaluate, optional, say, slip, values};
 use cohesion_forces::capillary::auto;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::plausible::{Quantity, bridge_volume_warning};
-use cohesion_forces::vdw::named::{evaluate_named_vdw, vdw_law_name};
+use cohesion_forces::vdw::named::evaluate_named_vdw;
 use cohesion_forces::vdw::{VdwForm, VdwGeometry};
 use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 use numpy::{PyArray1, PyReadonlyArray1};
@@ -232,6 +232,17 @@ const VDW_QUANTITIES: [[&str; 2]; 3] = [
     ["force_per_length_n_m", "energy_per_length_j_m"],
 ];
 
+/// The index in [`VDW_LAWS`] of [`cohesion_forces::vdw::named::vdw_law_name`]'s name, without comparing strings per element
+/// (the pytest suite checks every name against the command line's `form` column).
+fn law_code(geometry: VdwGeometry, form: VdwForm, rough: bool) -> u8 {
+    match (geometry, form, rough) {
+        (_, _, true) => 3,
+        (VdwGeometry::PlatePlate, _, false) => 2,
+        (_, VdwForm::Full, false) => 0,
+        (_, VdwForm::Derjaguin, false) => 1,
+    }
+}
+
 /// Which pair of [`VDW_QUANTITIES`] a geometry's results are.
 fn quantity_slot(geometry: VdwGeometry) -> u8 {
     match geometry {
@@ -241,8 +252,12 @@ fn quantity_slot(geometry: VdwGeometry) -> u8 {
     }
 }
 
-/// One van der Waals element: force, energy, the law's name and the quantity slot.
-type VdwPoint = (f64, f64, &'static str, u8);
+/// One van der Waals element: force, energy, the law (an index into [`VDW_LAWS`]) and the
+/// quantity slot.
+type VdwPoint = (f64, f64, u8, u8);
+
+/// The names of the van der Waals laws, as [`cohesion_forces::vdw::named::vdw_law_name`] gives them.
+const VDW_LAWS: [&str; 4] = ["full", "derjaguin", "exact", "rabinovich-rough"];
 
 /// The van der Waals inputs of one call.
 struct VdwInputs<'a> {
@@ -274,7 +289,7 @@ impl VdwInputs<'_> {
         Ok((
             interaction.force_n,
             interaction.energy_j,
-            vdw_law_name(geometry, self.form, rms.is_some()),
+            law_code(geometry, self.form, rms.is_some()),
             quantity_slot(geometry),
         ))
     }
@@ -373,19 +388,9 @@ pub fn vdw_batch<'py>(
         out.set_item(columns[1], array(py, pick(|p| p.1)))?;
     }
     // The law of each element as a code into `form_names` (no string object per element).
-    let mut names: Vec<&'static str> = Vec::new();
-    let codes: Vec<u8> = points
-        .iter()
-        .map(|p| match names.iter().position(|n| *n == p.2) {
-            Some(k) => k as u8,
-            None => {
-                names.push(p.2);
-                (names.len() - 1) as u8
-            }
-        })
-        .collect();
+    let codes: Vec<u8> = points.iter().map(|p| p.2).collect();
     out.set_item("form_code", PyArray1::from_vec(py, codes))?;
-    out.set_item("form_names", names)?;
+    out.set_item("form_names", VDW_LAWS.to_vec())?;
     Ok(out)
 }
 
