@@ -138,12 +138,16 @@ impl Pair {
     }
 }
 
-/// The deck: parameters at the top, then the box, the two spheres, the contact model, the pull
-/// and the output, each commented.
+/// The deck: every number in the parameter block at the top ([`deck_parameters`]), then the
+/// commands ([`DECK_BODY`]), each part commented.
 fn deck(p: &Pair, points: usize) -> String {
-    let theta_rad = p.theta.radians();
+    format!("{}{DECK_BODY}", deck_parameters(p, points))
+}
+
+/// The parameter block: the pair, the liquid, the pull and the box, as LIGGGHTS variables.
+fn deck_parameters(p: &Pair, points: usize) -> String {
     // The engine's law takes ½θ₁θ₂ (radians) from per-type angles in degrees: √(2θ) gives θ.
-    let type_angle_deg = (2.0 * theta_rad).sqrt().to_degrees();
+    let type_angle_deg = (2.0 * p.theta.radians()).sqrt().to_degrees();
     let overlap = 1e-5 * p.r1.min(p.r2);
     let travel = 1.2 * p.rupture_m + overlap;
     let steps = 100 * points;
@@ -151,7 +155,7 @@ fn deck(p: &Pair, points: usize) -> String {
     let ratio = 1.0 + (1.5 * p.rupture_m / (p.r1 + p.r2)).max(0.1);
     let reach = 2.0 * (p.r1 + p.r2) + 2.0 * travel;
     format!(
-        "# cohesion dem pair: two spheres with a liquid bridge pulled apart (LIGGGHTS {{easo/capillary/viscous}}).
+        "# cohesion dem pair: two spheres with a liquid bridge pulled apart (LIGGGHTS easo/capillary/viscous).
 # Written by `cohesion dem pair`; `cohesion dem pair ... --run` runs it and compares the force
 # with `cohesion force capillary --model soulie` (the law the engine implements) and the exact
 # Young-Laplace solution.
@@ -169,52 +173,10 @@ variable overlap equal {overlap:e} # initial overlap (m): the engine forms a bri
 variable dt equal {dt:e}          # time step (s): the pull advances speed*dt per step
 variable steps equal {steps}       # to 1.2 x Lian's rupture distance ({rupture:e} m)
 variable every equal 100           # steps between output rows
-
-# ---- box and spheres -------------------------------------------------------------------
-atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region box block {lo:e} {hi:e} {lo:e} {reach:e} {lo:e} {reach:e} units box
-create_box 1 box
-neighbor {skin:e} bin
-neigh_modify delay 0
-create_atoms 1 single 0 0 0 units box
-variable x2 equal v_r1+v_r2-v_overlap
-create_atoms 1 single ${{x2}} 0 0 units box
-set atom 1 diameter {d1:e} density 2500
-set atom 2 diameter {d2:e} density 2500
-
-# ---- contact model: Hertz with history (overlap only), easo/capillary/viscous cohesion ----
-fix m1 all property/global youngsModulus peratomtype 1e7
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
-fix c1 all property/global minSeparationDistanceRatio scalar 1.01
-fix c2 all property/global maxSeparationDistanceRatio scalar {ratio:e}
-fix c3 all property/global surfaceLiquidContentInitial scalar ${{content}}
-fix c4 all property/global surfaceTension scalar ${{gamma}}
-fix c5 all property/global fluidViscosity scalar 0.0
-fix c6 all property/global contactAngle peratomtype ${{angle}}
-pair_style gran model hertz tangential history cohesion easo/capillary/viscous
-pair_coeff * *
-
-# ---- the pull: both spheres moved kinematically, sphere 2 at constant speed --------------
-timestep ${{dt}}
-group s1 id 1
-group s2 id 2
-fix hold s1 move linear 0 0 0
-fix pull s2 move linear ${{speed}} 0 0
-fix integrate all nve/sphere
-
-# ---- output: gap and the force on sphere 1 along the line of centres (>0 attractive) ------
-variable gap equal x[2]-x[1]-v_r1-v_r2
-variable force equal fx[1]
-fix out all print ${{every}} \"${{gap}} ${{force}}\" file force.txt screen no title \"separation_m force_n\"
-thermo 10000
-run ${{steps}}
+variable reach equal {ratio:e}     # bridge cut-off of the engine, in units of r1 + r2
+variable lo equal {lo:e}          # box (m)
+variable hi equal {hi:e}
+variable skin equal {skin:e}      # neighbour skin (m): covers the cut-off
 ",
         r1 = p.r1,
         r2 = p.r2,
@@ -227,10 +189,59 @@ run ${{steps}}
         lo = -2.0 * p.r1.max(p.r2),
         hi = reach,
         skin = (ratio - 1.0) * (p.r1 + p.r2) + overlap,
-        d1 = 2.0 * p.r1,
-        d2 = 2.0 * p.r2,
     )
 }
+
+/// The commands of the deck (every number is a variable of [`deck_parameters`]).
+const DECK_BODY: &str = r#"
+# ---- box and spheres -------------------------------------------------------------------
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block ${lo} ${hi} ${lo} ${hi} ${lo} ${hi} units box
+create_box 1 box
+neighbor ${skin} bin
+neigh_modify delay 0
+create_atoms 1 single 0 0 0 units box
+variable x2 equal v_r1+v_r2-v_overlap
+create_atoms 1 single ${x2} 0 0 units box
+variable d1 equal 2*v_r1
+variable d2 equal 2*v_r2
+set atom 1 diameter ${d1} density 2500
+set atom 2 diameter ${d2} density 2500
+
+# ---- contact model: Hertz with history (overlap only), easo/capillary/viscous cohesion ----
+fix m1 all property/global youngsModulus peratomtype 1e7
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
+fix c1 all property/global minSeparationDistanceRatio scalar 1.01
+fix c2 all property/global maxSeparationDistanceRatio scalar ${reach}
+fix c3 all property/global surfaceLiquidContentInitial scalar ${content}
+fix c4 all property/global surfaceTension scalar ${gamma}
+fix c5 all property/global fluidViscosity scalar 0.0
+fix c6 all property/global contactAngle peratomtype ${angle}
+pair_style gran model hertz tangential history cohesion easo/capillary/viscous
+pair_coeff * *
+
+# ---- the pull: both spheres moved kinematically, sphere 2 at constant speed --------------
+timestep ${dt}
+group s1 id 1
+group s2 id 2
+fix hold s1 move linear 0 0 0
+fix pull s2 move linear ${speed} 0 0
+fix integrate all nve/sphere
+
+# ---- output: gap and the force on sphere 1 along the line of centres (>0 attractive) ------
+variable gap equal x[2]-x[1]-v_r1-v_r2
+variable force equal fx[1]
+fix out all print ${every} "${gap} ${force}" file force.txt screen no title "separation_m force_n"
+thermo 10000
+run ${steps}
+"#;
 
 /// Runs `dem pair`: writes the deck and, with `--run`, runs it and compares.
 pub fn run(a: DemPairArgs) -> Result<(), CliError> {
