@@ -268,6 +268,24 @@ impl SizeDistribution {
         &self.number_fractions
     }
 
+    /// (diameter m, number fraction) of every class: the classes a packing generator takes
+    /// (`JammingOptions::classes`).
+    ///
+    /// ```
+    /// # use cohesion_packing::psd::SizeDistribution;
+    /// let d = SizeDistribution::from_mass_fractions(&[(1e-5, 0.5), (2e-5, 0.5)]).unwrap();
+    /// let c = d.number_classes();
+    /// assert_eq!(c[1].0, 2e-5);
+    /// assert!((c[0].1 - 8.0 / 9.0).abs() < 1e-15);
+    /// ```
+    pub fn number_classes(&self) -> Vec<(f64, f64)> {
+        self.diameters_m
+            .iter()
+            .copied()
+            .zip(self.number_fractions.iter().copied())
+            .collect()
+    }
+
     /// Mass (volume) fractions, x_i ∝ n_i d_i³.
     pub fn mass_fractions(&self) -> Vec<f64> {
         normalise(

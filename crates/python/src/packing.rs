@@ -2,7 +2,6 @@
 //! LAMMPS/LIGGGHTS dumps and the predicted statistics of a size distribution, with the reports
 //! of `cohesion pack`, `contacts` and `mixture` (the library's serializations).
 
-use cohesion_packing::PackingError;
 use cohesion_packing::contacts::{ContactOptions, contact_statistics};
 use cohesion_packing::io::{Frames, Packing, read_lammps_dump_frames};
 use cohesion_packing::jamming::{JammingOptions, generate_jammed_packing};
@@ -37,17 +36,6 @@ fn packing_dict<'py>(py: Python<'py>, p: &Packing) -> PyResult<Bound<'py, PyDict
     Ok(d)
 }
 
-/// Number fractions of classes given by mass (as `pack --class` converts them).
-fn number_classes(mass: &[(f64, f64)]) -> Result<Vec<(f64, f64)>, PackingError> {
-    let psd = SizeDistribution::from_mass_fractions(mass)?;
-    Ok(psd
-        .diameters_m()
-        .iter()
-        .copied()
-        .zip(psd.number_fractions().iter().copied())
-        .collect())
-}
-
 /// A jammed packing of `n` spheres of the size classes `classes` (diameter m, mass fraction):
 /// the packing, the JSON text of the generator's report, and a warning for each class of fewer
 /// than 100 spheres.
@@ -63,7 +51,9 @@ pub fn pack_batch<'py>(
     max_iterations: usize,
 ) -> PyResult<(Bound<'py, PyDict>, String, Vec<String>)> {
     let f = "pack";
-    let classes = number_classes(&classes).map_err(|e| value_error(f, e))?;
+    let classes = SizeDistribution::from_mass_fractions(&classes)
+        .map_err(|e| value_error(f, e))?
+        .number_classes();
     let warnings: Vec<String> = classes
         .iter()
         .map(|&(d, x)| (d, x * n as f64))

@@ -1,6 +1,5 @@
-//! Finding and running LIGGGHTS: the executable on PATH or given, MPI ranks through `mpirun`
-//! (allowed as root, where CI and the sessions run), a missing engine named with the Debian
-//! packages that provide it.
+//! Finding and running LIGGGHTS: the executable on PATH or given, a missing engine named with
+//! the Debian packages that provide it.
 
 use crate::error::CliError;
 use std::path::{Path, PathBuf};
@@ -36,32 +35,13 @@ fn on_path(name: &str) -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
-/// The command that runs `deck` in `dir` on `np` ranks (`mpirun -np K liggghts ...` for K > 1;
-/// the pair deck runs on one), the engine's log in `dir/log.liggghts`.
-pub fn engine_command(
-    liggghts: &Path,
-    dir: &Path,
-    deck: &str,
-    np: usize,
-) -> Result<Command, CliError> {
-    let engine_args = ["-in", deck, "-log", "log.liggghts", "-nocite"];
-    let mut cmd = if np > 1 {
-        let mpirun = on_path("mpirun").ok_or_else(|| {
-            CliError::Failure(format!(
-                "--np {np} needs mpirun, which was not found on PATH: install it ({DEBIAN_PACKAGES})"
-            ))
-        })?;
-        let mut c = Command::new(mpirun);
-        c.arg("-np").arg(np.to_string()).arg(liggghts);
-        // OpenMPI refuses to start as root unless told twice.
-        c.env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-            .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
-        c
-    } else {
-        Command::new(liggghts)
-    };
-    cmd.args(engine_args).current_dir(dir);
-    Ok(cmd)
+/// The command that runs `deck` in `dir` on one process, the engine's log in
+/// `dir/log.liggghts`. (MPI ranks through `mpirun -np K` come with `dem run`.)
+pub fn engine_command(liggghts: &Path, dir: &Path, deck: &str) -> Command {
+    let mut cmd = Command::new(liggghts);
+    cmd.args(["-in", deck, "-log", "log.liggghts", "-nocite"])
+        .current_dir(dir);
+    cmd
 }
 
 /// Runs `cmd` to the end, its output kept in `dir/screen.liggghts`; an engine error is a

@@ -65,17 +65,28 @@ const SPEED_M_S: f64 = 1e-3;
 /// A checked pair: its bridge, Lian's rupture distance, the liquid content of the spheres and
 /// the volume the engine will see.
 struct Pair {
-    r1: f64,
-    r2: f64,
+    r1_m: f64,
+    r2_m: f64,
     theta: ContactAngle,
-    gamma: f64,
-    content: f64,
+    surface_tension_n_m: f64,
+    /// Liquid volume per solid volume of each sphere (dimensionless).
+    liquid_content: f64,
     engine_volume_m3: f64,
     rupture_m: f64,
 }
 
-/// Σ ½Vᵢ(1 − √(1 − Rⱼ²/(Rᵢ+Rⱼ)²)) for a content of 1, with the sphere volume's 4/3 as given.
-fn bond_volume_per_content(r1: f64, r2: f64, four_thirds: f64) -> f64 {
+/// The bridge volume (m³) of LIGGGHTS' `easo/capillary/viscous` per unit liquid content of the
+/// spheres, with the sphere volume's 4/3 as given (`four_thirds`).
+///
+/// # Formula
+/// V/c = ½V₁(1 − √(1 − R₂²/(R₁+R₂)²)) + ½V₂(1 − √(1 − R₁²/(R₁+R₂)²)), Vᵢ = (4/3)πRᵢ³: each
+/// sphere gives half the liquid of the cap its neighbour subtends.
+///
+/// # References
+/// Shi & McCarthy, Powder Technol. 184 (2008) 64 (the liquid-transfer split);
+/// LIGGGHTS-PUBLIC 3.8, `cohesion_model_easo_capillary_viscous.h` (as implemented).
+fn bond_volume_per_content(r1_m: f64, r2_m: f64, four_thirds: f64) -> f64 {
+    let (r1, r2) = (r1_m, r2_m);
     let s = r1 + r2;
     let part = |ri: f64, rj: f64| {
         0.5 * four_thirds
@@ -117,11 +128,11 @@ impl Pair {
             content * bond_volume_per_content(a.r1_m, a.r2_m, ENGINE_FOUR_THIRDS);
         let rupture_m = CapillaryModelKind::Soulie.rupture_distance_m(&bridge)?;
         Ok(Self {
-            r1: a.r1_m,
-            r2: a.r2_m,
+            r1_m: a.r1_m,
+            r2_m: a.r2_m,
             theta,
-            gamma: a.surface_tension_n_m,
-            content,
+            surface_tension_n_m: a.surface_tension_n_m,
+            liquid_content: content,
             engine_volume_m3,
             rupture_m,
         })
@@ -130,10 +141,10 @@ impl Pair {
     /// The bridge of the volume the engine uses.
     fn engine_bridge(&self) -> Result<Bridge, CliError> {
         Ok(Bridge::new(
-            Geometry::sphere_sphere(self.r1, self.r2)?,
+            Geometry::sphere_sphere(self.r1_m, self.r2_m)?,
             self.engine_volume_m3,
             self.theta,
-            self.gamma,
+            self.surface_tension_n_m,
         )?)
     }
 }
@@ -148,12 +159,12 @@ fn deck(p: &Pair, points: usize) -> String {
 fn deck_parameters(p: &Pair, points: usize) -> String {
     // The engine's law takes ½θ₁θ₂ (radians) from per-type angles in degrees: √(2θ) gives θ.
     let type_angle_deg = (2.0 * p.theta.radians()).sqrt().to_degrees();
-    let overlap = 1e-5 * p.r1.min(p.r2);
+    let overlap = 1e-5 * p.r1_m.min(p.r2_m);
     let travel = 1.2 * p.rupture_m + overlap;
     let steps = 100 * points;
     let dt = travel / (SPEED_M_S * steps as f64);
-    let ratio = 1.0 + (1.5 * p.rupture_m / (p.r1 + p.r2)).max(0.1);
-    let reach = 2.0 * (p.r1 + p.r2) + 2.0 * travel;
+    let ratio = 1.0 + (1.5 * p.rupture_m / (p.r1_m + p.r2_m)).max(0.1);
+    let reach = 2.0 * (p.r1_m + p.r2_m) + 2.0 * travel;
     format!(
         "# cohesion dem pair: two spheres with a liquid bridge pulled apart (LIGGGHTS easo/capillary/viscous).
 # Written by `cohesion dem pair`; `cohesion dem pair ... --run` runs it and compares the force
@@ -178,17 +189,17 @@ variable lo equal {lo:e}          # box (m)
 variable hi equal {hi:e}
 variable skin equal {skin:e}      # neighbour skin (m): covers the cut-off
 ",
-        r1 = p.r1,
-        r2 = p.r2,
-        content = p.content,
+        r1 = p.r1_m,
+        r2 = p.r2_m,
+        content = p.liquid_content,
         volume = p.engine_volume_m3,
         theta_deg = p.theta.radians().to_degrees(),
-        gamma = p.gamma,
+        gamma = p.surface_tension_n_m,
         speed = SPEED_M_S,
         rupture = p.rupture_m,
-        lo = -2.0 * p.r1.max(p.r2),
+        lo = -2.0 * p.r1_m.max(p.r2_m),
         hi = reach,
-        skin = (ratio - 1.0) * (p.r1 + p.r2) + overlap,
+        skin = (ratio - 1.0) * (p.r1_m + p.r2_m) + overlap,
     )
 }
 
@@ -263,7 +274,7 @@ pub fn run(a: DemPairArgs) -> Result<(), CliError> {
         return Ok(());
     };
     let _ = std::fs::remove_file(a.output.join("force.txt"));
-    run_engine(engine_command(&engine, &a.output, "in.pair", 1)?, &a.output)?;
+    run_engine(engine_command(&engine, &a.output, "in.pair"), &a.output)?;
     let rows = super::pair_compare::read_force_table(&a.output.join("force.txt"))?;
     let compared = super::pair_compare::compare(&pair.engine_bridge()?, &rows)?;
     super::pair_compare::write_table(&a.output.join("pair_vs_cohesion.csv"), &compared)?;

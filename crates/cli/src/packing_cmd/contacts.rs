@@ -49,9 +49,9 @@ pub struct ContactsArgs {
     pub output: Option<PathBuf>,
 }
 
-fn stats_json(s: &ContactStats) -> Value {
+fn stats_json(s: &ContactStats) -> Result<Value, CliError> {
     // The library's serialization is the report (field order and all).
-    serde_json::to_value(s).unwrap_or(Value::Null)
+    serde_json::to_value(s).map_err(|e| CliError::Failure(format!("contacts report: {e}")))
 }
 
 /// The bridge columns of `--pairs`, checked (a value a bridge cannot have is refused here, not
@@ -132,8 +132,10 @@ fn write_frames(
             .map_err(|e| CliError::input(format!("{name}: timestep {}: {e}", t.unwrap_or(0))))?;
         reports.push((*t, s));
     }
-    let values: Vec<(Option<u64>, Value)> =
-        reports.iter().map(|(t, s)| (*t, stats_json(s))).collect();
+    let values: Vec<(Option<u64>, Value)> = reports
+        .iter()
+        .map(|(t, s)| Ok((*t, stats_json(s)?)))
+        .collect::<Result<_, CliError>>()?;
     let mut sink = Sink::open(a.output.as_deref())?;
     let w = sink.writer();
     match a.format {
@@ -219,7 +221,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
             );
         }
     }
-    let v = stats_json(&s);
+    let v = stats_json(&s)?;
     let mut sink = Sink::open(a.output.as_deref())?;
     write_value(&mut sink, a.format, &v, |w| {
         writeln!(

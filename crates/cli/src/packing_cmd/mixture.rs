@@ -125,7 +125,8 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
     let m = &report;
     let (phi, fractions, models) = (m.packing_fraction, &m.contact_fractions, &m.models);
     let upper_bound = m.furnas_limit;
-    let mut v = serde_json::to_value(m).unwrap_or(Value::Null);
+    let mut v =
+        serde_json::to_value(m).map_err(|e| CliError::Failure(format!("mixture report: {e}")))?;
     if let Some(o) = v.as_object_mut() {
         // The distribution read (with --psd) goes before the models, as it always has.
         let models = o.remove("models").unwrap_or(Value::Null);

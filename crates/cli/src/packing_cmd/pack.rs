@@ -96,12 +96,7 @@ fn pack_classes(a: &PackArgs) -> Result<Vec<(f64, f64)>, CliError> {
     };
     let psd =
         SizeDistribution::from_mass_fractions(&mass).map_err(|e| CliError::input(e.to_string()))?;
-    Ok(psd
-        .diameters_m()
-        .iter()
-        .copied()
-        .zip(psd.number_fractions().iter().copied())
-        .collect())
+    Ok(psd.number_classes())
 }
 
 /// The density a lammps-data file needs (None for a packing file): --density, else the scene's.

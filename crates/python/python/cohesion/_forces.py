@@ -164,15 +164,8 @@ def vdw_force(
         c["roughness_rms_m"],
         c["asperity_spacing_m"],
     )
-    keys = [
-        "force_n",
-        "energy_j",
-        "pressure_pa",
-        "energy_per_area_j_m2",
-        "force_per_length_n_m",
-        "energy_per_length_j_m",
-    ]
-    result = _shaped(out, shape, keys)
+    # The quantity columns of the geometries present, as the batch named them.
+    result = {k: v.reshape(shape) for k, v in out.items() if not k.startswith("form_")}
     result["form"] = np.array(out["form_names"], dtype=str)[out["form_code"]].reshape(shape)
     return result
 
