@@ -7,6 +7,7 @@
 
 mod accuracy;
 mod dem;
+mod engine_process;
 mod error;
 mod fit;
 mod force;

@@ -35,13 +35,47 @@ fn on_path(name: &str) -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
+/// OpenMPI's launcher `mpirun` on PATH.
+pub fn find_mpirun() -> Result<PathBuf, CliError> {
+    on_path("mpirun").ok_or_else(|| {
+        CliError::Failure(format!(
+            "mpirun was not found on PATH (needed for --np above 1): install it ({DEBIAN_PACKAGES})"
+        ))
+    })
+}
+
 /// The command that runs `deck` in `dir` on one process, the engine's log in
-/// `dir/log.liggghts`. (MPI ranks through `mpirun -np K` come with `dem run`.)
+/// `dir/log.liggghts`.
 pub fn engine_command(liggghts: &Path, dir: &Path, deck: &str) -> Command {
     let mut cmd = Command::new(liggghts);
     cmd.args(["-in", deck, "-log", "log.liggghts", "-nocite"])
         .current_dir(dir);
     cmd
+}
+
+/// The command that runs `deck` in `dir` on `np` MPI ranks: `mpirun -np K liggghts ...`. As
+/// root (containers, CI) OpenMPI refuses to start without its two allow-run-as-root variables,
+/// which are set; more ranks than cores are allowed (`oversubscribe`), the caller warns.
+pub fn mpi_command(mpirun: &Path, liggghts: &Path, np: usize, dir: &Path, deck: &str) -> Command {
+    let mut cmd = Command::new(mpirun);
+    cmd.arg("-np")
+        .arg(np.to_string())
+        .arg(liggghts)
+        .args(["-in", deck, "-log", "log.liggghts", "-nocite"])
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
+        .current_dir(dir);
+    cmd
+}
+
+/// The engine's last ERROR line in its screen output, or a pointer to the output.
+pub fn last_error_line(screen_text: &str) -> &str {
+    screen_text
+        .lines()
+        .rev()
+        .find(|l| l.contains("ERROR"))
+        .map_or("no ERROR line; see the screen output", str::trim)
 }
 
 /// Runs `cmd` to the end, its output kept in `dir/screen.liggghts`; an engine error is a
@@ -62,14 +96,9 @@ pub fn run_engine(mut cmd: Command, dir: &Path) -> Result<(), CliError> {
         return Ok(());
     }
     let text = std::fs::read_to_string(&screen).unwrap_or_default();
-    let last_error = text
-        .lines()
-        .rev()
-        .find(|l| l.contains("ERROR"))
-        .unwrap_or("no ERROR line; see the screen output");
     Err(CliError::Failure(format!(
         "LIGGGHTS failed ({status}): {} ({})",
-        last_error.trim(),
+        last_error_line(&text),
         screen.display()
     )))
 }

@@ -14,6 +14,9 @@
 //! the rounded content.
 
 use super::engine::{engine_command, find_liggghts, run_engine};
+use super::engine_law::{
+    ENGINE_FOUR_THIRDS, bond_volume_per_content, engine_rounded_content, type_angle_deg,
+};
 use crate::error::CliError;
 use crate::output::Sink;
 use clap::Args;
@@ -57,8 +60,6 @@ pub struct DemPairArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// The 4/3 of the engine's sphere volume, as its source writes it (1333.333333 / 1000).
-const ENGINE_FOUR_THIRDS: f64 = 1.333333333;
 /// Pull speed (m/s): slow enough to be quasi-static, with no viscous force (η = 0).
 const SPEED_M_S: f64 = 1e-3;
 
@@ -73,28 +74,6 @@ struct Pair {
     liquid_content: f64,
     engine_volume_m3: f64,
     rupture_m: f64,
-}
-
-/// The bridge volume (m³) of LIGGGHTS' `easo/capillary/viscous` per unit liquid content of the
-/// spheres, with the sphere volume's 4/3 as given (`four_thirds`).
-///
-/// # Formula
-/// V/c = ½V₁(1 − √(1 − R₂²/(R₁+R₂)²)) + ½V₂(1 − √(1 − R₁²/(R₁+R₂)²)), Vᵢ = (4/3)πRᵢ³: each
-/// sphere gives half the liquid of the cap its neighbour subtends.
-///
-/// # References
-/// Shi & McCarthy, Powder Technol. 184 (2008) 64 (the liquid-transfer split);
-/// LIGGGHTS-PUBLIC 3.8, `cohesion_model_easo_capillary_viscous.h` (as implemented).
-fn bond_volume_per_content(r1_m: f64, r2_m: f64, four_thirds: f64) -> f64 {
-    let (r1, r2) = (r1_m, r2_m);
-    let s = r1 + r2;
-    let part = |ri: f64, rj: f64| {
-        0.5 * four_thirds
-            * std::f64::consts::PI
-            * ri.powi(3)
-            * (1.0 - (1.0 - rj * rj / (s * s)).sqrt())
-    };
-    part(r1, r2) + part(r2, r1)
 }
 
 impl Pair {
@@ -121,9 +100,7 @@ impl Pair {
         // The engine passes the content on with printf's %e (7 significant digits): the deck
         // gives it so rounded, and the volume compared is the rounded content's.
         let exact_content = a.volume_m3 / bond_volume_per_content(a.r1_m, a.r2_m, 4.0 / 3.0);
-        let content: f64 = format!("{exact_content:.6e}")
-            .parse()
-            .unwrap_or(exact_content);
+        let content = engine_rounded_content(exact_content);
         let engine_volume_m3 =
             content * bond_volume_per_content(a.r1_m, a.r2_m, ENGINE_FOUR_THIRDS);
         let rupture_m = CapillaryModelKind::Soulie.rupture_distance_m(&bridge)?;
@@ -158,7 +135,7 @@ fn deck(p: &Pair, points: usize) -> String {
 /// The parameter block: the pair, the liquid, the pull and the box, as LIGGGHTS variables.
 fn deck_parameters(p: &Pair, points: usize) -> String {
     // The engine's law takes ½θ₁θ₂ (radians) from per-type angles in degrees: √(2θ) gives θ.
-    let type_angle_deg = (2.0 * p.theta.radians()).sqrt().to_degrees();
+    let type_angle_deg = type_angle_deg(p.theta.radians());
     let overlap = 1e-5 * p.r1_m.min(p.r2_m);
     let travel = 1.2 * p.rupture_m + overlap;
     let steps = 100 * points;

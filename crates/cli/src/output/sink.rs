@@ -37,11 +37,16 @@ fn untrack(tmp: &Path) {
 
 /// Installs (once) the handler that, on Ctrl-C, SIGTERM or SIGHUP, removes the temporary files
 /// of unfinished outputs and exits with code 130, so an interrupted command leaves the old output
-/// file or none, and no temporary file. A sweep's resumable `FILE.partial` is kept.
+/// file or none, and no temporary file. A sweep's resumable `FILE.partial` is kept. While a DEM
+/// engine runs ([`crate::engine_process`]), the first signal stops the engine instead and the
+/// command ends itself; a second one exits at once.
 pub fn remove_unfinished_outputs_on_interrupt() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         let _ = ctrlc::set_handler(|| {
+            if crate::engine_process::stop_running_engine() {
+                return;
+            }
             if let Ok(v) = UNFINISHED.lock() {
                 for p in v.iter() {
                     let _ = std::fs::remove_file(p);

@@ -9,8 +9,10 @@
 //! - [`schema`]: the tables and their keys (serde, unknown keys refused);
 //! - [`validate`]: the range of every value, named by its dotted path;
 //! - [`model_choice`]: `[model]`, its names parsed into enums;
-//! - [`keys`]: the numeric keys a sweep may vary, and setting one.
+//! - [`keys`]: the numeric keys a sweep may vary, and setting one;
+//! - [`dem`]: `[dem]`, the contact mechanics and protocol of a DEM packing, defaults resolved.
 
+pub mod dem;
 mod keys;
 mod model_choice;
 mod schema;
@@ -45,6 +47,10 @@ pub struct Scene {
     /// What to compute; absent means the engine decides.
     #[serde(default)]
     pub model: ModelChoice,
+    /// The DEM engine's contact mechanics and protocol (`cohesion dem deck`); absent means
+    /// the documented defaults of [`dem::Dem`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dem: Option<dem::Dem>,
     /// The statistics of `packing.contacts_file`, once [`Scene::load_measured_packing`] has
     /// read it (not part of the TOML).
     #[serde(skip)]

@@ -15,6 +15,9 @@ impl Scene {
         }
         validate_packing(&self.packing)?;
         validate_stress(&self.stress)?;
+        if let Some(d) = &self.dem {
+            super::dem::validate_dem(d)?;
+        }
         if let Some(t) = self.model.tolerance
             && !(t.is_finite() && t > 0.0 && t < 1.0)
         {
