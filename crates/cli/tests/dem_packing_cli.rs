@@ -336,11 +336,11 @@ fn ctrl_c_stops_the_engine_and_every_rank() {
         assert!(started.elapsed().as_secs() < 60, "the engine did not start");
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
-    let k = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(k.success());
+    nix::sys::signal::kill(
+        nix::unistd::Pid::from_raw(i32::try_from(child.id()).unwrap()),
+        nix::sys::signal::Signal::SIGINT,
+    )
+    .unwrap();
     let o = child.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
     assert!(
@@ -349,15 +349,60 @@ fn ctrl_c_stops_the_engine_and_every_rank() {
         stderr(&o)
     );
     assert!(!out.join("dump.final").exists());
-    // No rank left running on this deck.
-    let left = Command::new("pgrep")
-        .args(["-f", "in.cohesion"])
-        .output()
-        .unwrap();
-    let pids = String::from_utf8_lossy(&left.stdout).trim().to_owned();
-    let ours: Vec<&str> = pids
-        .lines()
-        .filter(|pid| std::fs::read_link(format!("/proc/{pid}/cwd")).is_ok_and(|cwd| cwd == out))
+    // No rank left running in this deck's directory.
+    let ours: Vec<String> = std::fs::read_dir("/proc")
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| std::fs::read_link(e.path().join("cwd")).is_ok_and(|cwd| cwd == out))
+        .map(|e| e.file_name().to_string_lossy().into_owned())
         .collect();
-    assert!(ours.is_empty(), "ranks still running: {ours:?}");
+    assert!(
+        ours.is_empty(),
+        "processes still running in the deck's directory: {ours:?}"
+    );
+}
+
+#[test]
+fn frictionless_liggghts_packings_meet_cohesion_pack() {
+    if !engine_available() {
+        return;
+    }
+    // 2 kPa: mean Hertz overlap about 1.1e-3 of the diameter; pack at the same overlap.
+    let (d, out) = deck(&example("frictionless_glass_beads.toml"), 500);
+    let o = cohesion(&[
+        "dem",
+        "run",
+        out.to_str().unwrap(),
+        "--np",
+        "2",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let packed = d.path().join("pack.txt");
+    let p = cohesion(&[
+        "pack",
+        "--n",
+        "500",
+        "--diameter",
+        "50e-6",
+        "--seed",
+        "1",
+        "--pressure",
+        "1.5e-3",
+        "--output",
+        packed.to_str().unwrap(),
+    ]);
+    assert!(p.status.success(), "{}", stderr(&p));
+    let c = cohesion(&["contacts", packed.to_str().unwrap(), "--format", "json"]);
+    let c: serde_json::Value = serde_json::from_slice(&c.stdout).unwrap();
+    let get = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+    let (phi_l, phi_p) = (get(&r, "packing_fraction"), get(&c, "packing_fraction"));
+    let (z_l, z_p) = (get(&r, "mean_coordination"), get(&c, "mean_coordination"));
+    assert!(
+        (phi_l - phi_p).abs() < 0.01,
+        "phi: LIGGGHTS {phi_l}, pack {phi_p}"
+    );
+    assert!((z_l - z_p).abs() < 0.3, "Z: LIGGGHTS {z_l}, pack {z_p}");
 }

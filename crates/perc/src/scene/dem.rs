@@ -256,3 +256,67 @@ pub(super) fn validate_dem(d: &Dem) -> Result<()> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::scene::DEFAULT_SCENE_TOML;
+
+    fn scene_with(extra: &str) -> Result<Scene> {
+        Scene::from_toml_str(&format!("{DEFAULT_SCENE_TOML}\n{extra}"))
+    }
+
+    #[test]
+    fn each_setting_names_where_it_came_from() {
+        let s = scene_with("[dem]\nfriction = 0.4\nyoungs_modulus_pa = 5e9\n")
+            .unwrap()
+            .dem_settings();
+        assert_eq!((s.friction.value, s.friction.source), (0.4, Source::Dem));
+        assert_eq!(s.youngs_modulus_pa.from, "dem.youngs_modulus_pa");
+        assert_eq!(s.poisson_ratio.from, "default");
+        // Without a binder the dry friction, without either the standard.
+        let mut dry = Scene::default_scene().unwrap();
+        dry.binder = None;
+        assert_eq!(dry.dem_settings().friction.from, "particles.friction_dry");
+        dry.particles.friction_dry = None;
+        dry.stress.major_principal_stress_pa = None;
+        let d = dry.dem_settings();
+        assert_eq!(d.friction.value, STANDARD_FRICTION);
+        assert_eq!(d.pressure_pa.value, STANDARD_PRESSURE_PA);
+    }
+
+    #[test]
+    fn the_dem_table_round_trips_and_every_bound_is_named() {
+        let s = scene_with("[dem]\nrestitution = 0.9\nseed = 7\n").unwrap();
+        assert_eq!(Scene::from_toml_str(&s.to_toml().unwrap()).unwrap(), s);
+        for (extra, key) in [
+            ("[dem]\nyoungs_modulus_pa = 0\n", "dem.youngs_modulus_pa"),
+            ("[dem]\npoisson_ratio = 0.5\n", "dem.poisson_ratio"),
+            ("[dem]\nrestitution = 1.5\n", "dem.restitution"),
+            ("[dem]\nfriction = -0.1\n", "dem.friction"),
+            ("[dem]\npressure_pa = 0\n", "dem.pressure_pa"),
+            ("[dem]\nseed = 0\n", "dem.seed"),
+            ("[dem]\nprotocol = \"pour\"\n", "dem.protocol"),
+        ] {
+            let e = scene_with(extra).unwrap_err().to_string();
+            assert!(e.contains(key), "{extra}: {e}");
+        }
+    }
+
+    #[test]
+    fn the_overlap_scales_as_hertz_says() {
+        // delta ∝ (F/E*)^(2/3): 8 times the pressure gives 4 times the overlap; 8 times the
+        // modulus a quarter of it.
+        let base = Scene::default_scene().unwrap().dem_settings();
+        let r0 = base.hertz_overlap_ratio(25e-6, 0.64, 6.0);
+        let mut p = base.clone();
+        p.pressure_pa.value *= 8.0;
+        let mut e = base.clone();
+        e.youngs_modulus_pa.value *= 8.0;
+        assert!((p.hertz_overlap_ratio(25e-6, 0.64, 6.0) / r0 - 4.0).abs() < 1e-12);
+        assert!((e.hertz_overlap_ratio(25e-6, 0.64, 6.0) / r0 - 0.25).abs() < 1e-12);
+        // The same ratio for any radius (forces grow as d², Hertz overlaps as (F/R²)^(2/3)).
+        assert!((base.hertz_overlap_ratio(5e-6, 0.64, 6.0) / r0 - 1.0).abs() < 1e-12);
+    }
+}
