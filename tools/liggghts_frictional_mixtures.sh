@@ -7,9 +7,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -p cohesion-cli
-c=$PWD/target/release/cohesion
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
+# A copy: a rebuild during the run does not pull the binary from under it.
+cp target/release/cohesion "$scratch/cohesion"
+c=$scratch/cohesion
 out=docs/data/frictional_mixtures.csv
 rows="$scratch/rows.jsonl"
 for mu in 0 0.3 0.5; do

@@ -356,3 +356,34 @@ fn mixture_accuracy_reports_each_model_against_the_simulations_it_reads() {
         assert!(text(&o.stderr).contains(expected), "{}", text(&o.stderr));
     }
 }
+
+#[test]
+fn the_committed_error_map_is_the_committed_simulations_own() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("map.csv");
+    let o = cohesion(&[
+        "mixture",
+        "--accuracy",
+        "--simulations",
+        root.join("docs/data/mixture_simulations.json")
+            .to_str()
+            .unwrap(),
+        "--error-map",
+        map.to_str().unwrap(),
+        "--output",
+        dir.path().join("report.md").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let committed =
+        std::fs::read_to_string(root.join("crates/packing/data/mixture_model_error.csv")).unwrap();
+    assert_eq!(std::fs::read_to_string(&map).unwrap(), committed);
+    // Strict CSV: a header and 28 binary mixtures of 4 numbers.
+    let mut r = csv::Reader::from_reader(committed.as_bytes());
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(rows.len(), 28);
+    assert!(
+        rows.iter()
+            .all(|x| x.iter().all(|v| v.parse::<f64>().is_ok()))
+    );
+}

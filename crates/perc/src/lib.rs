@@ -28,6 +28,7 @@ pub mod consolidation;
 pub mod error;
 pub mod extended;
 pub mod measured_packing;
+pub mod packing_on_demand;
 pub mod plan;
 pub mod plausibility;
 pub mod scene;

@@ -300,6 +300,7 @@ pub fn evaluate_points(base: &Scene, grid: &Grid, indices: &[usize]) -> Result<V
                     }
                 };
                 scene.validate().map_err(at)?;
+                scene.refresh_packing().map_err(at)?;
                 let terms = evaluate_terms(scene).map_err(at)?;
                 Ok(SweepRow {
                     index,

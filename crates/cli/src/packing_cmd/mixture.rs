@@ -27,6 +27,10 @@ pub struct MixtureArgs {
     /// With --accuracy: pack the simulations again even if --simulations exists.
     #[arg(long, requires = "accuracy")]
     pub regenerate: bool,
+    /// With --accuracy: also write the default model's measured error map (CSV) to FILE, the
+    /// table the planner reads (crates/packing/data/mixture_model_error.csv).
+    #[arg(long, value_name = "FILE", requires = "accuracy")]
+    pub error_map: Option<PathBuf>,
     /// With --accuracy: the most spheres of one packing (default 20 000).
     #[arg(long, requires = "accuracy")]
     pub n_max: Option<usize>,
@@ -87,6 +91,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
             a.regenerate,
             a.n_max.unwrap_or(20_000),
             a.output.as_deref(),
+            a.error_map.as_deref(),
         );
     }
     let (classes, discretised) = match &a.psd {

@@ -34,6 +34,7 @@
 //! at fixed pressure, finite-size isostaticity).
 
 mod fire;
+pub mod mixture_packing;
 mod neighbours;
 mod network;
 mod options;

@@ -10,6 +10,7 @@
 //! Which model is closest to simulated jammed packings is measured in
 //! docs/mixture_vs_simulation.md; [`MixtureModel::default`] is that one.
 
+pub mod measured_error;
 pub mod number;
 pub mod rattlers;
 pub mod report;

@@ -62,6 +62,9 @@ impl<'s> Plan<'s> {
                 notes.warn(|| format!("particles.size_distribution_classes: {} classes keep the moments (d32, d43, span) only within {:.1} %", sd.discretised.classes.len(), 100.0 * moved));
             }
         }
+        if let Some(d) = &scene.packing_decision {
+            notes.used(|| d.describe());
+        }
         let model = choose_model(scene, classes.as_slice().len())?;
         let class_model = match model {
             StrengthModel::Perc => StrengthModel::Perc,

@@ -60,6 +60,9 @@ pub struct Scene {
     /// TOML).
     #[serde(skip)]
     pub size_distribution: Option<std::sync::Arc<SizeDistributionFile>>,
+    /// What `packing.tolerance` decided ([`Scene::decide_packing`]; not part of the TOML).
+    #[serde(skip)]
+    pub packing_decision: Option<std::sync::Arc<crate::packing_on_demand::PackingDecision>>,
 }
 
 /// A measured size distribution read for a scene: its file name and discretisation.
@@ -145,9 +148,13 @@ impl Scene {
 
     /// Reads every file the scene names (`particles.size_distribution_file`,
     /// `packing.contacts_file`), relative paths from `base_dir` (the scene file's directory).
+    /// With `packing.tolerance`, then decides between the mixture model and a simulated
+    /// packing ([`Scene::decide_packing`], the cache of
+    /// [`crate::packing_on_demand::PackingCache::from_env`]).
     pub fn load_referenced_files(&mut self, base_dir: Option<&std::path::Path>) -> Result<()> {
         self.load_size_distribution(base_dir)?;
-        self.load_measured_packing(base_dir)
+        self.load_measured_packing(base_dir)?;
+        self.decide_packing(&crate::packing_on_demand::PackingCache::from_env())
     }
 
     /// Reads and discretises `particles.size_distribution_file` (if the scene names one and it

@@ -126,6 +126,11 @@ pub struct Packing {
     /// from the scene file's directory); the keys above still win where given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contacts_file: Option<String>,
+    /// Largest acceptable error of the contact fractions f_ij (absolute, in (0, 1)): the
+    /// mixture model where its measured error meets it, else a simulated jammed packing of the
+    /// scene's classes (cached; `packing_on_demand`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
 }
 
 fn one() -> f64 {

@@ -195,6 +195,11 @@ fn validate_packing(k: &Packing) -> Result<()> {
         positive("packing.coordination", z)?;
     }
     positive("packing.shear_layers", k.shear_layers)?;
+    if let Some(t) = k.tolerance
+        && !(t.is_finite() && t > 0.0 && t < 1.0)
+    {
+        return Err(out_of_range("packing.tolerance", t, "in (0, 1)"));
+    }
     if !(k.rupture_probability > 0.0 && k.rupture_probability <= 1.0) {
         return Err(out_of_range(
             "packing.rupture_probability",

@@ -64,13 +64,15 @@ pub fn run(a: DemDeckArgs) -> Result<(), CliError> {
         .map_or("the default scene".to_owned(), |p| p.display().to_string());
     let plan = DeckPlan::new(&scene, a.n)?;
     // The scene as the deck used it: classes inline (a size-distribution file's discretisation
-    // included), no packing file (the run's dump takes its place).
+    // included), no packing file or packing tolerance (the run's dump takes their place).
     let mut own = scene.clone();
     own.particles.size_distribution_file = None;
     own.particles.size_distribution_classes = None;
     own.size_distribution = None;
     own.packing.contacts_file = None;
+    own.packing.tolerance = None;
     own.measured_packing = None;
+    own.packing_decision = None;
     let scene_toml = own
         .to_toml()
         .map_err(|e| crate::scene_file::scene_error(&name, e))?;

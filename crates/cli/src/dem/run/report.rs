@@ -194,6 +194,8 @@ fn strength(a: &DemRunArgs) -> Result<StrengthReport, CliError> {
     scene.packing.contacts_file = Some(FINAL_DUMP.to_owned());
     scene.packing.packing_fraction = None;
     scene.packing.coordination = None;
+    scene.packing.tolerance = None;
+    scene.packing_decision = None;
     scene.measured_packing = None;
     scene
         .load_measured_packing(Some(&a.dir))

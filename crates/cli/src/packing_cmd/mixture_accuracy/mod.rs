@@ -17,6 +17,7 @@ pub(super) fn run(
     regenerate: bool,
     n_max: usize,
     output: Option<&Path>,
+    error_map: Option<&Path>,
 ) -> Result<(), CliError> {
     let existing = simulations.filter(|p| p.exists() && !regenerate);
     // Where the report and new simulations go is checked before 15 minutes of packing.
@@ -60,6 +61,13 @@ pub(super) fn run(
             sims
         }
     };
+    if let Some(path) = error_map {
+        let mut sink = Sink::open_for("--error-map", Some(path))?;
+        sink.writer()
+            .write_all(report::error_map(&sims)?.as_bytes())
+            .map_err(|e| CliError::io("--error-map", e))?;
+        sink.finish()?;
+    }
     let source = simulations.map_or("FILE".into(), |p| p.display().to_string());
     let text = report::report(&sims, &source)?;
     report_sink

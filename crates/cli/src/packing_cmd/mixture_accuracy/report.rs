@@ -260,3 +260,42 @@ fn packing_summary(w: &mut String, sims: &[Simulation]) -> Result<(), CliError> 
     }
     Ok(())
 }
+
+/// The measured error map of the default mixture model (`--error-map FILE`, committed as
+/// `crates/packing/data/mixture_model_error.csv`, which the planner reads): one row per binary
+/// simulation, its largest |Δf_ij| over all contacts and over the load-bearing ones.
+pub(super) fn error_map(sims: &[Simulation]) -> Result<String, CliError> {
+    let mut w = csv::WriterBuilder::new()
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_writer(Vec::new());
+    let fail = |e: csv::Error| CliError::Failure(format!("error map: {e}"));
+    w.write_record([
+        "size_ratio",
+        "fines_mass_fraction",
+        "max_abs_df",
+        "max_abs_df_load_bearing",
+    ])
+    .map_err(fail)?;
+    let default = MixtureModel::ALL
+        .iter()
+        .position(|&m| m == MixtureModel::default())
+        .unwrap_or(0);
+    for s in sims {
+        let [(d_fine, fines), (d_coarse, _)] = s.classes.as_slice() else {
+            continue;
+        };
+        let (e, _) = model_errors(s)?;
+        let [all, load_bearing] = &e[default];
+        w.write_record([
+            format!("{:.6}", d_coarse / d_fine),
+            format!("{fines}"),
+            format!("{:.6}", all.max),
+            format!("{:.6}", load_bearing.max),
+        ])
+        .map_err(fail)?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|e| CliError::Failure(format!("error map: {e}")))?;
+    String::from_utf8(bytes).map_err(|e| CliError::Failure(format!("error map: {e}")))
+}

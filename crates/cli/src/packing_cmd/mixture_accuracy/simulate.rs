@@ -3,7 +3,7 @@
 
 use crate::error::CliError;
 use cohesion_packing::contacts::{ContactOptions, contact_statistics};
-use cohesion_packing::jamming::{JammingOptions, generate_jammed_packing};
+use cohesion_packing::jamming::mixture_packing::pack_mixture;
 use cohesion_packing::psd::SizeDistribution;
 use serde::{Deserialize, Serialize};
 
@@ -19,10 +19,6 @@ pub(super) const TERNARY: [([f64; 3], [f64; 3]); 3] = [
     ([0.25, 0.5, 1.0], [0.5, 0.3, 0.2]),
     ([0.5, 0.75, 1.0], [0.2, 0.3, 0.5]),
 ];
-/// Spheres of the coarsest class a packing aims at (fewer where `--n-max` caps the count).
-const COARSE_SPHERES: f64 = 150.0;
-/// The fewest spheres of any packing.
-const MIN_SPHERES: usize = 3000;
 
 /// One simulated packing and its statistics.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -68,29 +64,14 @@ pub(super) fn grid() -> Vec<Vec<(f64, f64)>> {
     g
 }
 
-/// Spheres for a mixture: enough for [`COARSE_SPHERES`] of the coarsest class, within
-/// [`MIN_SPHERES`] and `n_max`.
-fn spheres_for(numbers: &[f64], n_max: usize) -> usize {
-    let coarse = numbers.last().copied().unwrap_or(1.0);
-    ((COARSE_SPHERES / coarse).ceil() as usize).clamp(MIN_SPHERES, n_max.max(MIN_SPHERES))
-}
-
 /// Packs one mixture (seed 1) and measures its contacts.
 pub(super) fn simulate(classes: &[(f64, f64)], n_max: usize) -> Result<Simulation, CliError> {
     let bad =
         |e: cohesion_packing::PackingError| CliError::Failure(format!("mixture --accuracy: {e}"));
     let psd = SizeDistribution::from_mass_fractions(classes).map_err(bad)?;
-    let numbers = psd.number_fractions().to_vec();
-    let spheres = spheres_for(&numbers, n_max);
-    let by_number: Vec<(f64, f64)> = psd.diameters_m().iter().copied().zip(numbers).collect();
-    let options = JammingOptions::new(spheres, 1, by_number);
     let started = std::time::Instant::now();
-    let (packing, report) = generate_jammed_packing(&options, &mut |_| {}).map_err(bad)?;
-    if !report.converged {
-        return Err(CliError::Failure(format!(
-            "mixture --accuracy: the packing of {classes:?} did not converge"
-        )));
-    }
+    let (packing, _) = pack_mixture(classes, 1, n_max).map_err(bad)?;
+    let spheres = packing.radii.len();
     let seconds = started.elapsed().as_secs_f64();
     let s = contact_statistics(&packing, &ContactOptions::default()).map_err(bad)?;
     let load_bearing_contact_fractions =
