@@ -39,7 +39,10 @@ friction = $mu
 pressure_pa = 10000
 TOML
     $c dem deck "$d/scene.toml" --n 4000 --output "$d/run" 2> /dev/null
-    $c dem run "$d/run" --np 2 --format json > "$d/report.json" 2> /dev/null
+    if ! $c dem run "$d/run" --np 2 --format json > "$d/report.json" 2> "$d/progress.txt"; then
+      cat "$d/progress.txt" >&2
+      exit 1
+    fi
     z=$(python3 -c "import json; print(json.load(open('$d/report.json'))['mean_coordination'])")
     $c mixture --class "$small:$fines" --class "50e-6:$(python3 -c "print(1 - $fines)")" \
       --coordination "$z" --format json > "$d/model.json"

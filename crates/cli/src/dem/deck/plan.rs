@@ -97,6 +97,32 @@ fn rayleigh_time_s(radius_m: f64, density: f64, youngs: f64, nu: f64) -> f64 {
     std::f64::consts::PI * radius_m * (density / shear).sqrt() / (0.1631 * nu + 0.8766)
 }
 
+/// Mean sphere volume (m³, by number), Sauter diameter d₃₂, smallest and largest diameter (m)
+/// of the classes; numbers from mass fractions, n_i ∝ w_i / d_i³.
+fn sizes(classes: &[DeckClass]) -> (f64, f64, f64, f64) {
+    let weights: Vec<f64> = classes
+        .iter()
+        .map(|c| c.mass_fraction / c.diameter_m.powi(3))
+        .collect();
+    let total: f64 = weights.iter().sum();
+    let mean_volume: f64 = classes
+        .iter()
+        .zip(&weights)
+        .map(|(c, w)| w / total * std::f64::consts::PI / 6.0 * c.diameter_m.powi(3))
+        .sum();
+    let sauter = 1.0
+        / classes
+            .iter()
+            .map(|c| c.mass_fraction / c.diameter_m)
+            .sum::<f64>();
+    let d_min = classes
+        .iter()
+        .map(|c| c.diameter_m)
+        .fold(f64::INFINITY, f64::min);
+    let d_max = classes.iter().map(|c| c.diameter_m).fold(0.0, f64::max);
+    (mean_volume, sauter, d_min, d_max)
+}
+
 impl DeckPlan {
     /// Decides every number of the deck of `n` spheres for `scene`.
     pub fn new(scene: &Scene, n: usize) -> Result<Self, CliError> {
@@ -118,27 +144,7 @@ impl DeckPlan {
             .collect();
         let settings = scene.dem_settings();
         let density = scene.particles.density_kg_m3;
-        // Number fractions from mass fractions: n_i ∝ w_i / d_i³.
-        let weights: Vec<f64> = classes
-            .iter()
-            .map(|c| c.mass_fraction / c.diameter_m.powi(3))
-            .collect();
-        let total: f64 = weights.iter().sum();
-        let mean_volume: f64 = classes
-            .iter()
-            .zip(&weights)
-            .map(|(c, w)| w / total * std::f64::consts::PI / 6.0 * c.diameter_m.powi(3))
-            .sum();
-        let sauter = 1.0
-            / classes
-                .iter()
-                .map(|c| c.mass_fraction / c.diameter_m)
-                .sum::<f64>();
-        let d_min = classes
-            .iter()
-            .map(|c| c.diameter_m)
-            .fold(f64::INFINITY, f64::min);
-        let d_max = classes.iter().map(|c| c.diameter_m).fold(0.0, f64::max);
+        let (mean_volume, sauter, d_min, d_max) = sizes(&classes);
         let solid = n as f64 * mean_volume;
         let box_m = (solid / INSERTION_PACKING_FRACTION).cbrt();
         let dense_box = (solid / 0.64).cbrt();
@@ -210,9 +216,11 @@ impl DeckPlan {
     /// The bridges of a non-volatile wetting binder, or None with the reason in the notes.
     fn cohesion_of(&mut self, scene: &Scene) -> Option<Cohesion> {
         let Some(b) = scene.binder.as_ref().filter(|b| b.mass_fraction > 0.0) else {
-            self.notes.push(match scene.environment.as_ref().and_then(|e| e.relative_humidity) {
-                Some(rh) => format!("cohesion off: no binder (the engine has no model of water condensed from humid air, relative humidity {rh})"),
-                None => "cohesion off: the scene is dry (no binder)".into(),
+            let rh = scene.environment.as_ref().and_then(|e| e.relative_humidity);
+            self.notes.push(match (&scene.binder, rh) {
+                (Some(_), _) => "cohesion off: binder.mass_fraction = 0".into(),
+                (None, Some(rh)) => format!("cohesion off: no binder (the engine has no model of water condensed from humid air, relative humidity {rh})"),
+                (None, None) => "cohesion off: the scene is dry (no binder)".into(),
             });
             return None;
         };
