@@ -406,3 +406,37 @@ fn frictionless_liggghts_packings_meet_cohesion_pack() {
     );
     assert!((z_l - z_p).abs() < 0.3, "Z: LIGGGHTS {z_l}, pack {z_p}");
 }
+
+#[test]
+fn small_spheres_get_a_box_the_engine_accepts() {
+    // 1000 spheres of 20 um hold 4.2e-12 m3: at packing fraction 0.15 the box less a radius at
+    // each face would be below the engine's smallest insertion region (1e-10 m3).
+    let (_d, out) = deck(&example("dry_glass_beads.toml"), 1000);
+    let text = std::fs::read_to_string(out.join("in.cohesion")).unwrap();
+    let edge = variable(&text, "L");
+    assert!((edge - 20e-6).powi(3) >= 1e-10, "edge {edge}");
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("deck.json")).unwrap()).unwrap();
+    assert!(plan["insertion_packing_fraction"].as_f64().unwrap() < 0.15);
+    if !engine_available() {
+        return;
+    }
+    let o = cohesion(&[
+        "dem",
+        "run",
+        out.to_str().unwrap(),
+        "--np",
+        "2",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (phi, z) = (
+        r["packing_fraction"].as_f64().unwrap(),
+        r["mean_coordination"].as_f64().unwrap(),
+    );
+    // Friction 0.2 (particles.friction_dry): looser and fewer contacts than frictionless.
+    assert!((0.55..0.64).contains(&phi), "{phi}");
+    assert!((4.0..6.2).contains(&z), "{z}");
+}

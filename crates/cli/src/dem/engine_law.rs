@@ -10,6 +10,10 @@ pub const ENGINE_FOUR_THIRDS: f64 = 1.333333333;
 /// 1e-14` in litres).
 pub const ENGINE_SMALLEST_BRIDGE_M3: f64 = 1e-17;
 
+/// Insertion regions below this volume (m³) are refused by the engine (`Region::volume_mc`'s
+/// absolute `1e-10` in SI units: "Unable to calculate region volume").
+pub const ENGINE_SMALLEST_REGION_M3: f64 = 1e-10;
+
 /// The bridge volume (m³) of LIGGGHTS' `easo/capillary/viscous` per unit liquid content of the
 /// spheres, with the sphere volume's 4/3 as given (`four_thirds`).
 ///

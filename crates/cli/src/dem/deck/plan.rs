@@ -3,8 +3,8 @@
 //! cohesion model. The deck text ([`super::text`]) and `deck.json` only write them out.
 
 use crate::dem::engine_law::{
-    ENGINE_FOUR_THIRDS, ENGINE_SMALLEST_BRIDGE_M3, bond_volume_per_content, engine_rounded_content,
-    engine_rupture_m, type_angle_deg,
+    ENGINE_FOUR_THIRDS, ENGINE_SMALLEST_BRIDGE_M3, ENGINE_SMALLEST_REGION_M3,
+    bond_volume_per_content, engine_rounded_content, engine_rupture_m, type_angle_deg,
 };
 use crate::error::CliError;
 use cohesion_perc::scene::Scene;
@@ -66,6 +66,9 @@ pub struct DeckPlan {
     pub sauter_diameter_m: f64,
     /// Edge of the cubic periodic box at insertion (m).
     pub box_m: f64,
+    /// Packing fraction at insertion: [`INSERTION_PACKING_FRACTION`], lower where the engine's
+    /// smallest insertion region needs a larger box.
+    pub insertion_packing_fraction: f64,
     /// Rayleigh time of the smallest sphere (s) and the time step (s).
     pub rayleigh_time_s: f64,
     /// Time step (s).
@@ -146,7 +149,12 @@ impl DeckPlan {
         let density = scene.particles.density_kg_m3;
         let (mean_volume, sauter, d_min, d_max) = sizes(&classes);
         let solid = n as f64 * mean_volume;
-        let box_m = (solid / INSERTION_PACKING_FRACTION).cbrt();
+        // The engine inserts in the box less a largest radius at each face, and refuses such a
+        // region below 1e-10 m³: small spheres get a larger, looser box (twice that margin).
+        let box_m = (solid / INSERTION_PACKING_FRACTION)
+            .cbrt()
+            .max((2.0 * ENGINE_SMALLEST_REGION_M3).cbrt() + d_max);
+        let insertion_packing_fraction = solid / box_m.powi(3);
         let dense_box = (solid / 0.64).cbrt();
         if dense_box < 4.0 * d_max {
             return Err(CliError::input(format!(
@@ -170,6 +178,7 @@ impl DeckPlan {
             settings,
             sauter_diameter_m: sauter,
             box_m,
+            insertion_packing_fraction,
             rayleigh_time_s: rayleigh,
             timestep_s: timestep,
             strain_rates_1_s: [30.0 * slow, slow, 0.2 * slow],

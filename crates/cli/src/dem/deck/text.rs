@@ -21,7 +21,7 @@ fn header(plan: &DeckPlan, scene_name: &str) -> String {
         format!(
         "# cohesion dem deck: a frictional{} packing of {} spheres of {scene_name} (LIGGGHTS 3.8).
 # Written by `cohesion dem deck`; run it with `cohesion dem run DIR --np K`, or by hand with
-# `mpirun -np K liggghts -in in.cohesion`. Protocol: insertion at packing fraction {:.2} in a
+# `mpirun -np K liggghts -in in.cohesion`. Protocol: insertion at packing fraction {:.3} in a
 # periodic cube, isotropic compression (fast while the spheres barely touch, then quasi-static
 # at inertial number 1e-3, then finer near the target) until the pressure reaches the target,
 # relaxation at constant volume, again if the pressure fell below 90 % of it; the last frame is
@@ -30,7 +30,7 @@ fn header(plan: &DeckPlan, scene_name: &str) -> String {
 ",
         if plan.cohesion.is_some() { ", cohesive" } else { "" },
         plan.n,
-        super::plan::INSERTION_PACKING_FRACTION,
+        plan.insertion_packing_fraction,
     );
     for n in &plan.notes {
         comment(&mut s, n);
