@@ -3,7 +3,9 @@
 //! COHESION_REQUIRE_LIGGGHTS=1, so there a missing engine fails instead of skipping.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 
-use std::path::Path;
+mod common;
+use common::engine_available;
+
 use std::process::Command;
 
 fn cohesion(args: &[&str]) -> std::process::Output {
@@ -11,19 +13,6 @@ fn cohesion(args: &[&str]) -> std::process::Output {
         .args(args)
         .output()
         .unwrap_or_else(|e| panic!("cohesion did not start: {e}"))
-}
-
-fn engine_available() -> bool {
-    let found = std::env::var_os("PATH").is_some_and(|p| {
-        std::env::split_paths(&p).any(|d| Path::new(&d).join("liggghts").is_file())
-    });
-    if !found && std::env::var_os("COHESION_REQUIRE_LIGGGHTS").is_some() {
-        panic!("COHESION_REQUIRE_LIGGGHTS is set but liggghts is not on PATH");
-    }
-    if !found {
-        eprintln!("liggghts not on PATH: engine test skipped");
-    }
-    found
 }
 
 const PAIR: [&str; 10] = [

@@ -4,6 +4,9 @@
 //! engine fails instead of skipping.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 
+mod common;
+use common::engine_available;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -28,19 +31,6 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-fn engine_available() -> bool {
-    let found = std::env::var_os("PATH").is_some_and(|p| {
-        std::env::split_paths(&p).any(|d| Path::new(&d).join("liggghts").is_file())
-    });
-    if !found && std::env::var_os("COHESION_REQUIRE_LIGGGHTS").is_some() {
-        panic!("COHESION_REQUIRE_LIGGGHTS is set but liggghts is not on PATH");
-    }
-    if !found {
-        eprintln!("liggghts not on PATH: engine test skipped");
-    }
-    found
-}
-
 /// Writes a deck of `n` spheres of `scene` into a fresh directory.
 fn deck(scene: &str, n: usize) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().unwrap();
@@ -56,6 +46,20 @@ fn deck(scene: &str, n: usize) -> (tempfile::TempDir, PathBuf) {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     (dir, out)
+}
+
+/// `dem run DIR --np 2 --format json EXTRA`, which must succeed: its report and its stderr.
+fn run_json(dir: &Path, extra: &[&str]) -> (serde_json::Value, String) {
+    let dir = dir.to_str().unwrap();
+    let o = cohesion(
+        &[
+            &["dem", "run", dir, "--np", "2", "--format", "json"][..],
+            extra,
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    (serde_json::from_slice(&o.stdout).unwrap(), stderr(&o))
 }
 
 /// The value of `variable NAME equal VALUE` in the deck.
@@ -266,23 +270,11 @@ fn a_cohesive_frictional_packing_on_two_ranks_gives_contacts_and_strength() {
         return;
     }
     let (_d, out) = deck(&example("oiled_glass_beads.toml"), 400);
-    let o = cohesion(&[
-        "dem",
-        "run",
-        out.to_str().unwrap(),
-        "--np",
-        "2",
-        "--strength",
-        "--format",
-        "json",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let (r, progress) = run_json(&out, &["--strength"]);
     assert!(
-        stderr(&o).contains("engine: done"),
-        "progress shows the deck's end: {}",
-        stderr(&o)
+        progress.contains("engine: done"),
+        "progress shows the deck's end: {progress}"
     );
-    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(r["np"], 2);
     assert_eq!(r["particles"], 400);
     let phi = r["packing_fraction"].as_f64().unwrap();
@@ -369,17 +361,7 @@ fn frictionless_liggghts_packings_meet_cohesion_pack() {
     }
     // 2 kPa: mean Hertz overlap about 1.1e-3 of the diameter; pack at the same overlap.
     let (d, out) = deck(&example("frictionless_glass_beads.toml"), 500);
-    let o = cohesion(&[
-        "dem",
-        "run",
-        out.to_str().unwrap(),
-        "--np",
-        "2",
-        "--format",
-        "json",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (r, _) = run_json(&out, &[]);
     let packed = d.path().join("pack.txt");
     let p = cohesion(&[
         "pack",
@@ -421,17 +403,7 @@ fn small_spheres_get_a_box_the_engine_accepts() {
     if !engine_available() {
         return;
     }
-    let o = cohesion(&[
-        "dem",
-        "run",
-        out.to_str().unwrap(),
-        "--np",
-        "2",
-        "--format",
-        "json",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (r, _) = run_json(&out, &[]);
     let (phi, z) = (
         r["packing_fraction"].as_f64().unwrap(),
         r["mean_coordination"].as_f64().unwrap(),

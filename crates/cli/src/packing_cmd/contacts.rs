@@ -172,6 +172,33 @@ fn write_frames(
     sink.finish()
 }
 
+/// The text report's lines on φ, coordination, classes and contact fractions (also those of
+/// `dem run`).
+pub(crate) fn write_contact_lines(w: &mut dyn Write, s: &ContactStats) -> std::io::Result<()> {
+    writeln!(w, "  packing fraction        {:.5}", s.packing_fraction)?;
+    writeln!(
+        w,
+        "  mean coordination       {:.4} (rattlers included)",
+        s.mean_coordination
+    )?;
+    writeln!(
+        w,
+        "  mechanical coordination {:.4} (rattler fraction {:.4})",
+        s.mechanical_coordination, s.rattler_fraction
+    )?;
+    for (i, c) in s.classes.iter().enumerate() {
+        writeln!(
+            w,
+            "  class {i}: radius {:.4e} m, {} particles, Z_i{} = {:?}",
+            c.radius_m, c.count, i, s.partial_coordination[i]
+        )?;
+    }
+    for (k, f) in &s.contact_fractions {
+        writeln!(w, "  f_{k} = {f:.5}")?;
+    }
+    Ok(())
+}
+
 /// Runs `contacts`.
 pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
     let name = a.file.display().to_string();
@@ -229,27 +256,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
             "Contacts of {name}: {} particles counted of {}, {} contacts",
             s.particles, s.particles_total, s.contacts
         )?;
-        writeln!(w, "  packing fraction        {:.5}", s.packing_fraction)?;
-        writeln!(
-            w,
-            "  mean coordination       {:.4} (rattlers included)",
-            s.mean_coordination
-        )?;
-        writeln!(
-            w,
-            "  mechanical coordination {:.4} (rattler fraction {:.4})",
-            s.mechanical_coordination, s.rattler_fraction
-        )?;
-        for (i, c) in s.classes.iter().enumerate() {
-            writeln!(
-                w,
-                "  class {i}: radius {:.4e} m, {} particles, Z_i{} = {:?}",
-                c.radius_m, c.count, i, s.partial_coordination[i]
-            )?;
-        }
-        for (k, f) in &s.contact_fractions {
-            writeln!(w, "  f_{k} = {f:.5}")?;
-        }
+        write_contact_lines(w, &s)?;
         writeln!(w, "  histogram {:?}", s.coordination_histogram)?;
         if let Some(f) = &s.fabric {
             writeln!(

@@ -13,7 +13,7 @@ use serde_json::{Value, json};
 use std::io::Write;
 use std::path::PathBuf;
 
-mod contacts;
+pub(crate) mod contacts;
 mod mixture;
 mod mixture_accuracy;
 mod pack;

@@ -1,6 +1,6 @@
 //! Running the `cohesion` binary from the CLI integration tests.
 
-#![allow(dead_code, clippy::unwrap_used)]
+#![allow(dead_code, clippy::unwrap_used, clippy::panic)]
 
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
@@ -36,4 +36,19 @@ pub fn cohesion(args: &[&str]) -> Output {
 /// Output bytes as text.
 pub fn text(b: &[u8]) -> String {
     String::from_utf8(b.to_vec()).unwrap()
+}
+
+/// Whether `liggghts` is on PATH; with COHESION_REQUIRE_LIGGGHTS set (`.ci/run`), a missing
+/// engine fails the test instead of skipping it.
+pub fn engine_available() -> bool {
+    let found = std::env::var_os("PATH").is_some_and(|p| {
+        std::env::split_paths(&p).any(|d| std::path::Path::new(&d).join("liggghts").is_file())
+    });
+    if !found && std::env::var_os("COHESION_REQUIRE_LIGGGHTS").is_some() {
+        panic!("COHESION_REQUIRE_LIGGGHTS is set but liggghts is not on PATH");
+    }
+    if !found {
+        eprintln!("liggghts not on PATH: engine test skipped");
+    }
+    found
 }

@@ -20,7 +20,19 @@ struct Point {
     max_abs_df: f64,
 }
 
-fn points() -> Result<Vec<Point>, PackingError> {
+/// The table's points, parsed once per process (a sweep decides per point).
+fn points() -> Result<&'static [Point], PackingError> {
+    static POINTS: std::sync::OnceLock<Result<Vec<Point>, String>> = std::sync::OnceLock::new();
+    POINTS
+        .get_or_init(|| parse_points().map_err(|e| e.to_string()))
+        .as_deref()
+        .map_err(|reason| PackingError::Invalid {
+            parameter: "mixture_model_error.csv",
+            reason: reason.clone(),
+        })
+}
+
+fn parse_points() -> Result<Vec<Point>, PackingError> {
     let bad = |reason: String| PackingError::Invalid {
         parameter: "mixture_model_error.csv",
         reason,

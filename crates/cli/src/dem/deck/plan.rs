@@ -94,10 +94,17 @@ pub struct DeckPlan {
     pub warnings: Vec<String>,
 }
 
-/// Rayleigh time (s) of a sphere: π R √(ρ/G) / (0.1631 ν + 0.8766), G = E/(2(1 + ν)).
-fn rayleigh_time_s(radius_m: f64, density: f64, youngs: f64, nu: f64) -> f64 {
-    let shear = youngs / (2.0 * (1.0 + nu));
-    std::f64::consts::PI * radius_m * (density / shear).sqrt() / (0.1631 * nu + 0.8766)
+/// Rayleigh time (s) of a sphere of `radius_m`, density (kg/m³), Young's modulus (Pa) and
+/// Poisson ratio: the DEM time-step scale of surface waves.
+///
+/// # Formula
+/// T_R = π R √(ρ/G) / (0.1631 ν + 0.8766), G = E/(2(1 + ν)).
+///
+/// # References
+/// Y. Li, Y. Xu, C. Thornton, Powder Technol. 160 (2005) 219 (the Rayleigh time step).
+fn rayleigh_time_s(radius_m: f64, density_kg_m3: f64, youngs_pa: f64, nu: f64) -> f64 {
+    let shear_pa = youngs_pa / (2.0 * (1.0 + nu));
+    std::f64::consts::PI * radius_m * (density_kg_m3 / shear_pa).sqrt() / (0.1631 * nu + 0.8766)
 }
 
 /// Mean sphere volume (m³, by number), Sauter diameter d₃₂, smallest and largest diameter (m)

@@ -126,7 +126,6 @@ impl DemRunReport {
     }
 
     fn write_text(&self, w: &mut dyn Write) -> std::io::Result<()> {
-        let c = &self.contacts;
         writeln!(
             w,
             "LIGGGHTS packing in {} ({} ranks)",
@@ -144,27 +143,7 @@ impl DemRunReport {
                 .map_or("-".into(), |p| format!("{p:.4e}")),
             self.target_pressure_pa
         )?;
-        writeln!(w, "  packing fraction        {:.5}", c.packing_fraction)?;
-        writeln!(
-            w,
-            "  mean coordination       {:.4} (rattlers included)",
-            c.mean_coordination
-        )?;
-        writeln!(
-            w,
-            "  mechanical coordination {:.4} (rattler fraction {:.4})",
-            c.mechanical_coordination, c.rattler_fraction
-        )?;
-        for (i, class) in c.classes.iter().enumerate() {
-            writeln!(
-                w,
-                "  class {i}: radius {:.4e} m, {} particles, Z_i{i} = {:?}",
-                class.radius_m, class.count, c.partial_coordination[i]
-            )?;
-        }
-        for (k, f) in &c.contact_fractions {
-            writeln!(w, "  f_{k} = {f:.5}")?;
-        }
+        crate::packing_cmd::contacts::write_contact_lines(w, &self.contacts)?;
         if let Some(s) = &self.strength {
             writeln!(
                 w,
