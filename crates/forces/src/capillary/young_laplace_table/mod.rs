@@ -154,22 +154,27 @@ impl Located {
         let answer = self
             .stencil
             .at_gap(data, self.rupture_gap, separation_m / self.r1_m)?;
-        Some(self.to_force(bridge, answer))
+        self.to_force(bridge, answer)
     }
 
-    /// The force of a table answer.
-    fn to_force(&self, bridge: &Bridge, answer: TableAnswer) -> CapillaryForce {
+    /// The force of a table answer; `None` (the table declines, and the exact solver answers
+    /// with its typed error) where the force overflows f64, as for a surface tension near
+    /// `f64::MAX`.
+    fn to_force(&self, bridge: &Bridge, answer: TableAnswer) -> Option<CapillaryForce> {
         match answer {
-            TableAnswer::Ruptured => CapillaryForce::RUPTURED,
+            TableAnswer::Ruptured => Some(CapillaryForce::RUPTURED),
             TableAnswer::Stable {
                 first_integral,
                 beta1_rad,
                 ..
-            } => CapillaryForce {
-                force_n: 2.0 * PI * bridge.surface_tension_n_m() * self.r1_m * first_integral,
-                half_filling_angle_rad: beta1_rad,
-                ruptured: false,
-            },
+            } => {
+                let force_n = 2.0 * PI * bridge.surface_tension_n_m() * self.r1_m * first_integral;
+                force_n.is_finite().then_some(CapillaryForce {
+                    force_n,
+                    half_filling_angle_rad: beta1_rad,
+                    ruptured: false,
+                })
+            }
         }
     }
 }

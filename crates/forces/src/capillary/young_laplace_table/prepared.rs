@@ -42,7 +42,7 @@ impl Prepared {
         let located = self.located.as_ref()?;
         let gap = separation_m / located.r1_m;
         if gap > located.rupture_gap {
-            return Some(located.to_force(bridge, TableAnswer::Ruptured));
+            return located.to_force(bridge, TableAnswer::Ruptured);
         }
         let (zeta, su, wu) = located.stencil.gap_stencil(located.rupture_gap, gap);
         let kept = &mut self.collapsed[su..su + wu.len()];
@@ -59,7 +59,7 @@ impl Prepared {
             }
             q
         };
-        Some(located.to_force(bridge, located.stencil.finish(&q, zeta, &wu)))
+        located.to_force(bridge, located.stencil.finish(&q, zeta, &wu))
     }
 }
 
