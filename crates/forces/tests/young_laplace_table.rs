@@ -154,7 +154,8 @@ fn served_points_keep_the_promise_and_auto_its_tolerance() {
 }
 
 /// 512 000 points (800 per region) with a seed the committed bounds were not measured with: every region's error is
-/// within its promise (SAFETY_FACTOR × the committed measurement) wherever the table serves.
+/// within its promise (SAFETY_FACTOR × the committed measurement) wherever the table serves,
+/// for `young-laplace-table` (promises up to 1e-4) and for `auto` (up to 1e-3).
 #[test]
 #[ignore = "512 000 exact solutions: about 45 s in release"]
 fn the_bounds_hold_on_fresh_points() {

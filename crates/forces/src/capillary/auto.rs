@@ -67,6 +67,16 @@ pub fn region_of(bridge: &Bridge, separation_m: f64) -> Option<Region> {
         return None;
     }
     let g = bridge.geometry();
+    // Nearly equal spheres (1e-9 ≤ 1 − R₁/R₂ < 0.1) lie between the measured classes: their
+    // rupture moves from the equal spheres' branch point towards the unequal spheres' fold
+    // (physics.md §2.7, `tests/young_laplace_near_equal.rs`), which the closed forms' map,
+    // measured at R₂/R₁ = 1, 2, 4 and 10, has not seen. The table or the exact solver answers.
+    if let Geometry::SphereSphere { r1_m, r2_m } = g {
+        let asymmetry = 1.0 - r1_m.min(r2_m) / r1_m.max(r2_m);
+        if (1e-9..0.1).contains(&asymmetry) {
+            return None;
+        }
+    }
     let r_star = g.harmonic_radius_m();
     let v = bridge.volume_m3() / r_star.powi(3);
     let lv = v.log10();
@@ -161,7 +171,7 @@ impl RegionMap {
 /// # Formula
 /// The first of [`CANDIDATES`] with SAFETY_FACTOR × max_error(region) ≤ tolerance, else
 /// `young-laplace-table` where its promised error (SAFETY_FACTOR × the error measured in its
-/// own regions) is within the tolerance and 1e-4, else `young-laplace`.
+/// own regions) is within the tolerance and 1e-3, else `young-laplace`.
 ///
 /// # References
 /// The measured map (`docs/accuracy.md`); physics.md §2.7.
@@ -196,8 +206,8 @@ fn choose(
         }
     }
     // The interpolated exact solver, where its promised error is within the tolerance (it
-    // promises at most 1e-4, so a looser tolerance serves what `young-laplace-table` serves,
-    // with the same bits).
+    // promises at most MAX_PROMISE = 1e-3; where it serves, its bits are those of
+    // `young-laplace-table`).
     match super::young_laplace_table::serve(bridge, separation_m, tolerance) {
         Some((force, _)) => (CapillaryModelKind::YoungLaplaceTable, Some(force)),
         None => (CapillaryModelKind::YoungLaplace, None),

@@ -50,7 +50,12 @@
 //! own fold instead of jumping to the far symmetric one (R₂/R₁ = 1.001 folds within 0.15 % of
 //! the equal-sphere branch point for V/R³ = 1e-3 … 0.1 up to 77°); where that stalls, the plain
 //! trace is used, and where that fails too (a few families at θ ≥ 74°, and R₂/R₁ = 1.001 at
-//! V/R³ = 0.1, 61°) the error is typed.
+//! V/R³ = 0.1, 61°) the error is typed. Closer to symmetry (asymmetry a = 1 − R₁/R₂ or
+//! |θ₂ − θ₁| below 1e-2) steps alone did not keep the trace on its branch (a = 1e-9 … 1e-4 at
+//! 40–80° reported the far symmetric fold, 1.5–40 % too far); such a pair, when its symmetric
+//! counterpart ruptures at a branch point H_bp, is traced without jumps under the gap limit
+//! H_bp (1 + 3a) (`near_symmetry`), and folds below H_bp by 1.3–5.4 a^{2/3}, located to 3e-7 as
+//! a → 0 (`tests/young_laplace_near_equal.rs`). Its trace costs the counterpart's trace too.
 //!
 //! Domain: meridians with cosφ > 0 throughout (no overhang); contact angles up to 150°, one per
 //! solid (a wetting sphere on a non-wetting plane or sphere: tested against the ODE). Above
@@ -81,6 +86,7 @@ mod continuation;
 mod corrector;
 mod linear_algebra;
 mod meridian_quadrature;
+mod near_symmetry;
 mod problem;
 mod seeded;
 mod trace;
@@ -97,6 +103,7 @@ use continuation::*;
 use corrector::*;
 use linear_algebra::*;
 use meridian_quadrature::*;
+use near_symmetry::*;
 use problem::*;
 use seeded::*;
 use trace::*;

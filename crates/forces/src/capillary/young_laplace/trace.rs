@@ -11,10 +11,13 @@ use super::*;
 /// Unequal spheres (and sphere–plane) first trace with steps that may not reverse the raw
 /// tangent (a reversal means the step jumped onto the nearby branch of the unfolded pitchfork
 /// when R₂ ≈ R₁, which would report the far symmetric fold instead of the real one); where that
-/// stalls (sharp turns at large θ and V), the plain trace is used.
+/// stalls (sharp turns at large θ and V), the plain trace is used. A nearly symmetric pair
+/// whose symmetric counterpart ruptures at a branch point is traced under its [`GapLimit`],
+/// without jumps only (the plain trace would take the jump).
 pub(crate) fn trace(problem: &Problem, gl: &GaussLegendre) -> Result<Traced> {
-    match trace_with(problem, gl, true) {
-        Err(_) if !problem.symmetric() => trace_with(problem, gl, false),
+    let limit = GapLimit::of(problem, gl);
+    match trace_with(problem, gl, true, limit) {
+        Err(_) if !problem.symmetric() && limit.is_none() => trace_with(problem, gl, false, None),
         traced => traced,
     }
 }
@@ -29,8 +32,14 @@ struct Walk {
     /// Sign that turns the raw tangent ∇f₁ × ∇f₂ towards larger gaps at contact.
     orient: f64,
     ds: f64,
-    /// Steps refused for reversing the raw tangent (no-jump traces).
+    /// Steps refused for reversing the raw tangent (no-jump traces) or for passing the gap
+    /// limit.
     rejected: usize,
+    /// The gap no point of this family can pass ([`GapLimit`]); ∞ without one.
+    gap_limit: f64,
+    /// The longest step: 0.25, lowered to each step refused for passing the gap limit (near
+    /// the unfolded pitchfork a step that grew back would jump again).
+    max_ds: f64,
     points: Vec<TracePoint>,
 }
 
@@ -46,7 +55,7 @@ enum Verdict {
 
 impl Walk {
     /// The walk at the contact solution (y, e) of `tr`.
-    fn start(tr: &Tracer<'_>, y: [f64; 3], e: Eval) -> Result<Self> {
+    fn start(tr: &Tracer<'_>, y: [f64; 3], e: Eval, limit: Option<GapLimit>) -> Result<Self> {
         let j = tr.jacobian(y)?;
         // The raw tangent ∇f₁ × ∇f₂ is continuous along the curve; `orient` turns it towards
         // larger gaps at contact, and every later tangent gets the same sign before it is
@@ -70,6 +79,8 @@ impl Walk {
             orient,
             ds: 0.02,
             rejected: 0,
+            gap_limit: limit.map_or(f64::INFINITY, |l| l.gap),
+            max_ds: 0.25,
             points,
         })
     }
@@ -84,14 +95,23 @@ impl Walk {
         jn: &[[f64; 3]; 3],
     ) -> Result<Verdict> {
         let (y, t, ds) = (self.y, self.t, self.ds);
+        if en.gap > self.gap_limit {
+            return self.refuse_past_the_limit();
+        }
         let mut tn = tangent(jn)?.map(|c| self.orient * c);
         if dot(tn, t) < 0.0 {
             if no_jumps && !coarse.problem.symmetric() {
                 // For unequal spheres the family is one smooth curve; a reversed raw tangent
                 // means the step jumped onto a nearby branch (R₂ ≈ R₁: the unfolded pitchfork
                 // of equal spheres). Retry shorter; give up (to the plain trace) if that stalls.
+                // A pair under a gap limit has no plain trace to fall back on, and is patient.
                 self.rejected += 1;
-                if ds < 1e-4 || self.rejected > 60 {
+                let (floor, most) = if self.gap_limit.is_finite() {
+                    (1e-12, 400)
+                } else {
+                    (1e-4, 60)
+                };
+                if ds < floor || self.rejected > most {
                     return Err(ForceError::NotConverged {
                         what: "young-laplace continuation without branch jumps",
                         estimated_error: ds,
@@ -118,6 +138,20 @@ impl Walk {
             return Ok(Verdict::Fold(tn));
         }
         Ok(Verdict::Accept(tn))
+    }
+
+    /// A step past the gap limit landed on the other branch of the unfolded pitchfork: retry
+    /// shorter, and never again as long (a typed error once that stalls).
+    fn refuse_past_the_limit(&mut self) -> Result<Verdict> {
+        self.rejected += 1;
+        self.max_ds = 0.25 * self.ds;
+        if self.ds < 1e-12 || self.rejected > 400 {
+            return Err(ForceError::NotConverged {
+                what: "young-laplace continuation of a nearly symmetric pair",
+                estimated_error: self.ds,
+            });
+        }
+        Ok(Verdict::Shorter(0.25))
     }
 
     /// Where two solution branches pass close to each other, a long step can land on the other
@@ -189,7 +223,7 @@ impl Walk {
         self.e = en;
         self.t = tn;
         self.j = jn;
-        self.ds = (self.ds * 1.4).min(0.25);
+        self.ds = (self.ds * 1.4).min(self.max_ds);
     }
 
     /// H has passed its maximum between y and yn (tangent tn, Jacobian jn): regula falsi
@@ -243,11 +277,16 @@ impl Walk {
 }
 
 /// One trace: contact, steps to the fold (`no_jumps`: refuse steps that reverse the raw
-/// tangent), the fold and the branch point.
-pub(crate) fn trace_with(problem: &Problem, gl: &GaussLegendre, no_jumps: bool) -> Result<Traced> {
+/// tangent; `limit`: refuse steps past it), the fold and the branch point.
+pub(crate) fn trace_with(
+    problem: &Problem,
+    gl: &GaussLegendre,
+    no_jumps: bool,
+    limit: Option<GapLimit>,
+) -> Result<Traced> {
     let (tr, y0, e0) = contact(problem, gl)?;
     let contact = state(tr.x(y0), &e0);
-    let mut walk = Walk::start(&tr, y0, e0)?;
+    let mut walk = Walk::start(&tr, y0, e0, limit)?;
     // The continuation steps on 10-point quadrature (within ~1e-8 of the 20-point curve over
     // the scans); the contact, the fold, the branch point and every force at a gap are solved
     // with the 20-point rule from those points.

@@ -8,9 +8,9 @@
 //! over 2 000 stratified random points each, a tenth on each edge of the gap band (`cargo run --release -p cohesion-forces --example
 //! young_laplace_table_bounds`), committed in `crates/forces/data/young_laplace_table_bounds.csv`.
 //!
-//! The table serves a point when [`SAFETY_FACTOR`] × its region's measured force error is at
-//! most [`SERVED_TOLERANCE`]; `auto` uses it when that product is within the requested
-//! tolerance. Beyond H_rup the table answers "ruptured" only from (1 + [`RUPTURE_MARGIN`]) H_rup
+//! `young-laplace-table` serves a point when [`SAFETY_FACTOR`] × its region's measured force
+//! error is at most [`SERVED_TOLERANCE`]; `auto` uses it when that product is within the
+//! requested tolerance and [`MAX_PROMISE`]. Beyond H_rup the table answers "ruptured" only from (1 + [`RUPTURE_MARGIN`]) H_rup
 //! on, and only where the region's rupture error leaves that margin; between the two the exact
 //! solver decides.
 
@@ -22,11 +22,16 @@ use std::sync::OnceLock;
 /// 2.46 × a region's committed maximum where it is served (the closed forms' map uses 2; with 2
 /// here three regions broke their promise, all within 1e-4).
 pub const SAFETY_FACTOR: f64 = 3.0;
-/// The largest promised force error with which the table serves a point (for
-/// `young-laplace-table` and for `auto` at any tolerance). Above it regions are not served at
-/// all: their errors are spiky (the equal spheres' crossover from fold to branch point, the last
-/// degrees below 80°), and a fresh sample exceeded their promise.
+/// The largest promised force error with which `young-laplace-table` serves a point; above it
+/// that model hands the point to the exact solver.
 pub const SERVED_TOLERANCE: f64 = 1e-4;
+/// The largest promise the table makes at all: `auto` with a tolerance T uses the table where
+/// its promise is within min(T, this). Measured: in the 86 regions whose promise lies in
+/// (1e-4, 1e-3] (mostly 70–80°, where the error is smooth and the same over a band), two fresh
+/// samples of 800 points (seeds 99 and 7) reached at most 1.41 × the committed maximum, 0.47 of
+/// the promise. (Before the exact solver kept nearly equal spheres on their own branch, this
+/// tier held spikes that broke their promise, so the table served nothing above 1e-4.)
+pub const MAX_PROMISE: f64 = 1e-3;
 /// A region is served only if at least this many of its measured points were answered (the
 /// rest declined at nodes that do not trace): a maximum over a handful of points is no bound.
 /// (Found by use: at 70-80° and V/R₁³ > 1e-3, 11 of 800 points answered and a user's point
@@ -155,13 +160,13 @@ impl Bounds {
 
     /// The promised force error of a region: SAFETY_FACTOR × measured; `None` (the region is
     /// not served) if fewer than [`MIN_ANSWERED`] points were answered or the promise is above
-    /// [`SERVED_TOLERANCE`].
+    /// [`MAX_PROMISE`].
     #[inline]
     pub fn promised_force_error(&self, region: Region) -> Option<f64> {
         self.get(region)
             .filter(|m| m.points >= m.declined + MIN_ANSWERED && m.force.is_finite())
             .map(|m| SAFETY_FACTOR * m.force)
-            .filter(|p| *p <= SERVED_TOLERANCE)
+            .filter(|p| *p <= MAX_PROMISE)
     }
 
     /// Whether the table may answer "ruptured" in a region's volume and angle (its last gap
@@ -276,9 +281,9 @@ mod tests {
                 rupture: 1e-9,
             },
         );
-        // A region whose promise would pass the served tolerance.
+        // A region whose promise would pass the largest promise.
         let loose = Region { gap_band: 2, ..r };
-        let force = 1.01 * SERVED_TOLERANCE / SAFETY_FACTOR;
+        let force = 1.01 * MAX_PROMISE / SAFETY_FACTOR;
         m.insert(
             loose,
             Measured {
