@@ -2,9 +2,11 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 
-use cohesion::forces::capillary::auto::{RegionMap, choose_model};
+use cohesion::forces::capillary::auto::{self, RegionMap, choose_model};
+use cohesion::forces::capillary::model::CapillaryModelKind;
 use cohesion::forces::capillary::rupture::lian_rupture_distance_m;
 use cohesion::forces::capillary::young_laplace::TracedFamily;
+use cohesion::forces::capillary::young_laplace::YoungLaplace;
 use cohesion::forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
 use proptest::prelude::*;
 
@@ -32,6 +34,41 @@ proptest! {
             let f = model.force(&b, h).unwrap().force_n;
             let err = if f_exact == 0.0 { f.abs() } else { ((f - f_exact) / f_exact).abs() };
             prop_assert!(err <= tol, "{} at tol {}: error {} (V* 1e{}, θ {}, H/Sc {}, kind {})", model.name(), tol, err, lv, deg, frac, kind);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    /// Over the table's domain (θ to 80°, nearly equal spheres included), what `auto` answers —
+    /// the force of `auto::evaluate` and the rupture distance of `auto::rupture_distance_m` —
+    /// is within the tolerance of the exact solver wherever the table gave it (the closed forms'
+    /// rupture distances are their own).
+    #[test]
+    fn auto_force_and_table_rupture_stay_within_the_tolerance(
+        kind in 0u8..4, ratio in 1.0..10.0f64, near in -9.0..-1.0f64, lv in -8.0..-2.0f64,
+        deg in 0.0..80.0f64, frac in 0.0..1.0f64,
+    ) {
+        let g = match kind {
+            0 => Geometry::sphere_sphere(1.0, 1.0).unwrap(),
+            1 => Geometry::sphere_sphere(1.0, 1.0 / (1.0 - 10f64.powf(near))).unwrap(),
+            2 => Geometry::sphere_sphere(1.0, ratio).unwrap(),
+            _ => Geometry::sphere_plane(1.0).unwrap(),
+        };
+        let b = Bridge::new(g, 10f64.powf(lv), ContactAngle::from_degrees(deg).unwrap(), 1.0).unwrap();
+        let Ok(rupture) = YoungLaplace.rupture_distance_m(&b) else { return Ok(()) };
+        let h = frac * rupture;
+        let Ok(exact) = YoungLaplace.force(&b, h) else { return Ok(()) };
+        for tol in [1e-2, 1e-3, 1e-4] {
+            let (model, f) = auto::evaluate(&b, h, tol).unwrap();
+            let err = if exact.force_n == 0.0 { f.force_n.abs() } else { (f.force_n / exact.force_n - 1.0).abs() };
+            prop_assert!(err <= tol, "{} at tol {tol}: force error {err}", model.name());
+            if model == CapillaryModelKind::YoungLaplaceTable {
+                let r = auto::rupture_distance_m(&b, model, tol).unwrap();
+                let err = (r / rupture - 1.0).abs();
+                prop_assert!(err <= tol, "table at tol {tol}: rupture error {err}");
+            }
         }
     }
 }

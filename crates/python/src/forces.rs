@@ -106,7 +106,10 @@ impl CapillaryInputs<'_> {
             Choice::Named(k) => k.evaluate(&bridge, h)?,
             Choice::Tolerance(t) => auto::evaluate(&bridge, h, t)?,
         };
-        let rupture = model.rupture_distance_m(&bridge)?;
+        let rupture = match choice {
+            Choice::Named(_) => model.rupture_distance_m(&bridge)?,
+            Choice::Tolerance(t) => auto::rupture_distance_m(&bridge, model, t)?,
+        };
         let code = CapillaryModelKind::ALL
             .iter()
             .position(|k| *k == model)

@@ -162,6 +162,20 @@ impl CapillaryChoice {
             }
         }
     }
+
+    /// The rupture distance reported with a point evaluated by `model`.
+    fn rupture_distance_m(
+        self,
+        bridge: &Bridge,
+        model: CapillaryModelKind,
+    ) -> cohesion_forces::Result<f64> {
+        match self {
+            Self::Named(_) => model.rupture_distance_m(bridge),
+            Self::Tolerance(t) => {
+                cohesion_forces::capillary::auto::rupture_distance_m(bridge, model, t)
+            }
+        }
+    }
 }
 
 fn capillary_row(
@@ -198,7 +212,7 @@ fn capillary_row(
         bridge = bridge.with_second_contact_angle(second);
     }
     let (model, force) = choice.evaluate(&bridge, h).map_err(ctx)?;
-    let rupture = model.rupture_distance_m(&bridge).map_err(ctx)?;
+    let rupture = choice.rupture_distance_m(&bridge, model).map_err(ctx)?;
     let mut values = vec![
         Value::Str(name.into()),
         num(row.number("r1_m")?),

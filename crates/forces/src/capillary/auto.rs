@@ -230,6 +230,44 @@ pub fn evaluate(
     }
 }
 
+/// The rupture distance (m) `auto` reports with a point it gave to `model` (the model
+/// [`evaluate`] chose): the table's own where its promised rupture error is within the
+/// tolerance (and 1e-3), as its force is; else the chosen model's (for `young-laplace-table`
+/// the exact solver's where the table does not promise 1e-6).
+///
+/// # Formula
+/// SAFETY_FACTOR × the rupture error measured in the bridge's table region ≤ min(T, 1e-3).
+///
+/// # Errors
+/// The chosen model's (a bridge the exact solver cannot solve).
+///
+/// # References
+/// The table's measured bounds (`crates/forces/data/young_laplace_table_bounds.csv`,
+/// docs/forces.md).
+///
+/// ```
+/// # use cohesion_forces::{Bridge, ContactAngle, Geometry, CapillaryModel};
+/// # use cohesion_forces::capillary::{auto, young_laplace::YoungLaplace};
+/// let b = Bridge::new(Geometry::sphere_plane(1e-5)?, 1e-19, ContactAngle::from_degrees(15.0)?, 0.072)?;
+/// let (model, _) = auto::evaluate(&b, 2e-8, 1e-3)?;
+/// let r = auto::rupture_distance_m(&b, model, 1e-3)?;
+/// assert!((r / YoungLaplace.rupture_distance_m(&b)? - 1.0).abs() <= 1e-3);
+/// # Ok::<(), cohesion_forces::ForceError>(())
+/// ```
+pub fn rupture_distance_m(
+    bridge: &Bridge,
+    model: CapillaryModelKind,
+    tolerance: f64,
+) -> Result<f64> {
+    if model == CapillaryModelKind::YoungLaplaceTable
+        && let Some(r) =
+            super::young_laplace_table::serve_rupture_distance_within(bridge, tolerance)
+    {
+        return Ok(r);
+    }
+    model.rupture_distance_m(bridge)
+}
+
 /// `auto` as a model: the chosen model's force; the rupture distance of the exact solver.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Auto {

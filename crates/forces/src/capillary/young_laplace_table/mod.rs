@@ -222,10 +222,17 @@ pub fn serve(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Option<(Capi
 /// The table's rupture distance (m) where the region's measured rupture error (× the safety
 /// factor) is within 1e-6; `None` elsewhere.
 pub fn serve_rupture_distance_m(bridge: &Bridge) -> Option<f64> {
+    serve_rupture_distance_within(bridge, 1e-6)
+}
+
+/// The table's rupture distance (m) where the region's measured rupture error (× the safety
+/// factor) is within `tolerance` and [`bounds::MAX_PROMISE`]; `None` elsewhere.
+pub fn serve_rupture_distance_within(bridge: &Bridge, tolerance: f64) -> Option<f64> {
     with_prepared(bridge, |p| {
         let located = p.located()?;
         let measured = Bounds::committed().get(located.region(1.0))?;
-        (measured.points > 0 && bounds::SAFETY_FACTOR * measured.rupture <= 1e-6)
+        let promised = bounds::SAFETY_FACTOR * measured.rupture;
+        (measured.points > 0 && promised <= tolerance.min(bounds::MAX_PROMISE))
             .then_some(located.rupture_distance_m())
     })
 }
