@@ -9,7 +9,9 @@
 use cohesion_forces::capillary::auto::Auto;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::capillary::young_laplace::YoungLaplace;
-use cohesion_forces::capillary::young_laplace_table::bounds::{Bounds, Region, SAFETY_FACTOR};
+use cohesion_forces::capillary::young_laplace_table::bounds::{
+    Bounds, GAP_BANDS, MAX_PROMISE, Region, SAFETY_FACTOR,
+};
 use cohesion_forces::capillary::young_laplace_table::builder::{node_bridge, node_of, trace_node};
 use cohesion_forces::capillary::young_laplace_table::grid::{CURVE_LEN, NODES, TableData};
 use cohesion_forces::capillary::young_laplace_table::measure::{
@@ -155,7 +157,8 @@ fn served_points_keep_the_promise_and_auto_its_tolerance() {
 
 /// 512 000 points (800 per region) with a seed the committed bounds were not measured with: every region's error is
 /// within its promise (SAFETY_FACTOR × the committed measurement) wherever the table serves,
-/// for `young-laplace-table` (promises up to 1e-4) and for `auto` (up to 1e-3).
+/// for `young-laplace-table` (promises up to 1e-4) and for `auto` (up to 1e-3); the same for
+/// the rupture distance.
 #[test]
 #[ignore = "512 000 exact solutions: about 45 s in release"]
 fn the_bounds_hold_on_fresh_points() {
@@ -163,14 +166,28 @@ fn the_bounds_hold_on_fresh_points() {
     let mut worst_ratio: f64 = 0.0;
     let mut broken = Vec::new();
     for region in Region::all() {
-        let Some(promised) = bounds.promised_force_error(region) else {
+        let force = bounds.promised_force_error(region);
+        // The rupture distance is served by the region of the rupture itself (the last gap
+        // band), to 1e-6 for `young-laplace-table` and within the tolerance (to 1e-3) for `auto`.
+        let rupture = bounds
+            .get(region)
+            .filter(|m| m.points > 0 && usize::from(region.gap_band) == GAP_BANDS.len() - 1)
+            .map(|m| SAFETY_FACTOR * m.rupture)
+            .filter(|p| *p <= MAX_PROMISE);
+        if force.is_none() && rupture.is_none() {
             continue;
-        };
+        }
         let fresh = measure_region(region, 800, 99);
-        let ratio = fresh.force / promised;
-        worst_ratio = worst_ratio.max(ratio);
-        if ratio > 1.0 {
-            broken.push(format!("{region:?}: {:e} > {promised:e}", fresh.force));
+        for (what, promised, measured) in [
+            ("force", force, fresh.force),
+            ("rupture", rupture, fresh.rupture),
+        ] {
+            let Some(promised) = promised else { continue };
+            let ratio = measured / promised;
+            worst_ratio = worst_ratio.max(ratio);
+            if ratio > 1.0 {
+                broken.push(format!("{region:?} {what}: {measured:e} > {promised:e}"));
+            }
         }
     }
     assert!(broken.is_empty(), "{}", broken.join("\n"));
