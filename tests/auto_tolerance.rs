@@ -48,7 +48,7 @@ proptest! {
     #[test]
     fn auto_force_and_table_rupture_stay_within_the_tolerance(
         kind in 0u8..4, ratio in 1.0..10.0f64, near in -9.0..-1.0f64, lv in -8.0..-2.0f64,
-        deg in 0.0..80.0f64, frac in 0.0..1.0f64,
+        deg in 0.0..80.0f64, frac in 0.0..1.02f64,
     ) {
         let g = match kind {
             0 => Geometry::sphere_sphere(1.0, 1.0).unwrap(),

@@ -10,9 +10,9 @@
 //!
 //! `young-laplace-table` serves a point when [`SAFETY_FACTOR`] × its region's measured force
 //! error is at most [`SERVED_TOLERANCE`]; `auto` uses it when that product is within the
-//! requested tolerance and [`MAX_PROMISE`]. Beyond H_rup the table answers "ruptured" only from (1 + [`RUPTURE_MARGIN`]) H_rup
-//! on, and only where the region's rupture error leaves that margin; between the two the exact
-//! solver decides.
+//! requested tolerance and [`MAX_PROMISE`]. Beyond H_rup the table answers "ruptured" only
+//! past its promised rupture error (at least [`RUPTURE_MARGIN`]: [`Bounds::certain_rupture_margin`]),
+//! where it is certain; between the two the exact solver decides.
 
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
@@ -169,15 +169,21 @@ impl Bounds {
             .filter(|p| *p <= MAX_PROMISE)
     }
 
-    /// Whether the table may answer "ruptured" in a region's volume and angle (its last gap
-    /// band's rupture error leaves the margin).
-    pub fn rupture_is_certain(&self, region: Region) -> bool {
+    /// How far beyond its own rupture gap (relative) the table may answer "ruptured" in a
+    /// region's volume and angle: the promised rupture error p = SAFETY_FACTOR × its last gap
+    /// band's measured rupture error, as p/(1 − p) (then H > H_rup,table (1 + that) puts H past
+    /// the exact rupture whatever the sign of the error), and at least [`RUPTURE_MARGIN`];
+    /// `None` where p is above [`MAX_PROMISE`] (the exact solver decides).
+    pub fn certain_rupture_margin(&self, region: Region) -> Option<f64> {
         let last = Region {
             gap_band: GAP_BANDS.len() as u8 - 1,
             ..region
         };
         self.get(last)
-            .is_some_and(|m| m.points > 0 && SAFETY_FACTOR * m.rupture <= RUPTURE_MARGIN)
+            .filter(|m| m.points > 0)
+            .map(|m| SAFETY_FACTOR * m.rupture)
+            .filter(|p| *p <= MAX_PROMISE)
+            .map(|p| (p / (1.0 - p)).max(RUPTURE_MARGIN))
     }
 
     /// The CSV text ([`HEADER`] and one row per region).
@@ -299,7 +305,8 @@ mod tests {
         assert_eq!(b.promised_force_error(r), Some(SAFETY_FACTOR * 3.5e-6));
         // Too few answered points: no promise, not served.
         assert_eq!(b.promised_force_error(sparse), None);
-        assert!(b.rupture_is_certain(Region { gap_band: 0, ..r }));
+        let margin = b.certain_rupture_margin(Region { gap_band: 0, ..r });
+        assert_eq!(margin, Some(RUPTURE_MARGIN));
         assert!(Bounds::parse("1,2,3\n").is_none());
     }
 }

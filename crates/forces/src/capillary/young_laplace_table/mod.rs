@@ -198,8 +198,8 @@ pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
 
 /// The table's force where its promised error (SAFETY_FACTOR × the region's measured error)
 /// is within `tolerance`, with that promise; `None` where it declines. Beyond the table's
-/// rupture distance it answers "ruptured" (promise 0) only past the margin and where the
-/// region's rupture error is certain to lie inside it. The force is interpolated only once the
+/// rupture distance it answers "ruptured" (promise 0: it is exact) only past the region's
+/// promised rupture error ([`Bounds::certain_rupture_margin`]). The force is interpolated only once the
 /// region is known to be served.
 pub fn serve(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Option<(CapillaryForce, f64)> {
     with_prepared(bridge, |p| {
@@ -208,8 +208,10 @@ pub fn serve(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Option<(Capi
         let region = located.region(g);
         let bounds = Bounds::committed();
         if g > 1.0 {
-            return (g > 1.0 + bounds::RUPTURE_MARGIN && bounds.rupture_is_certain(region))
-                .then_some((CapillaryForce::RUPTURED, 0.0));
+            return bounds
+                .certain_rupture_margin(region)
+                .filter(|margin| g > 1.0 + margin)
+                .map(|_| (CapillaryForce::RUPTURED, 0.0));
         }
         let promised = bounds.promised_force_error(region)?;
         if promised > tolerance {
