@@ -248,19 +248,51 @@ pub(crate) fn contact<'a>(
     problem: &'a Problem,
     gl: &'a GaussLegendre,
 ) -> Result<(Tracer<'a>, [f64; 3], Eval)> {
+    contact_scaled(problem, gl, PressureScale::Guess)
+}
+
+/// How the pressure unknown of a trace is scaled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum PressureScale {
+    /// By the small-bridge estimate of the contact pressure (at least 1e-6).
+    Guess,
+    /// By that estimate, but at least 0.1/β₁ of the estimate in size. Where the contact
+    /// pressure is near 0 (θ + β₁ near 90°) the estimate's scale makes every step a tiny
+    /// change of P: measured, equal spheres at V/R³ = 3.46e-3, 71.31° (a random batch row)
+    /// spent the trace's 4 000 steps creeping along P and stalled at a fifth of the rupture
+    /// gap; the floor traces it.
+    Floored,
+}
+
+/// [`contact`] with the pressure scaled as `pressure`.
+pub(crate) fn contact_scaled<'a>(
+    problem: &'a Problem,
+    gl: &'a GaussLegendre,
+    pressure: PressureScale,
+) -> Result<(Tracer<'a>, [f64; 3], Eval)> {
     let guess = problem.contact_guess();
-    // Signed scales: y = (1, 1, 1) is the guess.
-    let p_scale = if guess[2].abs() > 1e-6 {
-        guess[2]
-    } else {
-        1e-6
+    // Signed scales: y = (1, 1, 1) is the guess; with a floored scale, y₃ = P/scale starts at
+    // the guessed pressure.
+    let (p_scale, p_start) = match pressure {
+        PressureScale::Guess if guess[2].abs() > 1e-6 => (guess[2], 1.0),
+        PressureScale::Guess => (1e-6, 1.0),
+        PressureScale::Floored => {
+            let floor = (0.1 / guess[0].max(1e-12)).max(1e-6);
+            let p_scale = if guess[2].abs() > floor {
+                guess[2]
+            } else {
+                floor.copysign(guess[2])
+            };
+            (p_scale, guess[2] / p_scale)
+        }
     };
     let scale = [guess[0].max(1e-12), guess[1].max(1e-12), p_scale];
     let tr = Tracer { problem, gl, scale };
     // Contact: f = 0 and gap = 0.
     let gap_scale = scale[0] * scale[0];
     let gap_zero = Extra::contact(gap_scale);
-    let (y0, e0) = match tr.correct([1.0, 1.0, 1.0], gap_zero) {
+    let start = [1.0, 1.0, p_start];
+    let (y0, e0) = match tr.correct(start, gap_zero) {
         Ok(v) => v,
         Err(_) => contact_by_homotopy(problem, gl, scale)?,
     };

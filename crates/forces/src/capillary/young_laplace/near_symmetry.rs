@@ -36,7 +36,7 @@ impl GapLimit {
             theta2: problem.theta,
             ..*problem
         };
-        let (family, _, _) = trace_with(&counterpart, gl, true, None).ok()?;
+        let (family, _, _) = trace_with(&counterpart, gl, true, None, PressureScale::Guess).ok()?;
         let branch_point = family.branch_point?;
         Some(Self {
             gap: branch_point.gap * (1.0 + 3.0 * a),

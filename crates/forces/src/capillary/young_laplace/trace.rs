@@ -15,9 +15,21 @@ use super::*;
 /// whose symmetric counterpart ruptures at a branch point is traced under its [`GapLimit`],
 /// without jumps only (the plain trace would take the jump).
 pub(crate) fn trace(problem: &Problem, gl: &GaussLegendre) -> Result<Traced> {
+    match trace_scaled(problem, gl, PressureScale::Guess) {
+        // Where the contact pressure is near 0 the guess's pressure scale makes every step tiny
+        // ([`PressureScale::Floored`]); a failed trace is tried once more with a floor.
+        Err(_) => trace_scaled(problem, gl, PressureScale::Floored),
+        traced => traced,
+    }
+}
+
+/// One trace of [`trace`] with the pressure scaled as `pressure`.
+fn trace_scaled(problem: &Problem, gl: &GaussLegendre, pressure: PressureScale) -> Result<Traced> {
     let limit = GapLimit::of(problem, gl);
-    match trace_with(problem, gl, true, limit) {
-        Err(_) if !problem.symmetric() && limit.is_none() => trace_with(problem, gl, false, None),
+    match trace_with(problem, gl, true, limit, pressure) {
+        Err(_) if !problem.symmetric() && limit.is_none() => {
+            trace_with(problem, gl, false, None, pressure)
+        }
         traced => traced,
     }
 }
@@ -277,14 +289,16 @@ impl Walk {
 }
 
 /// One trace: contact, steps to the fold (`no_jumps`: refuse steps that reverse the raw
-/// tangent; `limit`: refuse steps past it), the fold and the branch point.
+/// tangent; `limit`: refuse steps past it; `pressure`: the scale of P), the fold and the
+/// branch point.
 pub(crate) fn trace_with(
     problem: &Problem,
     gl: &GaussLegendre,
     no_jumps: bool,
     limit: Option<GapLimit>,
+    pressure: PressureScale,
 ) -> Result<Traced> {
-    let (tr, y0, e0) = contact(problem, gl)?;
+    let (tr, y0, e0) = contact_scaled(problem, gl, pressure)?;
     let contact = state(tr.x(y0), &e0);
     let mut walk = Walk::start(&tr, y0, e0, limit)?;
     // The continuation steps on 10-point quadrature (within ~1e-8 of the 20-point curve over
