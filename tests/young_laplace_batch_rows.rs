@@ -48,3 +48,25 @@ fn a_bridge_whose_contact_pressure_is_near_zero_traces() {
     );
     assert!(f_lo < f && f < f_hi, "force {f} outside [{f_lo}, {f_hi}]");
 }
+
+/// R₂/R₁ = 1.062, V/R₁³ = 4.23e-3, 77.314°: the contact homotopy in steps of 2.5° failed (77° and
+/// 78° did not); it is retried in steps of 1°. The contact lies between its neighbours'.
+#[test]
+fn a_contact_the_coarse_homotopy_missed_is_found_with_finer_steps() {
+    let pair = |deg: f64| {
+        Bridge::new(
+            Geometry::sphere_sphere(1e-5, 1.0620088562584504e-5).unwrap(),
+            4.2284349042016265e-18,
+            ContactAngle::from_degrees(deg).unwrap(),
+            0.072,
+        )
+        .unwrap()
+    };
+    let fold = |deg: f64| solve_family(&pair(deg)).unwrap().fold.gap;
+    let (lo, row, hi) = (fold(77.0), fold(77.31404913976644), fold(78.0));
+    assert!(lo < row && row < hi, "fold {row} outside [{lo}, {hi}]");
+    let h = 9.153712274754436e-8;
+    let force = |deg: f64| YoungLaplace.force(&pair(deg), h).unwrap().force_n;
+    let (f_hi, f, f_lo) = (force(77.0), force(77.31404913976644), force(78.0));
+    assert!(f_lo < f && f < f_hi, "force {f} outside [{f_lo}, {f_hi}]");
+}

@@ -35,15 +35,31 @@ impl Family {
 }
 
 /// The contact solution by continuation in the contact angle from θ = 0, where the small-bridge
-/// estimate is good, to the target angle (for large angles the estimate is too far off).
+/// estimate is good, to the target angle (for large angles the estimate is too far off), in
+/// steps of at most 2.5°, and where that fails, of at most 1° (measured: R₂/R₁ = 1.062,
+/// V/R₁³ = 4.23e-3, 77.314°, a row of a random batch, failed with 2.5° steps; 77° and 78° did
+/// not).
 pub(crate) fn contact_by_homotopy(
     problem: &Problem,
     gl: &GaussLegendre,
     scale: [f64; 3],
 ) -> Result<([f64; 3], Eval)> {
+    homotopy_in_steps(problem, gl, scale, 2.5)
+        .or_else(|_| homotopy_in_steps(problem, gl, scale, 1.0))
+}
+
+/// [`contact_by_homotopy`] in steps of at most `step_deg`.
+fn homotopy_in_steps(
+    problem: &Problem,
+    gl: &GaussLegendre,
+    scale: [f64; 3],
+    step_deg: f64,
+) -> Result<([f64; 3], Eval)> {
     let target = problem.theta.radians();
     let target2 = problem.theta2.radians();
-    let steps = (target.max(target2).to_degrees() / 2.5).ceil().max(1.0) as usize;
+    let steps = (target.max(target2).to_degrees() / step_deg)
+        .ceil()
+        .max(1.0) as usize;
     let gap_scale = scale[0] * scale[0];
     let gap_zero = Extra::contact(gap_scale);
     let mut y: Option<[f64; 3]> = None;

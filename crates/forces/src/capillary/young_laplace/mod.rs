@@ -58,7 +58,8 @@
 //! a → 0 (`tests/young_laplace_near_equal.rs`). Its trace costs the counterpart's trace too.
 //! The pressure unknown is scaled by its contact estimate; where that is near 0 (θ + β₁ near
 //! 90°) every step is a tiny change of P and the trace can stall, so a failed trace is tried
-//! once more with the scale floored at 0.1/β₁ (`tests/young_laplace_batch_rows.rs`).
+//! once more with the scale floored at 0.1/β₁, and a contact homotopy in θ that fails in
+//! steps of 2.5° once more in steps of 1° (`tests/young_laplace_batch_rows.rs`).
 //!
 //! Domain: meridians with cosφ > 0 throughout (no overhang); contact angles up to 150°, one per
 //! solid (a wetting sphere on a non-wetting plane or sphere: tested against the ODE). Above

@@ -11,7 +11,7 @@
 //! θ + β structure near θ = 0 in σ, the contact scale √V in ζ). A query interpolates h with
 //! 6-point Lagrange stencils in (ω, x, σ) and the curve with 6 × 6 × 6 × 6 points ([`lookup`]);
 //! a bridge asked again keeps what it needs (`prepared`), with the same bits.
-//! Every node is a family traced by the exact solver ([`builder`]; 28 413 families, 91 of which
+//! Every node is a family traced by the exact solver ([`builder`]; 28 413 families, 74 of which
 //! do not trace at the largest volumes and angles: queries touching them decline).
 //!
 //! Validity: one contact angle on both solids, θ ≤ 80°, 1e-9 ≤ V/R₁³ ≤ 1e-1, any R₁/R₂ ≤ 1
