@@ -268,7 +268,9 @@ pub fn rupture_distance_m(
     model.rupture_distance_m(bridge)
 }
 
-/// `auto` as a model: the chosen model's force; the rupture distance of the exact solver.
+/// `auto` as a model: the chosen model's force; the rupture distance of the exact solver (a
+/// batch row reports [`rupture_distance_m`] instead, which takes the table's within the
+/// tolerance).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Auto {
     tolerance: f64,

@@ -44,8 +44,8 @@ impl GapLimit {
     }
 }
 
-/// The asymmetry a of a pair of spheres, `None` for a plane, a symmetric pair or a < 0 … ≥
-/// [`NEAR_SYMMETRY`].
+/// The asymmetry a of a pair of spheres; `None` for a plane, a symmetric pair, or a pair whose
+/// asymmetry is not below [`NEAR_SYMMETRY`].
 pub(crate) fn asymmetry(problem: &Problem) -> Option<f64> {
     if problem.plane() || problem.symmetric() {
         return None;

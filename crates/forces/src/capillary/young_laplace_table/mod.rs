@@ -19,8 +19,8 @@
 //! its region ([`bounds`]: 640 regions, 2 000 stratified random points each, 1 280 000 in all),
 //! times a safety factor 3, is within 1e-4 (and at least 100 of its points were answered);
 //! `auto` with a looser tolerance T also uses it where that promise is within min(T, 1e-3).
-//! Elsewhere (and within 1e-4 of the rupture gap, and beyond it until the margin) the exact
-//! solver answers. A check with another seed (`the_bounds_hold_on_fresh_points`, 512 000
+//! Elsewhere (and within 1e-4 of the rupture gap, and beyond it until the region's promised
+//! rupture error) the exact solver answers. A check with another seed (`the_bounds_hold_on_fresh_points`, 512 000
 //! points) found at most 0.82 of the promise.
 //!
 //! # Errors
