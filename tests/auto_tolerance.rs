@@ -93,3 +93,34 @@ fn the_committed_map_is_measured_and_mostly_refers_to_the_exact_solver() {
     ));
     assert_eq!(choose_model(&b, 0.0, 1e-7).name(), "young-laplace");
 }
+
+/// Nearly equal spheres (1e-9 ≤ 1 − R₁/R₂ < 0.1) lie outside the closed forms' measured map:
+/// even at a loose tolerance `auto` gives them to the table or the exact solver, while equal
+/// spheres and R₂/R₁ = 2 may get a closed form.
+#[test]
+fn nearly_equal_spheres_get_no_closed_form() {
+    let at = |r2: f64| {
+        let b = Bridge::new(
+            Geometry::sphere_sphere(1.0, r2).unwrap(),
+            1e-3,
+            ContactAngle::from_degrees(10.0).unwrap(),
+            1.0,
+        )
+        .unwrap();
+        choose_model(&b, 0.0, 0.5).name()
+    };
+    for r2 in [1.0 + 1e-8, 1.001, 1.1] {
+        assert!(
+            matches!(at(r2), "young-laplace-table" | "young-laplace"),
+            "R2/R1 = {r2}: {}",
+            at(r2)
+        );
+    }
+    for r2 in [1.0, 2.0] {
+        assert!(
+            !matches!(at(r2), "young-laplace-table" | "young-laplace"),
+            "R2/R1 = {r2}: {}",
+            at(r2)
+        );
+    }
+}

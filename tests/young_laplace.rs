@@ -1256,20 +1256,25 @@ fn the_exact_model_seeds_points_and_locates_their_rupture() {
 
 /// Two families whose trace was refused (a stalled continuation at R₂/R₁ = 2, V/R³ = 1e-3, 79°;
 /// a failed corrector at R₂/R₁ = 4, V/R³ = 1e-5, 88°) are solved from the seed table: the model's
-/// rupture distance is located, the force falls to it, and every bridge satisfies the ODE. Where
-/// the trace solves one now (the retry with a floored pressure scale), it agrees with the seeds.
+/// rupture distance is located, the force falls to it, and every bridge satisfies the ODE. The
+/// first traces now (the retry with a floored pressure scale) and agrees with the seeds; the
+/// second is still refused by the trace.
 #[test]
 fn families_the_trace_refuses_are_solved_from_the_seed_table() {
     let model = CapillaryModelKind::YoungLaplace;
-    for (r2, v, deg) in [(2.0, 1e-3, 79.0), (4.0, 1e-5, 88.0)] {
+    for (r2, v, deg, traces) in [(2.0, 1e-3, 79.0, true), (4.0, 1e-5, 88.0, false)] {
         let b = bridge(r2, v, deg);
         let rupture = model.rupture_distance_m(&b).unwrap();
-        if let Ok(traced) = TracedFamily::new(&b) {
-            let r = traced.rupture_distance_m();
-            assert!(
-                (r / rupture - 1.0).abs() < 1e-9,
-                "{r2} {v} {deg}: traced rupture {r} against the seeded {rupture}"
-            );
+        match TracedFamily::new(&b) {
+            Ok(traced) => {
+                assert!(traces, "the trace now solves {r2} {v} {deg}");
+                let r = traced.rupture_distance_m();
+                assert!(
+                    (r / rupture - 1.0).abs() < 1e-9,
+                    "{r2} {v} {deg}: traced rupture {r} against the seeded {rupture}"
+                );
+            }
+            Err(e) => assert!(!traces, "{r2} {v} {deg} no longer traces: {e}"),
         }
         let mut last = f64::INFINITY;
         for k in 0..=10 {

@@ -10,7 +10,7 @@ use cohesion_forces::capillary::auto::Auto;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::capillary::young_laplace::YoungLaplace;
 use cohesion_forces::capillary::young_laplace_table::bounds::{
-    Bounds, GAP_BANDS, MAX_PROMISE, Region, SAFETY_FACTOR,
+    Bounds, GAP_BANDS, Region, SAFETY_FACTOR,
 };
 use cohesion_forces::capillary::young_laplace_table::builder::{node_bridge, node_of, trace_node};
 use cohesion_forces::capillary::young_laplace_table::grid::{CURVE_LEN, NODES, TableData};
@@ -167,13 +167,11 @@ fn the_bounds_hold_on_fresh_points() {
     let mut broken = Vec::new();
     for region in Region::all() {
         let force = bounds.promised_force_error(region);
-        // The rupture distance is served by the region of the rupture itself (the last gap
+        // The rupture distance is promised by the region of the rupture itself (the last gap
         // band), to 1e-6 for `young-laplace-table` and within the tolerance (to 1e-3) for `auto`.
-        let rupture = bounds
-            .get(region)
-            .filter(|m| m.points > 0 && usize::from(region.gap_band) == GAP_BANDS.len() - 1)
-            .map(|m| SAFETY_FACTOR * m.rupture)
-            .filter(|p| *p <= MAX_PROMISE);
+        let rupture = (usize::from(region.gap_band) == GAP_BANDS.len() - 1)
+            .then(|| bounds.promised_rupture_error(region))
+            .flatten();
         if force.is_none() && rupture.is_none() {
             continue;
         }

@@ -3,12 +3,12 @@
 //! the same order, so the same bits), in parallel with the GIL released.
 
 use crate::batch::{Column, Shape, array, evaluate, optional, say, slip, values};
-use cohesion_forces::capillary::auto;
+use cohesion_forces::capillary::auto::{self, ModelChoice};
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::plausible::{Quantity, bridge_volume_warning};
 use cohesion_forces::vdw::named::evaluate_named_vdw;
 use cohesion_forces::vdw::{VdwForm, VdwGeometry};
-use cohesion_forces::{Bridge, CapillaryModel, ContactAngle, Geometry};
+use cohesion_forces::{Bridge, ContactAngle, Geometry};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -44,28 +44,20 @@ impl Names {
     }
 }
 
-/// The capillary model a call asked for: one by name, or `auto` within a tolerance.
-#[derive(Debug, Clone, Copy)]
-enum Choice {
-    Named(CapillaryModelKind),
-    Tolerance(f64),
-}
-
-impl Choice {
-    fn parse(model: &str, tolerance: Option<f64>) -> PyResult<Self> {
-        match (model, tolerance) {
-            ("auto", None) => Ok(Self::Tolerance(auto::DEFAULT_TOLERANCE)),
-            ("auto", Some(t)) if t.is_finite() && t > 0.0 && t < 1.0 => Ok(Self::Tolerance(t)),
-            ("auto", Some(t)) => Err(PyValueError::new_err(format!(
-                "tolerance = {t} is out of range: must be in (0, 1)"
-            ))),
-            (other, Some(_)) => Err(PyValueError::new_err(format!(
-                "tolerance applies to model='auto', not model='{other}'"
-            ))),
-            (other, None) => CapillaryModelKind::from_name(other)
-                .map(Self::Named)
-                .map_err(|e| PyValueError::new_err(format!("model: {e}"))),
-        }
+/// The capillary model a call asked for (`model`, `tolerance`).
+fn parse_choice(model: &str, tolerance: Option<f64>) -> PyResult<ModelChoice> {
+    match (model, tolerance) {
+        ("auto", None) => Ok(ModelChoice::Auto(auto::DEFAULT_TOLERANCE)),
+        ("auto", Some(t)) if t.is_finite() && t > 0.0 && t < 1.0 => Ok(ModelChoice::Auto(t)),
+        ("auto", Some(t)) => Err(PyValueError::new_err(format!(
+            "tolerance = {t} is out of range: must be in (0, 1)"
+        ))),
+        (other, Some(_)) => Err(PyValueError::new_err(format!(
+            "tolerance applies to model='auto', not model='{other}'"
+        ))),
+        (other, None) => CapillaryModelKind::from_name(other)
+            .map(ModelChoice::Named)
+            .map_err(|e| PyValueError::new_err(format!("model: {e}"))),
     }
 }
 
@@ -86,7 +78,7 @@ struct CapillaryInputs<'a> {
 
 impl CapillaryInputs<'_> {
     /// Element `i` as `force capillary` evaluates a row.
-    fn point(&self, i: usize, choice: Choice) -> cohesion_forces::Result<CapillaryPoint> {
+    fn point(&self, i: usize, choice: ModelChoice) -> cohesion_forces::Result<CapillaryPoint> {
         let r2 = Column::given_at(self.r2.as_ref(), i);
         let geometry = Geometry::from_name(self.geometry.at(i), self.r1.at(i), r2)?;
         let theta = ContactAngle::from_degrees(self.theta.at(i))?;
@@ -102,14 +94,8 @@ impl CapillaryInputs<'_> {
             bridge = bridge.with_second_contact_angle(second);
         }
         let h = self.h.at(i);
-        let (model, force) = match choice {
-            Choice::Named(k) => k.evaluate(&bridge, h)?,
-            Choice::Tolerance(t) => auto::evaluate(&bridge, h, t)?,
-        };
-        let rupture = match choice {
-            Choice::Named(_) => model.rupture_distance_m(&bridge)?,
-            Choice::Tolerance(t) => auto::rupture_distance_m(&bridge, model, t)?,
-        };
+        let (model, force) = choice.evaluate(&bridge, h)?;
+        let rupture = choice.rupture_distance_m(&bridge, model)?;
         let code = CapillaryModelKind::ALL
             .iter()
             .position(|k| *k == model)
@@ -170,7 +156,7 @@ pub fn capillary_batch<'py>(
         function: "capillary_force",
         dims: shape,
     };
-    let choice = Choice::parse(model, tolerance)?;
+    let choice = parse_choice(model, tolerance)?;
     let inputs = CapillaryInputs {
         geometry: &geometry,
         r1: Column::new("r1_m", values("r1_m", &r1_m)?),

@@ -6,6 +6,7 @@ use crate::input::{Header, Row, Schema};
 use crate::output::Value;
 use crate::warn_once::WarnOnce;
 use clap::Args;
+use cohesion_forces::capillary::auto::ModelChoice;
 use cohesion_forces::capillary::model::CapillaryModelKind;
 use cohesion_forces::plausible::Quantity;
 use cohesion_forces::plausible::bridge_volume_warning;
@@ -50,7 +51,7 @@ pub struct CapillaryArgs {
 
 /// Runs `force capillary`.
 pub fn run(a: CapillaryArgs, warn: &WarnOnce) -> Result<(), CliError> {
-    let model = CapillaryChoice::parse(&a.model, a.tolerance)?;
+    let model = parse_choice(&a.model, a.tolerance)?;
     let mut flags = a.pair.fields().to_vec();
     flags.extend([
         number_field("volume_m3", a.volume_m3),
@@ -114,73 +115,32 @@ const CAPILLARY_IN: Schema<'static> = Schema {
 /// The tolerance of `--model auto` when none is given (the library's).
 pub const DEFAULT_AUTO_TOLERANCE: f64 = cohesion_forces::capillary::auto::DEFAULT_TOLERANCE;
 
-/// The capillary model a command asked for.
-#[derive(Debug, Clone, Copy)]
-enum CapillaryChoice {
-    Named(CapillaryModelKind),
-    /// The cheapest model whose measured error in the point's region is within the tolerance
-    /// (the exact solver where none is, and for a bridge with an angle per solid).
-    Tolerance(f64),
-}
-
-impl CapillaryChoice {
-    fn parse(name: &str, tolerance: Option<f64>) -> Result<Self, CliError> {
-        if let Some(t) = tolerance {
-            if !(t.is_finite() && t > 0.0 && t < 1.0) {
-                return Err(CliError::input(format!(
-                    "--tolerance = {t} is out of range: must be in (0, 1)"
-                )));
-            }
-            if name != "auto" {
-                return Err(CliError::input(format!(
-                    "--tolerance applies to --model auto, not --model {name}"
-                )));
-            }
-            return Ok(Self::Tolerance(t));
+/// The capillary model a command asked for (`--model`, `--tolerance`).
+fn parse_choice(name: &str, tolerance: Option<f64>) -> Result<ModelChoice, CliError> {
+    if let Some(t) = tolerance {
+        if !(t.is_finite() && t > 0.0 && t < 1.0) {
+            return Err(CliError::input(format!(
+                "--tolerance = {t} is out of range: must be in (0, 1)"
+            )));
         }
-        match name {
-            "auto" => Ok(Self::Tolerance(DEFAULT_AUTO_TOLERANCE)),
-            other => CapillaryModelKind::from_name(other)
-                .map(Self::Named)
-                .map_err(|e| CliError::input(format!("--model: {e}"))),
+        if name != "auto" {
+            return Err(CliError::input(format!(
+                "--tolerance applies to --model auto, not --model {name}"
+            )));
         }
+        return Ok(ModelChoice::Auto(t));
     }
-
-    /// The model used at a point and its force there.
-    fn evaluate(
-        self,
-        bridge: &Bridge,
-        separation_m: f64,
-    ) -> cohesion_forces::Result<(
-        CapillaryModelKind,
-        cohesion_forces::capillary::CapillaryForce,
-    )> {
-        match self {
-            Self::Named(k) => k.evaluate(bridge, separation_m),
-            Self::Tolerance(t) => {
-                cohesion_forces::capillary::auto::evaluate(bridge, separation_m, t)
-            }
-        }
-    }
-
-    /// The rupture distance reported with a point evaluated by `model`.
-    fn rupture_distance_m(
-        self,
-        bridge: &Bridge,
-        model: CapillaryModelKind,
-    ) -> cohesion_forces::Result<f64> {
-        match self {
-            Self::Named(_) => model.rupture_distance_m(bridge),
-            Self::Tolerance(t) => {
-                cohesion_forces::capillary::auto::rupture_distance_m(bridge, model, t)
-            }
-        }
+    match name {
+        "auto" => Ok(ModelChoice::Auto(DEFAULT_AUTO_TOLERANCE)),
+        other => CapillaryModelKind::from_name(other)
+            .map(ModelChoice::Named)
+            .map_err(|e| CliError::input(format!("--model: {e}"))),
     }
 }
 
 fn capillary_row(
     row: &Row<'_>,
-    choice: CapillaryChoice,
+    choice: ModelChoice,
     warn: &WarnOnce,
 ) -> Result<Vec<Value>, CliError> {
     let (geometry, name, r2) = sphere_geometry(row)?;

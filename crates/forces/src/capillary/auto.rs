@@ -268,6 +268,57 @@ pub fn rupture_distance_m(
     model.rupture_distance_m(bridge)
 }
 
+/// The capillary model a caller asked for: one by name, or `auto` within a relative tolerance
+/// (what a batch row of the command line or of Python evaluates).
+///
+/// ```
+/// # use cohesion_forces::{Bridge, ContactAngle, Geometry};
+/// # use cohesion_forces::capillary::{auto::ModelChoice, model::CapillaryModelKind};
+/// let b = Bridge::new(Geometry::sphere_plane(1e-5)?, 1e-19, ContactAngle::from_degrees(15.0)?, 0.072)?;
+/// let named = ModelChoice::Named(CapillaryModelKind::Rabinovich);
+/// let (model, f) = named.evaluate(&b, 2e-8)?;
+/// assert_eq!(model, CapillaryModelKind::Rabinovich);
+/// assert!(f.force_n > 0.0 && named.rupture_distance_m(&b, model)? > 2e-8);
+/// # Ok::<(), cohesion_forces::ForceError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ModelChoice {
+    /// One model by name (`young-laplace-table` falls back to the exact solver where it
+    /// declines, and says so in the model returned).
+    Named(CapillaryModelKind),
+    /// `auto` with this relative tolerance in (0, 1).
+    Auto(f64),
+}
+
+impl ModelChoice {
+    /// The model used at a point and its force there.
+    ///
+    /// # Errors
+    /// The chosen model's (a separation < 0, a bridge the exact solver cannot solve).
+    pub fn evaluate(
+        self,
+        bridge: &Bridge,
+        separation_m: f64,
+    ) -> Result<(CapillaryModelKind, CapillaryForce)> {
+        match self {
+            Self::Named(k) => k.evaluate(bridge, separation_m),
+            Self::Auto(t) => evaluate(bridge, separation_m, t),
+        }
+    }
+
+    /// The rupture distance (m) reported with a point that [`Self::evaluate`] gave to `model`:
+    /// the named model's own, or [`rupture_distance_m`] under `auto`.
+    ///
+    /// # Errors
+    /// The model's (a bridge the exact solver cannot solve).
+    pub fn rupture_distance_m(self, bridge: &Bridge, model: CapillaryModelKind) -> Result<f64> {
+        match self {
+            Self::Named(_) => model.rupture_distance_m(bridge),
+            Self::Auto(t) => rupture_distance_m(bridge, model, t),
+        }
+    }
+}
+
 /// `auto` as a model: the chosen model's force; the rupture distance of the exact solver (a
 /// batch row reports [`rupture_distance_m`] instead, which takes the table's within the
 /// tolerance).

@@ -15,17 +15,22 @@ use super::*;
 /// whose symmetric counterpart ruptures at a branch point is traced under its [`GapLimit`],
 /// without jumps only (the plain trace would take the jump).
 pub(crate) fn trace(problem: &Problem, gl: &GaussLegendre) -> Result<Traced> {
-    match trace_scaled(problem, gl, PressureScale::Guess) {
+    let limit = GapLimit::of(problem, gl);
+    match trace_scaled(problem, gl, limit, PressureScale::Guess) {
         // Where the contact pressure is near 0 the guess's pressure scale makes every step tiny
         // ([`PressureScale::Floored`]); a failed trace is tried once more with a floor.
-        Err(_) => trace_scaled(problem, gl, PressureScale::Floored),
+        Err(_) => trace_scaled(problem, gl, limit, PressureScale::Floored),
         traced => traced,
     }
 }
 
-/// One trace of [`trace`] with the pressure scaled as `pressure`.
-fn trace_scaled(problem: &Problem, gl: &GaussLegendre, pressure: PressureScale) -> Result<Traced> {
-    let limit = GapLimit::of(problem, gl);
+/// One trace of [`trace`] under `limit` with the pressure scaled as `pressure`.
+fn trace_scaled(
+    problem: &Problem,
+    gl: &GaussLegendre,
+    limit: Option<GapLimit>,
+    pressure: PressureScale,
+) -> Result<Traced> {
     match trace_with(problem, gl, true, limit, pressure) {
         Err(_) if !problem.symmetric() && limit.is_none() => {
             trace_with(problem, gl, false, None, pressure)

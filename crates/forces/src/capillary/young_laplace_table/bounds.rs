@@ -169,12 +169,10 @@ impl Bounds {
             .filter(|p| *p <= MAX_PROMISE)
     }
 
-    /// How far beyond its own rupture gap (relative) the table may answer "ruptured" in a
-    /// region's volume and angle: the promised rupture error p = SAFETY_FACTOR × its last gap
-    /// band's measured rupture error, as p/(1 − p) (then H > H_rup,table (1 + that) puts H past
-    /// the exact rupture whatever the sign of the error), and at least [`RUPTURE_MARGIN`];
-    /// `None` where p is above [`MAX_PROMISE`] (the exact solver decides).
-    pub fn certain_rupture_margin(&self, region: Region) -> Option<f64> {
+    /// The promised relative error of the table's rupture distance in a region's volume and
+    /// angle: p = SAFETY_FACTOR × the rupture error measured in its last gap band (the one that
+    /// ends at the rupture); `None` where nothing was measured or p is above [`MAX_PROMISE`].
+    pub fn promised_rupture_error(&self, region: Region) -> Option<f64> {
         let last = Region {
             gap_band: GAP_BANDS.len() as u8 - 1,
             ..region
@@ -183,6 +181,15 @@ impl Bounds {
             .filter(|m| m.points > 0)
             .map(|m| SAFETY_FACTOR * m.rupture)
             .filter(|p| *p <= MAX_PROMISE)
+    }
+
+    /// How far beyond its own rupture gap (relative) the table may answer "ruptured" in a
+    /// region's volume and angle: the promised rupture error p
+    /// ([`Self::promised_rupture_error`]) as p/(1 − p) (then H > H_rup,table (1 + that) puts H
+    /// past the exact rupture whatever the sign of the error), and at least
+    /// [`RUPTURE_MARGIN`]; `None` where there is no promise (the exact solver decides).
+    pub fn certain_rupture_margin(&self, region: Region) -> Option<f64> {
+        self.promised_rupture_error(region)
             .map(|p| (p / (1.0 - p)).max(RUPTURE_MARGIN))
     }
 

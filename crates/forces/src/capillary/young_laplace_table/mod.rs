@@ -232,10 +232,8 @@ pub fn serve_rupture_distance_m(bridge: &Bridge) -> Option<f64> {
 pub fn serve_rupture_distance_within(bridge: &Bridge, tolerance: f64) -> Option<f64> {
     with_prepared(bridge, |p| {
         let located = p.located()?;
-        let measured = Bounds::committed().get(located.region(1.0))?;
-        let promised = bounds::SAFETY_FACTOR * measured.rupture;
-        (measured.points > 0 && promised <= tolerance.min(bounds::MAX_PROMISE))
-            .then_some(located.rupture_distance_m())
+        let promised = Bounds::committed().promised_rupture_error(located.region(1.0))?;
+        (promised <= tolerance).then_some(located.rupture_distance_m())
     })
 }
 
