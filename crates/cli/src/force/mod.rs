@@ -49,6 +49,21 @@ pub struct Common {
     /// byte for byte, for any count.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
+    /// With --input, a row that cannot be evaluated: `stop` ends the batch with its error and
+    /// writes nothing; `record` writes it with its input echoed, its results empty and the
+    /// error in a last column `error` (empty for every other row), and goes on.
+    #[arg(long, value_enum, default_value_t = OnError::Stop)]
+    pub on_error: OnError,
+}
+
+/// `--on-error`: what a batch does with a row it cannot evaluate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum OnError {
+    /// The batch ends with the row's error (exit 2 or 1); nothing is written.
+    Stop,
+    /// The row is written with its error in the column `error`; the batch goes on (exit 0,
+    /// the count of such rows said on stderr).
+    Record,
 }
 
 /// The two bodies, shared by every force command.
@@ -115,9 +130,18 @@ fn drive(
         required: schema.required,
         optional: &optional,
     };
+    let record = common.on_error == OnError::Record;
+    if record && common.input.is_none() {
+        return Err(CliError::input(
+            "--on-error record goes with --input (a single point's error is the command's)",
+        ));
+    }
     let columns = &|header: &Header| {
         let mut c: Vec<&'static str> = LABELS.into_iter().filter(|l| header.has(l)).collect();
         c.extend(columns(header));
+        if record {
+            c.push(ERROR_COLUMN);
+        }
         c
     };
     let eval = |row: &Row<'_>, warn: &WarnOnce| {
@@ -155,6 +179,7 @@ fn drive(
             }
             Some(path) => {
                 let progress = batch_progress();
+                let mut failed = FailedRows::default();
                 let out = for_each_csv_chunk_with(
                     path,
                     schema,
@@ -164,9 +189,23 @@ fn drive(
                     },
                     |out, header, rows| {
                         let results = evaluate_chunk(&pool, header, rows, &eval);
-                        for (values, row_warnings) in results {
+                        for ((values, row_warnings), (fields, line)) in
+                            results.into_iter().zip(rows)
+                        {
                             warn.replay(row_warnings);
-                            out.write(&values?)?;
+                            failed.rows += 1;
+                            match values {
+                                Ok(mut v) if record => {
+                                    v.push(Value::Missing);
+                                    out.write(&v)?;
+                                }
+                                Ok(v) => out.write(&v)?,
+                                Err(e) if record => {
+                                    let row = Row::new(header, fields, Some(*line));
+                                    out.write(&failed.record(&row, &columns(header), &e))?;
+                                }
+                                Err(e) => return Err(e),
+                            }
                         }
                         if let Some(bar) = &progress {
                             bar.inc(rows.len() as u64);
@@ -177,6 +216,7 @@ fn drive(
                 if let Some(bar) = progress {
                     bar.finish_and_clear();
                 }
+                failed.say();
                 out
             }
         };
@@ -187,6 +227,66 @@ fn drive(
 
 /// The optional pair-label columns of every batch: indices of the two spheres of a contact.
 const LABELS: [&str; 2] = ["i", "j"];
+
+/// The last column of a batch run with `--on-error record`.
+const ERROR_COLUMN: &str = "error";
+
+/// The rows of a batch, and those `--on-error record` wrote with their error.
+#[derive(Debug, Default)]
+struct FailedRows {
+    rows: u64,
+    failed: u64,
+    first: Option<String>,
+}
+
+impl FailedRows {
+    /// The record of a row that could not be evaluated: each input column echoed (a number in
+    /// SI, else its text), every result empty, the error last.
+    fn record(&mut self, row: &Row<'_>, columns: &[&'static str], e: &CliError) -> Vec<Value> {
+        let message = e.to_string();
+        self.failed += 1;
+        self.first.get_or_insert_with(|| message.clone());
+        let mut values: Vec<Value> = columns
+            .iter()
+            .take(columns.len().saturating_sub(1))
+            .map(|&name| echo(row, name))
+            .collect();
+        values.push(Value::Str(message));
+        values
+    }
+
+    /// Says on stderr how many rows were written with an error, and the first.
+    fn say(&self) {
+        if let Some(first) = &self.first {
+            eprintln!(
+                "cohesion: warning: {} of {} rows could not be evaluated; their `{ERROR_COLUMN}` column says why (the first: {first})",
+                self.failed, self.rows
+            );
+        }
+    }
+}
+
+/// An input column of a row that could not be evaluated, as written back so that every column
+/// keeps its type: the geometry as its text, a pair label as an integer, a number in SI; a value
+/// that is not of its column's type (the error quotes it) and a result column empty.
+fn echo(row: &Row<'_>, name: &str) -> Value {
+    if !row.has_column(name) {
+        return Value::Missing;
+    }
+    let text = row.text(name);
+    if name == "geometry" {
+        return text.map_or(Value::Missing, |t| Value::Str(t.to_string()));
+    }
+    if LABELS.contains(&name) {
+        return text
+            .and_then(|t| t.parse::<u32>().ok())
+            .map_or(Value::Missing, |i| Value::Int(i64::from(i)));
+    }
+    match row.optional_number(name) {
+        Ok(Some(x)) if x.is_finite() => Value::Num(x),
+        _ => Value::Missing,
+    }
+}
 
 /// A row's pair labels, each a non-negative integer.
 fn labels(row: &Row<'_>) -> Result<Vec<Value>, CliError> {

@@ -17,7 +17,8 @@ pub struct MixtureArgs {
     #[arg(long, value_name = "FILE", conflicts_with = "accuracy")]
     pub psd: Option<PathBuf>,
     /// Measure every mixture and packing-fraction model against jammed packings of a grid of
-    /// binary (size ratios 1.5-5, 10-90 % fines) and three-class mixtures (Markdown report).
+    /// binary (size ratios 1.5-5 at 10-90 % fines, 1:10 at 10 %) and three-class mixtures
+    /// (Markdown report).
     #[arg(long)]
     pub accuracy: bool,
     /// With --accuracy: the simulations, read from FILE, or packed and written there when it is
@@ -27,6 +28,10 @@ pub struct MixtureArgs {
     /// With --accuracy: pack the simulations again even if --simulations exists.
     #[arg(long, requires = "accuracy")]
     pub regenerate: bool,
+    /// With --accuracy --simulations FILE: pack the grid mixtures FILE lacks (a grid grown since
+    /// it was written) and write FILE back with them, in grid order.
+    #[arg(long, requires = "simulations")]
+    pub pack_missing: bool,
     /// With --accuracy: also write the default model's measured error map (CSV) to FILE, the
     /// table the planner reads (crates/packing/data/mixture_model_error.csv).
     #[arg(long, value_name = "FILE", requires = "accuracy")]
@@ -80,15 +85,18 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
     if a.psd_classes.is_some() && a.psd.is_none() {
         return Err(CliError::input("--psd-classes needs --psd FILE"));
     }
-    if !a.accuracy && (a.simulations.is_some() || a.regenerate || a.n_max.is_some()) {
+    if !a.accuracy
+        && (a.simulations.is_some() || a.regenerate || a.pack_missing || a.n_max.is_some())
+    {
         return Err(CliError::input(
-            "--simulations, --regenerate and --n-max go with --accuracy",
+            "--simulations, --regenerate, --pack-missing and --n-max go with --accuracy",
         ));
     }
     if a.accuracy {
         return super::mixture_accuracy::run(
             a.simulations.as_deref(),
             a.regenerate,
+            a.pack_missing,
             a.n_max.unwrap_or(20_000),
             a.output.as_deref(),
             a.error_map.as_deref(),
@@ -120,6 +128,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
         packing_model: match a.packing_model {
             PackingModel::Cpm => PackingFractionModel::Cpm,
             PackingModel::YuStandish => PackingFractionModel::YuStandish,
+            PackingModel::CpmJammed => PackingFractionModel::CpmJammed,
         },
         coordination: a.coordination,
     };

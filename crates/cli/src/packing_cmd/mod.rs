@@ -52,6 +52,8 @@ pub enum PackingModel {
     Cpm,
     /// Yu and Standish's linear packing model (monosize 0.64).
     YuStandish,
+    /// The compressible packing model refitted to frictionless jammed packings (monosize 0.64).
+    CpmJammed,
 }
 
 fn write_value(

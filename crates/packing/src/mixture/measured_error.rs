@@ -1,6 +1,6 @@
 //! The measured error of the default mixture model: its largest error in the contact fractions
 //! f_ij against our jammed packings over the binary grid of `cohesion mixture --accuracy`
-//! (size ratios 1.5–5, 10–90 % fines by mass), so that a caller can decide whether the analytic
+//! (size ratios 1.5–5 at 10–90 % fines by mass, 1:10 at 10 %), so that a caller can decide whether the analytic
 //! model meets a tolerance or a packing must be simulated.
 //!
 //! The table is `data/mixture_model_error.csv`, written by `cohesion mixture --accuracy
@@ -60,10 +60,11 @@ fn parse_points() -> Result<Vec<Point>, PackingError> {
 /// not measured.
 ///
 /// # Formula
-/// One class: 0 (no split to predict). Two classes with size ratio r = d_coarse/d_fine in
-/// [1.5, 5] and fines mass fraction x in [0.1, 0.9]: the largest measured |Δf_ij| at the four
-/// grid mixtures around (r, x) (the grid's neighbouring ratios and fractions). Otherwise (more
-/// classes, a ratio or fraction beyond the grid): `None`.
+/// One class: 0 (no split to predict). Two classes with size ratio r = d_coarse/d_fine and fines
+/// mass fraction x inside the grid: the largest measured |Δf_ij| at the four grid mixtures
+/// around (r, x) (the grid's neighbouring ratios and fractions). Otherwise (more classes, a
+/// ratio or fraction beyond the grid, or a cell with a corner not simulated, as every cell
+/// between ratios 5 and 10 above 10 % fines): `None`.
 ///
 /// The measured values include the sampling error of the simulations (about 0.005 where the
 /// coarse class has 150 spheres).
@@ -79,7 +80,7 @@ fn parse_points() -> Result<Vec<Point>, PackingError> {
 /// // 45/130 um at 50 % fines: within the ratio 2-3 cell, about 0.007.
 /// let e = measured_contact_fraction_error(&[(45e-6, 0.5), (130e-6, 0.5)]).unwrap().unwrap();
 /// assert!(e > 0.0 && e < 0.01, "{e}");
-/// // Ratio 10: not measured.
+/// // Ratio 10 at 50 % fines: not measured (only 1:10 at 10 % is).
 /// assert_eq!(measured_contact_fraction_error(&[(10e-6, 0.5), (100e-6, 0.5)]).unwrap(), None);
 /// ```
 pub fn measured_contact_fraction_error(
@@ -142,6 +143,9 @@ mod tests {
         };
         assert_eq!(at(3.0, 0.1), 0.085121);
         assert_eq!(at(5.0, 0.1), 0.376504);
+        // The one mixture of ratio 10: fines loose in the voids, the model far off.
+        assert_eq!(at(10.0, 0.1), 0.745727);
+        assert_eq!(at(7.0, 0.1), 0.745727);
         // Between ratios 3 and 5 at 10-25 % fines: the worst of the four.
         assert_eq!(at(4.0, 0.2), 0.376504);
         // Order of the classes does not matter.
@@ -154,6 +158,12 @@ mod tests {
         let none = |c: &[(f64, f64)]| measured_contact_fraction_error(c).unwrap();
         assert_eq!(none(&[(50e-6, 0.05), (100e-6, 0.95)]), None);
         assert_eq!(none(&[(80e-6, 0.5), (100e-6, 0.5)]), None, "ratio 1.25");
+        assert_eq!(
+            none(&[(14e-6, 0.15), (100e-6, 0.85)]),
+            None,
+            "ratio 7: (10, 0.25) missing"
+        );
+        assert_eq!(none(&[(5e-6, 0.1), (100e-6, 0.9)]), None, "ratio 20");
         assert_eq!(none(&[(10e-6, 0.3), (20e-6, 0.3), (40e-6, 0.4)]), None);
         assert_eq!(none(&[(50e-6, 1.0)]), Some(0.0));
     }

@@ -23,6 +23,9 @@ pub enum PackingFractionModel {
     Cpm,
     /// Yu and Standish's linear packing model (monosize 0.64).
     YuStandish,
+    /// The compressible packing model refitted to frictionless jammed packings
+    /// ([`cpm::JAMMED_FRICTIONLESS`]; monosize 0.64).
+    CpmJammed,
 }
 
 impl PackingFractionModel {
@@ -31,18 +34,19 @@ impl PackingFractionModel {
         match self {
             Self::Cpm => "cpm",
             Self::YuStandish => "yu-standish",
+            Self::CpmJammed => "cpm-jammed",
         }
     }
 
     /// Looks a model up by name.
     pub fn from_name(name: &str) -> Result<Self, PackingError> {
-        [Self::Cpm, Self::YuStandish]
+        [Self::Cpm, Self::YuStandish, Self::CpmJammed]
             .into_iter()
             .find(|m| m.name() == name)
             .ok_or_else(|| PackingError::Invalid {
                 parameter: "packing_model",
                 reason: format!(
-                    "'{name}' is not a packing-fraction model; expected cpm or yu-standish"
+                    "'{name}' is not a packing-fraction model; expected cpm, yu-standish or cpm-jammed"
                 ),
             })
     }
@@ -166,6 +170,14 @@ fn packing_fraction(
         PackingFractionModel::YuStandish => (
             yu_standish::yu_standish_packing_fraction(classes, MONOSIZE_PACKING_FRACTION)?,
             "Yu and Standish's linear packing model (monosize 0.64)",
+        ),
+        PackingFractionModel::CpmJammed => (
+            cpm::cpm_packing_fraction_with(
+                classes,
+                MONOSIZE_PACKING_FRACTION,
+                &cpm::JAMMED_FRICTIONLESS,
+            )?,
+            "the compressible packing model refitted to frictionless jammed packings (monosize 0.64; docs/mixture_vs_simulation.md)",
         ),
     };
     models.push(format!("packing fraction: {name}"));

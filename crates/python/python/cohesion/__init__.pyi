@@ -148,7 +148,7 @@ def mixture(
     classes: _Classes,
     model: Literal["shell-area-rattlers", "shell-area", "surface-area", "number"] = "shell-area-rattlers",
     packing_fraction: float | None = None,
-    packing_model: Literal["cpm", "yu-standish"] = "cpm",
+    packing_model: Literal["cpm", "yu-standish", "cpm-jammed"] = "cpm",
     coordination: float | None = None,
 ) -> dict[str, Any]: ...
 def shear_test(rows: _Table) -> dict[str, Any]:

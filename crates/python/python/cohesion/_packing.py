@@ -155,7 +155,7 @@ def mixture(
 
     ``classes`` a list of (diameter m, mass fraction) or a dict; ``model`` shell-area-rattlers
     (default), shell-area, surface-area or number; ``packing_fraction`` given or predicted by
-    ``packing_model`` (cpm or yu-standish); ``coordination`` given or Rumpf's pi/porosity.
+    ``packing_model`` (cpm, yu-standish or cpm-jammed); ``coordination`` given or Rumpf's pi/porosity.
     """
     mass = _classes("mixture", classes=classes)
     return json.loads(

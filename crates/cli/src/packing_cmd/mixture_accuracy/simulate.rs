@@ -9,10 +9,14 @@ use serde::{Deserialize, Serialize};
 
 /// The largest diameter of every simulated mixture (m); frictionless packings are scale-free.
 pub(super) const COARSE_DIAMETER_M: f64 = 100e-6;
-/// Size ratios of the binary mixtures.
+/// Size ratios of the binary mixtures at every fines fraction of [`FINES`].
 pub(super) const RATIOS: [f64; 4] = [1.5, 2.0, 3.0, 5.0];
 /// Fines mass fractions of the binary mixtures.
 pub(super) const FINES: [f64; 7] = [0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9];
+/// Binary mixtures of size ratio 10, (ratio, fines): only at 10 % fines. From 25 % fines on,
+/// 150 coarse spheres need 50 000 fines or more, and the minimiser (masses ∝ d³, a mass ratio of
+/// 1 000) had not jammed 20 000 of them after 15 minutes.
+pub(super) const RATIO_10: [(f64, f64); 1] = [(10.0, 0.1)];
 /// Three-class mixtures: diameters relative to the coarsest, and mass fractions.
 pub(super) const TERNARY: [([f64; 3], [f64; 3]); 3] = [
     ([0.25, 0.5, 1.0], [1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0]),
@@ -50,18 +54,51 @@ pub(super) struct Simulation {
 /// The grid: every binary mixture, then the three-class ones, as (diameter, mass fraction).
 pub(super) fn grid() -> Vec<Vec<(f64, f64)>> {
     let mut g = Vec::new();
-    for &ratio in &RATIOS {
-        for &x in &FINES {
-            g.push(vec![
-                (COARSE_DIAMETER_M / ratio, x),
-                (COARSE_DIAMETER_M, 1.0 - x),
-            ]);
-        }
+    let binary = RATIOS
+        .iter()
+        .flat_map(|&r| FINES.iter().map(move |&x| (r, x)))
+        .chain(RATIO_10);
+    for (ratio, x) in binary {
+        g.push(vec![
+            (COARSE_DIAMETER_M / ratio, x),
+            (COARSE_DIAMETER_M, 1.0 - x),
+        ]);
     }
     for (d, x) in TERNARY {
         g.push((0..3).map(|i| (d[i] * COARSE_DIAMETER_M, x[i])).collect());
     }
     g
+}
+
+/// A grid mixture still to pack: its slot in the grid and its (diameter m, mass fraction)
+/// classes.
+pub(super) type ToPack = (usize, Vec<(f64, f64)>);
+
+/// The grid's simulations in grid order, each taken from `known` where it has that mixture
+/// (same classes to 1e-9 relative), and the (slot, classes) of those still to pack. Simulations
+/// of `known` that are not in the grid (an older grid's) are kept after the grid's.
+pub(super) fn complete(known: Vec<Simulation>) -> (Vec<Option<Simulation>>, Vec<ToPack>) {
+    let same = |a: &[(f64, f64)], b: &[(f64, f64)]| {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| (x.0 - y.0).abs() <= 1e-9 * y.0.abs() && (x.1 - y.1).abs() <= 1e-9)
+    };
+    let mut known: Vec<Option<Simulation>> = known.into_iter().map(Some).collect();
+    let mut slots = Vec::new();
+    let mut missing = Vec::new();
+    for (k, classes) in grid().into_iter().enumerate() {
+        let found = known
+            .iter_mut()
+            .find(|s| s.as_ref().is_some_and(|s| same(&s.classes, &classes)))
+            .and_then(Option::take);
+        if found.is_none() {
+            missing.push((k, classes));
+        }
+        slots.push(found);
+    }
+    slots.extend(known.into_iter().flatten().map(Some));
+    (slots, missing)
 }
 
 /// Packs one mixture (seed 1) and measures its contacts.
