@@ -87,6 +87,7 @@ def test_read_dump_frames_and_their_contacts(cli, tmp_path):
     [
         ([], {}),
         (["--model", "shell-area", "--packing-model", "yu-standish"], {"model": "shell-area", "packing_model": "yu-standish"}),
+        (["--packing-model", "cpm-jammed"], {"packing_model": "cpm-jammed"}),
         (["--packing-fraction", "0.62", "--coordination", "7"], {"packing_fraction": 0.62, "coordination": 7}),
     ],
 )
