@@ -9,7 +9,7 @@ least squares in the packing fraction over the fit set. Prints the constants wit
 the fit set and on the held-out set.
 
 K is not fitted: the least squares is flat along it. With the exponents refitted at each, the
-loss at K = 9, 20, 50 and 1000 differs by under 10 % (at de Larrard's K = 4.1 for poured
+loss at K = 9, 20, 50 and 1000 differs by at most 13 % (at de Larrard's K = 4.1 for poured
 grains it doubles), so a fitted K would say nothing.
 
 Fit set: the binary mixtures at 10, 40, 60 and 90 % fines (every size ratio) and the three-class

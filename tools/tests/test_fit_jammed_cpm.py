@@ -13,7 +13,7 @@ import fit_jammed_cpm  # noqa: E402
 
 def rust_constants():
     text = (ROOT / "crates/packing/src/packing_fraction/cpm.rs").read_text()
-    block = text[text.index("const JAMMED_FRICTIONLESS_FIT"):]
+    block = text[text.index("pub const JAMMED_FRICTIONLESS: CpmParameters"):]
     value = lambda name: float(re.search(name + r": ([0-9.]+),", block).group(1))
     return tuple(value(n) for n in (
         "loosening_inner_exponent", "loosening_outer_exponent", "wall_exponent"))

@@ -189,24 +189,9 @@ fn drive(
                     },
                     |out, header, rows| {
                         let results = evaluate_chunk(&pool, header, rows, &eval);
-                        for ((values, row_warnings), (fields, line)) in
-                            results.into_iter().zip(rows)
-                        {
-                            warn.replay(row_warnings);
-                            failed.rows += 1;
-                            match values {
-                                Ok(mut v) if record => {
-                                    v.push(Value::Missing);
-                                    out.write(&v)?;
-                                }
-                                Ok(v) => out.write(&v)?,
-                                Err(e) if record => {
-                                    let row = Row::new(header, fields, Some(*line));
-                                    out.write(&failed.record(&row, &columns(header), &e))?;
-                                }
-                                Err(e) => return Err(e),
-                            }
-                        }
+                        let names = if record { columns(header) } else { Vec::new() };
+                        let failures = record.then_some((&mut failed, &names[..]));
+                        write_chunk(out, header, rows, results, warn, failures)?;
                         if let Some(bar) = &progress {
                             bar.inc(rows.len() as u64);
                         }
@@ -227,6 +212,37 @@ fn drive(
 
 /// The optional pair-label columns of every batch: indices of the two spheres of a contact.
 const LABELS: [&str; 2] = ["i", "j"];
+
+/// Writes a chunk's evaluated rows in input order, replaying each row's warnings. A row's error
+/// ends the batch, or with `failures` (`--on-error record`: the tally and the output columns) is
+/// written as its record, every good row then getting an empty `error`.
+fn write_chunk(
+    out: &mut RecordWriter<'_>,
+    header: &Header,
+    rows: &[(Fields, u64)],
+    results: Vec<(Result<Vec<Value>, CliError>, WarnOnce)>,
+    warn: &WarnOnce,
+    mut failures: Option<(&mut FailedRows, &[&'static str])>,
+) -> Result<(), CliError> {
+    for ((values, row_warnings), (fields, line)) in results.into_iter().zip(rows) {
+        warn.replay(row_warnings);
+        match (values, failures.as_mut()) {
+            (Ok(v), None) => out.write(&v)?,
+            (Err(e), None) => return Err(e),
+            (Ok(mut v), Some((tally, _))) => {
+                tally.rows += 1;
+                v.push(Value::Missing);
+                out.write(&v)?;
+            }
+            (Err(e), Some((tally, columns))) => {
+                tally.rows += 1;
+                let row = Row::new(header, fields, Some(*line));
+                out.write(&tally.record(&row, columns, &e))?;
+            }
+        }
+    }
+    Ok(())
+}
 
 /// The last column of a batch run with `--on-error record`.
 const ERROR_COLUMN: &str = "error";

@@ -36,7 +36,13 @@ pub const DE_LARRARD: CpmParameters = CpmParameters {
 /// 10 % and one three-class mixture (`python3 tools/fit_jammed_cpm.py`); the 25, 50 and 75 %
 /// mixtures and two three-class ones are held out. Measured (docs/mixture_vs_simulation.md):
 /// rms 0.0036 on the fit set; rms 0.0047 and at most 0.013 (1:5 at 25 % fines) held out.
-pub const JAMMED_FRICTIONLESS: CpmParameters = JAMMED_FRICTIONLESS_FIT;
+/// The exponents are tools/fit_jammed_cpm.py's, rounded to 4 decimals (a CI test refits them).
+pub const JAMMED_FRICTIONLESS: CpmParameters = CpmParameters {
+    compaction_index: COMPACTION_VIBRATED_COMPRESSED,
+    loosening_inner_exponent: 4.1983,
+    loosening_outer_exponent: 5.7194,
+    wall_exponent: 2.3777,
+};
 
 /// Packing fraction of a mixture by the compressible packing model.
 ///
@@ -213,14 +219,6 @@ pub fn in_jammed_fit_set(classes: &[(f64, f64)]) -> bool {
         _ => false,
     }
 }
-
-/// The fitted constants (tools/fit_jammed_cpm.py, rounded to 4 decimals).
-const JAMMED_FRICTIONLESS_FIT: CpmParameters = CpmParameters {
-    compaction_index: COMPACTION_VIBRATED_COMPRESSED,
-    loosening_inner_exponent: 4.1983,
-    loosening_outer_exponent: 5.7194,
-    wall_exponent: 2.3777,
-};
 
 #[cfg(test)]
 mod tests {
