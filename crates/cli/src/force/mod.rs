@@ -49,9 +49,9 @@ pub struct Common {
     /// byte for byte, for any count.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
-    /// With --input, a row that cannot be evaluated: `stop` ends the batch with its error and
-    /// writes nothing; `record` writes it with its input echoed, its results empty and the
-    /// error in a last column `error` (empty for every other row), and goes on.
+    /// With --input, a row that cannot be evaluated: `stop` ends the batch with its error (an
+    /// --output file is not written); `record` writes it with its input echoed, its results
+    /// empty and the error in a last column `error` (empty for every other row), and goes on.
     #[arg(long, value_enum, default_value_t = OnError::Stop)]
     pub on_error: OnError,
 }
@@ -59,7 +59,7 @@ pub struct Common {
 /// `--on-error`: what a batch does with a row it cannot evaluate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum OnError {
-    /// The batch ends with the row's error (exit 2 or 1); nothing is written.
+    /// The batch ends with the row's error (exit 2 or 1); an --output file is not written.
     Stop,
     /// The row is written with its error in the column `error`; the batch goes on (exit 0,
     /// the count of such rows said on stderr).
