@@ -24,7 +24,17 @@ def test_the_fit_gives_the_committed_constants():
     assert fit_jammed_cpm.fit(sims) == rust_constants()
 
 
-def test_the_python_cpm_is_the_rust_one_at_de_larrards_constants():
-    # docs/mixture_vs_simulation.md's CPM column, 1:5 at 25 % fines: 0.7331.
-    phi = fit_jammed_cpm.cpm([(20e-6, 0.25), (100e-6, 0.75)], 9.0, 1.02, 0.5, 1.5)
-    assert abs(phi - 0.7331) < 5e-5
+def test_the_python_cpm_is_the_rust_one_on_every_simulated_mixture():
+    # docs/mixture_vs_simulation.md (written by the Rust code) gives, per mixture in file order,
+    # phi by de Larrard's CPM and by cpm-jammed to 4 decimals: the Python model must agree.
+    sims = json.loads((ROOT / "docs/data/mixture_simulations.json").read_text())
+    # A mixture's row starts with its label: "1:r at x % fines" or "d:x% + ..." (d < 1).
+    rows = [line for line in (ROOT / "docs/mixture_vs_simulation.md").read_text().splitlines()
+            if line.startswith(("| 1:", "| 0."))]
+    assert len(rows) == len(sims)
+    jammed = (9.0,) + rust_constants()
+    for sim, row in zip(sims, rows):
+        cells = [c.strip() for c in row.split("|")[1:-1]]
+        classic, refit = float(cells[3]), float(cells[5].split()[0])
+        assert abs(fit_jammed_cpm.cpm(sim["classes"], 9.0, 1.02, 0.5, 1.5) - classic) <= 5.1e-5, row
+        assert abs(fit_jammed_cpm.cpm(sim["classes"], *jammed) - refit) <= 5.1e-5, row
