@@ -1,5 +1,6 @@
-//! Rows of a random batch (`tools/random_capillary_batch.py 100000 1`) that the exact solver
-//! refused, each solved now and checked against its neighbours in θ.
+//! Bridges the exact solver got wrong or refused, found by use (rows of a random batch,
+//! `tools/random_capillary_batch.py 100000 1`, and nodes of the interpolated table), each solved
+//! now and checked against its neighbours in θ.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 
@@ -69,4 +70,81 @@ fn a_contact_the_coarse_homotopy_missed_is_found_with_finer_steps() {
     let force = |deg: f64| YoungLaplace.force(&pair(deg), h).unwrap().force_n;
     let (f_hi, f, f_lo) = (force(77.0), force(77.31404913976644), force(78.0));
     assert!(f_lo < f && f < f_hi, "force {f} outside [{f_lo}, {f_hi}]");
+}
+
+/// Equal spheres at V/R³ = 10^-2.5, θ = 1.3717686844667532 rad (78.5966°, a node of the
+/// table's grid, at unit radius and surface tension as the table traces it): the indicator λ of
+/// the branch point jumps in sign near contact (gap 0.005 R) without passing through zero. That
+/// jump was taken for a supercritical branch point, which ended the search, and the fold
+/// (0.294 R) was returned as the rupture; the true, subcritical branch point lies at 0.2169 R,
+/// as 0.01° on either side. (In degrees, or at R = 10 µm, the rounding differs and the jump does
+/// not happen.)
+#[test]
+fn a_sign_jump_of_the_branch_indicator_is_not_a_branch_point() {
+    let at = |theta_rad: f64| {
+        let bridge = Bridge::new(
+            Geometry::sphere_sphere(1.0, 1.0).unwrap(),
+            10f64.powf(-2.5),
+            ContactAngle::from_radians(theta_rad).unwrap(),
+            1.0,
+        )
+        .unwrap();
+        let bp = solve_family(&bridge)
+            .unwrap()
+            .branch_point
+            .expect("a branch point")
+            .gap;
+        (bp, YoungLaplace.rupture_distance_m(&bridge).unwrap())
+    };
+    let node = 1.371_768_684_466_753_2;
+    let step = 0.01f64.to_radians();
+    let ((lo, _), (mid, rupture), (hi, _)) = (at(node - step), at(node), at(node + step));
+    assert!(
+        lo < mid && mid < hi,
+        "branch point {mid} outside [{lo}, {hi}]"
+    );
+    assert!((mid / 0.2169 - 1.0).abs() < 1e-3, "{mid}");
+    assert_eq!(rupture, mid);
+}
+
+/// Two large near-equal bridges near 80° (nodes of the table's grid, unit R₁ and surface
+/// tension): the family traced, but the corrector from the start of the traced step that holds
+/// one gap failed at a point inside it, so the gap (and the whole node) was refused. Corrected
+/// from the step's other end, the gap solves; its force lies between those 0.01° on either side.
+#[test]
+fn a_gap_inside_a_traced_step_is_solved_from_the_step_s_other_end() {
+    use cohesion::forces::capillary::young_laplace::TracedFamily;
+    for (r2, volume, theta_rad, gap) in [
+        (
+            1.027_749_229_188_078,
+            0.01,
+            1.346_980_937_146_500_2,
+            0.037_071_005_813_649_79,
+        ),
+        (
+            1.001_001_001_001_001,
+            0.017_782_794_100_389_23,
+            1.265_341_477_398_253_6,
+            0.016_693_522_675_796_8,
+        ),
+    ] {
+        let c = |theta: f64| {
+            let bridge = Bridge::new(
+                Geometry::sphere_sphere(1.0, r2).unwrap(),
+                volume,
+                ContactAngle::from_radians(theta).unwrap(),
+                1.0,
+            )
+            .unwrap();
+            TracedFamily::new(&bridge)
+                .unwrap()
+                .at_gap(gap)
+                .unwrap()
+                .expect("below rupture")
+                .first_integral
+        };
+        let step = 0.01f64.to_radians();
+        let (above, at, below) = (c(theta_rad - step), c(theta_rad), c(theta_rad + step));
+        assert!(below < at && at < above, "{at} outside [{below}, {above}]");
+    }
 }

@@ -194,9 +194,12 @@ fn the_bounds_hold_on_fresh_points() {
 
 /// A point a user's batch found (R₂/R₁ = 10, V/R₁³ = 1.3e-3, 70.4°, near contact): its region
 /// had 11 answered points of 800, and the table missed by 1.3e-4 under a promise of 9.4e-5.
-/// Such regions are no longer served; the answer is within 1e-4 of the exact solver.
+/// Regions answered on fewer than `MIN_ANSWERED` points are not served. Since the angle nodes
+/// close in towards 90° and the exact solver traces that corner, the region is answered on
+/// 1 936 of 2 000 points and served: the point is within its promise, and every model within
+/// 1e-4 of the exact solver.
 #[test]
-fn a_region_measured_on_few_points_is_not_served() {
+fn a_region_measured_on_few_points_was_not_served_and_is_now_within_its_promise() {
     let bridge = Bridge::new(
         Geometry::sphere_sphere(1e-5, 1e-4).unwrap(),
         1.2903097268429102e-18,
@@ -205,8 +208,13 @@ fn a_region_measured_on_few_points_is_not_served() {
     )
     .unwrap();
     let h = 2.727628745601968e-8;
-    assert!(serve(&bridge, h, 1e-3).is_none());
     let exact = YoungLaplace.force(&bridge, h).unwrap().force_n;
+    let (served, promised) = serve(&bridge, h, 1e-3).expect("served");
+    assert!(
+        (served.force_n / exact - 1.0).abs() <= promised,
+        "{} against {exact}, promise {promised:e}",
+        served.force_n
+    );
     for tol in [1e-3, 1e-4] {
         let f = Auto::new(tol).unwrap().force(&bridge, h).unwrap().force_n;
         assert!((f / exact - 1.0).abs() <= 1e-4);

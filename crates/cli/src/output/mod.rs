@@ -1,6 +1,7 @@
 //! Output formats ([`RecordWriter`]: text, JSON, CSV through the csv crate) and where output
 //! goes ([`sink`]: stdout, atomic files, special files, resumable sweep files).
 
+mod number;
 mod sink;
 
 pub use sink::{Sink, remove_unfinished_outputs_on_interrupt};
@@ -43,12 +44,22 @@ pub fn write_json_pretty<T: serde::Serialize + ?Sized>(
 }
 
 fn plain(v: &Value) -> String {
+    let mut s = String::new();
+    plain_into(&mut s, v);
+    s
+}
+
+/// Appends the text of `v` to `out`.
+fn plain_into(out: &mut String, v: &Value) {
     match v {
         // -0 is written as 0 (a user's `-0` echoed back as `-0.0` reads as a sign error).
-        Value::Num(x) => format!("{:?}", x + 0.0),
-        Value::Int(i) => i.to_string(),
-        Value::Str(s) => s.clone(),
-        Value::Missing => String::new(),
+        Value::Num(x) => number::push_f64(out, x + 0.0),
+        Value::Int(i) => {
+            use std::fmt::Write as _;
+            let _ = write!(out, "{i}");
+        }
+        Value::Str(s) => out.push_str(s),
+        Value::Missing => {}
     }
 }
 
@@ -120,6 +131,10 @@ pub struct RecordWriter<'a> {
     rows: usize,
     single: bool,
     out: Out<'a>,
+    /// A CSV row's text, reused.
+    text: String,
+    /// The end of each field in `text`.
+    ends: Vec<usize>,
 }
 
 impl<'a> RecordWriter<'a> {
@@ -141,6 +156,8 @@ impl<'a> RecordWriter<'a> {
             rows: 0,
             single,
             out,
+            text: String::new(),
+            ends: Vec::new(),
         };
         match (format, single) {
             (Format::Csv, _) => {
@@ -195,8 +212,21 @@ impl<'a> RecordWriter<'a> {
         debug_assert_eq!(values.len(), self.columns.len());
         match (self.format, self.single) {
             (Format::Csv, _) => {
-                let fields: Vec<String> = values.iter().map(plain).collect();
-                self.csv_record(fields.iter().map(String::as_str))?;
+                // One reused buffer for the row's text and its field ends: no allocation per
+                // value (a batch writes millions).
+                let mut text = std::mem::take(&mut self.text);
+                let mut ends = std::mem::take(&mut self.ends);
+                text.clear();
+                ends.clear();
+                for v in values {
+                    plain_into(&mut text, v);
+                    ends.push(text.len());
+                }
+                let starts = std::iter::once(0).chain(ends.iter().copied());
+                let written = self.csv_record(starts.zip(&ends).map(|(a, &b)| &text[a..b]));
+                self.text = text;
+                self.ends = ends;
+                written?;
             }
             (Format::Text, true) => {
                 let width = self.columns.iter().map(|c| c.len()).max().unwrap_or(0);
@@ -248,6 +278,8 @@ impl<'a> RecordWriter<'a> {
             rows: 0,
             single: false,
             out: Out::Csv(Box::new(csv_writer(sink))),
+            text: String::new(),
+            ends: Vec::new(),
         }
     }
 

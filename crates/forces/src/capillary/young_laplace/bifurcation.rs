@@ -2,6 +2,10 @@
 
 use super::*;
 
+/// A located sign change of λ is a zero (a branch crossing) only if |λ| there is at most this
+/// fraction of its size at the step's ends; a zero is located to 1e-9 of it.
+const JUMP_NOT_ZERO: f64 = 1e-6;
+
 /// For equal spheres: where the symmetric family meets the branch of asymmetric bridges.
 ///
 /// On the symmetric curve (β₂ = β₁) the raw tangent ∇f₁ × ∇f₂ is λ·t_sym, t_sym the symmetric
@@ -31,7 +35,8 @@ pub(crate) fn symmetric_branch_point(
             60,
             |h| {
                 let (ym, em) = symmetric_step_along(tr, from, h)?;
-                Ok((symmetry_indicator(tr, &tr.jacobian(ym)?), (ym, em)))
+                let lm = symmetry_indicator(tr, &tr.jacobian(ym)?);
+                Ok((lm, (ym, em, lm)))
             },
             // λ has come down to its finite-difference noise (about 1e-10 of its size at the
             // ends of the step), or the bracket to rounding.
@@ -40,9 +45,18 @@ pub(crate) fn symmetric_branch_point(
                     || width < 1e-12 * from.step_to_next
             },
         );
-        let Ok(Some((yb, eb))) = found else {
+        let Ok(Some((yb, eb, lb))) = found else {
             continue;
         };
+        // A jump, not a zero: the bracket closed on a point where λ keeps its size (the
+        // degenerate variables near a cylinder flip its sign). Measured at equal spheres,
+        // V/R³ = 10^-2.5, θ = 78.597°: λ = 2.94 at the located point against 3.05 and −2.77 at
+        // the step's ends, while the true branch point further on is located to |λ| ≈ 1e-11.
+        // Taking the jump for a (supercritical) branch point ended the search there and left
+        // the fold as the rupture, 36 % beyond the true one.
+        if !(lb.abs() <= JUMP_NOT_ZERO * l_prev.abs().max(lambda.abs())) {
+            continue;
+        }
         let x = tr.x(yb);
         // Subcritical (the asymmetric branch bends back to smaller gaps on both sides: no
         // stable bridge beyond) or supercritical (stability passes to the asymmetric bridges,

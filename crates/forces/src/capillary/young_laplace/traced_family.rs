@@ -108,7 +108,7 @@ impl TracedFamily {
             (from.step_to_next, to.gap - target),
             100,
             |h| {
-                let (y, e) = along(&tr, &from, h)?;
+                let (y, e) = along_from_either_end(&tr, &from, &to, h)?;
                 Ok((e.gap - target, (y, e)))
             },
             |g, width| g.abs() <= 1e-15 * target.max(1e-300) || width < 1e-15,
@@ -125,4 +125,22 @@ impl TracedFamily {
             2.0 * PI * surface_tension_n_m * self.family.r1_m * s.first_integral
         }))
     }
+}
+
+/// The point a distance `h` along the traced step from `from` to `to`: corrected from `from`,
+/// or, where that corrector fails, from `to` (a distance h − step back along its tangent).
+///
+/// Found by use: on some large bridges near 80° (V/R₁³ ≈ 0.01–0.03) the corrector from the start
+/// of a step the trace had accepted failed at one point inside it, so the whole family was
+/// refused there; corrected from the step's other end the same point converges.
+fn along_from_either_end(
+    tr: &Tracer<'_>,
+    from: &TracePoint,
+    to: &TracePoint,
+    h: f64,
+) -> Result<([f64; 3], Eval)> {
+    along(tr, from, h).or_else(|first| {
+        patient_step_along(tr, to.y, to.tangent, h - from.step_to_next, &to.jacobian)
+            .map_err(|_| first)
+    })
 }

@@ -2,7 +2,7 @@
 //!
 //! Regions: geometry (equal spheres ω = 0; near-equal 0 < ω ≤ 0.5, i.e. R₁/R₂ ≥ 0.875; unequal
 //! 0.5 < ω < 1; sphere–plane ω = 1) × 10° band of θ in [0°, 80°] × band of log₁₀(V/R₁³) in
-//! [−9, −7), [−7, −5), [−5, −3), [−3, −1] × band of g = H/H_rup (the table's H_rup):
+//! [−9, −7), [−7, −5), [−5, −3), [−3, −2), [−2, −1] × band of g = H/H_rup (the table's H_rup):
 //! [0, 0.5), [0.5, 0.9), [0.9, 0.99), [0.99, 0.9999), [0.9999, 1]. For every region the largest
 //! relative error of the force and of the rupture distance against the exact solver is measured
 //! over 2 000 stratified random points each, a tenth on each edge of the gap band (`cargo run --release -p cohesion-forces --example
@@ -42,7 +42,9 @@ pub const RUPTURE_MARGIN: f64 = 1e-5;
 /// Upper edges of the gap bands (g = H/H_rup).
 pub const GAP_BANDS: [f64; 5] = [0.5, 0.9, 0.99, 0.9999, 1.0];
 /// Lower edges of the volume bands, log₁₀(V/R₁³).
-pub const VOLUME_BANDS: [f64; 4] = [-9.0, -7.0, -5.0, -3.0];
+/// ([−3, −1] is split at −2: at 60–80° the nodes above V/R₁³ ≈ 0.03 do not all trace, and one
+/// band over both kept the traced part below from being served.)
+pub const VOLUME_BANDS: [f64; 5] = [-9.0, -7.0, -5.0, -3.0, -2.0];
 
 /// One region of the table's domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -159,10 +161,18 @@ impl Bounds {
     }
 
     /// The promised force error of a region: SAFETY_FACTOR × measured; `None` (the region is
-    /// not served) if fewer than [`MIN_ANSWERED`] points were answered or the promise is above
-    /// [`MAX_PROMISE`].
+    /// not served) in the last gap band, if fewer than [`MIN_ANSWERED`] points were answered or
+    /// if the promise is above [`MAX_PROMISE`].
     #[inline]
     pub fn promised_force_error(&self, region: Region) -> Option<f64> {
+        // The last gap band, within 1e-4 of the table's rupture gap, is never served: there an
+        // error in the rupture gap decides whether the bridge exists at all. Its measured
+        // maximum used to be 1 everywhere (a mismatch); once the angle nodes closed in towards
+        // 90°, two regions (equal spheres, 60–80°, V/R₁³ in [1e-3, 1e-2)) had none in their
+        // 2 000 points, and a fresh sample found one in each.
+        if usize::from(region.gap_band) + 1 == GAP_BANDS.len() {
+            return None;
+        }
         self.get(region)
             .filter(|m| m.points >= m.declined + MIN_ANSWERED && m.force.is_finite())
             .map(|m| SAFETY_FACTOR * m.force)
@@ -270,10 +280,11 @@ mod tests {
         assert_eq!(Region::of(0.51, -9.0, 0.0, 0.0).geometry, 2);
         assert_eq!(Region::of(1.0, -9.0, 0.0, 0.0).geometry, 3);
         let r = Region::of(1.0, -1.0, 80.0, 1.0);
-        assert_eq!((r.angle_band, r.volume_band, r.gap_band), (7, 3, 4));
+        assert_eq!((r.angle_band, r.volume_band, r.gap_band), (7, 4, 4));
+        assert_eq!(Region::of(1.0, -2.0 - 1e-12, 80.0, 1.0).volume_band, 3);
         assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).volume_band, 1);
         assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).gap_band, 2);
-        assert_eq!(Region::all().count(), 4 * 8 * 4 * 5);
+        assert_eq!(Region::all().count(), 4 * 8 * 5 * 5);
         let mut m = BTreeMap::new();
         let sparse = Region { gap_band: 1, ..r };
         m.insert(
@@ -294,6 +305,16 @@ mod tests {
                 rupture: 1e-9,
             },
         );
+        let near_contact = Region { gap_band: 0, ..r };
+        m.insert(
+            near_contact,
+            Measured {
+                points: 800,
+                declined: 0,
+                force: 3.5e-6,
+                rupture: 1e-9,
+            },
+        );
         // A region whose promise would pass the largest promise.
         let loose = Region { gap_band: 2, ..r };
         let force = 1.01 * MAX_PROMISE / SAFETY_FACTOR;
@@ -309,7 +330,12 @@ mod tests {
         let b = Bounds::from_measured(m);
         assert_eq!(Bounds::parse(&b.to_csv()), Some(b.clone()));
         assert_eq!(b.promised_force_error(loose), None);
-        assert_eq!(b.promised_force_error(r), Some(SAFETY_FACTOR * 3.5e-6));
+        assert_eq!(
+            b.promised_force_error(near_contact),
+            Some(SAFETY_FACTOR * 3.5e-6)
+        );
+        // The last gap band (r) is never served, however small its measured error.
+        assert_eq!(b.promised_force_error(r), None);
         // Too few answered points: no promise, not served.
         assert_eq!(b.promised_force_error(sparse), None);
         let margin = b.certain_rupture_margin(Region { gap_band: 0, ..r });

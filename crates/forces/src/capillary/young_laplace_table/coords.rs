@@ -3,10 +3,15 @@
 //! # Formula
 //! **Contact angle.** Near θ = 0 the solutions depend on θ through θ + β (β the filling angle,
 //! ∝ V^(1/4)): the rupture gap behaves like a + b√(θ² + β²), smooth but curved on the scale of β,
-//! which is 0.3° at V/R₁³ = 1e-9. The node coordinate σ ∈ [0, 1] has a node density
-//! ∝ 1/√(θ² + b²) + 1/Θ: σ(θ) = (asinh(θ/b) + θ/Θ)/(asinh(θ_max/b) + θ_max/Θ), with
-//! b = [`ANGLE_SCALE`]·V^(1/4) and Θ = [`ANGLE_SPREAD`] rad: nodes a fraction of b apart near 0,
-//! geometric up to Θ, uniform beyond.
+//! which is 0.3° at V/R₁³ = 1e-9. Towards 90° the force at contact tends to its pressure and
+//! neck terms while cos θ → 0, so ln(C/cos θ) steepens like −ln(cos θ). The node coordinate
+//! σ ∈ [0, 1] has a node density ∝ 1/√(θ² + b²) + 1/Θ + 1/(θ_s − θ):
+//! σ(θ) = s(θ)/s(θ_max), s(θ) = asinh(θ/b) + θ/Θ − ln(1 − θ/θ_s), with b = [`ANGLE_SCALE`]·V^(1/4),
+//! Θ = [`ANGLE_SPREAD`] rad and θ_s = [`ANGLE_SINGULAR_RAD`]: nodes a fraction of b apart near 0,
+//! geometric up to Θ, uniform beyond, and geometric again towards 90° (the last node spacing
+//! 1.8° instead of 2.9°, with 49 nodes instead of 41 so that the spacing near 0 is kept). At
+//! 79° this cut the error by 30–300× (equal spheres at contact, V/R₁³ = 10^−2.5: 2.2e-3 →
+//! 5.9e-5; at V/R₁³ = 1e-6 mid-gap 1.7e-4 → 6.3e-7).
 //!
 //! **Gap.** The force falls from contact over gaps of order √V (the immersion height of the
 //! meniscus) and ends at a fold at H_rup ∝ V^(1/3), where H_rup − H ∝ (s − s*)² along the
@@ -35,6 +40,8 @@ pub fn size_ratio_coordinate(w: f64) -> f64 {
 pub const ANGLE_SCALE: f64 = 0.25;
 /// Θ (rad): above it the angle nodes are uniform.
 pub const ANGLE_SPREAD: f64 = 0.2;
+/// θ_s (rad): 90°, where ln(C/cos θ) is singular; the nodes close in towards it.
+pub const ANGLE_SINGULAR_RAD: f64 = core::f64::consts::FRAC_PI_2;
 /// Largest angle of the table (rad): 80°.
 pub const THETA_MAX_RAD: f64 = 80.0 * core::f64::consts::PI / 180.0;
 /// ε/V^(1/6).
@@ -54,14 +61,21 @@ impl AngleMap {
         let b = ANGLE_SCALE * volume.sqrt().sqrt();
         Self {
             b,
-            total: (THETA_MAX_RAD / b).asinh() + THETA_MAX_RAD / ANGLE_SPREAD,
+            total: Self::stretch(b, THETA_MAX_RAD),
         }
+    }
+
+    /// s(θ) = asinh(θ/b) + θ/Θ − ln(1 − θ/θ_s).
+    #[inline]
+    fn stretch(b: f64, theta_rad: f64) -> f64 {
+        (theta_rad / b).asinh() + theta_rad / ANGLE_SPREAD
+            - (-theta_rad / ANGLE_SINGULAR_RAD).ln_1p()
     }
 
     /// σ of θ (rad).
     #[inline]
     pub fn sigma(&self, theta_rad: f64) -> f64 {
-        ((theta_rad / self.b).asinh() + theta_rad / ANGLE_SPREAD) / self.total
+        Self::stretch(self.b, theta_rad) / self.total
     }
 
     /// θ (rad) of σ, by Brent's method on [0, θ_max] (a node computation, not on the query

@@ -19,8 +19,8 @@ pub const X_AXIS: Axis = Axis {
 /// σ, the contact-angle coordinate ([`super::coords::AngleMap`]): 0 (θ = 0) … 1 (θ = 80°).
 pub const THETA_AXIS: Axis = Axis {
     first: 0.0,
-    step: 1.0 / 40.0,
-    count: 41,
+    step: 1.0 / 48.0,
+    count: 49,
 };
 /// ζ, the gap coordinate ([`super::coords::GapMap`]): 0 (rupture) … 1 (contact).
 pub const U_AXIS: Axis = Axis {

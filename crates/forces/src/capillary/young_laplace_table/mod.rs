@@ -4,19 +4,20 @@
 //! # Formula
 //! Lengths over R₁ (the smaller radius). The table holds, on a grid of ω = (1 − R₁/R₂)^(1/3)
 //! (21 nodes, equal spheres to the plane), x = log₁₀(V/R₁³) (−9 … −1, 33 nodes) and a stretched
-//! contact-angle coordinate σ(θ; V) (41 nodes, 0 … 80°), the rupture gap h = H_rup V^(−1/3) and
-//! along each family, at 49 nodes of a gap coordinate ζ(H/H_rup; V) (contact to rupture),
+//! contact-angle coordinate σ(θ; V) (49 nodes, 0 … 80°, closing in towards 90°), the rupture
+//! gap h = H_rup V^(−1/3) and along each family, at 49 nodes of a gap coordinate ζ(H/H_rup; V) (contact to rupture),
 //! ln(C/cos θ) and β₁ V^(−1/4), C = F/(2πγR₁) (see [`coords`] for why these coordinates make the
 //! solutions smooth: the fold is regular in ζ, the branch point's imperfect version in ω², the
 //! θ + β structure near θ = 0 in σ, the contact scale √V in ζ). A query interpolates h with
 //! 6-point Lagrange stencils in (ω, x, σ) and the curve with 6 × 6 × 6 × 6 points ([`lookup`]);
 //! a bridge asked again keeps what it needs (`prepared`), with the same bits.
-//! Every node is a family traced by the exact solver ([`builder`]; 28 413 families, 74 of which
-//! do not trace at the largest volumes and angles: queries touching them decline).
+//! Every node is a family traced by the exact solver ([`builder`]; 33 957 families, 110 of which
+//! do not trace: 105 at V/R₁³ ≥ 0.03 near 80°, 5 isolated ones at 3e-3 … 2e-2 and 74–80°;
+//! queries touching them decline).
 //!
 //! Validity: one contact angle on both solids, θ ≤ 80°, 1e-9 ≤ V/R₁³ ≤ 1e-1, any R₁/R₂ ≤ 1
 //! and the plane. Within that domain the table serves a point only where the error measured in
-//! its region ([`bounds`]: 640 regions, 2 000 stratified random points each, 1 280 000 in all),
+//! its region ([`bounds`]: 800 regions, 2 000 stratified random points each, 1 600 000 in all),
 //! times a safety factor 3, is within 1e-4 (and at least 100 of its points were answered);
 //! `auto` with a looser tolerance T also uses it where that promise is within min(T, 1e-3).
 //! Elsewhere (and within 1e-4 of the rupture gap, and beyond it until the region's promised
