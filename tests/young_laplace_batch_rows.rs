@@ -148,3 +148,43 @@ fn a_gap_inside_a_traced_step_is_solved_from_the_step_s_other_end() {
         assert!(below < at && at < above, "{at} outside [{below}, {above}]");
     }
 }
+
+/// Two large unequal bridges near 80° (nodes of the table's grid, unit R₁ and surface tension)
+/// whose contact the angle homotopy did not reach in steps of 2.5° or 1°: with steps that halve
+/// where one fails, it does, and the contact force and the rupture gap lie between those 0.01°
+/// on either side (which the fixed steps reach).
+#[test]
+fn a_contact_the_fixed_step_homotopies_missed_is_found_with_adaptive_steps() {
+    use cohesion::forces::capillary::young_laplace::TracedFamily;
+    for (r2, volume, theta_rad) in [
+        (2.049_180_327_868_853, 0.01, 1.346_980_937_146_500_2),
+        (
+            1.199_580_146_948_568,
+            0.003_162_277_660_168_379_4,
+            1.371_768_684_466_753_2,
+        ),
+    ] {
+        let family = |theta: f64| {
+            let bridge = Bridge::new(
+                Geometry::sphere_sphere(1.0, r2).unwrap(),
+                volume,
+                ContactAngle::from_radians(theta).unwrap(),
+                1.0,
+            )
+            .unwrap();
+            let f = TracedFamily::new(&bridge).unwrap();
+            (f.family().contact.first_integral, f.family().rupture_gap())
+        };
+        let step = 0.01f64.to_radians();
+        let ((c_lo, h_lo), (c, h), (c_hi, h_hi)) = (
+            family(theta_rad + step),
+            family(theta_rad),
+            family(theta_rad - step),
+        );
+        assert!(c_lo < c && c < c_hi, "contact {c} outside [{c_lo}, {c_hi}]");
+        assert!(
+            h.min(h_lo).min(h_hi) == h_lo.min(h_hi) && h.max(h_lo).max(h_hi) == h_lo.max(h_hi),
+            "rupture {h} outside {h_lo}, {h_hi}"
+        );
+    }
+}

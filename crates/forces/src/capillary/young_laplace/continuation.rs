@@ -38,7 +38,10 @@ impl Family {
 /// estimate is good, to the target angle (for large angles the estimate is too far off), in
 /// steps of at most 2.5°, and where that fails, of at most 1° (measured: R₂/R₁ = 1.062,
 /// V/R₁³ = 4.23e-3, 77.314°, a row of a random batch, failed with 2.5° steps; 77° and 78° did
-/// not).
+/// not), and where that fails too, in steps that halve where a step fails and grow again after
+/// it (measured: five large bridges near 80°, V/R₁³ = 3e-3 … 2e-2, R₂/R₁ = 1.2 … 3.7, nodes of
+/// the interpolated table, failed with 1° steps). The fixed steps come first so that every
+/// contact they found keeps its bits.
 pub(crate) fn contact_by_homotopy(
     problem: &Problem,
     gl: &GaussLegendre,
@@ -46,6 +49,60 @@ pub(crate) fn contact_by_homotopy(
 ) -> Result<([f64; 3], Eval)> {
     homotopy_in_steps(problem, gl, scale, 2.5)
         .or_else(|_| homotopy_in_steps(problem, gl, scale, 1.0))
+        .or_else(|_| homotopy_adaptive(problem, gl, scale))
+}
+
+/// The contact angles at a fraction `t` of the way from 0 to the problem's own.
+fn problem_at(problem: &Problem, t: f64) -> Result<Problem> {
+    Ok(Problem {
+        theta: ContactAngle::from_radians(problem.theta.radians() * t)?,
+        theta2: ContactAngle::from_radians(problem.theta2.radians() * t)?,
+        ..*problem
+    })
+}
+
+/// [`contact_by_homotopy`] with steps in t (the fraction of the target angles) that start at
+/// 1°, halve on a failed step down to 1e-3°, and grow by half after each success, up to 2.5°.
+fn homotopy_adaptive(
+    problem: &Problem,
+    gl: &GaussLegendre,
+    scale: [f64; 3],
+) -> Result<([f64; 3], Eval)> {
+    let largest_deg = problem
+        .theta
+        .radians()
+        .max(problem.theta2.radians())
+        .to_degrees()
+        .max(1e-9);
+    let (min_dt, max_dt) = (1e-3 / largest_deg, 2.5 / largest_deg);
+    let gap_zero = Extra::contact(scale[0] * scale[0]);
+    let solve = |t: f64, start: Option<[f64; 3]>| -> Result<([f64; 3], Eval)> {
+        let p = problem_at(problem, t)?;
+        let tr = Tracer {
+            problem: &p,
+            gl,
+            scale,
+        };
+        let start = start.unwrap_or_else(|| {
+            let g = p.contact_guess();
+            [g[0] / scale[0], g[1] / scale[1], g[2] / scale[2]]
+        });
+        tr.correct(start, gap_zero)
+    };
+    let mut at = solve(0.0, None)?;
+    let (mut t, mut dt) = (0.0, max_dt.min(1.0 / largest_deg));
+    while t < 1.0 {
+        let next = (t + dt).min(1.0);
+        match solve(next, Some(at.0)) {
+            Ok(found) => {
+                (t, at) = (next, found);
+                dt = (1.5 * dt).min(max_dt);
+            }
+            Err(e) if dt <= min_dt => return Err(e),
+            Err(_) => dt *= 0.5,
+        }
+    }
+    Ok(at)
 }
 
 /// [`contact_by_homotopy`] in steps of at most `step_deg`.

@@ -11,9 +11,8 @@
 //! θ + β structure near θ = 0 in σ, the contact scale √V in ζ). A query interpolates h with
 //! 6-point Lagrange stencils in (ω, x, σ) and the curve with 6 × 6 × 6 × 6 points ([`lookup`]);
 //! a bridge asked again keeps what it needs (`prepared`), with the same bits.
-//! Every node is a family traced by the exact solver ([`builder`]; 33 957 families, 110 of which
-//! do not trace: 105 at V/R₁³ ≥ 0.03 near 80°, 5 isolated ones at 3e-3 … 2e-2 and 74–80°;
-//! queries touching them decline).
+//! Every node is a family traced by the exact solver ([`builder`]; 33 957 families, 101 of which
+//! do not trace, all at V/R₁³ ≥ 0.03 and θ ≥ 66°: queries touching them decline).
 //!
 //! Validity: one contact angle on both solids, θ ≤ 80°, 1e-9 ≤ V/R₁³ ≤ 1e-1, any R₁/R₂ ≤ 1
 //! and the plane. Within that domain the table serves a point only where the error measured in
