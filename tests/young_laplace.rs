@@ -1256,13 +1256,13 @@ fn the_exact_model_seeds_points_and_locates_their_rupture() {
 
 /// Two families whose trace was refused (a stalled continuation at R₂/R₁ = 2, V/R³ = 1e-3, 79°;
 /// a failed corrector at R₂/R₁ = 4, V/R³ = 1e-5, 88°) are solved from the seed table: the model's
-/// rupture distance is located, the force falls to it, and every bridge satisfies the ODE. The
-/// first traces now (the retry with a floored pressure scale) and agrees with the seeds; the
-/// second is still refused by the trace.
+/// rupture distance is located, the force falls to it, and every bridge satisfies the ODE. Both
+/// trace now (the first with the retry at a floored pressure scale, the second with the
+/// adaptive contact homotopy) and agree with the seeds.
 #[test]
-fn families_the_trace_refuses_are_solved_from_the_seed_table() {
+fn families_the_trace_refused_are_solved_from_the_seed_table() {
     let model = CapillaryModelKind::YoungLaplace;
-    for (r2, v, deg, traces) in [(2.0, 1e-3, 79.0, true), (4.0, 1e-5, 88.0, false)] {
+    for (r2, v, deg, traces) in [(2.0, 1e-3, 79.0, true), (4.0, 1e-5, 88.0, true)] {
         let b = bridge(r2, v, deg);
         let rupture = model.rupture_distance_m(&b).unwrap();
         match TracedFamily::new(&b) {
