@@ -44,6 +44,12 @@ pub const ANGLE_SPREAD: f64 = 0.2;
 pub const ANGLE_SINGULAR_RAD: f64 = core::f64::consts::FRAC_PI_2;
 /// Largest angle of the table (rad): 80°.
 pub const THETA_MAX_RAD: f64 = 80.0 * core::f64::consts::PI / 180.0;
+/// The angle coordinate of the last nodes: σ = 1 is 80°, and nodes beyond it (to about 84–86°,
+/// depending on V) keep every stencil of a query up to 80° centred (one-sided stencils at the end
+/// of the axis made the error at contact near 80° 10–100× that a few degrees lower).
+pub const SIGMA_NODE_MAX: f64 = 1.0 + 3.0 / 48.0;
+/// The bracket's upper end for nodes beyond 80° (rad): 89.5°.
+pub const NODE_LIMIT_RAD: f64 = 89.5 * core::f64::consts::PI / 180.0;
 /// ε/V^(1/6).
 pub const GAP_SCALE: f64 = 1.0;
 
@@ -78,24 +84,27 @@ impl AngleMap {
         Self::stretch(self.b, theta_rad) / self.total
     }
 
-    /// θ (rad) of σ, by Brent's method on [0, θ_max] (a node computation, not on the query
-    /// path). σ(0) = 0 < σ and σ(θ_max) = 1 ≥ σ bracket the root; where rounding puts
-    /// σ(θ_max) below a σ within an ulp of 1, the root is θ_max.
+    /// θ (rad) of σ, by Brent's method (a node computation, not on the query path): on
+    /// [0, θ_max] for σ < 1, where σ(0) = 0 < σ and σ(θ_max) = 1 > σ bracket the root; θ_max
+    /// itself for σ = 1; on [θ_max, [`NODE_LIMIT_RAD`]] for the nodes beyond it (σ ≤
+    /// [`SIGMA_NODE_MAX`], which σ reaches before 89°).
     pub fn theta_rad(&self, sigma: f64) -> f64 {
         if sigma <= 0.0 {
             return 0.0;
         }
-        if sigma >= 1.0 {
-            return THETA_MAX_RAD;
-        }
+        let (lo, hi) = match sigma.partial_cmp(&1.0) {
+            Some(core::cmp::Ordering::Less) => (0.0, THETA_MAX_RAD),
+            Some(core::cmp::Ordering::Greater) => (THETA_MAX_RAD, NODE_LIMIT_RAD),
+            _ => return THETA_MAX_RAD,
+        };
         find_root_brent(
             "contact-angle node",
             |theta| self.sigma(theta) - sigma,
-            0.0,
-            THETA_MAX_RAD,
+            lo,
+            hi,
             0.0,
         )
-        .unwrap_or(THETA_MAX_RAD)
+        .unwrap_or(if sigma < 1.0 { THETA_MAX_RAD } else { hi })
     }
 }
 
@@ -150,7 +159,7 @@ mod tests {
             let a = AngleMap::new(volume);
             assert_eq!(a.sigma(0.0), 0.0);
             assert!((a.sigma(THETA_MAX_RAD) - 1.0).abs() < 1e-15);
-            for s in [0.0, 0.01, 0.3, 0.77, 1.0] {
+            for s in [0.0, 0.01, 0.3, 0.77, 1.0, 1.03, SIGMA_NODE_MAX] {
                 let th = a.theta_rad(s);
                 assert!((a.sigma(th) - s).abs() < 1e-14, "{volume} {s} {th}");
             }

@@ -16,11 +16,13 @@ pub const X_AXIS: Axis = Axis {
     step: 0.25,
     count: 33,
 };
-/// σ, the contact-angle coordinate ([`super::coords::AngleMap`]): 0 (θ = 0) … 1 (θ = 80°).
+/// σ, the contact-angle coordinate ([`super::coords::AngleMap`]): 0 (θ = 0) … 1 (θ = 80°) …
+/// [`super::coords::SIGMA_NODE_MAX`] (three nodes beyond 80°, so that a query up to 80° has a
+/// centred stencil; queries beyond 80° are not served).
 pub const THETA_AXIS: Axis = Axis {
     first: 0.0,
     step: 1.0 / 48.0,
-    count: 49,
+    count: 52,
 };
 /// ζ, the gap coordinate ([`super::coords::GapMap`]): 0 (rupture) … 1 (contact).
 pub const U_AXIS: Axis = Axis {
