@@ -148,6 +148,19 @@ impl TableData {
 mod tests {
     use super::*;
 
+    /// The angle axis ends where the map says its last node is, 80° is node 48, and the stencils
+    /// of queries up to 80° are centred (just below 80°: nodes 45–50; at 80°: 46–51).
+    #[test]
+    fn the_angle_axis_reaches_beyond_80_degrees_with_centred_stencils() {
+        use super::super::coords::SIGMA_NODE_MAX;
+        assert!((THETA_AXIS.last() - SIGMA_NODE_MAX).abs() < 1e-15);
+        assert_eq!(THETA_AXIS.node(48), 1.0);
+        let (start, _) = THETA_AXIS.stencil::<6>(1.0 - 1e-12);
+        assert_eq!((start, start + 5), (45, 50));
+        let (start, _) = THETA_AXIS.stencil::<6>(1.0);
+        assert_eq!((start, start + 5), (46, 51));
+    }
+
     #[test]
     fn bytes_round_trip_and_other_grids_or_lengths_are_refused() {
         let mut nodes: Vec<Option<NodeValues>> = vec![None; NODES];
