@@ -17,6 +17,18 @@ fn equal_spheres(r_m: f64, v_m3: f64, deg: f64) -> Bridge {
     .unwrap()
 }
 
+/// A pair at unit R₁ and surface tension, as the interpolated table traces its nodes: R₂ = `r2`,
+/// V/R₁³ = `volume`, one angle `theta_rad` on both spheres.
+fn unit_pair(r2: f64, volume: f64, theta_rad: f64) -> Bridge {
+    Bridge::new(
+        Geometry::sphere_sphere(1.0, r2).unwrap(),
+        volume,
+        ContactAngle::from_radians(theta_rad).unwrap(),
+        1.0,
+    )
+    .unwrap()
+}
+
 /// Equal spheres at V/R³ = 3.46e-3, 71.31°: the contact pressure is near 0 there, and with the
 /// pressure scaled by its estimate every step of the trace was a tiny change of P (the trace
 /// stalled at a fifth of the rupture gap). Traced again with a floored pressure scale.
@@ -82,13 +94,7 @@ fn a_contact_the_coarse_homotopy_missed_is_found_with_finer_steps() {
 #[test]
 fn a_sign_jump_of_the_branch_indicator_is_not_a_branch_point() {
     let at = |theta_rad: f64| {
-        let bridge = Bridge::new(
-            Geometry::sphere_sphere(1.0, 1.0).unwrap(),
-            10f64.powf(-2.5),
-            ContactAngle::from_radians(theta_rad).unwrap(),
-            1.0,
-        )
-        .unwrap();
+        let bridge = unit_pair(1.0, 10f64.powf(-2.5), theta_rad);
         let bp = solve_family(&bridge)
             .unwrap()
             .branch_point
@@ -129,14 +135,7 @@ fn a_gap_inside_a_traced_step_is_solved_from_the_step_s_other_end() {
         ),
     ] {
         let c = |theta: f64| {
-            let bridge = Bridge::new(
-                Geometry::sphere_sphere(1.0, r2).unwrap(),
-                volume,
-                ContactAngle::from_radians(theta).unwrap(),
-                1.0,
-            )
-            .unwrap();
-            TracedFamily::new(&bridge)
+            TracedFamily::new(&unit_pair(r2, volume, theta))
                 .unwrap()
                 .at_gap(gap)
                 .unwrap()
@@ -165,14 +164,7 @@ fn a_contact_the_fixed_step_homotopies_missed_is_found_with_adaptive_steps() {
         ),
     ] {
         let family = |theta: f64| {
-            let bridge = Bridge::new(
-                Geometry::sphere_sphere(1.0, r2).unwrap(),
-                volume,
-                ContactAngle::from_radians(theta).unwrap(),
-                1.0,
-            )
-            .unwrap();
-            let f = TracedFamily::new(&bridge).unwrap();
+            let f = TracedFamily::new(&unit_pair(r2, volume, theta)).unwrap();
             (f.family().contact.first_integral, f.family().rupture_gap())
         };
         let step = 0.01f64.to_radians();
@@ -182,9 +174,10 @@ fn a_contact_the_fixed_step_homotopies_missed_is_found_with_adaptive_steps() {
             family(theta_rad - step),
         );
         assert!(c_lo < c && c < c_hi, "contact {c} outside [{c_lo}, {c_hi}]");
+        let (h_min, h_max) = (h_lo.min(h_hi), h_lo.max(h_hi));
         assert!(
-            h.min(h_lo).min(h_hi) == h_lo.min(h_hi) && h.max(h_lo).max(h_hi) == h_lo.max(h_hi),
-            "rupture {h} outside {h_lo}, {h_hi}"
+            h_min <= h && h <= h_max,
+            "rupture {h} outside [{h_min}, {h_max}]"
         );
     }
 }

@@ -195,10 +195,10 @@ fn the_bounds_hold_on_fresh_points() {
 /// A point a user's batch found (R₂/R₁ = 10, V/R₁³ = 1.3e-3, 70.4°, near contact): its region
 /// had 11 answered points of 800, and the table missed by 1.3e-4 under a promise of 9.4e-5.
 /// Regions answered on fewer than `MIN_ANSWERED` points are not served. Since the angle nodes
-/// close in towards 90° and the exact solver traces more of that corner, the region is answered
-/// on 1 908 of 2 000 points; its largest error (4.4e-4, at contact at 79.7°) keeps it from the
-/// 1e-3 promise. Served or not, the point is within what is promised, and every model within
-/// 1e-4 of the exact solver.
+/// close in towards 90° (three of them beyond 80°) and the exact solver traces more of that
+/// corner, the point's region (V/R₁³ in [1e-3, 1e-2), contact band) is answered on 1 719 of
+/// 2 000 points with a largest error of 8.1e-5: the point is served at 1e-3 with a promise of
+/// 2.4e-4, and is within it; every model is within 1e-4 of the exact solver.
 #[test]
 fn a_region_measured_on_few_points_keeps_its_promise() {
     let bridge = Bridge::new(
@@ -210,13 +210,12 @@ fn a_region_measured_on_few_points_keeps_its_promise() {
     .unwrap();
     let h = 2.727628745601968e-8;
     let exact = YoungLaplace.force(&bridge, h).unwrap().force_n;
-    if let Some((served, promised)) = serve(&bridge, h, 1e-3) {
-        assert!(
-            (served.force_n / exact - 1.0).abs() <= promised,
-            "{} against {exact}, promise {promised:e}",
-            served.force_n
-        );
-    }
+    let (served, promised) = serve(&bridge, h, 1e-3).expect("served at 1e-3");
+    assert!(
+        (served.force_n / exact - 1.0).abs() <= promised,
+        "{} against {exact}, promise {promised:e}",
+        served.force_n
+    );
     for tol in [1e-3, 1e-4] {
         let f = Auto::new(tol).unwrap().force(&bridge, h).unwrap().force_n;
         assert!((f / exact - 1.0).abs() <= 1e-4);

@@ -52,13 +52,31 @@ pub(crate) fn contact_by_homotopy(
         .or_else(|_| homotopy_adaptive(problem, gl, scale))
 }
 
-/// The contact angles at a fraction `t` of the way from 0 to the problem's own.
-fn problem_at(problem: &Problem, t: f64) -> Result<Problem> {
-    Ok(Problem {
-        theta: ContactAngle::from_radians(problem.theta.radians() * t)?,
-        theta2: ContactAngle::from_radians(problem.theta2.radians() * t)?,
+/// One step of a contact homotopy: the contact (H = 0) of `problem` with its angles set to
+/// (`theta_rad`, `theta2_rad`), corrected from `start` or, for the first step, from the
+/// small-bridge estimate.
+fn contact_at_angles(
+    problem: &Problem,
+    gl: &GaussLegendre,
+    scale: [f64; 3],
+    (theta_rad, theta2_rad): (f64, f64),
+    start: Option<[f64; 3]>,
+) -> Result<([f64; 3], Eval)> {
+    let p = Problem {
+        theta: ContactAngle::from_radians(theta_rad)?,
+        theta2: ContactAngle::from_radians(theta2_rad)?,
         ..*problem
-    })
+    };
+    let tr = Tracer {
+        problem: &p,
+        gl,
+        scale,
+    };
+    let start = start.unwrap_or_else(|| {
+        let g = p.contact_guess();
+        [g[0] / scale[0], g[1] / scale[1], g[2] / scale[2]]
+    });
+    tr.correct(start, Extra::contact(scale[0] * scale[0]))
 }
 
 /// [`contact_by_homotopy`] with steps in t (the fraction of the target angles) that start at
@@ -75,20 +93,9 @@ fn homotopy_adaptive(
         .to_degrees()
         .max(1e-9);
     let (min_dt, max_dt) = (1e-3 / largest_deg, 2.5 / largest_deg);
-    let gap_zero = Extra::contact(scale[0] * scale[0]);
-    let solve = |t: f64, start: Option<[f64; 3]>| -> Result<([f64; 3], Eval)> {
-        let p = problem_at(problem, t)?;
-        let tr = Tracer {
-            problem: &p,
-            gl,
-            scale,
-        };
-        let start = start.unwrap_or_else(|| {
-            let g = p.contact_guess();
-            [g[0] / scale[0], g[1] / scale[1], g[2] / scale[2]]
-        });
-        tr.correct(start, gap_zero)
-    };
+    let (target, target2) = (problem.theta.radians(), problem.theta2.radians());
+    let solve =
+        |t: f64, start| contact_at_angles(problem, gl, scale, (target * t, target2 * t), start);
     let mut at = solve(0.0, None)?;
     let (mut t, mut dt) = (0.0, max_dt.min(1.0 / largest_deg));
     while t < 1.0 {
@@ -117,31 +124,14 @@ fn homotopy_in_steps(
     let steps = (target.max(target2).to_degrees() / step_deg)
         .ceil()
         .max(1.0) as usize;
-    let gap_scale = scale[0] * scale[0];
-    let gap_zero = Extra::contact(gap_scale);
     let mut y: Option<[f64; 3]> = None;
     let mut last = None;
     for k in 0..=steps {
-        let theta = ContactAngle::from_radians(target * k as f64 / steps as f64)?;
-        let theta2 = ContactAngle::from_radians(target2 * k as f64 / steps as f64)?;
-        let p = Problem {
-            theta,
-            theta2,
-            ..*problem
-        };
-        let tr = Tracer {
-            problem: &p,
-            gl,
-            scale,
-        };
-        let start = match y {
-            Some(v) => v,
-            None => {
-                let g = p.contact_guess();
-                [g[0] / scale[0], g[1] / scale[1], g[2] / scale[2]]
-            }
-        };
-        let (yk, ek) = tr.correct(start, gap_zero)?;
+        let angles = (
+            target * k as f64 / steps as f64,
+            target2 * k as f64 / steps as f64,
+        );
+        let (yk, ek) = contact_at_angles(problem, gl, scale, angles, y)?;
         y = Some(yk);
         last = Some((yk, ek));
     }
