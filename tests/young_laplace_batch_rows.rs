@@ -113,6 +113,38 @@ fn a_sign_jump_of_the_branch_indicator_is_not_a_branch_point() {
     assert_eq!(rupture, mid);
 }
 
+/// Equal spheres at V/R³ = 10^-1.2, θ = 79.5° (unit radius and surface tension): on the way to
+/// its branch point the symmetric bridge passes through an exact cylinder, where the old
+/// indicator (the raw tangent along the unit symmetric direction) flipped sign without a
+/// crossing. The flip and the true crossing fell within one traced step, cancelled, and the fold
+/// (0.879 R) was returned as the rupture, 47 % beyond the branch point (0.5998 R), which is
+/// found at 79° and 80°. The indicator along the trace's own tangent does not flip there. At
+/// V/R³ = 10^-1.222, θ = 79.81°, a step ended just short of the crossing and its located zero
+/// kept |μ| at its noise, 1.5e-5 of the step's ends, which the jump check (then 1e-6) refused:
+/// the fold again (0.867 R against 0.5895 R).
+#[test]
+fn a_branch_point_next_to_the_cylinder_is_not_missed() {
+    let at = |log_v: f64, deg: f64| {
+        let bridge = Bridge::new(
+            Geometry::sphere_sphere(1.0, 1.0).unwrap(),
+            10f64.powf(log_v),
+            ContactAngle::from_degrees(deg).unwrap(),
+            1.0,
+        )
+        .unwrap();
+        let family = solve_family(&bridge).unwrap();
+        let bp = family.branch_point.expect("a branch point").gap;
+        (bp, YoungLaplace.rupture_distance_m(&bridge).unwrap())
+    };
+    for (log_v, deg, side) in [(-1.2, 79.5, 0.5), (-1.222, 79.81, 0.01)] {
+        let ((lo, _), (mid, rupture), (hi, _)) =
+            (at(log_v, deg - side), at(log_v, deg), at(log_v, deg + side));
+        assert_eq!(rupture, mid);
+        let between = 0.5 * (lo + hi);
+        assert!((mid / between - 1.0).abs() < 1e-4, "{lo} {mid} {hi}");
+    }
+}
+
 /// Two large near-equal bridges near 80° (nodes of the table's grid, unit R₁ and surface
 /// tension): the family traced, but the corrector from the start of the traced step that holds
 /// one gap failed at a point inside it, so the gap (and the whole node) was refused. Corrected

@@ -13,7 +13,9 @@ use cohesion_forces::capillary::young_laplace_table::bounds::{
     Bounds, GAP_BANDS, Region, SAFETY_FACTOR,
 };
 use cohesion_forces::capillary::young_laplace_table::builder::{node_bridge, node_of, trace_node};
-use cohesion_forces::capillary::young_laplace_table::grid::{CURVE_LEN, NODES, TableData};
+use cohesion_forces::capillary::young_laplace_table::grid::{
+    CURVE_LEN, NODES, TableData, node_index,
+};
 use cohesion_forces::capillary::young_laplace_table::measure::{
     SplitMix, bridge_at, measure_region,
 };
@@ -55,10 +57,11 @@ fn the_committed_table_is_the_solvers_own() {
 }
 
 /// On a node of every axis (contact, the node's own V and θ) the table returns the traced
-/// contact force: the Lagrange weights are exact there.
+/// contact force: the Lagrange weights are exact there. (The last node of the grid lies beyond
+/// 80°, where queries are not served; the last one at 80° stands for it.)
 #[test]
 fn a_node_returns_its_traced_contact_force() {
-    for k in [0, 1234, 20_000, NODES - 1] {
+    for k in [0, 1234, 20_000, node_index(20, 32, 48)] {
         let (iw, ix, it) = node_of(k);
         if table().kind[k] == 0 {
             continue;
@@ -70,6 +73,23 @@ fn a_node_returns_its_traced_contact_force() {
         let rel = (point.force.force_n / exact.force_n - 1.0).abs();
         assert!(rel < 1e-12, "node {k}: {rel:e}");
     }
+}
+
+/// Large bridges near 90° push the spheres apart at contact: equal spheres at V/R₁³ = 10^−1.25
+/// and the node at about 78.7° have C < 0 there. The table stores such nodes (its force
+/// coordinate asinh(C/V^(1/3)) passes through zero smoothly; ln(C/cos θ) could not, and 368
+/// nodes were refused) and returns the traced, repulsive contact force on the node.
+#[test]
+fn a_node_whose_bridge_pushes_at_contact_is_tabulated() {
+    let k = node_index(0, 31, 47);
+    assert_ne!(table().kind[k], 0, "the node is stored");
+    let (iw, ix, it) = node_of(k);
+    let bridge = node_bridge(iw, ix, it).unwrap();
+    let exact = YoungLaplace.force(&bridge, 0.0).unwrap().force_n;
+    assert!(exact < 0.0, "{exact}");
+    let point = cohesion_forces::capillary::young_laplace_table::interpolate(&bridge, 0.0)
+        .expect("on the grid");
+    assert!((point.force.force_n / exact - 1.0).abs() < 1e-12);
 }
 
 /// The same inputs give the same bits, whichever route (model, kind, auto) asks.

@@ -174,7 +174,7 @@ pub(crate) struct TracePoint {
     pub(crate) gap: f64,
     pub(crate) tangent: [f64; 3],
     pub(crate) step_to_next: f64,
-    /// λ of [`symmetric_branch_point`] there (meaningful for symmetric problems only).
+    /// μ of [`symmetric_branch_point`] there (meaningful for symmetric problems only).
     pub(crate) symmetry: f64,
     /// ∂(f₁, f₂, gap)/∂y there.
     pub(crate) jacobian: [[f64; 3]; 3],

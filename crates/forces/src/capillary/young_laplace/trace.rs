@@ -85,7 +85,7 @@ impl Walk {
             gap: e.gap,
             tangent: t,
             step_to_next: 0.0,
-            symmetry: symmetry_indicator(tr, &j),
+            symmetry: branch_indicator(&j, t),
             jacobian: j,
         }];
         Ok(Self {
@@ -227,15 +227,8 @@ impl Walk {
     }
 
     /// Moves to the accepted point and lengthens the step.
-    fn accept(
-        &mut self,
-        coarse: &Tracer<'_>,
-        yn: [f64; 3],
-        en: Eval,
-        tn: [f64; 3],
-        jn: [[f64; 3]; 3],
-    ) {
-        self.push(self.ds, yn, en.gap, tn, symmetry_indicator(coarse, &jn), jn);
+    fn accept(&mut self, yn: [f64; 3], en: Eval, tn: [f64; 3], jn: [[f64; 3]; 3]) {
+        self.push(self.ds, yn, en.gap, tn, branch_indicator(&jn, tn), jn);
         self.y = yn;
         self.e = en;
         self.t = tn;
@@ -287,7 +280,7 @@ impl Walk {
         )
         .map_err(|_| unrefined())?;
         let (y_best, e_best, h_best, j_best) = top.ok_or_else(unrefined)?;
-        let symmetry = symmetry_indicator(tr, &j_best);
+        let symmetry = branch_indicator(&j_best, t);
         self.push(h_best, y_best, e_best.gap, t, symmetry, j_best);
         Ok((y_best, e_best))
     }
@@ -333,7 +326,7 @@ pub(crate) fn trace_with(
                 fold = Some(walk.refine_fold(&tr, &en, tn, &jn)?);
                 break;
             }
-            Verdict::Accept(tn) => walk.accept(&coarse, yn, en, tn, jn),
+            Verdict::Accept(tn) => walk.accept(yn, en, tn, jn),
         }
     }
     finish(problem, &tr, contact, walk, fold)
@@ -349,9 +342,10 @@ fn finish(
     fold: Option<([f64; 3], Eval)>,
 ) -> Result<Traced> {
     let points = walk.points;
-    // A branch point that cannot be located or classified leaves the fold as the rupture.
+    // A branch point that cannot be located or classified refuses the family: the fold is not
+    // its rupture (it used to be taken for it, up to 47 % beyond the true rupture).
     let branch_point = if problem.symmetric() {
-        symmetric_branch_point(tr, &points).ok().flatten()
+        symmetric_branch_point(tr, &points)?
     } else {
         None
     };

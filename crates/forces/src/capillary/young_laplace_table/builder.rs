@@ -1,7 +1,7 @@
 //! Building the table: every node's family traced by the exact solver
 //! (`cargo run --release -p cohesion-forces --example young_laplace_table`).
 
-use super::coords::{AngleMap, GapMap};
+use super::coords::{AngleMap, ForceMap, GapMap};
 use super::grid::{CURVE_LEN, NodeValues, PER_U, THETA_AXIS, U_AXIS, W_AXIS, X_AXIS};
 use crate::angle::ContactAngle;
 use crate::capillary::Bridge;
@@ -32,6 +32,7 @@ pub fn trace_node(iw: usize, ix: usize, it: usize) -> Option<NodeValues> {
     let family = TracedFamily::new(&bridge).ok()?;
     let rupture = family.family().rupture_gap();
     let gaps = GapMap::new(volume);
+    let forces = ForceMap::new(volume);
     let mut curve = vec![0.0; CURVE_LEN];
     for k in 0..U_AXIS.count {
         let g = gaps.gap_fraction(U_AXIS.node(k));
@@ -42,10 +43,7 @@ pub fn trace_node(iw: usize, ix: usize, it: usize) -> Option<NodeValues> {
         } else {
             family.at_gap(g * rupture).ok()??
         };
-        if !(state.first_integral > 0.0) {
-            return None;
-        }
-        curve[PER_U * k] = (state.first_integral / bridge.contact_angle().cos()).ln();
+        curve[PER_U * k] = forces.coordinate(state.first_integral);
         curve[PER_U * k + 1] = state.beta1_rad * volume.powf(-0.25);
     }
     curve.iter().all(|v| v.is_finite()).then_some(NodeValues {

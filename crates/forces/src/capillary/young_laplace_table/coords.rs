@@ -13,6 +13,17 @@
 //! 79° this cut the error by 30–300× (equal spheres at contact, V/R₁³ = 10^−2.5: 2.2e-3 →
 //! 5.9e-5; at V/R₁³ = 1e-6 mid-gap 1.7e-4 → 6.3e-7).
 //!
+//! (The density term towards 90° was introduced when the table stored ln(C/cos θ), which is
+//! singular there; the force coordinate below is not, and the nodes were kept.)
+//!
+//! **Force.** The stored quantity is q = asinh(C/s) with s = c_F V^(1/3)
+//! ([`FORCE_SCALE`]): ln(2C/s) where C ≫ s (at contact C ≈ 2 cos θ, 2 000 s at V/R₁³ = 1e-9, so
+//! that the relative error is what is interpolated), smooth through C = 0, where large bridges
+//! near 90° push the spheres apart at contact (C < 0 at equal spheres for V/R₁³ ≳ 0.03 at 77°),
+//! and near-linear at rupture (C ≈ 0.3 cos θ V^(1/3) there, about 0.3 s). ln(C/cos θ), stored
+//! before, cannot hold C ≤ 0: 368 nodes (101 up to 80°) were refused, and queries next to them
+//! declined.
+//!
 //! **Gap.** The force falls from contact over gaps of order √V (the immersion height of the
 //! meniscus) and ends at a fold at H_rup ∝ V^(1/3), where H_rup − H ∝ (s − s*)² along the
 //! family. With g = H/H_rup and ε = [`GAP_SCALE`]·V^(1/6) (the ratio of the two scales),
@@ -40,7 +51,7 @@ pub fn size_ratio_coordinate(w: f64) -> f64 {
 pub const ANGLE_SCALE: f64 = 0.25;
 /// Θ (rad): above it the angle nodes are uniform.
 pub const ANGLE_SPREAD: f64 = 0.2;
-/// θ_s (rad): 90°, where ln(C/cos θ) is singular; the nodes close in towards it.
+/// θ_s (rad): 90°; the nodes close in towards it.
 pub const ANGLE_SINGULAR_RAD: f64 = core::f64::consts::FRAC_PI_2;
 /// Largest angle of the table (rad): 80°.
 pub const THETA_MAX_RAD: f64 = 80.0 * core::f64::consts::PI / 180.0;
@@ -52,6 +63,43 @@ pub const SIGMA_NODE_MAX: f64 = 1.0 + 3.0 / 48.0;
 pub const NODE_LIMIT_RAD: f64 = 89.5 * core::f64::consts::PI / 180.0;
 /// ε/V^(1/6).
 pub const GAP_SCALE: f64 = 1.0;
+/// c_F: the force coordinate's scale over V^(1/3) (C at rupture is about 0.3 cos θ V^(1/3)).
+/// Measured over the 640 regions below the last gap band (served at 1e-4 / within 1e-3;
+/// geometric mean of the regions' largest errors): c_F = 0.1: 573 / 608; 0.3: 573 / 610,
+/// 2.15e-6; 1: 575 / 611, 2.90e-6. ln(C/cos θ), which refused every node with C ≤ 0: 572 / 608,
+/// 2.11e-6. Over the 144 regions at θ ≥ 50°, V/R₁³ ≥ 1e-5, c_F = 0.01, 0.1, 0.3, 1 served 132,
+/// 133, 134, 136 at 1e-4, and a scale growing like V (s = c_F V^(1/3) + c V, c = 3, 10) 89 and
+/// 47: the rupture side, where C is small, loses its ln-like resolution.
+pub const FORCE_SCALE: f64 = 0.3;
+
+/// The force coordinate at one volume (V/R₁³): q = asinh(C/s), s = c_F V^(1/3) (see the
+/// module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForceMap {
+    scale: f64,
+}
+
+impl ForceMap {
+    /// The map at volume V/R₁³ = `volume`.
+    #[inline]
+    pub fn new(volume: f64) -> Self {
+        Self {
+            scale: FORCE_SCALE * volume.cbrt(),
+        }
+    }
+
+    /// q of the first integral C = F/(2πγR₁).
+    #[inline]
+    pub fn coordinate(&self, first_integral: f64) -> f64 {
+        (first_integral / self.scale).asinh()
+    }
+
+    /// C of q.
+    #[inline]
+    pub fn first_integral(&self, q: f64) -> f64 {
+        self.scale * q.sinh()
+    }
+}
 
 /// The angle coordinate's scales at one volume (V/R₁³).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -33,7 +33,8 @@ pub const U_AXIS: Axis = Axis {
 
 /// Number of (w, x, θ) nodes.
 pub const NODES: usize = W_AXIS.count * X_AXIS.count * THETA_AXIS.count;
-/// Values per ζ node: ln(C/cos θ) (C = F/(2πγR₁) > 0) and β₁ V^(−1/4).
+/// Values per ζ node: q = asinh(C/s) ([`super::coords::ForceMap`], C = F/(2πγR₁)) and
+/// β₁ V^(−1/4).
 pub const PER_U: usize = 2;
 /// Values per node's curve.
 pub const CURVE_LEN: usize = U_AXIS.count * PER_U;
@@ -51,7 +52,7 @@ pub struct NodeValues {
     pub rupture_v13: f64,
     /// Whether the rupture is the fold of the family (else a symmetry-breaking branch point).
     pub ruptures_at_fold: bool,
-    /// (ln(C/cos θ), β₁ V^(−1/4)) at each ζ node.
+    /// (asinh(C/s), β₁ V^(−1/4)) at each ζ node.
     pub curve: Vec<f64>,
 }
 
@@ -67,8 +68,9 @@ pub struct TableData {
     pub curve: Vec<f64>,
 }
 
-/// The file's first bytes (format version 1).
-const MAGIC: &[u8; 8] = b"COHYLT01";
+/// The file's first bytes (format version 2: the force coordinate asinh(C/s); version 1 held
+/// ln(C/cos θ)).
+const MAGIC: &[u8; 8] = b"COHYLT02";
 
 impl TableData {
     /// The table from every node's values (`None`: the node did not trace), in node order.

@@ -5,14 +5,15 @@
 //! a_i(ω), b_j(x), c_k(σ): h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁. A gap H ≤ H_rup has
 //! ζ(H/H_rup) ([`super::coords::GapMap`]); with 6-point node weights A_i, B_j, C_k and 6-point
 //! weights d_l(ζ), the curve is first collapsed over the nodes at each ζ node l,
-//! q_l = Σ_ijk A_i B_j C_k (ln(C/cos θ), β₁V^(−1/4))_ijkl, and then C = cos θ exp(Σ_l d_l q_l,0),
+//! q_l = Σ_ijk A_i B_j C_k (asinh(C/s), β₁V^(−1/4))_ijkl, and then C = s sinh(Σ_l d_l q_l,0)
+//! (s = c_F V^(1/3), [`super::coords::ForceMap`]),
 //! β₁ = V^(1/4) Σ_l d_l q_l,1 (F = 2πγR₁C). A bridge asked again keeps its q_l
 //! (`prepared.rs`): each q_l is the same sum in the same order either way, so a kept and a
 //! fresh evaluation agree bit for bit. A zero weight (a query on a node of an axis) skips its
 //! nodes, so equal spheres (ω = 0) and the plane (ω = 1) read their own slab only. A query
 //! whose non-zero weights touch a node that did not trace declines.
 
-use super::coords::{AngleMap, GapMap, THETA_MAX_RAD};
+use super::coords::{AngleMap, ForceMap, GapMap, THETA_MAX_RAD};
 use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXIS, node_index};
 
 /// Points per node axis (ω, x, σ) of the curve's interpolant (4 points served 275 of the 640
@@ -55,7 +56,7 @@ pub struct Stencil {
     start: [usize; 3],
     weights: [[f64; POINTS]; 3],
     volume: f64,
-    cos_theta: f64,
+    forces: ForceMap,
     gaps: GapMap,
 }
 
@@ -82,7 +83,7 @@ impl Query {
             start: [sw, sx, st],
             weights: [ww, wx, wt],
             volume,
-            cos_theta: self.theta_rad.cos(),
+            forces: ForceMap::new(volume),
             gaps: GapMap::new(volume),
         })
     }
@@ -114,7 +115,7 @@ fn each_node<const N: usize>(
 }
 
 /// The curve collapsed over the node stencil at the [`GAP_POINTS`] ζ nodes from `first`:
-/// (Σ w ln(C/cos θ), Σ w β₁V^(−1/4)) per ζ node.
+/// (Σ w asinh(C/s), Σ w β₁V^(−1/4)) per ζ node.
 pub type Collapsed = [[f64; PER_U]; GAP_POINTS];
 
 impl Stencil {
@@ -159,7 +160,7 @@ impl Stencil {
             b += wl * ql[1];
         }
         TableAnswer::Stable {
-            first_integral: c.exp() * self.cos_theta,
+            first_integral: self.forces.first_integral(c),
             beta1_rad: b * self.volume.powf(0.25),
             zeta,
         }

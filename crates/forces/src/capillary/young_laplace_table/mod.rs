@@ -6,14 +6,15 @@
 //! (21 nodes, equal spheres to the plane), x = log₁₀(V/R₁³) (−9 … −1, 33 nodes) and a stretched
 //! contact-angle coordinate σ(θ; V) (52 nodes, 0 … 80° and three beyond, closing in towards
 //! 90°), the rupture gap h = H_rup V^(−1/3) and along each family, at 49 nodes of a gap
-//! coordinate ζ(H/H_rup; V) (contact to rupture), ln(C/cos θ) and β₁ V^(−1/4), C = F/(2πγR₁) (see [`coords`] for why these coordinates make the
-//! solutions smooth: the fold is regular in ζ, the branch point's imperfect version in ω², the
-//! θ + β structure near θ = 0 in σ, the contact scale √V in ζ). A query interpolates h with
+//! coordinate ζ(H/H_rup; V) (contact to rupture), q = asinh(C/V^(1/3)) and β₁ V^(−1/4),
+//! C = F/(2πγR₁) (see [`coords`] for why these coordinates make the solutions smooth: the fold
+//! is regular in ζ, the branch point's imperfect version in ω², the θ + β structure near θ = 0
+//! in σ, the contact scale √V in ζ, the force's four decades and its change of sign in q, which
+//! is ln-like at contact and near-linear at rupture). A query interpolates h with
 //! 6-point Lagrange stencils in (ω, x, σ) and the curve with 6 × 6 × 6 × 6 points ([`lookup`]);
 //! a bridge asked again keeps what it needs (`prepared`), with the same bits.
-//! Every node is a family traced by the exact solver ([`builder`]; 36 036 families, 368 of which
-//! do not trace: 101 up to 80°, all at V/R₁³ ≥ 0.03 and θ ≥ 66°, and 267 of the nodes beyond
-//! 80°, nearly all at V/R₁³ ≥ 5.6e-3; queries touching them decline).
+//! Every node is a family traced by the exact solver ([`builder`]; 36 036 families, one of which
+//! does not trace, beyond 80°; queries touching it decline).
 //!
 //! Validity: one contact angle on both solids, θ ≤ 80°, 1e-9 ≤ V/R₁³ ≤ 1e-1, any R₁/R₂ ≤ 1
 //! and the plane. Within that domain the table serves a point only where the error measured in
