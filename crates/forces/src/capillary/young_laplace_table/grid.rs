@@ -109,7 +109,8 @@ impl TableData {
     }
 
     /// Reads [`Self::to_bytes`]; `None` unless the magic, the axes and the length are this
-    /// build's (a table of another grid is refused, never misread).
+    /// build's (a table of another grid is refused, never misread), and unless a node is marked
+    /// untraced exactly where its rupture gap is not positive.
     pub fn from_bytes(bytes: &[u8]) -> Option<Self> {
         let mut rest = bytes.strip_prefix(MAGIC)?;
         let mut take = |n: usize| -> Option<&[u8]> {
@@ -138,7 +139,13 @@ impl TableData {
         };
         let rupture_v13 = floats(take(8 * NODES)?);
         let curve = floats(take(8 * NODES * CURVE_LEN)?);
-        (rest.is_empty() && kind.iter().all(|k| *k <= 2)).then_some(Self {
+        // A node is untraced exactly where its rupture gap is stored as 0 (the lookup reads
+        // the rupture gaps only).
+        let consistent = kind
+            .iter()
+            .zip(&rupture_v13)
+            .all(|(k, r)| *k <= 2 && (*k == 0) != (*r > 0.0));
+        (rest.is_empty() && consistent).then_some(Self {
             kind,
             rupture_v13,
             curve,
@@ -173,7 +180,7 @@ mod tests {
         });
         let data = TableData::from_nodes(nodes);
         let bytes = data.to_bytes();
-        assert_eq!(TableData::from_bytes(&bytes), Some(data));
+        assert_eq!(TableData::from_bytes(&bytes).as_ref(), Some(&data));
         assert!(TableData::from_bytes(&bytes[..bytes.len() - 1]).is_none());
         let mut longer = bytes.clone();
         longer.push(0);
@@ -182,5 +189,13 @@ mod tests {
         other[8] = 12; // another w count
         assert!(TableData::from_bytes(&other).is_none());
         assert!(TableData::from_bytes(b"COHYLT00").is_none());
+        // A node marked traced with no rupture gap, or untraced with one, is refused: the
+        // lookup tells untraced nodes by their rupture gap alone.
+        let mut untraced_gap = data.clone();
+        untraced_gap.rupture_v13[6] = 0.5;
+        assert!(TableData::from_bytes(&untraced_gap.to_bytes()).is_none());
+        let mut traced_without = data;
+        traced_without.rupture_v13[5] = 0.0;
+        assert!(TableData::from_bytes(&traced_without.to_bytes()).is_none());
     }
 }

@@ -51,10 +51,43 @@ pub enum TableAnswer {
     Ruptured,
 }
 
+/// The non-zero weights of one axis's stencil, in order: their offsets from the stencil's first
+/// node and their values (a query on a node has one).
+#[derive(Debug, Clone, Copy)]
+struct Taps {
+    offset: [usize; POINTS],
+    weight: [f64; POINTS],
+    len: usize,
+}
+
+impl Taps {
+    fn new(weights: &[f64; POINTS]) -> Self {
+        let mut taps = Self {
+            offset: [0; POINTS],
+            weight: [0.0; POINTS],
+            len: 0,
+        };
+        for (k, &w) in weights.iter().enumerate().filter(|(_, w)| **w != 0.0) {
+            taps.offset[taps.len] = k;
+            taps.weight[taps.len] = w;
+            taps.len += 1;
+        }
+        taps
+    }
+
+    #[inline]
+    fn iter(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.offset[..self.len]
+            .iter()
+            .copied()
+            .zip(self.weight[..self.len].iter().copied())
+    }
+}
+
 /// The weights of the three node axes, with the nodes they start at.
 pub struct Stencil {
     start: [usize; 3],
-    weights: [[f64; POINTS]; 3],
+    taps: [Taps; 3],
     volume: f64,
     forces: ForceMap,
     gaps: GapMap,
@@ -81,7 +114,7 @@ impl Query {
         let (st, wt) = THETA_AXIS.stencil::<POINTS>(sigma);
         Some(Stencil {
             start: [sw, sx, st],
-            weights: [ww, wx, wt],
+            taps: [Taps::new(&ww), Taps::new(&wx), Taps::new(&wt)],
             volume,
             forces: ForceMap::new(volume),
             gaps: GapMap::new(volume),
@@ -89,29 +122,18 @@ impl Query {
     }
 }
 
-/// Calls `f(node, weight)` for every node of an N-point stencil (first nodes `start`, weights
-/// per axis) with a non-zero weight, in a fixed order; `None` if one of them did not trace.
+/// Calls `f(first, w_ω w_x)` for every (ω, x) pair of the stencil with non-zero weights, in a
+/// fixed order: `first` is the flat index of the pair's first angle node (its angle nodes follow
+/// it contiguously).
 #[inline]
-fn each_node<const N: usize>(
-    data: &TableData,
-    start: [usize; 3],
-    weights: &[[f64; N]; 3],
-    mut f: impl FnMut(usize, f64),
-) -> Option<()> {
-    let [ww, wx, wt] = weights;
-    for (a, &wa) in ww.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-        for (b, &wb) in wx.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-            let wab = wa * wb;
-            for (c, &wc) in wt.iter().enumerate().filter(|(_, w)| **w != 0.0) {
-                let node = node_index(start[0] + a, start[1] + b, start[2] + c);
-                if data.kind[node] == 0 {
-                    return None;
-                }
-                f(node, wab * wc);
-            }
+fn each_pair(stencil: &Stencil, mut f: impl FnMut(usize, f64)) {
+    let [sw, sx, st] = stencil.start;
+    let [tw, tx, _] = &stencil.taps;
+    for (a, wa) in tw.iter() {
+        for (b, wb) in tx.iter() {
+            f(node_index(sw + a, sx + b, st), wa * wb);
         }
     }
-    Some(())
 }
 
 /// The curve collapsed over the node stencil at the [`GAP_POINTS`] ζ nodes from `first`:
@@ -119,13 +141,24 @@ fn each_node<const N: usize>(
 pub type Collapsed = [[f64; PER_U]; GAP_POINTS];
 
 impl Stencil {
-    /// H_rup/R₁ from the node stencil; `None` if one of its nodes did not trace.
+    /// H_rup/R₁ from the node stencil; `None` if one of its nodes did not trace (stored with a
+    /// rupture gap of 0: [`TableData::from_bytes`] refuses a table where that and the node's
+    /// kind disagree). A stencil whose rupture gap is known has only traced nodes, which
+    /// [`Self::collapse`] relies on.
     pub fn rupture_gap(&self, data: &TableData) -> Option<f64> {
+        let taps = &self.taps[2];
         let mut h = 0.0;
-        each_node(data, self.start, &self.weights, |node, w| {
-            h += w * data.rupture_v13[node];
-        })?;
-        Some(h * self.volume.cbrt())
+        let mut traced = true;
+        each_pair(self, |first, wab| {
+            let mut along = 0.0;
+            for (c, wc) in taps.iter() {
+                let r = data.rupture_v13[first + c];
+                traced &= r > 0.0;
+                along += wc * r;
+            }
+            h += wab * along;
+        });
+        traced.then(|| h * self.volume.cbrt())
     }
 
     /// The ζ coordinate of a gap below rupture, its first ζ node and weights.
@@ -136,19 +169,33 @@ impl Stencil {
         (zeta, su, wu)
     }
 
-    /// The curve collapsed over the node stencil at ζ nodes `first` … `first` + 5; `None` if a
-    /// node did not trace.
-    pub fn collapse(&self, data: &TableData, first: usize) -> Option<Collapsed> {
-        let mut q = [[0.0; PER_U]; GAP_POINTS];
-        each_node(data, self.start, &self.weights, |node, w| {
-            let base = node * CURVE_LEN + PER_U * first;
-            let values = &data.curve[base..base + PER_U * GAP_POINTS];
-            for (l, ql) in q.iter_mut().enumerate() {
-                ql[0] += w * values[PER_U * l];
-                ql[1] += w * values[PER_U * l + 1];
+    /// The curve collapsed over the node stencil at ζ nodes `first` … `first` + 5, on a stencil
+    /// whose nodes all traced ([`Self::rupture_gap`] returned a gap; `Located` holds only such
+    /// stencils): over the angle nodes of each (ω, x) pair first, then over the pairs (a sum of
+    /// 36 terms of 6 each instead of one of 216: the additions of the six angle nodes of
+    /// different pairs do not wait for each other).
+    pub(super) fn collapse(&self, data: &TableData, first: usize) -> Collapsed {
+        const LEN: usize = PER_U * GAP_POINTS;
+        let taps = &self.taps[2];
+        let mut q = [0.0; LEN];
+        each_pair(self, |pair, wab| {
+            let mut along = [0.0; LEN];
+            for (c, wc) in taps.iter() {
+                let base = (pair + c) * CURVE_LEN + PER_U * first;
+                let values = &data.curve[base..base + LEN];
+                for (ai, v) in along.iter_mut().zip(values) {
+                    *ai += wc * v;
+                }
             }
-        })?;
-        Some(q)
+            for (qi, ai) in q.iter_mut().zip(along) {
+                *qi += wab * ai;
+            }
+        });
+        let mut out = [[0.0; PER_U]; GAP_POINTS];
+        for (l, ql) in out.iter_mut().enumerate() {
+            ql.copy_from_slice(&q[PER_U * l..PER_U * (l + 1)]);
+        }
+        out
     }
 
     /// The answer from the collapsed curve and the ζ weights.
@@ -166,12 +213,13 @@ impl Stencil {
         }
     }
 
-    /// The bridge at gap H/R₁ = `gap` given its rupture gap.
-    pub fn at_gap(&self, data: &TableData, rupture_gap: f64, gap: f64) -> Option<TableAnswer> {
+    /// The bridge at gap H/R₁ = `gap` given its rupture gap, on a stencil whose nodes all traced
+    /// (as [`Self::collapse`]).
+    pub(super) fn at_gap(&self, data: &TableData, rupture_gap: f64, gap: f64) -> TableAnswer {
         if gap > rupture_gap {
-            return Some(TableAnswer::Ruptured);
+            return TableAnswer::Ruptured;
         }
         let (zeta, su, wu) = self.gap_stencil(rupture_gap, gap);
-        Some(self.finish(&self.collapse(data, su)?, zeta, &wu))
+        self.finish(&self.collapse(data, su), zeta, &wu)
     }
 }

@@ -156,7 +156,7 @@ impl Located {
         let data = committed()?;
         let answer = self
             .stencil
-            .at_gap(data, self.rupture_gap, separation_m / self.r1_m)?;
+            .at_gap(data, self.rupture_gap, separation_m / self.r1_m);
         self.to_force(bridge, answer)
     }
 

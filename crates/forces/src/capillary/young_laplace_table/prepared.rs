@@ -53,7 +53,7 @@ impl Prepared {
             }
             q
         } else {
-            let q = located.stencil.collapse(committed()?, su)?;
+            let q = located.stencil.collapse(committed()?, su);
             for (k, ql) in kept.iter_mut().zip(q) {
                 *k = Some(ql);
             }
