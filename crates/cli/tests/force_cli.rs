@@ -555,6 +555,39 @@ fn batches_do_not_depend_on_the_thread_count() {
     assert!(stdout(&first).lines().count() <= 3001);
     let other = run("2", &bad);
     assert_eq!((other.stdout, other.stderr), (first.stdout, first.stderr));
+    // A malformed record in the second chunk (read ahead while the first is evaluated): the
+    // first chunk's rows, then its error, the same for any thread count; an --output file is
+    // not written.
+    let mut lines: Vec<&str> = input.lines().collect();
+    lines[4200] = "sphere-plane,10e-6,,1e-20,20,0.072";
+    let ragged = lines.join("\n") + "\n";
+    let first = run("1", &ragged);
+    assert_eq!(first.status.code(), Some(2));
+    assert!(
+        stderr(&first).contains("line 4201: 6 fields where the header has 7"),
+        "{}",
+        stderr(&first)
+    );
+    let other = run("2", &ragged);
+    assert_eq!((other.stdout, other.stderr), (first.stdout, first.stderr));
+    let dir = tempfile::tempdir().unwrap();
+    let (input_path, output_path) = (dir.path().join("in.csv"), dir.path().join("out.csv"));
+    std::fs::write(&input_path, &ragged).unwrap();
+    let to_file = cohesion(
+        &[
+            "force",
+            "capillary",
+            "--input",
+            input_path.to_str().unwrap(),
+            "--format",
+            "csv",
+            "--output",
+            output_path.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(to_file.status.code(), Some(2));
+    assert!(!output_path.exists());
     // (No input to write: the command refuses the flag before it reads.)
     let zero = run("0", "");
     assert_eq!(zero.status.code(), Some(2));

@@ -15,7 +15,7 @@ pub use viscous::ViscousArgs;
 
 use crate::error::CliError;
 use crate::input::{Fields, Header, Row, Schema, for_each_csv_chunk_with};
-use crate::output::{Format, RecordWriter, Sink, Value};
+use crate::output::{CsvRenderer, Format, RecordWriter, Sink, Value};
 use crate::warn_once::WarnOnce;
 use clap::{Args, Subcommand};
 use cohesion_forces::Geometry;
@@ -188,7 +188,13 @@ fn drive(
                         RecordWriter::new(sink.writer(), common.format, columns(header), false)
                     },
                     |out, header, rows| {
-                        let results = evaluate_chunk(&pool, header, rows, &eval);
+                        // CSV records are rendered by the workers, the error column (empty on
+                        // a good row) included.
+                        let render = (common.format == Format::Csv).then(|| Render {
+                            columns: columns(header).len(),
+                            error_column: record,
+                        });
+                        let results = evaluate_chunk(&pool, header, rows, &eval, render);
                         let names = if record { columns(header) } else { Vec::new() };
                         let failures = record.then_some((&mut failed, &names[..]));
                         write_chunk(out, header, rows, results, warn, failures)?;
@@ -220,16 +226,22 @@ fn write_chunk(
     out: &mut RecordWriter<'_>,
     header: &Header,
     rows: &[(Fields, u64)],
-    results: Vec<(Result<Vec<Value>, CliError>, WarnOnce)>,
+    results: Vec<(Result<Evaluated, CliError>, WarnOnce)>,
     warn: &WarnOnce,
     mut failures: Option<(&mut FailedRows, &[&'static str])>,
 ) -> Result<(), CliError> {
     for ((values, row_warnings), (fields, line)) in results.into_iter().zip(rows) {
         warn.replay(row_warnings);
         match (values, failures.as_mut()) {
-            (Ok(v), None) => out.write(&v)?,
+            (Ok(Evaluated::Csv(bytes)), tally) => {
+                if let Some((tally, _)) = tally {
+                    tally.rows += 1;
+                }
+                out.write_rendered(&bytes)?;
+            }
+            (Ok(Evaluated::Values(v)), None) => out.write(&v)?,
             (Err(e), None) => return Err(e),
-            (Ok(mut v), Some((tally, _))) => {
+            (Ok(Evaluated::Values(mut v)), Some((tally, _))) => {
                 tally.rows += 1;
                 v.push(Value::Missing);
                 out.write(&v)?;
@@ -322,21 +334,49 @@ fn labels(row: &Row<'_>) -> Result<Vec<Value>, CliError> {
         .collect()
 }
 
-/// Every row of a chunk evaluated on the pool, in input order, each with its own warnings.
+/// A row's record as a worker leaves it: its values, or (a CSV table) the rendered record.
+enum Evaluated {
+    Values(Vec<Value>),
+    Csv(Vec<u8>),
+}
+
+/// How the workers render a CSV table's records: its column count, and whether a good row gets
+/// the empty `error` column of `--on-error record`.
+#[derive(Clone, Copy)]
+struct Render {
+    columns: usize,
+    error_column: bool,
+}
+
+/// Every row of a chunk evaluated on the pool, in input order, each with its own warnings; a
+/// CSV table's records rendered there too (`render`).
 fn evaluate_chunk(
     pool: &rayon::ThreadPool,
     header: &Header,
     rows: &[(Fields, u64)],
     eval: &(impl Fn(&Row<'_>, &WarnOnce) -> Result<Vec<Value>, CliError> + Sync),
-) -> Vec<(Result<Vec<Value>, CliError>, WarnOnce)> {
+    render: Option<Render>,
+) -> Vec<(Result<Evaluated, CliError>, WarnOnce)> {
     use rayon::prelude::*;
     pool.install(|| {
         rows.par_iter()
-            .map(|(fields, line)| {
-                let row_warnings = WarnOnce::collecting();
-                let values = eval(&Row::new(header, fields, Some(*line)), &row_warnings);
-                (values, row_warnings)
-            })
+            .map_init(
+                || render.map(|r| (CsvRenderer::new(r.columns), r.error_column)),
+                |renderer, (fields, line)| {
+                    let row_warnings = WarnOnce::collecting();
+                    let values = eval(&Row::new(header, fields, Some(*line)), &row_warnings);
+                    let record = values.and_then(|mut v| match renderer {
+                        Some((r, error_column)) => {
+                            if *error_column {
+                                v.push(Value::Missing);
+                            }
+                            r.render(&v).map(Evaluated::Csv)
+                        }
+                        None => Ok(Evaluated::Values(v)),
+                    });
+                    (record, row_warnings)
+                },
+            )
             .collect()
     })
 }

@@ -55,6 +55,11 @@ pub fn for_each_csv_row_with<S>(
 /// callers that evaluate a chunk in parallel and write it in input order: memory stays bounded
 /// by the chunk. A record with the wrong number of fields ends the chunk before it, so the rows
 /// before it are handed on (and their errors come first) before its own error.
+///
+/// The input is read ahead on a thread of its own: the next chunk is read while `each` works on
+/// this one (at most three chunks exist at once: one read, one waiting, one handed on). The
+/// chunks, their rows and the errors are those and in the order a reading on the caller's
+/// thread gives.
 pub fn for_each_csv_chunk_with<S>(
     path: &Path,
     schema: &Schema<'_>,
@@ -62,29 +67,99 @@ pub fn for_each_csv_chunk_with<S>(
     start: impl FnOnce(&Header) -> Result<S, CliError>,
     mut each: impl FnMut(&mut S, &Header, &[(Fields, u64)]) -> Result<(), CliError>,
 ) -> Result<S, CliError> {
-    let file = path.display().to_string();
-    let (mut records, header) = open_records(path, &file, schema)?;
-    let mut state = start(&header)?;
+    use std::sync::mpsc::{channel, sync_channel};
     let chunk = chunk.max(1);
-    let mut rows: Vec<(Fields, u64)> = Vec::with_capacity(chunk);
-    loop {
-        rows.clear();
-        let mut fields = Fields::default();
-        let mut ended = Ok(false);
-        while rows.len() < chunk {
-            ended = records.next_checked(&mut fields, &header);
-            match ended {
-                Ok(true) => rows.push((std::mem::take(&mut fields), records.line())),
-                _ => break,
+    std::thread::scope(|scope| {
+        let (header_tx, header_rx) = sync_channel::<Result<Header, CliError>>(1);
+        let (full_tx, full_rx) = sync_channel::<ReadChunk>(1);
+        // Chunks handed back, so that the rows' buffers are reused (no allocation per row).
+        let (spare_tx, spare_rx) = channel::<Vec<(Fields, u64)>>();
+        scope.spawn(move || {
+            let file = path.display().to_string();
+            let (mut records, header) = match open_records(path, &file, schema) {
+                Ok(opened) => opened,
+                Err(e) => {
+                    let _ = header_tx.send(Err(e));
+                    return;
+                }
+            };
+            if header_tx.send(Ok(header.clone())).is_err() {
+                return;
             }
+            loop {
+                let mut rows = spare_rx.try_recv().unwrap_or_default();
+                let (filled, ended) = read_chunk(&mut records, &header, &mut rows, chunk);
+                let last = !matches!(ended, Ok(true));
+                // A closed channel: the caller stopped (an error of its own); so does the reader.
+                if full_tx
+                    .send(ReadChunk {
+                        rows,
+                        filled,
+                        ended,
+                    })
+                    .is_err()
+                    || last
+                {
+                    return;
+                }
+            }
+        });
+        let header = header_rx.recv().map_err(|_| reader_gone())??;
+        let mut state = start(&header)?;
+        loop {
+            let ReadChunk {
+                rows,
+                filled,
+                ended,
+            } = full_rx.recv().map_err(|_| reader_gone())?;
+            if filled > 0 {
+                each(&mut state, &header, &rows[..filled])?;
+            }
+            if !ended? {
+                return Ok(state);
+            }
+            let _ = spare_tx.send(rows);
         }
-        if !rows.is_empty() {
-            each(&mut state, &header, &rows)?;
+    })
+}
+
+/// A chunk as the reader hands it on: its rows (the first `filled` are this chunk's; the rest
+/// are buffers kept for reuse) and whether the input goes on (`Ok(true)`), ended, or failed at
+/// the record after them.
+struct ReadChunk {
+    rows: Vec<(Fields, u64)>,
+    filled: usize,
+    ended: Result<bool, CliError>,
+}
+
+/// The reader thread ended without a word: it panicked (a bug, said as such).
+fn reader_gone() -> CliError {
+    CliError::Failure("internal: the input reader stopped unexpectedly".into())
+}
+
+/// Reads up to `chunk` records into `rows` (reusing its rows' buffers), returning how many were
+/// read and whether the input goes on after them.
+fn read_chunk<R: BufRead>(
+    records: &mut Records<'_, R>,
+    header: &Header,
+    rows: &mut Vec<(Fields, u64)>,
+    chunk: usize,
+) -> (usize, Result<bool, CliError>) {
+    let mut filled = 0;
+    let mut ended = Ok(true);
+    while filled < chunk {
+        if filled == rows.len() {
+            rows.push((Fields::default(), 0));
         }
-        if !ended? {
-            return Ok(state);
+        let (fields, line) = &mut rows[filled];
+        ended = records.next_checked(fields, header);
+        match ended {
+            Ok(true) => *line = records.line(),
+            _ => break,
         }
+        filled += 1;
     }
+    (filled, ended)
 }
 
 /// The records of an input file or stdin.

@@ -85,19 +85,21 @@ enum Out<'a> {
 /// unfinished (its first row failed) must not push its header out through the sink; an explicit
 /// [`RecordWriter::flush`] flushes the sink itself.
 struct Held<'a> {
-    sink: &'a mut dyn Write,
+    /// In a cell so that [`RecordWriter::write_rendered`] reaches it through the csv writer's
+    /// shared reference.
+    sink: std::cell::RefCell<&'a mut dyn Write>,
     /// Set while an explicit flush passes through.
     pass: std::cell::Cell<bool>,
 }
 
 impl Write for Held<'_> {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        self.sink.write(buf)
+        self.sink.get_mut().write(buf)
     }
 
     fn flush(&mut self) -> std::io::Result<()> {
         if self.pass.get() {
-            self.sink.flush()
+            self.sink.get_mut().flush()
         } else {
             Ok(())
         }
@@ -112,7 +114,7 @@ fn csv_writer(sink: &mut dyn Write) -> csv::Writer<Held<'_>> {
         .flexible(false)
         .terminator(csv::Terminator::Any(b'\n'))
         .from_writer(Held {
-            sink,
+            sink: std::cell::RefCell::new(sink),
             pass: std::cell::Cell::new(false),
         })
 }
@@ -121,6 +123,85 @@ fn csv_failure(e: csv::Error) -> CliError {
     match e.into_kind() {
         csv::ErrorKind::Io(io) => CliError::io("output", io),
         other => CliError::Failure(format!("csv output: {other:?}")),
+    }
+}
+
+/// Appends the text of each value to `text` and the end of each to `ends` (both cleared first):
+/// one CSV row's fields, without allocating per value.
+fn fill_fields(text: &mut String, ends: &mut Vec<usize>, values: &[Value]) {
+    text.clear();
+    ends.clear();
+    for v in values {
+        plain_into(text, v);
+        ends.push(text.len());
+    }
+}
+
+/// The fields `fill_fields` wrote.
+fn fields<'t>(text: &'t str, ends: &'t [usize]) -> impl Iterator<Item = &'t str> + 't {
+    let starts = std::iter::once(0).chain(ends.iter().copied());
+    starts.zip(ends).map(|(a, &b)| &text[a..b])
+}
+
+/// The bytes a [`CsvRenderer`]'s csv writer wrote, taken out through its shared reference.
+#[derive(Default)]
+struct Collected(std::cell::Cell<Vec<u8>>);
+
+impl Write for Collected {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0.get_mut().extend_from_slice(buf);
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Renders CSV records where they are computed (a batch's workers), quoted and ended as a
+/// [`RecordWriter`]'s own, for [`RecordWriter::write_rendered`] to write in input order: the
+/// number formatting then runs on every worker instead of the writer's one thread.
+pub struct CsvRenderer {
+    writer: csv::Writer<Collected>,
+    columns: usize,
+    text: String,
+    ends: Vec<usize>,
+}
+
+impl CsvRenderer {
+    /// A renderer of records of `columns` fields.
+    pub fn new(columns: usize) -> Self {
+        Self {
+            writer: csv::WriterBuilder::new()
+                .has_headers(false)
+                .flexible(false)
+                .terminator(csv::Terminator::Any(b'\n'))
+                .from_writer(Collected::default()),
+            columns,
+            text: String::new(),
+            ends: Vec::new(),
+        }
+    }
+
+    /// The bytes of one record, its line end included.
+    ///
+    /// # Errors
+    /// An internal failure when `values` does not have the renderer's column count (a table is
+    /// never ragged).
+    pub fn render(&mut self, values: &[Value]) -> Result<Vec<u8>, CliError> {
+        if values.len() != self.columns {
+            return Err(CliError::Failure(format!(
+                "internal: a record of {} values under {} columns",
+                values.len(),
+                self.columns
+            )));
+        }
+        fill_fields(&mut self.text, &mut self.ends, values);
+        self.writer
+            .write_record(fields(&self.text, &self.ends))
+            .map_err(csv_failure)?;
+        self.writer.flush().map_err(|e| CliError::io("output", e))?;
+        Ok(self.writer.get_ref().0.take())
     }
 }
 
@@ -216,14 +297,8 @@ impl<'a> RecordWriter<'a> {
                 // value (a batch writes millions).
                 let mut text = std::mem::take(&mut self.text);
                 let mut ends = std::mem::take(&mut self.ends);
-                text.clear();
-                ends.clear();
-                for v in values {
-                    plain_into(&mut text, v);
-                    ends.push(text.len());
-                }
-                let starts = std::iter::once(0).chain(ends.iter().copied());
-                let written = self.csv_record(starts.zip(&ends).map(|(a, &b)| &text[a..b]));
+                fill_fields(&mut text, &mut ends, values);
+                let written = self.csv_record(fields(&text, &ends));
                 self.text = text;
                 self.ends = ends;
                 written?;
@@ -267,6 +342,32 @@ impl<'a> RecordWriter<'a> {
         Ok(())
     }
 
+    /// Writes one CSV record a [`CsvRenderer`] of this table's column count rendered (after
+    /// whatever the table's own writer holds, so that the order is kept).
+    ///
+    /// # Errors
+    /// An I/O failure of the output; an internal failure on a table that is not CSV.
+    pub fn write_rendered(&mut self, record: &[u8]) -> Result<(), CliError> {
+        match &mut self.out {
+            Out::Csv(w) => {
+                // The csv writer's buffer goes first (Held passes no flush to the sink itself).
+                w.flush().map_err(|e| CliError::io("output", e))?;
+                w.get_ref()
+                    .sink
+                    .borrow_mut()
+                    .write_all(record)
+                    .map_err(|e| CliError::io("output", e))?;
+            }
+            Out::Plain(_) => {
+                return Err(CliError::Failure(
+                    "internal: a rendered CSV record written into a text table".into(),
+                ));
+            }
+        }
+        self.rows += 1;
+        Ok(())
+    }
+
     /// A CSV table continuing an existing file: no header is written.
     pub fn continuing(
         sink: &'a mut dyn Write,
@@ -304,5 +405,66 @@ impl<'a> RecordWriter<'a> {
             self.raw(end)?;
         }
         self.flush()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A table written value by value, and the same table with its records rendered apart and
+    /// written whole (mixed, as a batch with `--on-error record` mixes them): the same bytes,
+    /// quoting included.
+    #[test]
+    fn rendered_records_are_the_writers_own() {
+        let columns = ["a", "b", "c", "d"];
+        let records = [
+            vec![
+                Value::Num(-0.0),
+                Value::Int(7),
+                Value::Str("plain".into()),
+                Value::Missing,
+            ],
+            vec![
+                Value::Num(1.5e-300),
+                Value::Int(-3),
+                Value::Str("a, \"quoted\"\nline".into()),
+                Value::Str(String::new()),
+            ],
+            vec![
+                Value::Missing,
+                Value::Missing,
+                Value::Missing,
+                Value::Missing,
+            ],
+        ];
+        let mut direct = Vec::new();
+        {
+            let mut w = RecordWriter::new(&mut direct, Format::Csv, columns, false).unwrap();
+            for r in &records {
+                w.write(r).unwrap();
+            }
+            w.finish().unwrap();
+        }
+        let mut mixed = Vec::new();
+        {
+            let mut w = RecordWriter::new(&mut mixed, Format::Csv, columns, false).unwrap();
+            let mut renderer = CsvRenderer::new(columns.len());
+            for (k, r) in records.iter().enumerate() {
+                if k == 1 {
+                    w.write(r).unwrap();
+                } else {
+                    w.write_rendered(&renderer.render(r).unwrap()).unwrap();
+                }
+            }
+            w.finish().unwrap();
+        }
+        assert_eq!(
+            String::from_utf8(mixed).unwrap(),
+            String::from_utf8(direct).unwrap()
+        );
+        // A record of another length is refused, not written ragged.
+        let mut renderer = CsvRenderer::new(3);
+        assert!(renderer.render(&records[0]).is_err());
     }
 }

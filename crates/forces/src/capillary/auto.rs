@@ -49,6 +49,25 @@ pub struct Region {
     pub gap_band: u8,
 }
 
+/// Regions of the dense index: 3 geometries × 5 volume decades × 7 angle bands × 5 gap bands.
+const REGIONS: usize = 3 * 5 * 7 * GAP_BANDS.len();
+
+impl Region {
+    /// The region's place in the dense index, None outside the mapped classes and bands.
+    fn index(self) -> Option<usize> {
+        let Self {
+            geometry: g,
+            volume_decade: v,
+            angle_band: a,
+            gap_band: b,
+        } = self;
+        (g < 3 && v < 5 && a < 7 && usize::from(b) < GAP_BANDS.len()).then(|| {
+            ((usize::from(g) * 5 + usize::from(v)) * 7 + usize::from(a)) * GAP_BANDS.len()
+                + usize::from(b)
+        })
+    }
+}
+
 /// The geometry class of a bridge.
 pub fn geometry_class(geometry: Geometry) -> u8 {
     match geometry {
@@ -108,6 +127,10 @@ pub fn region_of(bridge: &Bridge, separation_m: f64) -> Option<Region> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegionMap {
     entries: std::collections::BTreeMap<(Region, &'static str), f64>,
+    /// The errors of [`CANDIDATES`] per region (infinite where unmapped), indexed by
+    /// [`Region::index`]: what `auto` reads for every point (a BTreeMap lookup keyed by the
+    /// model's name for each of the six candidates was 5 % of an `auto` batch, perf).
+    candidates: Vec<[f64; CANDIDATES.len()]>,
 }
 
 impl RegionMap {
@@ -137,16 +160,38 @@ impl RegionMap {
             let err: f64 = f[5].parse().map_err(|_| bad())?;
             entries.insert((region, model.name()), err);
         }
-        Ok(Self { entries })
+        Ok(Self::indexed(entries))
+    }
+
+    /// The map with its dense index of the candidates' errors.
+    fn indexed(entries: std::collections::BTreeMap<(Region, &'static str), f64>) -> Self {
+        let mut candidates = vec![[f64::INFINITY; CANDIDATES.len()]; REGIONS];
+        for (&(region, name), &err) in &entries {
+            let slot = CANDIDATES.iter().position(|m| m.name() == name);
+            if let (Some(i), Some(k)) = (region.index(), slot) {
+                candidates[i][k] = err;
+            }
+        }
+        Self {
+            entries,
+            candidates,
+        }
+    }
+
+    /// The measured errors of [`CANDIDATES`] (in their order) in `region`: infinite where
+    /// unmapped.
+    pub fn candidate_errors(&self, region: Region) -> [f64; CANDIDATES.len()] {
+        region
+            .index()
+            .map_or([f64::INFINITY; CANDIDATES.len()], |i| self.candidates[i])
     }
 
     /// The committed map.
     pub fn committed() -> &'static Self {
         static MAP: OnceLock<RegionMap> = OnceLock::new();
         MAP.get_or_init(|| {
-            RegionMap::parse(include_str!("../../data/auto_region_map.csv")).unwrap_or(RegionMap {
-                entries: Default::default(),
-            })
+            RegionMap::parse(include_str!("../../data/auto_region_map.csv"))
+                .unwrap_or_else(|_| RegionMap::indexed(Default::default()))
         })
     }
 
@@ -196,13 +241,9 @@ fn choose(
 ) -> (CapillaryModelKind, Option<CapillaryForce>) {
     let map = RegionMap::committed();
     if let Some(region) = region_of(bridge, separation_m) {
-        for model in CANDIDATES {
-            if map
-                .max_error(region, model)
-                .is_some_and(|e| SAFETY_FACTOR * e <= tolerance)
-            {
-                return (model, None);
-            }
+        let errors = map.candidate_errors(region);
+        if let Some(k) = errors.iter().position(|e| SAFETY_FACTOR * e <= tolerance) {
+            return (CANDIDATES[k], None);
         }
     }
     // The interpolated exact solver, where its promised error is within the tolerance (it
@@ -357,5 +398,54 @@ impl CapillaryModel for Auto {
 
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
         Ok(evaluate(bridge, separation_m, self.tolerance)?.1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_dense_index_holds_every_candidate_entry_of_the_map() {
+        let map = RegionMap::committed();
+        let mut seen = 0;
+        for (&(region, name), &err) in &map.entries {
+            let Some(k) = CANDIDATES.iter().position(|m| m.name() == name) else {
+                continue;
+            };
+            assert_eq!(map.candidate_errors(region)[k].to_bits(), err.to_bits());
+            seen += 1;
+        }
+        assert!(seen > 1000, "{seen} candidate entries");
+        // Every index is one region's: the mapped classes and bands fill it exactly.
+        let mut hit = vec![false; REGIONS];
+        for g in 0..3 {
+            for v in 0..5 {
+                for a in 0..7 {
+                    for b in 0..GAP_BANDS.len() as u8 {
+                        let r = Region {
+                            geometry: g,
+                            volume_decade: v,
+                            angle_band: a,
+                            gap_band: b,
+                        };
+                        let i = r.index().unwrap();
+                        assert!(!hit[i]);
+                        hit[i] = true;
+                    }
+                }
+            }
+        }
+        assert!(hit.iter().all(|h| *h));
+        let outside = Region {
+            geometry: 3,
+            volume_decade: 0,
+            angle_band: 0,
+            gap_band: 0,
+        };
+        assert_eq!(
+            map.candidate_errors(outside),
+            [f64::INFINITY; CANDIDATES.len()]
+        );
     }
 }
