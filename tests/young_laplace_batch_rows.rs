@@ -213,3 +213,30 @@ fn a_contact_the_fixed_step_homotopies_missed_is_found_with_adaptive_steps() {
         );
     }
 }
+
+/// Equal 10 µm spheres at V = 5.924758569620668e-21 m³ (V/R³ = 5.9e-6), θ = 13.665°, row 16 796
+/// of the random batch: the fold located from the seed table stopped where the indicator D̂ (the
+/// cosine between the curve's tangent and ∇H, from a forward-difference Jacobian) was within its
+/// tolerance of 1e-7 by its own noise, far from the fold along a family whose gap is very flat
+/// there, and the check of D's sign a step to either side passed by the same noise: the rupture
+/// distance came out 1.4e-5 short of the traced fold (1e-6 on either side of the volume, the
+/// check failed and the trace answered). The fold is now also checked on the curve itself (the
+/// gaps a step along the tangent on either side, corrected back onto the curve, and the
+/// parabola through the three), and the rupture distance is the traced one.
+#[test]
+fn a_fold_located_by_the_noise_of_its_indicator_is_refused() {
+    use cohesion::forces::capillary::young_laplace::TracedFamily;
+    let deg = 13.665_237_661_539_58;
+    for v in [
+        5.924_758_569_620_668e-21,
+        5.924_758_569_620_668e-21 * (1.0 - 1e-6),
+    ] {
+        let bridge = equal_spheres(10e-6, v, deg);
+        let traced = TracedFamily::new(&bridge).unwrap().rupture_distance_m();
+        let seeded = YoungLaplace.rupture_distance_m(&bridge).unwrap();
+        assert!(
+            (seeded / traced - 1.0).abs() < 1e-9,
+            "V {v:e}: {seeded:e} against the traced {traced:e}"
+        );
+    }
+}

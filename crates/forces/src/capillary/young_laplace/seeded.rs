@@ -303,7 +303,10 @@ pub(crate) fn locate_branch_point(
 /// system [f₁, f₂, D̂] (D̂ the fixed-gap determinant over |∇f₁ × ∇f₂||∇H|: the cosine between
 /// the curve's tangent and ∇H), with Broyden updates after a first finite-difference Jacobian.
 /// `None` unless it converges to a maximum of the gap along the curve (D goes from − to + in
-/// the direction of travel) within 10 % of `estimate`.
+/// the direction of travel) within 10 % of `estimate`, and the gap on the curve itself says it
+/// is one ([`fold_on_curve`]: D̂ from forward differences carries noise of ~1e-7, its own
+/// tolerance, and where the gap is flat along the family a point far from the fold passed both
+/// tests by that noise; `tests/young_laplace_batch_rows.rs`).
 pub(crate) fn locate_fold(
     problem: &Problem,
     seed: [f64; 3],
@@ -355,5 +358,40 @@ pub(crate) fn locate_fold(
         let jt = tr.jacobian_from(yt, &et).ok()?;
         Some(stability_signs(scale, &jt).0)
     };
-    (d_at(-1.0)? < 0.0 && d_at(1.0)? > 0.0).then(|| state(tr.x(y), &e))
+    (d_at(-1.0)? < 0.0 && d_at(1.0)? > 0.0).then_some(())?;
+    fold_on_curve(&tr, y, e.gap, &j)?;
+    Some(state(tr.x(y), &e))
+}
+
+/// Step along the unit tangent (scaled variables) to the two probes of [`fold_on_curve`].
+const FOLD_PROBE: f64 = 1e-3;
+
+/// Whether `y` (gap `gap`) is the fold as the gap itself says, on the curve: the gaps at the two
+/// points a [`FOLD_PROBE`] along the tangent on either side, corrected back onto the curve, lie
+/// below it, and the parabola through the three has its vertex between them and within 1e-10 of
+/// `gap` (the vertex lies (g₊ − g₋)²/(8(2g − g₊ − g₋)) above the middle point).
+///
+/// Measured on the 10⁵ rows of `tools/random_capillary_batch.py 100000 1` (82 588 folds located):
+/// the vertex is within 2.5e-13 of the located gap at the median and 7e-11 at the 99.9th
+/// percentile; 22 folds are refused (the trace answers), of which one was 1.4e-5 off and one
+/// 6e-9, the others within 1.3e-10.
+fn fold_on_curve(tr: &Tracer<'_>, y: [f64; 3], gap: f64, j: &[[f64; 3]; 3]) -> Option<()> {
+    // The tangent and the corrector's first model from the located point's own Jacobian `j`
+    // (the rows ∂(f₁, f₂, gap)/∂y there): a probe costs a few evaluations, not a fresh Jacobian
+    // each (with them the check cost 12 % of the exact batch above).
+    let t = tangent(j).ok()?;
+    let side = |sign: f64| -> Option<f64> {
+        let p = [0, 1, 2].map(|k| y[k] + sign * FOLD_PROBE * t[k]);
+        let arc = Extra::Arc {
+            tangent: t,
+            predictor: p,
+        };
+        let (_, e) = tr.correct_from(p, arc, Some(j)).ok()?;
+        Some(e.gap)
+    };
+    let (up, down) = (side(1.0)?, side(-1.0)?);
+    let drop = 2.0 * gap - up - down;
+    let rise = (up - down).abs();
+    let correction = rise * rise / (8.0 * drop);
+    (drop > 0.0 && rise < 2.0 * drop && correction <= 1e-10 * gap).then_some(())
 }
