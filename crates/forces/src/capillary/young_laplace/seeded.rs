@@ -378,7 +378,8 @@ const FOLD_PROBE: f64 = 1e-3;
 fn fold_on_curve(tr: &Tracer<'_>, y: [f64; 3], gap: f64, j: &[[f64; 3]; 3]) -> Option<()> {
     // The tangent and the corrector's first model from the located point's own Jacobian `j`
     // (the rows ∂(f₁, f₂, gap)/∂y there): a probe costs a few evaluations, not a fresh Jacobian
-    // each (with them the check cost 12 % of the exact batch above).
+    // each (with fresh ones the check cost 12 % of that batch's time; with these, nothing
+    // measurable, and the same answers bit for bit).
     let t = tangent(j).ok()?;
     let side = |sign: f64| -> Option<f64> {
         let p = [0, 1, 2].map(|k| y[k] + sign * FOLD_PROBE * t[k]);
