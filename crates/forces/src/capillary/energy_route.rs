@@ -27,6 +27,56 @@ fn immersion_height_m(separation_m: f64, c: f64) -> f64 {
     c / (separation_m + root)
 }
 
+/// Terms of the Taylor series of [`sin_cos_from_square`]: the next terms, x¹²/24! and x¹²/25!
+/// at x = (π/2)², are below 1e-19.
+const TRIG_TERMS: usize = 12;
+
+/// (−1)ᵏ/(2k)! (cosine) and (−1)ᵏ/(2k + 1)! (sine over α), k = 0 … 11.
+const TRIG_SERIES: ([f64; TRIG_TERMS], [f64; TRIG_TERMS]) = {
+    let (mut c, mut s) = ([0.0; TRIG_TERMS], [0.0; TRIG_TERMS]);
+    let mut factorial = 1.0;
+    let mut k = 0;
+    while k < TRIG_TERMS {
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        // factorial = (2k)! here.
+        c[k] = sign / factorial;
+        factorial *= (2 * k + 1) as f64;
+        s[k] = sign / factorial;
+        factorial *= (2 * k + 2) as f64;
+        k += 1;
+    }
+    (c, s)
+};
+
+/// Σₖ coefficients[k] xᵏ by Estrin's scheme (pairs, then powers x², x⁴, x⁸): four dependent
+/// multiply-and-add steps instead of Horner's eleven. (Plain products and sums, not `mul_add`:
+/// a portable build has no fused instruction and would call a library function, and the bits
+/// would differ from this build's.)
+#[inline]
+fn estrin(c: &[f64; TRIG_TERMS], x: f64, x2: f64, x4: f64, x8: f64) -> f64 {
+    let p = |k: usize| c[k] + c[k + 1] * x;
+    let q0 = p(0) + p(2) * x2;
+    let q1 = p(4) + p(6) * x2;
+    let q2 = p(8) + p(10) * x2;
+    q0 + q1 * x4 + q2 * x8
+}
+
+/// sin α and cos α from α (0 ≤ α < π/2) and x = α², by their Taylor series in x.
+///
+/// Why not `sin_cos`: the energy route already has α² before its square root, and the series
+/// (two polynomials of degree 11, evaluated together) take about a third of the libm call's
+/// latency, which was 14 of the law's 46 ns per evaluation (criterion, session 16). Within
+/// 4.5e-16 (2 ulp) of libm's sine, relative, and 3e-16 of its cosine, absolute, over the whole
+/// range (tested).
+#[inline]
+fn sin_cos_from_square(alpha: f64, x: f64) -> (f64, f64) {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let (c, s) = &TRIG_SERIES;
+    (alpha * estrin(s, x, x2, x4, x8), estrin(c, x, x2, x4, x8))
+}
+
 /// Sphere–plane bridge of fixed volume, energy route.
 ///
 /// # Formula
@@ -135,7 +185,8 @@ fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
     };
     let q = h + root;
     let laplace_n = 4.0 * gamma * v * theta.cos() / (c + h * q);
-    let alpha = ((2.0 * v / PI) / (q * r1 * r1)).sqrt();
+    let alpha_squared = (2.0 * v / PI) / (q * r1 * r1);
+    let alpha = alpha_squared.sqrt();
     if !(alpha < FRAC_PI_2) {
         return Err(ForceError::OutsideDomain {
             model: "rabinovich",
@@ -145,7 +196,7 @@ fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
             ),
         });
     }
-    let (sin_a, cos_a) = alpha.sin_cos();
+    let (sin_a, cos_a) = sin_cos_from_square(alpha, alpha_squared);
     let sin_theta_plus_alpha = theta.sin() * cos_a + theta.cos() * sin_a;
     let contact_line_n = 2.0 * PI * gamma * r1 * sin_a * sin_theta_plus_alpha;
     let force = laplace_n + contact_line_n;
@@ -221,6 +272,31 @@ pub fn bridge_surface_energy_j(bridge: &Bridge, separation_m: f64) -> Result<f64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_series_are_libm_s_sine_and_cosine_over_the_whole_range() {
+        let n = 200_000;
+        let (mut worst_sin, mut worst_cos) = (0.0f64, 0.0f64);
+        for k in 0..n {
+            // Uniform in α, and densely near 0 (tiny bridges).
+            let alpha = if k % 2 == 0 {
+                FRAC_PI_2 * (k as f64 / n as f64)
+            } else {
+                FRAC_PI_2 * 1e-8f64.powf(k as f64 / n as f64)
+            };
+            let (s, c) = sin_cos_from_square(alpha, alpha * alpha);
+            let (s0, c0) = alpha.sin_cos();
+            if alpha > 0.0 {
+                worst_sin = worst_sin.max((s / s0 - 1.0).abs());
+            }
+            worst_cos = worst_cos.max((c - c0).abs());
+        }
+        assert!(worst_sin < 5e-16, "sine {worst_sin:e}");
+        assert!(worst_cos < 3e-16, "cosine {worst_cos:e}");
+        assert_eq!(sin_cos_from_square(0.0, 0.0), (0.0, 1.0));
+        assert_eq!(TRIG_SERIES.0[1], -0.5);
+        assert_eq!(TRIG_SERIES.1[1], -1.0 / 6.0);
+    }
 
     #[test]
     fn immersion_height_is_exact_at_contact_and_stable_far_away() {
