@@ -106,17 +106,24 @@ impl Write for Held<'_> {
     }
 }
 
+/// The settings of every CSV table this tool writes (the table's own writer and the workers'
+/// [`CsvRenderer`]s): no header row of the crate's own, `\n` line ends, every record as long as
+/// the first.
+fn csv_builder() -> csv::WriterBuilder {
+    let mut b = csv::WriterBuilder::new();
+    b.has_headers(false)
+        .flexible(false)
+        .terminator(csv::Terminator::Any(b'\n'));
+    b
+}
+
 /// A CSV writer over `sink`: quoted where needed, `\n` line ends, every record as long as the
 /// header (a record of another length is an error, not a ragged file).
 fn csv_writer(sink: &mut dyn Write) -> csv::Writer<Held<'_>> {
-    csv::WriterBuilder::new()
-        .has_headers(false)
-        .flexible(false)
-        .terminator(csv::Terminator::Any(b'\n'))
-        .from_writer(Held {
-            sink: std::cell::RefCell::new(sink),
-            pass: std::cell::Cell::new(false),
-        })
+    csv_builder().from_writer(Held {
+        sink: std::cell::RefCell::new(sink),
+        pass: std::cell::Cell::new(false),
+    })
 }
 
 fn csv_failure(e: csv::Error) -> CliError {
@@ -172,11 +179,7 @@ impl CsvRenderer {
     /// A renderer of records of `columns` fields.
     pub fn new(columns: usize) -> Self {
         Self {
-            writer: csv::WriterBuilder::new()
-                .has_headers(false)
-                .flexible(false)
-                .terminator(csv::Terminator::Any(b'\n'))
-                .from_writer(Collected::default()),
+            writer: csv_builder().from_writer(Collected::default()),
             columns,
             text: String::new(),
             ends: Vec::new(),

@@ -83,8 +83,14 @@ impl ForceMap {
     /// The map at volume V/R₁³ = `volume`.
     #[inline]
     pub fn new(volume: f64) -> Self {
+        Self::from_cube_root(volume.cbrt())
+    }
+
+    /// The map at the volume whose cube root is `cbrt_volume` (for a caller that has it).
+    #[inline]
+    pub fn from_cube_root(cbrt_volume: f64) -> Self {
         Self {
-            scale: FORCE_SCALE * volume.cbrt(),
+            scale: FORCE_SCALE * cbrt_volume,
         }
     }
 

@@ -89,6 +89,8 @@ pub struct Stencil {
     start: [usize; 3],
     taps: [Taps; 3],
     volume: f64,
+    /// V^(1/3), computed once for the rupture gap and the force map.
+    cbrt_volume: f64,
     forces: ForceMap,
     gaps: GapMap,
 }
@@ -112,11 +114,13 @@ impl Query {
         let volume = self.volume;
         let sigma = AngleMap::new(volume).sigma(self.theta_rad);
         let (st, wt) = THETA_AXIS.stencil::<POINTS>(sigma);
+        let cbrt_volume = volume.cbrt();
         Some(Stencil {
             start: [sw, sx, st],
             taps: [Taps::new(&ww), Taps::new(&wx), Taps::new(&wt)],
             volume,
-            forces: ForceMap::new(volume),
+            cbrt_volume,
+            forces: ForceMap::from_cube_root(cbrt_volume),
             gaps: GapMap::new(volume),
         })
     }
@@ -158,7 +162,7 @@ impl Stencil {
             }
             h += wab * along;
         });
-        traced.then(|| h * self.volume.cbrt())
+        traced.then_some(h * self.cbrt_volume)
     }
 
     /// The ζ coordinate of a gap below rupture, its first ζ node and weights.
@@ -177,25 +181,21 @@ impl Stencil {
     pub(super) fn collapse(&self, data: &TableData, first: usize) -> Collapsed {
         const LEN: usize = PER_U * GAP_POINTS;
         let taps = &self.taps[2];
-        let mut q = [0.0; LEN];
+        let mut q: Collapsed = [[0.0; PER_U]; GAP_POINTS];
         each_pair(self, |pair, wab| {
-            let mut along = [0.0; LEN];
+            let mut along: Collapsed = [[0.0; PER_U]; GAP_POINTS];
             for (c, wc) in taps.iter() {
                 let base = (pair + c) * CURVE_LEN + PER_U * first;
                 let values = &data.curve[base..base + LEN];
-                for (ai, v) in along.iter_mut().zip(values) {
+                for (ai, v) in along.as_flattened_mut().iter_mut().zip(values) {
                     *ai += wc * v;
                 }
             }
-            for (qi, ai) in q.iter_mut().zip(along) {
+            for (qi, ai) in q.as_flattened_mut().iter_mut().zip(along.as_flattened()) {
                 *qi += wab * ai;
             }
         });
-        let mut out = [[0.0; PER_U]; GAP_POINTS];
-        for (l, ql) in out.iter_mut().enumerate() {
-            ql.copy_from_slice(&q[PER_U * l..PER_U * (l + 1)]);
-        }
-        out
+        q
     }
 
     /// The answer from the collapsed curve and the ζ weights.

@@ -6,7 +6,7 @@
 //! (21 nodes, equal spheres to the plane), x = log₁₀(V/R₁³) (−9 … −1, 33 nodes) and a stretched
 //! contact-angle coordinate σ(θ; V) (52 nodes, 0 … 80° and three beyond, closing in towards
 //! 90°), the rupture gap h = H_rup V^(−1/3) and along each family, at 49 nodes of a gap
-//! coordinate ζ(H/H_rup; V) (contact to rupture), q = asinh(C/V^(1/3)) and β₁ V^(−1/4),
+//! coordinate ζ(H/H_rup; V) (contact to rupture), q = asinh(C/s) (s = 0.3 V^(1/3)) and β₁ V^(−1/4),
 //! C = F/(2πγR₁) (see [`coords`] for why these coordinates make the solutions smooth: the fold
 //! is regular in ζ, the branch point's imperfect version in ω², the θ + β structure near θ = 0
 //! in σ, the contact scale √V in ζ, the force's four decades and its change of sign in q, which
