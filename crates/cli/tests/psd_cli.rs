@@ -279,9 +279,12 @@ fn mixture_accuracy_reports_each_model_against_the_simulations_it_reads() {
         &sims,
         r#"[{"classes": [[4.5e-5, 0.6], [1.3e-4, 0.4]], "spheres": 4000, "seed": 1,
             "counts": [3900, 100], "packing_fraction": 0.6877, "mean_coordination": 6.064,
-            "mechanical_coordination": 6.2, "rattler_fractions": [0.03, 0.0],
+            "mechanical_coordination": 6.2,
             "partial_coordination": [[5.0, 0.8], [30.0, 10.0]],
             "contact_fractions": [["0-0", 0.779], ["0-1", 0.215], ["1-1", 0.006]],
+            "backbone_fractions": [0.97, 1.0], "backbone_coordination": 6.064,
+            "backbone_partial_coordination": [[5.1, 0.8], [31.0, 10.0]],
+            "backbone_contact_fractions": [["0-0", 0.779], ["0-1", 0.215], ["1-1", 0.006]],
             "seconds": 9.0}]"#,
     )
     .unwrap();
@@ -294,7 +297,7 @@ fn mixture_accuracy_reports_each_model_against_the_simulations_it_reads() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let report = text(&o.stdout);
     assert!(report.starts_with("# Mixture models against simulated packings"));
-    // The report's errors are those of `mixture` itself at the simulated coordination.
+    // The report's errors are those of `mixture` itself at the simulated backbone coordination.
     for model in [
         "shell-area",
         "surface-area",

@@ -71,7 +71,7 @@ pub struct ContactStats {
     pub fabric_by_pair: Vec<(String, crate::fabric::Fabric)>,
 }
 
-fn assign_classes(
+pub(crate) fn assign_classes(
     radii: &[f64],
     edges: Option<&[f64]>,
 ) -> Result<(Vec<usize>, usize), PackingError> {
@@ -154,7 +154,7 @@ fn fabric_by_pair(
 
 /// Whether each particle is counted: on periodic axes all, else those at least one largest
 /// diameter from every wall (the walls' layer has too few neighbours).
-fn counted_particles(p: &Packing) -> Vec<bool> {
+pub(crate) fn counted_particles(p: &Packing) -> Vec<bool> {
     let r_max = p.radii.iter().cloned().fold(0.0, f64::max);
     p.centres
         .iter()

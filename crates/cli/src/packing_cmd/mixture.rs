@@ -43,7 +43,8 @@ pub struct MixtureArgs {
     /// span within 1 %).
     #[arg(long, value_name = "K", requires = "psd")]
     pub psd_classes: Option<usize>,
-    /// Mixture model for the partial coordination numbers: shell-area, surface-area or number.
+    /// Mixture model for the partial coordination numbers: shell-area-rattlers (the load-bearing
+    /// spheres of a frictionless jammed packing), shell-area, surface-area or number.
     #[arg(long, default_value = "shell-area-rattlers")]
     pub model: String,
     /// Packing fraction (default: predicted by --packing-model).
@@ -52,7 +53,8 @@ pub struct MixtureArgs {
     /// Model that predicts the packing fraction when --packing-fraction is absent.
     #[arg(long, value_enum, default_value_t = PackingModel::Cpm)]
     pub packing_model: PackingModel,
-    /// Mean coordination (default: Rumpf Zε = π at the packing fraction).
+    /// Mean coordination; shell-area-rattlers gives the rattlers none (default: Rumpf Zε = π at
+    /// the packing fraction).
     #[arg(long)]
     pub coordination: Option<f64>,
     /// Output format.

@@ -11,9 +11,11 @@
 //! - [`virial`]: σ = (1/V) Σ_c f_c n_c ⊗ d_c, its principal values;
 //! - [`stability`]: the Hessian of the backbone, and whether it is positive definite.
 
+pub mod backbone;
 pub mod stability;
 pub mod virial;
 
+pub use backbone::{BackboneStats, backbone_statistics};
 pub use stability::{Stability, mechanical_stability};
 pub use virial::{VirialStress, virial_stress};
 

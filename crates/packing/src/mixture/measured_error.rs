@@ -1,7 +1,8 @@
-//! The measured error of the default mixture model: its largest error in the contact fractions
-//! f_ij against our jammed packings over the binary grid of `cohesion mixture --accuracy`
-//! (size ratios 1.5–5 at 10–90 % fines by mass, 1:10 at 10 %), so that a caller can decide whether the analytic
-//! model meets a tolerance or a packing must be simulated.
+//! The measured error of the default mixture model: its largest error in the load-bearing
+//! (backbone) contact fractions f_ij, which it predicts, against our jammed packings over the
+//! binary grid of `cohesion mixture --accuracy` (size ratios 1.5–5 at 10–90 % fines by mass,
+//! 1:10 at 10 %), so that a caller can decide whether the analytic model meets a tolerance or a
+//! packing must be simulated.
 //!
 //! The table is `data/mixture_model_error.csv`, written by `cohesion mixture --accuracy
 //! --simulations docs/data/mixture_simulations.json --error-map FILE` from the committed
@@ -49,7 +50,7 @@ fn parse_points() -> Result<Vec<Point>, PackingError> {
         out.push(Point {
             ratio: num(0)?,
             fines: num(1)?,
-            max_abs_df: num(2)?,
+            max_abs_df: num(3)?,
         });
     }
     Ok(out)
@@ -77,9 +78,9 @@ fn parse_points() -> Result<Vec<Point>, PackingError> {
 ///
 /// ```
 /// # use cohesion_packing::mixture::measured_error::measured_contact_fraction_error;
-/// // 45/130 um at 50 % fines: within the ratio 2-3 cell, about 0.007.
+/// // 45/130 um at 50 % fines: within the ratio 2-3 cell, about 0.011.
 /// let e = measured_contact_fraction_error(&[(45e-6, 0.5), (130e-6, 0.5)]).unwrap().unwrap();
-/// assert!(e > 0.0 && e < 0.01, "{e}");
+/// assert!(e > 0.0 && e < 0.015, "{e}");
 /// // Ratio 10 at 50 % fines: not measured (only 1:10 at 10 % is).
 /// assert_eq!(measured_contact_fraction_error(&[(10e-6, 0.5), (100e-6, 0.5)]).unwrap(), None);
 /// ```
@@ -141,13 +142,14 @@ mod tests {
                 .unwrap()
                 .unwrap()
         };
-        assert_eq!(at(3.0, 0.1), 0.085121);
-        assert_eq!(at(5.0, 0.1), 0.376504);
-        // The one mixture of ratio 10: fines loose in the voids, the model far off.
-        assert_eq!(at(10.0, 0.1), 0.745727);
-        assert_eq!(at(7.0, 0.1), 0.745727);
+        assert_eq!(at(3.0, 0.1), 0.020026);
+        assert_eq!(at(5.0, 0.1), 0.150998);
+        // The one mixture of ratio 10: no fine carries load, and the model says so.
+        assert_eq!(at(10.0, 0.1), 0.0);
+        // Between ratios 5 and 10 at 10 % fines: the larger of the two.
+        assert_eq!(at(7.0, 0.1), 0.150998);
         // Between ratios 3 and 5 at 10-25 % fines: the worst of the four.
-        assert_eq!(at(4.0, 0.2), 0.376504);
+        assert_eq!(at(4.0, 0.2), 0.150998);
         // Order of the classes does not matter.
         let e = measured_contact_fraction_error(&[(100e-6, 0.5), (50e-6, 0.5)]).unwrap();
         assert_eq!(e, Some(at(2.0, 0.5)));

@@ -29,9 +29,10 @@ pub enum MixtureModel {
     SurfaceArea,
     /// Number random mixing, w_ij = 1 ([`number`]; a size-blind baseline).
     Number,
-    /// Contact-shell mixing of the load-bearing spheres, with more unlike-size contacts and
-    /// each class's rattlers found from its coordination ([`rattlers`]; fitted to our jammed
-    /// packings, the closest to them on held-out mixtures, hence the default).
+    /// Contact-shell mixing of the load-bearing spheres (the backbone), with more unlike-size
+    /// contacts and each class's rattlers found from its coordination and the filling of the
+    /// coarser classes' voids ([`rattlers`]; fitted to our jammed packings, the closest to them
+    /// on held-out mixtures, hence the default).
     #[default]
     ShellAreaRattlers,
 }
@@ -91,7 +92,8 @@ pub struct MixtureContacts {
     pub contact_fractions: Vec<((usize, usize), f64)>,
     /// Number-weighted mean coordination Σ n_i Z_i.
     pub mean_coordination: f64,
-    /// Fraction of each class that rattles (fewer than 2 contacts, no load): predicted by
+    /// Fraction of each class that rattles (outside the backbone, the 4-core of the
+    /// force-bearing contacts; no load): predicted by
     /// [`MixtureModel::ShellAreaRattlers`]; `None` from the random-mixing models, which do not
     /// say.
     pub rattler_fractions: Option<Vec<f64>>,

@@ -4,7 +4,7 @@
 use crate::error::CliError;
 use cohesion_packing::contacts::{ContactOptions, contact_statistics};
 use cohesion_packing::jamming::mixture_packing::pack_mixture;
-use cohesion_packing::psd::SizeDistribution;
+use cohesion_packing::mechanics::backbone_statistics;
 use serde::{Deserialize, Serialize};
 
 /// The largest diameter of every simulated mixture (m); frictionless packings are scale-free.
@@ -37,16 +37,19 @@ pub(super) struct Simulation {
     /// 2C/N, rattlers included.
     pub(super) mean_coordination: f64,
     pub(super) mechanical_coordination: f64,
-    /// Fraction of each class with fewer than 2 contacts.
-    pub(super) rattler_fractions: Vec<f64>,
     /// Z_ij.
     pub(super) partial_coordination: Vec<Vec<f64>>,
     /// f_ij keyed "i-j" (i ≤ j).
     pub(super) contact_fractions: Vec<(String, f64)>,
-    /// f_ij of the load-bearing contacts: both spheres with at least 2 contacts (a rattler's
-    /// contact carries no load). Empty in simulations written before it was recorded.
-    #[serde(default)]
-    pub(super) load_bearing_contact_fractions: Vec<(String, f64)>,
+    /// b_i: the fraction of each class in the backbone (the 4-core of the force-bearing
+    /// contacts, [`backbone_statistics`]; the rest rattle and carry no load).
+    pub(super) backbone_fractions: Vec<f64>,
+    /// Contacts per backbone sphere.
+    pub(super) backbone_coordination: f64,
+    /// Z_ij^b: backbone class-j neighbours per backbone class-i sphere.
+    pub(super) backbone_partial_coordination: Vec<Vec<f64>>,
+    /// f_ij of the backbone's (load-bearing) contacts, keyed "i-j" (i ≤ j).
+    pub(super) backbone_contact_fractions: Vec<(String, f64)>,
     /// Wall-clock time of the packing (s).
     pub(super) seconds: f64,
 }
@@ -105,22 +108,12 @@ pub(super) fn complete(known: Vec<Simulation>) -> (Vec<Option<Simulation>>, Vec<
 pub(super) fn simulate(classes: &[(f64, f64)], n_max: usize) -> Result<Simulation, CliError> {
     let bad =
         |e: cohesion_packing::PackingError| CliError::Failure(format!("mixture --accuracy: {e}"));
-    let psd = SizeDistribution::from_mass_fractions(classes).map_err(bad)?;
     let started = std::time::Instant::now();
     let (packing, _) = pack_mixture(classes, 1, n_max).map_err(bad)?;
     let spheres = packing.radii.len();
     let seconds = started.elapsed().as_secs_f64();
     let s = contact_statistics(&packing, &ContactOptions::default()).map_err(bad)?;
-    let load_bearing_contact_fractions =
-        load_bearing_fractions(&packing, psd.diameters_m()).map_err(bad)?;
-    let rattler_fractions = s
-        .classes
-        .iter()
-        .map(|c| {
-            let loose: usize = c.coordination_histogram.iter().take(2).sum();
-            loose as f64 / c.count.max(1) as f64
-        })
-        .collect();
+    let backbone = backbone_statistics(&packing, None).map_err(bad)?;
     Ok(Simulation {
         classes: classes.to_vec(),
         spheres,
@@ -129,54 +122,12 @@ pub(super) fn simulate(classes: &[(f64, f64)], n_max: usize) -> Result<Simulatio
         packing_fraction: s.packing_fraction,
         mean_coordination: s.mean_coordination,
         mechanical_coordination: s.mechanical_coordination,
-        rattler_fractions,
         partial_coordination: s.partial_coordination,
         contact_fractions: s.contact_fractions,
-        load_bearing_contact_fractions,
+        backbone_fractions: backbone.backbone_fractions,
+        backbone_coordination: backbone.coordination,
+        backbone_partial_coordination: backbone.partial_coordination,
+        backbone_contact_fractions: backbone.contact_fractions,
         seconds,
     })
-}
-
-/// f_ij over the contacts whose two spheres both have at least 2 contacts, classes by the
-/// nearest of `diameters_m` (a packing of these classes has exactly these diameters).
-fn load_bearing_fractions(
-    packing: &cohesion_packing::io::Packing,
-    diameters_m: &[f64],
-) -> Result<Vec<(String, f64)>, cohesion_packing::PackingError> {
-    let pairs = cohesion_packing::contacts::contact_pairs(packing, &ContactOptions::default())?;
-    let mut degree = vec![0usize; packing.radii.len()];
-    for c in &pairs {
-        degree[c.i] += 1;
-        degree[c.j] += 1;
-    }
-    let class_of = |r: f64| {
-        (0..diameters_m.len())
-            .min_by(|&a, &b| {
-                (diameters_m[a] - 2.0 * r)
-                    .abs()
-                    .total_cmp(&(diameters_m[b] - 2.0 * r).abs())
-            })
-            .unwrap_or(0)
-    };
-    let k = diameters_m.len();
-    let mut counts = vec![vec![0usize; k]; k];
-    let mut total = 0usize;
-    for c in pairs
-        .iter()
-        .filter(|c| degree[c.i] >= 2 && degree[c.j] >= 2)
-    {
-        let (a, b) = (class_of(packing.radii[c.i]), class_of(packing.radii[c.j]));
-        counts[a.min(b)][a.max(b)] += 1;
-        total += 1;
-    }
-    let mut out = Vec::new();
-    for i in 0..k {
-        for j in i..k {
-            out.push((
-                format!("{i}-{j}"),
-                counts[i][j] as f64 / total.max(1) as f64,
-            ));
-        }
-    }
-    Ok(out)
 }

@@ -1,0 +1,163 @@
+//! Contact statistics of the load-bearing spheres: the backbone of a frictionless packing, the
+//! 4-core of its force-bearing contact graph, by size class.
+//!
+//! # Formula
+//! A sphere in a frictionless packing at mechanical equilibrium under a pressure carries load
+//! only if it has at least d + 1 = 4 force-bearing contacts (forces along the normals cannot
+//! balance with fewer unless all vanish). Removing, repeatedly, every sphere with fewer than 4
+//! overlapping (δ_ij > 0) contacts leaves the backbone, independent of the removal order; the
+//! spheres removed are the rattlers. Per class i: the backbone fraction b_i (backbone spheres
+//! over class spheres), Z_ij^b (contacts with backbone class-j spheres per backbone class-i
+//! sphere) and the backbone's contact fractions f_ij over unordered class pairs.
+//!
+//! # References
+//! C. S. O'Hern, L. E. Silbert, A. J. Liu, S. R. Nagel, Phys. Rev. E 68 (2003) 011306 (rattlers:
+//! fewer than d + 1 contacts, removed recursively); A. Donev, S. Torquato, F. H. Stillinger,
+//! Phys. Rev. E 71 (2005) 011105.
+
+use super::harmonic_contacts;
+use crate::PackingError;
+use crate::contacts::{assign_classes, counted_particles};
+use crate::io::Packing;
+use crate::mixture::contact_fractions;
+
+/// The backbone's statistics by size class (classes ordered by diameter, finest first).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BackboneStats {
+    /// Counted spheres of each class (periodic axes: all; walls: those a largest diameter away).
+    pub counts: Vec<usize>,
+    /// b_i: the fraction of each class's counted spheres in the backbone.
+    pub backbone_fractions: Vec<f64>,
+    /// Contacts per backbone sphere among the counted backbone spheres (6 at isostaticity).
+    pub coordination: f64,
+    /// Z_ij^b: backbone class-j neighbours per counted backbone class-i sphere (0 for a class
+    /// with none in the backbone).
+    pub partial_coordination: Vec<Vec<f64>>,
+    /// f_ij of the backbone's contacts over unordered class pairs, keyed "i-j", summing to 1
+    /// (all 0 when the backbone is empty).
+    pub contact_fractions: Vec<(String, f64)>,
+}
+
+/// The backbone statistics of a packing whose contacts are the overlaps of the generator's
+/// harmonic law; classes by `class_edges_m` (diameters, m) or, with `None`, by distinct radii.
+///
+/// # Errors
+/// [`PackingError::Invalid`] for bad class edges, more than 64 distinct radii without edges, or
+/// no counted sphere.
+///
+/// ```
+/// # use cohesion_packing::{io::read_packing, mechanics::backbone_statistics};
+/// // Simple cubic lattice squeezed by 1 %: every sphere has 6 force-bearing contacts.
+/// let mut text = String::from("# box 0 3.96 0 3.96 0 3.96 periodic\n");
+/// for i in 0..4 { for j in 0..4 { for k in 0..4 {
+///     text += &format!("{} {} {} 0.5\n", 0.99 * i as f64, 0.99 * j as f64, 0.99 * k as f64);
+/// }}}
+/// let s = backbone_statistics(&read_packing(text.as_bytes()).unwrap(), None).unwrap();
+/// assert_eq!(s.backbone_fractions, vec![1.0]);
+/// assert_eq!(s.coordination, 6.0);
+/// ```
+pub fn backbone_statistics(
+    p: &Packing,
+    class_edges_m: Option<&[f64]>,
+) -> Result<BackboneStats, PackingError> {
+    let contacts = harmonic_contacts(p)?;
+    let n = p.radii.len();
+    let alive = super::backbone(n, contacts.iter().map(|c| (c.i, c.j)));
+    let (class, k) = assign_classes(&p.radii, class_edges_m)?;
+    let counted = counted_particles(p);
+    let mut counts = vec![0usize; k];
+    let mut in_backbone = vec![0usize; k];
+    for i in (0..n).filter(|&i| counted[i]) {
+        counts[class[i]] += 1;
+        in_backbone[class[i]] += usize::from(alive[i]);
+    }
+    if counts.iter().sum::<usize>() == 0 {
+        return Err(PackingError::Invalid {
+            parameter: "packing",
+            reason: "every particle lies within one largest diameter of a wall: nothing to count"
+                .into(),
+        });
+    }
+    let mut ends = vec![vec![0usize; k]; k];
+    for c in contacts.iter().filter(|c| alive[c.i] && alive[c.j]) {
+        if counted[c.i] {
+            ends[class[c.i]][class[c.j]] += 1;
+        }
+        if counted[c.j] {
+            ends[class[c.j]][class[c.i]] += 1;
+        }
+    }
+    let per = |e: usize, m: usize| if m > 0 { e as f64 / m as f64 } else { 0.0 };
+    let z: Vec<Vec<f64>> = ends
+        .iter()
+        .zip(&in_backbone)
+        .map(|(row, &m)| row.iter().map(|&e| per(e, m)).collect())
+        .collect();
+    let backbone_n: usize = in_backbone.iter().sum();
+    let total_ends: usize = ends.iter().flatten().sum();
+    let number: Vec<f64> = in_backbone.iter().map(|&m| per(m, backbone_n)).collect();
+    let fractions = contact_fractions(&number, &z);
+    Ok(BackboneStats {
+        backbone_fractions: in_backbone
+            .iter()
+            .zip(&counts)
+            .map(|(&b, &m)| per(b, m))
+            .collect(),
+        coordination: per(total_ends, backbone_n),
+        partial_coordination: z,
+        contact_fractions: fractions
+            .into_iter()
+            .map(|((i, j), f)| (format!("{i}-{j}"), f))
+            .collect(),
+        counts,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::io::read_packing;
+
+    /// A squeezed simple cubic lattice of 64 large spheres with one small sphere in a cell's
+    /// centre: the small sphere touches nothing (a rattler); the lattice is all backbone.
+    #[test]
+    fn a_sphere_in_a_cage_is_a_rattler_and_the_cage_is_backbone() {
+        let mut text = String::from("# box 0 3.96 0 3.96 0 3.96 periodic\n");
+        for i in 0..4 {
+            for j in 0..4 {
+                for k in 0..4 {
+                    let (x, y, z) = (0.99 * i as f64, 0.99 * j as f64, 0.99 * k as f64);
+                    text += &format!("{x} {y} {z} 0.5\n");
+                }
+            }
+        }
+        text += "0.495 0.495 0.495 0.1\n";
+        let s = backbone_statistics(&read_packing(text.as_bytes()).unwrap(), None).unwrap();
+        assert_eq!(s.counts, vec![1, 64]);
+        assert_eq!(s.backbone_fractions, vec![0.0, 1.0]);
+        assert_eq!(s.partial_coordination, vec![vec![0.0, 0.0], vec![0.0, 6.0]]);
+        assert_eq!(
+            s.contact_fractions,
+            vec![
+                ("0-0".into(), 0.0),
+                ("0-1".into(), 0.0),
+                ("1-1".into(), 1.0)
+            ]
+        );
+    }
+
+    /// A chain of spheres each touching two others (a ring through the periodic box) has no
+    /// 4-core: every sphere rattles, the statistics are zeros, not NaN.
+    #[test]
+    fn a_packing_without_a_backbone_gives_zeros() {
+        let mut text = String::from("# box 0 3.96 0 10 0 10 periodic\n");
+        for i in 0..4 {
+            text += &format!("{} 5 5 0.5\n", 0.99 * i as f64);
+        }
+        let s = backbone_statistics(&read_packing(text.as_bytes()).unwrap(), None).unwrap();
+        assert_eq!(s.backbone_fractions, vec![0.0]);
+        assert_eq!(s.coordination, 0.0);
+        assert!(s.contact_fractions.iter().all(|(_, f)| *f == 0.0));
+    }
+}
