@@ -90,6 +90,38 @@ impl MeasuredPacking {
         })
     }
 
+    /// The measured quantities of a frictionless packing's load-bearing spheres: as
+    /// [`Self::from_statistics`], with Z_ij those of the backbone (the 4-core of the
+    /// force-bearing contacts) per sphere of each class, rattlers with none, and the mean
+    /// coordination theirs, as the default mixture model predicts them.
+    pub fn load_bearing(
+        name: &str,
+        stats: &ContactStats,
+        backbone: &cohesion_packing::mechanics::BackboneStats,
+    ) -> Result<Self> {
+        let mut m = Self::from_statistics(name, stats)?;
+        if backbone.counts != stats.classes.iter().map(|c| c.count).collect::<Vec<_>>() {
+            return Err(PercError::Unsupported {
+                model: "measured packing",
+                reason: "the backbone's classes are not the contact analysis's".into(),
+            });
+        }
+        let total: usize = backbone.counts.iter().sum();
+        m.partial_coordination = backbone
+            .partial_coordination
+            .iter()
+            .zip(&backbone.backbone_fractions)
+            .map(|(row, b)| row.iter().map(|z| b * z).collect())
+            .collect();
+        m.mean_coordination = m
+            .partial_coordination
+            .iter()
+            .zip(&backbone.counts)
+            .map(|(row, &c)| c as f64 / total.max(1) as f64 * row.iter().sum::<f64>())
+            .sum();
+        Ok(m)
+    }
+
     /// Z_ij and the file's mass fractions in the order of the scene's class diameters (each
     /// scene class matched to the nearest file class, within 2 % of its diameter, one to one),
     /// or an error naming both lists.
@@ -147,5 +179,43 @@ impl MeasuredPacking {
             .map(|&i| self.class_mass_fractions[i])
             .collect();
         Ok((z, x))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use cohesion_packing::mechanics::backbone_statistics;
+
+    /// A squeezed simple cubic lattice of 64 spheres with a small sphere touching one of them
+    /// (two force-bearing contacts would not hold it): within the gap tolerance the small
+    /// sphere has a contact, in the backbone it has none and the lattice keeps its 6.
+    #[test]
+    fn a_rattler_has_contacts_but_no_load_bearing_ones() {
+        let mut text = String::from("# box 0 3.96 0 3.96 0 3.96 periodic\n");
+        for i in 0..4 {
+            for j in 0..4 {
+                for k in 0..4 {
+                    let (x, y, z) = (0.99 * i as f64, 0.99 * j as f64, 0.99 * k as f64);
+                    text += &format!("{x} {y} {z} 0.5\n");
+                }
+            }
+        }
+        // Touching the sphere at the origin along the cell diagonal, overlapping it slightly.
+        let c = (0.5 + 0.1 - 1e-3) / 3f64.sqrt();
+        text += &format!("{c} {c} {c} 0.1\n");
+        let p = read_packing(text.as_bytes()).unwrap();
+        let stats = contact_statistics(&p, &ContactOptions::default()).unwrap();
+        let all = MeasuredPacking::from_statistics("cage", &stats).unwrap();
+        assert_eq!(all.partial_coordination[0][1], 1.0);
+        let b = backbone_statistics(&p, None).unwrap();
+        let lb = MeasuredPacking::load_bearing("cage", &stats, &b).unwrap();
+        assert_eq!(
+            lb.partial_coordination,
+            vec![vec![0.0, 0.0], vec![0.0, 6.0]]
+        );
+        assert!((lb.mean_coordination - 64.0 * 6.0 / 65.0).abs() < 1e-12);
+        assert_eq!(lb.class_mass_fractions, all.class_mass_fractions);
     }
 }

@@ -1,7 +1,8 @@
 //! Only what a scene needs, for packing: with `packing.tolerance` (the largest acceptable error
 //! of the contact fractions f_ij), the analytic mixture model is used where its measured error
 //! meets the tolerance; elsewhere a jammed packing of the scene's classes is simulated (seeded,
-//! cached by content in a user cache directory) and its measured contacts are used instead.
+//! cached by content in a user cache directory) and its measured load-bearing contacts (the
+//! backbone's, as the model predicts them and its error is measured) are used instead.
 //!
 //! The decision is made once, when the scene's files are read ([`Scene::decide_packing`]), and
 //! again for a sweep point only if that point's classes differ ([`Scene::refresh_packing`]).
@@ -12,6 +13,7 @@ use crate::scene::Scene;
 use cohesion_packing::contacts::{ContactOptions, contact_statistics};
 use cohesion_packing::io::{read_packing, write_packing};
 use cohesion_packing::jamming::mixture_packing::{DEFAULT_MAX_SPHERES, pack_mixture};
+use cohesion_packing::mechanics::backbone_statistics;
 use cohesion_packing::mixture::measured_error::measured_contact_fraction_error;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -155,7 +157,9 @@ fn simulated_packing(
     let stats_of = |p: &cohesion_packing::io::Packing| -> Result<Arc<MeasuredPacking>> {
         let s = contact_statistics(p, &ContactOptions::default())
             .map_err(|e| failure(e.to_string()))?;
-        Ok(Arc::new(MeasuredPacking::from_statistics(&name, &s)?))
+        // The load-bearing contacts, which the mixture model's measured error is measured on.
+        let b = backbone_statistics(p, None).map_err(|e| failure(e.to_string()))?;
+        Ok(Arc::new(MeasuredPacking::load_bearing(&name, &s, &b)?))
     };
     let cached = file.as_ref().and_then(|f| {
         let body = std::fs::read_to_string(f).ok()?;
