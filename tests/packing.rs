@@ -356,9 +356,9 @@ fn random_mixing_refuses_inputs_it_cannot_weigh() {
 
 /// The backbone mixing model against the committed simulations (docs/mixture_vs_simulation.md,
 /// docs/packing.md): every load-bearing (backbone) contact fraction within 0.025 on the fitted
-/// mixtures and 0.05 on the held-out ones, except the two held-out mixtures near the filling of
-/// the coarse voids (size ratio 5 at 10 and 25 % fines), which are within 0.16; the fines'
-/// rattler fraction within 0.03 on the fitted mixtures.
+/// mixtures and 0.05 on the held-out ones, except the held-out mixtures below the filling of the
+/// coarse voids (size ratios 3 and more at 10-25 % fines), which are within 0.23 (0.224 at 1:5
+/// and 20 % fines); the fines' rattler fraction within 0.03 on the fitted mixtures.
 #[test]
 fn shell_area_rattlers_meets_its_measured_error_on_fitted_and_held_out_simulations() {
     use cohesion::packing::mixture::{MixtureModel, predict_mixture_contacts};
@@ -379,12 +379,11 @@ fn shell_area_rattlers_meets_its_measured_error_on_fitted_and_held_out_simulatio
             .collect();
         let fitted = cohesion::packing::mixture::rattlers::in_fitted_set(&classes);
         let ratio = classes.last().unwrap().0 / classes[0].0;
-        let near_filling =
-            classes.len() == 2 && (ratio - 5.0).abs() < 1e-9 && classes[0].1 <= 0.25 + 1e-9;
+        let near_filling = classes.len() == 2 && ratio >= 3.0 - 1e-9 && classes[0].1 <= 0.25 + 1e-9;
         let bound = match (fitted, near_filling) {
             (true, _) => 0.025,
             (false, false) => 0.05,
-            (false, true) => 0.16,
+            (false, true) => 0.23,
         };
         let psd = SizeDistribution::from_mass_fractions(&classes).unwrap();
         let z = s["backbone_coordination"].as_f64().unwrap();
@@ -419,5 +418,5 @@ fn shell_area_rattlers_meets_its_measured_error_on_fitted_and_held_out_simulatio
             (false, true) => filling_n += 1,
         }
     }
-    assert_eq!((fitted_n, held_n, filling_n), (15, 15, 2));
+    assert_eq!((fitted_n, held_n, filling_n), (15, 18, 7));
 }

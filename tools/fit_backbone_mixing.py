@@ -24,8 +24,9 @@ backbone class-j neighbours, S = sum_kl nu_k nu_l w_kl, Z_b = 6.07 the backbone 
 frictionless jamming, Z_i = sum_j Z_ij; b_i follows from Z_i, iterated from b = 1 (every sphere in
 the backbone, as the 4-core is pruned from the whole contact graph) to a fixed point.
 
-Fit set: binary mixtures of size ratio 1.5 and 3 (10-90 % fines) and the three-class mixture of
-equal mass fractions. Held out: ratios 2, 5 and 10 and the other three-class mixtures.
+Fit set: binary mixtures of size ratio 1.5 and 3 at 10, 25, 40, 50, 60, 75 and 90 % fines and the
+three-class mixture of equal mass fractions. Held out: ratios 2, 5 and 10, the 15 and 20 % fines
+mixtures of every ratio (added to the grid after the fit) and the other three-class mixtures.
 
 Usage: python3 tools/fit_backbone_mixing.py [SIMULATIONS.json]   (needs numpy and scipy)
 """
@@ -45,10 +46,15 @@ MONOSIZE = 0.64
 BACKBONE_COORDINATION = 6.07
 
 
+FIT_FINES = (0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9)
+
+
 def in_fit(classes):
     if len(classes) == 2:
         ratio = classes[1][0] / classes[0][0]
-        return abs(ratio - 1.5) < 1e-9 or abs(ratio - 3.0) < 1e-9
+        fines = classes[0][1] / (classes[0][1] + classes[1][1])
+        return (abs(ratio - 1.5) < 1e-9 or abs(ratio - 3.0) < 1e-9) and any(
+            abs(fines - x) < 1e-9 for x in FIT_FINES)
     return all(abs(x - 1 / 3) < 1e-9 for _, x in classes)
 
 

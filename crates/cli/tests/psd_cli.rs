@@ -381,10 +381,10 @@ fn the_committed_error_map_is_the_committed_simulations_own() {
     let committed =
         std::fs::read_to_string(root.join("crates/packing/data/mixture_model_error.csv")).unwrap();
     assert_eq!(std::fs::read_to_string(&map).unwrap(), committed);
-    // Strict CSV: a header and 29 binary mixtures of 4 numbers.
+    // Strict CSV: a header and 37 binary mixtures of 4 numbers.
     let mut r = csv::Reader::from_reader(committed.as_bytes());
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
-    assert_eq!(rows.len(), 29);
+    assert_eq!(rows.len(), 37);
     assert!(
         rows.iter()
             .all(|x| x.iter().all(|v| v.parse::<f64>().is_ok()))

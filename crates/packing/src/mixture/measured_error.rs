@@ -148,8 +148,11 @@ mod tests {
         assert_eq!(at(10.0, 0.1), 0.0);
         // Between ratios 5 and 10 at 10 % fines: the larger of the two.
         assert_eq!(at(7.0, 0.1), 0.150998);
-        // Between ratios 3 and 5 at 10-25 % fines: the worst of the four.
-        assert_eq!(at(4.0, 0.2), 0.150998);
+        // Between ratios 3 and 5 at 20 % fines: the larger of the two (1:5, below the filling
+        // of the coarse voids, is the model's worst).
+        assert_eq!(at(4.0, 0.2), 0.224078);
+        // Between ratios 3 and 5 and 10-15 % fines: the worst of the four.
+        assert_eq!(at(4.0, 0.12), 0.150998);
         // Order of the classes does not matter.
         let e = measured_contact_fraction_error(&[(100e-6, 0.5), (50e-6, 0.5)]).unwrap();
         assert_eq!(e, Some(at(2.0, 0.5)));

@@ -40,14 +40,18 @@ pub const BACKBONE_COORDINATION: f64 = 6.07;
 pub const SKELETON_PACKING_FRACTION: f64 = 0.64;
 
 /// Whether a mixture, (diameter, mass fraction) finest first, is one of those the four
-/// constants were fitted to: a binary mixture of size ratio 1.5 or 3, or the three-class mixture
-/// of equal masses. Every other simulated mixture is held out (`cohesion mixture --accuracy`
-/// marks the fitted rows).
+/// constants were fitted to: a binary mixture of size ratio 1.5 or 3 at 10, 25, 40, 50, 60, 75
+/// or 90 % fines, or the three-class mixture of equal masses. Every other simulated mixture is
+/// held out, the 15 and 20 % fines mixtures added to the grid after the fit included
+/// (`cohesion mixture --accuracy` marks the fitted rows).
 pub fn in_fitted_set(classes: &[(f64, f64)]) -> bool {
+    const FIT_FINES: [f64; 7] = [0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9];
     match classes {
-        [(fine, _), (coarse, _)] => {
+        [(fine, x), (coarse, y)] => {
             let ratio = coarse / fine;
-            (ratio - 1.5).abs() < 1e-9 || (ratio - 3.0).abs() < 1e-9
+            let fines = x / (x + y);
+            ((ratio - 1.5).abs() < 1e-9 || (ratio - 3.0).abs() < 1e-9)
+                && FIT_FINES.iter().any(|f| (fines - f).abs() < 1e-9)
         }
         [a, b, c] => [a.1, b.1, c.1].iter().all(|x| (x - 1.0 / 3.0).abs() < 1e-9),
         _ => false,
@@ -147,8 +151,8 @@ pub fn load_bearing_weight(diameter_i: f64, diameter_j: f64) -> f64 {
 ///
 /// The structure is that of frictionless jammed packings, where it is measured
 /// (docs/mixture_vs_simulation.md): fitted mixtures within 0.024 in every f_ij; held-out ones
-/// within 0.05 except where fines are near the filling of the coarse voids (size ratio 5 at
-/// 10 and 25 % fines: 0.15 and 0.13), where which fines carry load changes fast. A frictional
+/// within 0.05 except below the filling of the coarse voids (size ratios 3–5 at 10–25 % fines:
+/// up to 0.22 at 1:5 and 20 %), where which fines carry load changes fast. A frictional
 /// packing's rattlers are not this model's (docs/packing.md).
 ///
 /// # Errors

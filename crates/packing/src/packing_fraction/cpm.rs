@@ -35,7 +35,7 @@ pub const DE_LARRARD: CpmParameters = CpmParameters {
 /// mixtures at 10, 40, 60 and 90 % fines of size ratios 1.5, 2, 3 and 5, the 1:10 mixture at
 /// 10 % and one three-class mixture (`python3 tools/fit_jammed_cpm.py`); the 25, 50 and 75 %
 /// mixtures and two three-class ones are held out. Measured (docs/mixture_vs_simulation.md):
-/// rms 0.0036 on the fit set; rms 0.0047 and at most 0.013 (1:5 at 25 % fines) held out.
+/// rms 0.0036 on the fit set; rms 0.0060 and at most 0.020 (1:5 at 20 % fines) held out.
 /// The exponents are tools/fit_jammed_cpm.py's, rounded to 4 decimals (a CI test refits them).
 pub const JAMMED_FRICTIONLESS: CpmParameters = CpmParameters {
     compaction_index: COMPACTION_VIBRATED_COMPRESSED,

@@ -12,7 +12,7 @@ pub(super) const COARSE_DIAMETER_M: f64 = 100e-6;
 /// Size ratios of the binary mixtures at every fines fraction of [`FINES`].
 pub(super) const RATIOS: [f64; 4] = [1.5, 2.0, 3.0, 5.0];
 /// Fines mass fractions of the binary mixtures.
-pub(super) const FINES: [f64; 7] = [0.1, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9];
+pub(super) const FINES: [f64; 9] = [0.1, 0.15, 0.2, 0.25, 0.4, 0.5, 0.6, 0.75, 0.9];
 /// Binary mixtures of size ratio 10, (ratio, fines): only at 10 % fines. From 25 % fines on,
 /// 150 coarse spheres need 50 000 fines or more, and the minimiser (masses ∝ d³, a mass ratio of
 /// 1 000) had not jammed 20 000 of them after 15 minutes.

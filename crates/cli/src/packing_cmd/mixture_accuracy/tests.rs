@@ -58,12 +58,12 @@ fn jammed_error(pick: impl Fn(&Simulation) -> bool) -> (f64, f64) {
 
 #[test]
 fn the_refitted_cpm_is_within_its_stated_error_on_fitted_and_held_out_mixtures() {
-    // docs/packing.md: rms 0.0036 fitted; rms 0.0047, at most 0.0128 held out.
+    // docs/packing.md: rms 0.0036 fitted; rms 0.0060, at most 0.0199 held out.
     let (rms, max) = jammed_error(|s| cpm::in_jammed_fit_set(&s.classes));
     assert!(rms < 0.0037 && max < 0.0062, "fitted: rms {rms}, max {max}");
     let (rms, max) = jammed_error(|s| !cpm::in_jammed_fit_set(&s.classes));
     assert!(
-        rms < 0.0048 && max < 0.0129,
+        rms < 0.0061 && max < 0.0200,
         "held out: rms {rms}, max {max}"
     );
     // De Larrard's constants on the same held-out mixtures: 0.045 (what the refit is for).
