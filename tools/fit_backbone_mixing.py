@@ -132,23 +132,32 @@ def summary(name, sims, params):
           f"{np.sqrt(np.mean(db**2)):.4f} max {np.max(np.abs(db)):.4f}")
 
 
+def fit(sims):
+    """The four constants, rounded as crates/packing/src/mixture/rattlers.rs states them."""
+    fit_set = [s for s in sims if in_fit(s["classes"])]
+    r = minimize(loss, START, args=(fit_set,), method="Nelder-Mead",
+                 options={"xatol": 1e-6, "fatol": 1e-12, "maxiter": 20000})
+    c, a, zh, kappa = r.x
+    return (round(c, 4), round(a, 4), round(zh, 4), round(kappa, 5))
+
+
 def main():
     path = sys.argv[1] if len(sys.argv) > 1 else "docs/data/mixture_simulations.json"
     sims = [s for s in json.load(open(path)) if s.get("backbone_contact_fractions")]
-    fit = [s for s in sims if in_fit(s["classes"])]
+    params = fit(sims)
+    print("CROSS_CONTACT = {}, BACKBONE_STEEPNESS = {}, BACKBONE_HALF_COORDINATION = {}, "
+          "VOID_CAPACITY = {}".format(*params))
+    fit_set = [s for s in sims if in_fit(s["classes"])]
     held = [s for s in sims if not in_fit(s["classes"])]
-    r = minimize(loss, START, args=(fit,), method="Nelder-Mead",
-                 options={"xatol": 1e-6, "fatol": 1e-12, "maxiter": 20000})
-    c, a, zh, kappa = r.x
-    print(f"CROSS_CONTACT = {c:.4f}, BACKBONE_STEEPNESS = {a:.4f}, "
-          f"BACKBONE_HALF_COORDINATION = {zh:.4f}, VOID_CAPACITY = {kappa:.5f} (loss {r.fun:.3e})")
-    summary("fit set", fit, r.x)
-    summary("held out", held, r.x)
+    summary("fit set", fit_set, params)
+    summary("held out", held, params)
     for s in sims:
-        df, db = errors(s, r.x)
-        print(f"  {'fit ' if in_fit(s['classes']) else 'held'} {[round(d / s['classes'][-1][0], 3) for d, _ in s['classes']]} "
+        df, db = errors(s, params)
+        ratios = [round(d / s["classes"][-1][0], 3) for d, _ in s["classes"]]
+        print(f"  {'fit ' if in_fit(s['classes']) else 'held'} {ratios} "
               f"{[round(x, 2) for _, x in s['classes']]}: max|df| {np.max(np.abs(df)):.3f} "
-              f"b sim {np.round(s['backbone_fractions'], 3)} pred {np.round(np.array(s['backbone_fractions']) + db, 3)}")
+              f"b sim {np.round(s['backbone_fractions'], 3)} "
+              f"pred {np.round(np.array(s['backbone_fractions']) + db, 3)}")
 
 
 if __name__ == "__main__":
