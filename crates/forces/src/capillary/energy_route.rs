@@ -5,7 +5,7 @@
 //! closed forms; they deviate from exact Young–Laplace solutions by tens of per cent at large
 //! V/R³, large θ and near rupture.
 
-use super::rupture::{beyond_lian_rupture, lian_rupture_distance_m};
+use super::rupture::lian_rupture_distance_m;
 use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
 use crate::error::{ForceError, Result};
 use crate::geometry::Geometry;
@@ -155,14 +155,13 @@ pub fn sphere_sphere_energy_route(
 /// Both geometries share one form. With the reduced radius R_red = R (plane) or R*/2 (spheres),
 /// c = V/(πR_red) and q = H + √(H² + c): the immersion height is c/q (sphere–plane) or c/(2q)
 /// (spheres), the Laplace share 1/(1 + H/d) (resp. 1/(1 + H/(2d))) is c/(c + Hq) in both, so
-/// the first term is 4γV cosθ/(c + Hq), and the contact radius is √((2V/π)/q) in both.
-/// Four divisions and two square roots, no cancellation, exact at H = 0.
+/// the first term is 4γV cosθ/(c + Hq), and the contact radius is √((2V/π)/q) in both. With
+/// r = √(H² + c), c + Hq = q r, so both take one reciprocal 1/(q r): α² = (2V/(πR₁²)) r/(q r).
+/// The per-bridge factors come with the bridge ([`Bridge`] computes them once); per gap one
+/// division and two square roots, no cancellation, exact at H = 0.
 fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
     let theta = bridge.contact_angle();
-    let gamma = bridge.surface_tension_n_m();
     let v = bridge.volume_m3();
-    let g = bridge.geometry();
-    let r1 = g.smaller_radius_m();
     if v == 0.0 {
         // The vanishing bridge: its Derjaguin limit at contact, nothing at any gap.
         let f = if h == 0.0 {
@@ -172,11 +171,8 @@ fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
         };
         return Ok((crate::error::check::finite_result("rabinovich", f)?, 0.0));
     }
-    let inverse_reduced_radius = match g {
-        Geometry::SpherePlane { radius_m } => 1.0 / radius_m,
-        Geometry::SphereSphere { r1_m, r2_m } => 1.0 / r1_m + 1.0 / r2_m,
-    };
-    let c = v / PI * inverse_reduced_radius;
+    let factors = bridge.small_bridge_factors();
+    let c = factors.immersion_c_m2;
     // H² may underflow harmlessly; only its overflow needs the (slower) hypot.
     let root = if h < 1e150 && c < 1e300 {
         (h * h + c).sqrt()
@@ -184,8 +180,8 @@ fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
         h.hypot(c.sqrt())
     };
     let q = h + root;
-    let laplace_n = 4.0 * gamma * v * theta.cos() / (c + h * q);
-    let alpha_squared = (2.0 * v / PI) / (q * r1 * r1);
+    let laplace_n = factors.laplace_numerator_n_m2 / (q * root);
+    let alpha_squared = factors.filling_scale_m / q;
     let alpha = alpha_squared.sqrt();
     if !(alpha < FRAC_PI_2) {
         return Err(ForceError::OutsideDomain {
@@ -198,7 +194,7 @@ fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
     }
     let (sin_a, cos_a) = sin_cos_from_square(alpha, alpha_squared);
     let sin_theta_plus_alpha = theta.sin() * cos_a + theta.cos() * sin_a;
-    let contact_line_n = 2.0 * PI * gamma * r1 * sin_a * sin_theta_plus_alpha;
+    let contact_line_n = factors.contact_line_n * sin_a * sin_theta_plus_alpha;
     let force = laplace_n + contact_line_n;
     Ok((
         crate::error::check::finite_result("rabinovich", force)?,
@@ -223,7 +219,7 @@ impl CapillaryModel for EnergyRoute {
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
         bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
-        if beyond_lian_rupture(bridge.volume_m3(), bridge.contact_angle(), h) {
+        if bridge.beyond_lian_rupture(h) {
             return Ok(CapillaryForce::RUPTURED);
         }
         let (force_n, alpha) = evaluate(bridge, h)?;

@@ -41,6 +41,44 @@ pub struct Bridge {
     contact_angle: ContactAngle,
     second_contact_angle: ContactAngle,
     surface_tension_n_m: f64,
+    /// The small-bridge factors of the closed forms, decided once per bridge.
+    small: SmallBridgeFactors,
+}
+
+/// Per-bridge factors of the small-bridge closed forms (energy route): with R_red = R
+/// (sphere–plane) or R₁R₂/(R₁ + R₂) (spheres), c = V/(π R_red) (m²), s = 2V/(π R₁²) (m), R₁
+/// the smaller radius, 4γV cos θ and 2πγR₁. Computed once in [`Bridge::new`]: a force
+/// evaluation then needs no division by the geometry (`capillary/model_rabinovich` 36–38 →
+/// 30 ns in one criterion run).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SmallBridgeFactors {
+    /// c = V/(π R_red) (m²).
+    pub(crate) immersion_c_m2: f64,
+    /// s = 2V/(π R₁²) (m): α² = s/q for q = H + √(H² + c).
+    pub(crate) filling_scale_m: f64,
+    /// 4γV cos θ (N m²), over q √(H² + c) the Laplace term.
+    pub(crate) laplace_numerator_n_m2: f64,
+    /// 2πγR₁ (N), times sin α sin(θ + α) the contact-line term.
+    pub(crate) contact_line_n: f64,
+    /// (1 + θ/2)³V(1 + 8ε) (m³): Lian's rupture distance cubed, with its rounding margin.
+    pub(crate) lian_rupture_cube_m3: f64,
+}
+
+impl SmallBridgeFactors {
+    fn new(geometry: Geometry, volume_m3: f64, angle: ContactAngle, gamma_n_m: f64) -> Self {
+        let inverse_reduced_radius = match geometry {
+            Geometry::SpherePlane { radius_m } => 1.0 / radius_m,
+            Geometry::SphereSphere { r1_m, r2_m } => 1.0 / r1_m + 1.0 / r2_m,
+        };
+        let r1 = geometry.smaller_radius_m();
+        Self {
+            immersion_c_m2: volume_m3 / core::f64::consts::PI * inverse_reduced_radius,
+            filling_scale_m: (2.0 * volume_m3 / core::f64::consts::PI) / (r1 * r1),
+            laplace_numerator_n_m2: 4.0 * gamma_n_m * volume_m3 * angle.cos(),
+            contact_line_n: 2.0 * core::f64::consts::PI * gamma_n_m * r1,
+            lian_rupture_cube_m3: rupture::lian_rupture_cube_m3(volume_m3, angle),
+        }
+    }
 }
 
 impl Bridge {
@@ -59,12 +97,15 @@ impl Bridge {
             Geometry::SpherePlane { radius_m } => Geometry::sphere_plane(radius_m)?,
             Geometry::SphereSphere { r1_m, r2_m } => Geometry::sphere_sphere(r1_m, r2_m)?,
         };
+        let volume_m3 = check::non_negative("volume_m3", volume_m3)?;
+        let surface_tension_n_m = check::positive("surface_tension_n_m", surface_tension_n_m)?;
         Ok(Self {
             geometry,
-            volume_m3: check::non_negative("volume_m3", volume_m3)?,
+            volume_m3,
             contact_angle,
             second_contact_angle: contact_angle,
-            surface_tension_n_m: check::positive("surface_tension_n_m", surface_tension_n_m)?,
+            surface_tension_n_m,
+            small: SmallBridgeFactors::new(geometry, volume_m3, contact_angle, surface_tension_n_m),
         })
     }
 
@@ -132,6 +173,21 @@ impl Bridge {
     /// Contact angle on the (first) solid.
     pub fn contact_angle(&self) -> ContactAngle {
         self.contact_angle
+    }
+
+    /// The small-bridge factors of the closed forms.
+    pub(crate) fn small_bridge_factors(&self) -> SmallBridgeFactors {
+        self.small
+    }
+
+    /// Whether a gap (≥ 0) lies beyond Lian's rupture distance (1 + θ/2)V^{1/3} of this bridge,
+    /// compared as cubes with the cube the bridge keeps (`rupture::beyond_lian_rupture`).
+    pub(crate) fn beyond_lian_rupture(&self, separation_m: f64) -> bool {
+        rupture::beyond_lian_cube(
+            self.small.lian_rupture_cube_m3,
+            self.volume_m3,
+            separation_m,
+        )
     }
 
     /// Surface tension γ (N/m).

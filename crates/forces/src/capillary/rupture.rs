@@ -29,15 +29,33 @@ pub fn lian_rupture_distance_m(volume_m3: f64, contact_angle: ContactAngle) -> R
 /// models' hot paths take no cube root (21 ns of a 45 ns energy-route evaluation, criterion).
 /// The margin of 8ε keeps H = [`lian_rupture_distance_m`] itself on the bridge's side despite
 /// rounding; a vanishing bridge is ruptured at any gap.
+#[cfg(test)]
 pub(crate) fn beyond_lian_rupture(
     volume_m3: f64,
     contact_angle: ContactAngle,
     separation_m: f64,
 ) -> bool {
+    beyond_lian_cube(
+        lian_rupture_cube_m3(volume_m3, contact_angle),
+        volume_m3,
+        separation_m,
+    )
+}
+
+/// (1 + θ/2)³V(1 + 8ε): the cube [`beyond_lian_rupture`] compares H³ with, which a [`Bridge`]
+/// keeps (`Bridge::beyond_lian_rupture`).
+///
+/// [`Bridge`]: super::Bridge
+pub(crate) fn lian_rupture_cube_m3(volume_m3: f64, contact_angle: ContactAngle) -> f64 {
     let k = 1.0 + 0.5 * contact_angle.radians();
-    let limit = k * k * k * volume_m3 * (1.0 + 8.0 * f64::EPSILON);
+    k * k * k * volume_m3 * (1.0 + 8.0 * f64::EPSILON)
+}
+
+/// Whether H³ exceeds the cube `limit_m3` of [`lian_rupture_cube_m3`] (always, for H > 0 and
+/// a vanishing bridge).
+pub(crate) fn beyond_lian_cube(limit_m3: f64, volume_m3: f64, separation_m: f64) -> bool {
     let h = separation_m;
-    h > 0.0 && (volume_m3 == 0.0 || h * h * h > limit)
+    h > 0.0 && (volume_m3 == 0.0 || h * h * h > limit_m3)
 }
 
 #[cfg(test)]

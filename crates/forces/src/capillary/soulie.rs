@@ -80,7 +80,7 @@ impl CapillaryModel for Soulie {
         let h = check_separation(separation_m)?;
         let (r1, r2, v) = self.radii(bridge)?;
         let theta = bridge.contact_angle().radians();
-        if super::rupture::beyond_lian_rupture(bridge.volume_m3(), bridge.contact_angle(), h) {
+        if bridge.beyond_lian_rupture(h) {
             return Ok(CapillaryForce::RUPTURED);
         }
         let (a, b, c) = soulie_coefficients(v, theta);

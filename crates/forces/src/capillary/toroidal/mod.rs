@@ -8,7 +8,7 @@ mod filling_angle;
 mod meridian;
 mod moments;
 
-use super::rupture::{beyond_lian_rupture, lian_rupture_distance_m};
+use super::rupture::lian_rupture_distance_m;
 use super::{Bridge, CapillaryForce, CapillaryModel, check_separation};
 use crate::angle::ContactAngle;
 use crate::error::{ForceError, Result};
@@ -116,9 +116,7 @@ impl CapillaryModel for Toroidal {
     fn force(&self, bridge: &Bridge, separation_m: f64) -> Result<CapillaryForce> {
         bridge.require_one_contact_angle(self.name())?;
         let h = check_separation(separation_m)?;
-        if beyond_lian_rupture(bridge.volume_m3(), bridge.contact_angle(), h)
-            || bridge.volume_m3() == 0.0
-        {
+        if bridge.beyond_lian_rupture(h) || bridge.volume_m3() == 0.0 {
             return Ok(CapillaryForce::RUPTURED);
         }
         if !(bridge.contact_angle().cos() > 0.0) {
