@@ -185,7 +185,19 @@ proptest! {
                 }
             }
             prop_assert!((m.contact_fractions.iter().map(|c| c.1).sum::<f64>() - 1.0).abs() < 1e-12);
-            prop_assert!((m.mean_coordination / z - 1.0).abs() < 1e-12);
+            // Random mixing keeps the mean; the backbone model gives its rattlers none, relative
+            // to the rattlers of a monosize packing (docs/packing.md).
+            let expected = match &m.rattler_fractions {
+                None => z,
+                Some(r) => {
+                    let mono = SizeDistribution::from_mass_fractions(&[(1e-4, 1.0)]).unwrap();
+                    let b1 = 1.0 - predict_mixture_contacts(&mono, model, z).unwrap()
+                        .rattler_fractions.unwrap()[0];
+                    z * n.iter().zip(r).map(|(a, x)| a * (1.0 - x)).sum::<f64>() / b1
+                }
+            };
+            // (1 − r loses digits where nearly a whole class rattles: compared to z, not to itself.)
+            prop_assert!((m.mean_coordination - expected).abs() < 1e-12 * z, "{} {} {}", model.name(), m.mean_coordination, expected);
         }
     }
 

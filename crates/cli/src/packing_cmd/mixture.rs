@@ -53,8 +53,9 @@ pub struct MixtureArgs {
     /// Model that predicts the packing fraction when --packing-fraction is absent.
     #[arg(long, value_enum, default_value_t = PackingModel::Cpm)]
     pub packing_model: PackingModel,
-    /// Mean coordination; shell-area-rattlers gives the rattlers none (default: Rumpf Zε = π at
-    /// the packing fraction).
+    /// Mean coordination, as of a monosize packing; shell-area-rattlers gives it to the
+    /// load-bearing spheres and the rattlers none (default: Rumpf Zε = π at the packing
+    /// fraction).
     #[arg(long)]
     pub coordination: Option<f64>,
     /// Output format.

@@ -144,10 +144,13 @@ pub fn load_bearing_weight(diameter_i: f64, diameter_j: f64) -> f64 {
 /// b_i = g_i / (1 + exp(−a (Z_i^b − Z_half))) (g_i the [`void_filling`] law, a =
 /// [`BACKBONE_STEEPNESS`], Z_half = [`BACKBONE_HALF_COORDINATION`], Z_b =
 /// [`BACKBONE_COORDINATION`]), iterated (half steps) from b = 1 (every sphere in the backbone,
-/// as the 4-core is pruned from the whole packing) to a fixed point. Returned per class-i
-/// sphere, rattlers with none, scaled to the mean: Z_ij = Z̄ b_i Z_ij^b / Σ_k n_k b_k Z_k^b, so
-/// n_i Z_ij = n_j Z_ji and Σ n_i Z_i = Z̄ (one class: Z_11 = Z̄); the rattler fractions are
-/// 1 − b_i and f_ij the backbone's contact fractions, neither depending on Z̄.
+/// as the 4-core is pruned from the whole packing) to a fixed point. Z̄ is read as a monosize
+/// packing's mean coordination over all its spheres (what a coordination correlation or a
+/// scene gives), whose fraction b₁ = law(Z_b) ≈ 0.99 carries load; so the load-bearing spheres
+/// of the mixture carry Z̄/b₁ and the returned Z_ij, per class-i sphere with rattlers at none,
+/// are Z_ij = (Z̄/(b₁ Z_b)) b_i Z_ij^b: n_i Z_ij = n_j Z_ji, Σ n_i Z_i = Z̄ Σ n_i b_i / b₁ (below
+/// Z̄ where more spheres rattle than in a monosize packing; one class: Z_11 = Z̄). The rattler
+/// fractions 1 − b_i and the backbone's contact fractions f_ij do not depend on Z̄.
 ///
 /// The structure is that of frictionless jammed packings, where it is measured
 /// (docs/mixture_vs_simulation.md): fitted mixtures within 0.024 in every f_ij; held-out ones
@@ -200,18 +203,18 @@ pub fn load_bearing_contacts(
         backbone_coordinations(n, &b, &w, BACKBONE_COORDINATION, &mut z);
         let mut change: f64 = 0.0;
         for i in 0..k {
-            let zi: f64 = z[i].iter().sum();
-            let law = 1.0 / (1.0 + (-BACKBONE_STEEPNESS * (zi - BACKBONE_HALF_COORDINATION)).exp());
-            let next = 0.5 * (b[i] + g[i] * law);
+            let next = 0.5 * (b[i] + g[i] * coordination_law(z[i].iter().sum()));
             change = change.max((next - b[i]).abs());
             b[i] = next;
         }
         if change < 1e-13 {
             backbone_coordinations(n, &b, &w, BACKBONE_COORDINATION, &mut z);
-            let carried: f64 = (0..k).map(|i| n[i] * b[i] * z[i].iter().sum::<f64>()).sum();
+            // One class settles at b = law(Z_b): Z̄ is a monosize packing's mean over all its
+            // spheres, so its load-bearing ones carry Z̄/law(Z_b).
+            let scale = mean_coordination
+                / (BACKBONE_COORDINATION * coordination_law(BACKBONE_COORDINATION));
             for (row, bi) in z.iter_mut().zip(&b) {
-                row.iter_mut()
-                    .for_each(|v| *v *= mean_coordination * bi / carried);
+                row.iter_mut().for_each(|v| *v *= scale * bi);
             }
             let zi: Vec<f64> = z.iter().map(|row| row.iter().sum()).collect();
             let mean = n.iter().zip(&zi).map(|(a, b)| a * b).sum();
@@ -228,6 +231,11 @@ pub fn load_bearing_contacts(
         parameter: "classes",
         reason: "the backbone fractions did not settle".into(),
     })
+}
+
+/// 1/(1 + exp(−a (Z − Z_half))): the coordination law of the backbone fractions.
+fn coordination_law(z: f64) -> f64 {
+    1.0 / (1.0 + (-BACKBONE_STEEPNESS * (z - BACKBONE_HALF_COORDINATION)).exp())
 }
 
 /// Z_ij^b = Z_b ν_j w_ij / S of a backbone class-i sphere, into `z`.
@@ -277,7 +285,14 @@ mod tests {
             let n = d.number_fractions();
             let z = &m.partial_coordination;
             assert!((n[0] * z[0][1] - n[1] * z[1][0]).abs() < 1e-12);
-            assert!((m.mean_coordination - 6.0).abs() < 1e-9);
+            let carried: f64 = n.iter().zip(r).map(|(a, x)| a * (1.0 - x)).sum();
+            let expected = 6.0 * carried / law(BACKBONE_COORDINATION);
+            assert!((m.mean_coordination - expected).abs() < 1e-9 * expected);
+            // Where nearly all fines rattle the coarse skeleton keeps about a monosize packing's
+            // coordination (it does not take the rattlers' share of the mean).
+            if fines <= 0.1 && ratio >= 5.0 {
+                assert!(m.class_coordination[1] < 7.5, "{ratio} {fines}: {m:?}");
+            }
             assert!(r[0] >= r[1], "{ratio} {fines}: {r:?}");
             assert!(r.iter().all(|x| (0.0..=1.0).contains(x)));
         }
