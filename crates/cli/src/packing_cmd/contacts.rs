@@ -2,7 +2,6 @@
 //! frame) or a data file, and its pairs for `force --input`.
 
 use super::*;
-use cohesion_packing::mechanics::{BackboneStats, backbone_statistics};
 
 /// `cohesion contacts`.
 #[derive(Debug, Args)]
@@ -53,60 +52,6 @@ pub struct ContactsArgs {
 fn stats_json(s: &ContactStats) -> Result<Value, CliError> {
     // The library's serialization is the report (field order and all).
     serde_json::to_value(s).map_err(|e| CliError::Failure(format!("contacts report: {e}")))
-}
-
-/// The report with the backbone's statistics appended (`backbone_coordination`,
-/// `backbone_fractions` per class, `backbone_partial_coordination`, `backbone_contact_fractions`
-/// keyed "i-j"): the load-bearing spheres by the frictionless criterion.
-fn with_backbone(
-    mut v: Value,
-    p: &Packing,
-    opts: &ContactOptions,
-) -> Result<(Value, BackboneStats), CliError> {
-    let b = backbone_statistics(p, opts.class_edges_m.as_deref())
-        .map_err(|e| CliError::input(format!("backbone: {e}")))?;
-    if let Value::Object(m) = &mut v {
-        m.insert("backbone_coordination".into(), json!(b.coordination));
-        m.insert("backbone_fractions".into(), json!(b.backbone_fractions));
-        m.insert(
-            "backbone_partial_coordination".into(),
-            json!(b.partial_coordination),
-        );
-        let fractions: serde_json::Map<String, Value> = b
-            .contact_fractions
-            .iter()
-            .map(|(k, f)| (k.clone(), json!(f)))
-            .collect();
-        m.insert(
-            "backbone_contact_fractions".into(),
-            Value::Object(fractions),
-        );
-    }
-    Ok((v, b))
-}
-
-/// The text lines of the backbone.
-fn write_backbone_lines(w: &mut dyn Write, b: &BackboneStats) -> std::io::Result<()> {
-    writeln!(
-        w,
-        "  backbone (4-core of the overlapping contacts, the frictionless criterion): coordination {:.4}",
-        b.coordination
-    )?;
-    for (i, (f, z)) in b
-        .backbone_fractions
-        .iter()
-        .zip(&b.partial_coordination)
-        .enumerate()
-    {
-        writeln!(
-            w,
-            "    class {i}: {f:.4} of its particles, Z^b_i{i} = {z:?}"
-        )?;
-    }
-    for (k, f) in &b.contact_fractions {
-        writeln!(w, "    f^b_{k} = {f:.5}")?;
-    }
-    Ok(())
 }
 
 /// The bridge columns of `--pairs`, checked (a value a bridge cannot have is refused here, not
@@ -189,8 +134,7 @@ fn write_frames(
     }
     let values: Vec<(Option<u64>, Value)> = reports
         .iter()
-        .zip(frames)
-        .map(|((t, s), (_, p))| Ok((*t, with_backbone(stats_json(s)?, p, opts)?.0)))
+        .map(|(t, s)| Ok((*t, stats_json(s)?)))
         .collect::<Result<_, CliError>>()?;
     let mut sink = Sink::open(a.output.as_deref())?;
     let w = sink.writer();
@@ -304,7 +248,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
             );
         }
     }
-    let (v, backbone) = with_backbone(stats_json(&s)?, &packing, &opts)?;
+    let v = stats_json(&s)?;
     let mut sink = Sink::open(a.output.as_deref())?;
     write_value(&mut sink, a.format, &v, |w| {
         writeln!(
@@ -314,7 +258,6 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
         )?;
         write_contact_lines(w, &s)?;
         writeln!(w, "  histogram {:?}", s.coordination_histogram)?;
-        write_backbone_lines(w, &backbone)?;
         if let Some(f) = &s.fabric {
             writeln!(
                 w,
