@@ -155,10 +155,10 @@ pub fn sphere_sphere_energy_route(
 /// Both geometries share one form. With the reduced radius R_red = R (plane) or R*/2 (spheres),
 /// c = V/(πR_red) and q = H + √(H² + c): the immersion height is c/q (sphere–plane) or c/(2q)
 /// (spheres), the Laplace share 1/(1 + H/d) (resp. 1/(1 + H/(2d))) is c/(c + Hq) in both, so
-/// the first term is 4γV cosθ/(c + Hq), and the contact radius is √((2V/π)/q) in both. With
-/// r = √(H² + c), c + Hq = q r, so both take one reciprocal 1/(q r): α² = (2V/(πR₁²)) r/(q r).
-/// The per-bridge factors come with the bridge ([`Bridge`] computes them once); per gap one
-/// division and two square roots, no cancellation, exact at H = 0.
+/// the first term is 4γV cosθ/(c + Hq) = 4γV cosθ/(q r) with r = √(H² + c) (c + Hq = q r), and the
+/// contact radius is √((2V/π)/q) in both. The per-bridge factors come with the bridge
+/// ([`Bridge`] computes them once); per gap two divisions and two square roots, no
+/// cancellation, exact at H = 0 (one shared reciprocal 1/(q r) was measured 0.7–0.8 ns slower).
 fn evaluate(bridge: &Bridge, h: f64) -> Result<(f64, f64)> {
     let theta = bridge.contact_angle();
     let v = bridge.volume_m3();

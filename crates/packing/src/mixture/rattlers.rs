@@ -182,8 +182,8 @@ pub fn load_bearing_contacts(
 ) -> Result<MixtureContacts, PackingError> {
     let n = distribution.number_fractions();
     let diameters = distribution.diameters_m();
-    let scale = diameters.iter().cloned().fold(0.0, f64::max);
-    let d: Vec<f64> = diameters.iter().map(|x| x / scale).collect();
+    let d_max = diameters.iter().cloned().fold(0.0, f64::max);
+    let d: Vec<f64> = diameters.iter().map(|x| x / d_max).collect();
     let k = n.len();
     let w: Vec<Vec<f64>> = (0..k)
         .map(|i| (0..k).map(|j| load_bearing_weight(d[i], d[j])).collect())
