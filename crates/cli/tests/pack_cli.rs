@@ -380,3 +380,46 @@ fn every_frame_of_a_dump_or_the_one_asked_for() {
         assert!(text(&o.stderr).contains(expected), "{}", text(&o.stderr));
     }
 }
+
+/// `contacts` reports the backbone: a small sphere touching one sphere of a squeezed lattice
+/// has a contact within the gap tolerance but no load-bearing one (JSON, CSV and text agree).
+#[test]
+fn contacts_reports_the_load_bearing_backbone_per_class() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("cage.txt");
+    let mut body = String::from("# box 0 3.96 0 3.96 0 3.96 periodic\n");
+    for i in 0..4 {
+        for j in 0..4 {
+            for k in 0..4 {
+                let (x, y, z) = (0.99 * i as f64, 0.99 * j as f64, 0.99 * k as f64);
+                body += &format!("{x} {y} {z} 0.5\n");
+            }
+        }
+    }
+    let c = (0.5 + 0.1 - 1e-3) / 3f64.sqrt();
+    body += &format!("{c} {c} {c} 0.1\n");
+    std::fs::write(&file, body).unwrap();
+    let run = |format: &str| {
+        let o = cohesion(&["contacts", file.to_str().unwrap(), "--format", format]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        text(&o.stdout)
+    };
+    let v: serde_json::Value = serde_json::from_str(&run("json")).unwrap();
+    assert_eq!(v["backbone_fractions"], serde_json::json!([0.0, 1.0]));
+    assert_eq!(v["backbone_coordination"], serde_json::json!(6.0));
+    assert_eq!(
+        v["backbone_contact_fractions"]["1-1"],
+        serde_json::json!(1.0)
+    );
+    assert_eq!(v["partial_coordination"][0][1], serde_json::json!(1.0));
+    let csv = run("csv");
+    let mut r = csv::Reader::from_reader(csv.as_bytes());
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert!(
+        rows.iter().any(|x| &x[0] == "backbone_fractions"
+            && &x[1] == "0"
+            && x[3].parse::<f64>() == Ok(0.0)),
+        "{csv}"
+    );
+    assert!(run("text").contains("class 0: 0.0000 of its particles"));
+}

@@ -369,7 +369,7 @@ pub fn contact_pairs(p: &Packing, opts: &ContactOptions) -> Result<Vec<ContactPa
     Ok(pairs)
 }
 /// Pairs keyed "i-j", serialized as a map.
-struct KeyedPairs<'a, T>(&'a [(String, T)]);
+pub(crate) struct KeyedPairs<'a, T>(pub(crate) &'a [(String, T)]);
 
 impl<T: serde::Serialize> serde::Serialize for KeyedPairs<'_, T> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {

@@ -16,6 +16,7 @@
 //!   [`cell_bins`]: the counting-sort cell bins under both neighbour searches.
 
 pub mod cell_bins;
+pub mod contact_report;
 pub mod contact_search;
 pub mod contacts;
 pub mod coordination;

@@ -2,7 +2,8 @@
 //! LAMMPS/LIGGGHTS dumps and the predicted statistics of a size distribution, with the reports
 //! of `cohesion pack`, `contacts` and `mixture` (the library's serializations).
 
-use cohesion_packing::contacts::{ContactOptions, contact_statistics};
+use cohesion_packing::contact_report::contact_report;
+use cohesion_packing::contacts::ContactOptions;
 use cohesion_packing::io::{Frames, Packing, read_lammps_dump_frames};
 use cohesion_packing::jamming::{JammingOptions, generate_jammed_packing};
 use cohesion_packing::mixture::MixtureModel;
@@ -147,10 +148,10 @@ pub fn contacts_json(
         class_edges_m,
         ..Default::default()
     };
-    let stats = py
-        .detach(|| contact_statistics(&p, &opts))
+    let report = py
+        .detach(|| contact_report(&p, &opts))
         .map_err(|e| value_error(f, e))?;
-    json(f, &stats)
+    json(f, &report)
 }
 
 /// The frames of a LAMMPS/LIGGGHTS text dump: `frame` an index from 0, -1 for the last, or

@@ -2,6 +2,8 @@
 //! frame) or a data file, and its pairs for `force --input`.
 
 use super::*;
+use cohesion_packing::contact_report::{ContactReport, contact_report};
+use cohesion_packing::mechanics::BackboneStats;
 
 /// `cohesion contacts`.
 #[derive(Debug, Args)]
@@ -49,9 +51,33 @@ pub struct ContactsArgs {
     pub output: Option<PathBuf>,
 }
 
-fn stats_json(s: &ContactStats) -> Result<Value, CliError> {
-    // The library's serialization is the report (field order and all).
-    serde_json::to_value(s).map_err(|e| CliError::Failure(format!("contacts report: {e}")))
+fn report_json(r: &ContactReport) -> Result<Value, CliError> {
+    // The library's serialization is the report (field order and all), as the binding's.
+    serde_json::to_value(r).map_err(|e| CliError::Failure(format!("contacts report: {e}")))
+}
+
+/// The text lines of the backbone.
+fn write_backbone_lines(w: &mut dyn Write, b: &BackboneStats) -> std::io::Result<()> {
+    writeln!(
+        w,
+        "  backbone (4-core of the overlapping contacts, the frictionless criterion): coordination {:.4}",
+        b.coordination
+    )?;
+    for (i, (f, z)) in b
+        .backbone_fractions
+        .iter()
+        .zip(&b.partial_coordination)
+        .enumerate()
+    {
+        writeln!(
+            w,
+            "    class {i}: {f:.4} of its particles load-bearing, Z^b_i{i} = {z:?}"
+        )?;
+    }
+    for (k, f) in &b.contact_fractions {
+        writeln!(w, "    f^b_{k} = {f:.5}")?;
+    }
+    Ok(())
 }
 
 /// The bridge columns of `--pairs`, checked (a value a bridge cannot have is refused here, not
@@ -128,13 +154,13 @@ fn write_frames(
 ) -> Result<(), CliError> {
     let mut reports = Vec::with_capacity(frames.len());
     for (t, p) in frames {
-        let s = contact_statistics(p, opts)
+        let r = contact_report(p, opts)
             .map_err(|e| CliError::input(format!("{name}: timestep {}: {e}", t.unwrap_or(0))))?;
-        reports.push((*t, s));
+        reports.push((*t, r));
     }
     let values: Vec<(Option<u64>, Value)> = reports
         .iter()
-        .map(|(t, s)| Ok((*t, stats_json(s)?)))
+        .map(|(t, r)| Ok((*t, report_json(r)?)))
         .collect::<Result<_, CliError>>()?;
     let mut sink = Sink::open(a.output.as_deref())?;
     let w = sink.writer();
@@ -159,11 +185,25 @@ fn write_frames(
         Format::Text => {
             let io = |e| CliError::io("output", e);
             writeln!(w, "Contacts of {name}, {} frames:", reports.len()).map_err(io)?;
-            for (t, s) in &reports {
+            for (t, r) in &reports {
+                let s = &r.stats;
                 writeln!(
                     w,
                     "  timestep {}: {} particles, {} contacts, packing fraction {:.5}, mean coordination {:.4}, mechanical {:.4} (rattlers {:.4})",
                     t.unwrap_or(0), s.particles, s.contacts, s.packing_fraction, s.mean_coordination, s.mechanical_coordination, s.rattler_fraction
+                )
+                .map_err(io)?;
+                let fractions: Vec<String> = r
+                    .backbone
+                    .backbone_fractions
+                    .iter()
+                    .map(|f| format!("{f:.4}"))
+                    .collect();
+                writeln!(
+                    w,
+                    "    backbone coordination {:.4}, load-bearing fraction per class [{}]",
+                    r.backbone.coordination,
+                    fractions.join(", ")
                 )
                 .map_err(io)?;
             }
@@ -236,8 +276,9 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
         return write_frames(&a, &name, &frames, &opts);
     }
     let (_, packing) = frames.remove(0);
-    let s =
-        contact_statistics(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    let report =
+        contact_report(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    let s = &report.stats;
     if let Some(path) = &a.pairs {
         let bridge = bridge_columns(&a)?;
         let (n, overlapping, deepest) = pairs::write_pairs(path, &packing, &opts, bridge)?;
@@ -248,7 +289,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
             );
         }
     }
-    let v = stats_json(&s)?;
+    let v = report_json(&report)?;
     let mut sink = Sink::open(a.output.as_deref())?;
     write_value(&mut sink, a.format, &v, |w| {
         writeln!(
@@ -256,8 +297,9 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
             "Contacts of {name}: {} particles counted of {}, {} contacts",
             s.particles, s.particles_total, s.contacts
         )?;
-        write_contact_lines(w, &s)?;
+        write_contact_lines(w, s)?;
         writeln!(w, "  histogram {:?}", s.coordination_histogram)?;
+        write_backbone_lines(w, &report.backbone)?;
         if let Some(f) = &s.fabric {
             writeln!(
                 w,

@@ -4,7 +4,7 @@
 use crate::error::CliError;
 use crate::output::{Format, Sink, write_json_pretty};
 use clap::Args;
-use cohesion_packing::contacts::{ContactOptions, ContactStats, contact_statistics};
+use cohesion_packing::contacts::{ContactOptions, ContactStats};
 use cohesion_packing::io::{Frames, Packing, read_lammps_dump_frames, read_packing};
 use cohesion_packing::mixture::MixtureModel;
 use cohesion_packing::mixture::report::{MixtureRequest, PackingFractionModel, mixture_report};
