@@ -1,14 +1,17 @@
 //! Measures the interpolated exact solver against the exact solver in every region of its
 //! domain (stratified seeded random points, edges included) and writes the bounds CSV.
 //!
-//! `cargo run --release -p cohesion-forces --example young_laplace_table_bounds > crates/forces/data/young_laplace_table_bounds.csv`
+//! `cargo run --release -p cohesion-forces --example young_laplace_table_bounds -- 2000 1 fine > crates/forces/data/young_laplace_table_bounds.csv`
+//! `cargo run --release -p cohesion-forces --example young_laplace_table_bounds -- 2000 1 coarse > crates/forces/data/young_laplace_table_bounds_coarse.csv`
 //!
-//! An optional argument sets the points per region (default 2 000: 1 280 000 points in all) and a
-//! second one the seed (default 1); the report of a run with another seed is the check that the
-//! committed bounds hold on points they were not measured on.
+//! The arguments: the points per region (default 2 000: 1 600 000 points in all), the seed
+//! (default 1; a run with another seed is the check that the committed bounds hold on points
+//! they were not measured on) and the order of the interpolant (`fine`, the default, or
+//! `coarse`).
 
 use cohesion_forces::capillary::young_laplace_table::bounds::{Bounds, Measured, Region};
 use cohesion_forces::capillary::young_laplace_table::measure::measure_region;
+use cohesion_forces::capillary::young_laplace_table::order::Order;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
@@ -21,11 +24,19 @@ fn main() {
         .nth(2)
         .and_then(|s| s.parse().ok())
         .unwrap_or(1);
+    let order = match std::env::args().nth(3).as_deref() {
+        None | Some("fine") => Order::Fine,
+        Some("coarse") => Order::Coarse,
+        Some(other) => {
+            eprintln!("order = {other:?}: must be fine or coarse");
+            std::process::exit(2);
+        }
+    };
     let start = std::time::Instant::now();
     let regions: Vec<Region> = Region::all().collect();
     let measured: BTreeMap<Region, Measured> = regions
         .par_iter()
-        .map(|&r| (r, measure_region(r, per_region, seed)))
+        .map(|&r| (r, measure_region(r, per_region, seed, order)))
         .collect();
     let points: usize = measured.values().map(|m| m.points).sum();
     eprintln!(
@@ -33,5 +44,5 @@ fn main() {
         regions.len(),
         start.elapsed().as_secs_f64()
     );
-    print!("{}", Bounds::from_measured(measured).to_csv());
+    print!("{}", Bounds::from_measured(measured).to_csv_for(order));
 }

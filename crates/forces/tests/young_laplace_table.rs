@@ -19,6 +19,7 @@ use cohesion_forces::capillary::young_laplace_table::grid::{
 use cohesion_forces::capillary::young_laplace_table::measure::{
     SplitMix, bridge_at, measure_region,
 };
+use cohesion_forces::capillary::young_laplace_table::order::Order;
 use cohesion_forces::capillary::young_laplace_table::{YoungLaplaceTable, committed, serve};
 use cohesion_forces::capillary::{Bridge, CapillaryModel};
 use cohesion_forces::{ContactAngle, Geometry};
@@ -175,41 +176,48 @@ fn served_points_keep_the_promise_and_auto_its_tolerance() {
     assert!(total > 200 && served > total / 4, "{served} of {total}");
 }
 
-/// 512 000 points (800 per region) with a seed the committed bounds were not measured with: every region's error is
-/// within its promise (SAFETY_FACTOR × the committed measurement) wherever the table serves,
-/// for `young-laplace-table` (promises up to 1e-4) and for `auto` (up to 1e-3); the same for
-/// the rupture distance.
+/// 512 000 points per order (800 per region) with a seed the committed bounds were not measured
+/// with: every region's error is within its promise (SAFETY_FACTOR × the committed measurement)
+/// wherever the order serves, for `young-laplace-table` (promises up to 1e-4) and for `auto`
+/// (up to 1e-3); the same for the rupture distance.
 #[test]
-#[ignore = "512 000 exact solutions: about 45 s in release"]
+#[ignore = "1 024 000 exact solutions: about 4.5 min in release on 2 cores"]
 fn the_bounds_hold_on_fresh_points() {
-    let bounds = Bounds::committed();
-    let mut worst_ratio: f64 = 0.0;
     let mut broken = Vec::new();
-    for region in Region::all() {
-        let force = bounds.promised_force_error(region);
-        // The rupture distance is promised by the region of the rupture itself (the last gap
-        // band), to 1e-6 for `young-laplace-table` and within the tolerance (to 1e-3) for `auto`.
-        let rupture = (usize::from(region.gap_band) == GAP_BANDS.len() - 1)
-            .then(|| bounds.promised_rupture_error(region))
-            .flatten();
-        if force.is_none() && rupture.is_none() {
-            continue;
-        }
-        let fresh = measure_region(region, 800, 99);
-        for (what, promised, measured) in [
-            ("force", force, fresh.force),
-            ("rupture", rupture, fresh.rupture),
-        ] {
-            let Some(promised) = promised else { continue };
-            let ratio = measured / promised;
-            worst_ratio = worst_ratio.max(ratio);
-            if ratio > 1.0 {
-                broken.push(format!("{region:?} {what}: {measured:e} > {promised:e}"));
+    for order in Order::ALL {
+        let bounds = Bounds::committed_for(order);
+        let mut worst_ratio: f64 = 0.0;
+        for region in Region::all() {
+            let force = bounds.promised_force_error(region);
+            // The rupture distance is promised by the region of the rupture itself (the last
+            // gap band), to 1e-6 for `young-laplace-table` and within the tolerance (to 1e-3)
+            // for `auto`.
+            let rupture = (usize::from(region.gap_band) == GAP_BANDS.len() - 1)
+                .then(|| bounds.promised_rupture_error(region))
+                .flatten();
+            if force.is_none() && rupture.is_none() {
+                continue;
+            }
+            let fresh = measure_region(region, 800, 99, order);
+            for (what, promised, measured) in [
+                ("force", force, fresh.force),
+                ("rupture", rupture, fresh.rupture),
+            ] {
+                let Some(promised) = promised else { continue };
+                let ratio = measured / promised;
+                worst_ratio = worst_ratio.max(ratio);
+                if ratio > 1.0 {
+                    broken.push(format!(
+                        "{order:?} {region:?} {what}: {measured:e} > {promised:e}"
+                    ));
+                }
             }
         }
+        println!(
+            "{order:?}: largest fresh error / promise {worst_ratio:.3} (SAFETY_FACTOR {SAFETY_FACTOR})"
+        );
     }
     assert!(broken.is_empty(), "{}", broken.join("\n"));
-    println!("largest fresh error / promise: {worst_ratio:.3} (SAFETY_FACTOR {SAFETY_FACTOR})");
 }
 
 /// A point a user's batch found (R₂/R₁ = 10, V/R₁³ = 1.3e-3, 70.4°, near contact): its region
@@ -276,16 +284,57 @@ fn a_kept_bridge_answers_as_a_fresh_one() {
 }
 
 /// The committed bounds are this table's: regions re-measured with the committed seed and
-/// count give the committed rows exactly (a table regenerated without its bounds fails here).
+/// count give the committed rows exactly, at both orders (a table regenerated without its
+/// bounds fails here), and each file is what its regeneration command writes.
 #[test]
 fn the_committed_bounds_are_the_committed_tables() {
-    let bounds = Bounds::committed();
-    for region in [
-        Region::of(1.0, -6.0, 15.0, 0.3),
-        Region::of(0.7, -2.0, 45.0, 0.95),
-        Region::of(0.0, -8.0, 35.0, 0.6),
+    for (order, text) in [
+        (
+            Order::Fine,
+            include_str!("../data/young_laplace_table_bounds.csv"),
+        ),
+        (
+            Order::Coarse,
+            include_str!("../data/young_laplace_table_bounds_coarse.csv"),
+        ),
     ] {
-        let fresh = measure_region(region, 2000, 1);
-        assert_eq!(Some(&fresh), bounds.get(region), "{region:?}");
+        let bounds = Bounds::committed_for(order);
+        assert_eq!(bounds.to_csv_for(order), text, "{order:?}");
+        for region in [
+            Region::of(1.0, -6.0, 15.0, 0.3),
+            Region::of(0.7, -2.0, 45.0, 0.95),
+            Region::of(0.0, -8.0, 35.0, 0.6),
+        ] {
+            let fresh = measure_region(region, 2000, 1, order);
+            assert_eq!(Some(&fresh), bounds.get(region), "{order:?} {region:?}");
+        }
     }
+}
+
+/// The coarse order serves where its own measured bound meets the tolerance: on a smooth
+/// region (a sphere on a plane, 15°, V/R₁³ = 1e-6, mid-gap) `serve` at 1e-3 takes the coarse
+/// order's answer, which differs from the fine order's in the last digits and is within the
+/// coarse promise of the exact force.
+#[test]
+fn the_coarse_order_answers_where_its_bound_allows() {
+    use cohesion_forces::capillary::young_laplace_table::{CoarseLocated, Located};
+    let bridge = bridge_at(1.0, -6.0, 15.0).unwrap();
+    let rupture = Located::at(&bridge).unwrap().rupture_distance_m();
+    let h = 0.37 * rupture;
+    let region = Region::of(1.0, -6.0, 15.0, 0.37);
+    let coarse = Bounds::committed_for(Order::Coarse)
+        .promised_force_error(region)
+        .expect("the coarse order is measured to serve here");
+    assert!(coarse <= 1e-3);
+    let (served, promised) = serve(&bridge, h, 1e-3).unwrap();
+    assert_eq!(promised, coarse);
+    let coarse_force = CoarseLocated::at(&bridge)
+        .unwrap()
+        .force(&bridge, h)
+        .unwrap();
+    let fine_force = Located::at(&bridge).unwrap().force(&bridge, h).unwrap();
+    assert_eq!(served.force_n.to_bits(), coarse_force.force_n.to_bits());
+    assert_ne!(served.force_n.to_bits(), fine_force.force_n.to_bits());
+    let exact = YoungLaplace.force(&bridge, h).unwrap().force_n;
+    assert!((served.force_n / exact - 1.0).abs() <= promised);
 }

@@ -5,8 +5,11 @@
 //! [−9, −7), [−7, −5), [−5, −3), [−3, −2), [−2, −1] × band of g = H/H_rup (the table's H_rup):
 //! [0, 0.5), [0.5, 0.9), [0.9, 0.99), [0.99, 0.9999), [0.9999, 1]. For every region the largest
 //! relative error of the force and of the rupture distance against the exact solver is measured
-//! over 2 000 stratified random points each, a tenth on each edge of the gap band (`cargo run --release -p cohesion-forces --example
-//! young_laplace_table_bounds`), committed in `crates/forces/data/young_laplace_table_bounds.csv`.
+//! over 2 000 stratified random points each, a tenth on each edge of the gap band, for each order
+//! of the interpolant (`cargo run --release -p cohesion-forces --example
+//! young_laplace_table_bounds -- 2000 1 fine|coarse`), committed in
+//! `crates/forces/data/young_laplace_table_bounds.csv` (fine) and
+//! `young_laplace_table_bounds_coarse.csv`.
 //!
 //! `young-laplace-table` serves a point when [`SAFETY_FACTOR`] × its region's measured force
 //! error is at most [`SERVED_TOLERANCE`]; `auto` uses it when that product is within the
@@ -14,8 +17,17 @@
 //! past its promised rupture error (at least [`RUPTURE_MARGIN`]: [`Bounds::certain_rupture_margin`]),
 //! where it is certain; between the two the exact solver decides.
 
+use super::order::Order;
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
+
+/// The committed bounds file of an order, in `crates/forces/data/`.
+pub const fn file_name(order: Order) -> &'static str {
+    match order {
+        Order::Fine => "young_laplace_table_bounds.csv",
+        Order::Coarse => "young_laplace_table_bounds_coarse.csv",
+    }
+}
 
 /// Measured errors are multiplied by this before they are compared with a tolerance. Measured:
 /// with 2 000 points per region, a fresh sample (800 per region, another seed) reached up to
@@ -179,6 +191,20 @@ impl Bounds {
             .filter(|p| *p <= MAX_PROMISE)
     }
 
+    /// Whether these bounds serve, within `tolerance`, some gap band of a region's geometry,
+    /// angle and volume, and every gap band there that `other` serves (the region's own gap band
+    /// is ignored): where they do, an answer from these bounds' order is never given up for the
+    /// other's.
+    pub fn serves_every_gap_of(&self, other: &Self, region: Region, tolerance: f64) -> bool {
+        let serves = |b: &Self, gap_band| {
+            b.promised_force_error(Region { gap_band, ..region })
+                .is_some_and(|p| p <= tolerance)
+        };
+        let mut bands = 0..GAP_BANDS.len() as u8;
+        bands.clone().any(|g| serves(self, g))
+            && bands.all(|g| !serves(other, g) || serves(self, g))
+    }
+
     /// The promised relative error of the table's rupture distance in a region's volume and
     /// angle: p = SAFETY_FACTOR × the rupture error measured in its last gap band (the one that
     /// ends at the rupture); `None` where nothing was measured or p is above [`MAX_PROMISE`].
@@ -203,11 +229,21 @@ impl Bounds {
             .map(|p| (p / (1.0 - p)).max(RUPTURE_MARGIN))
     }
 
-    /// The CSV text ([`HEADER`] and one row per region).
+    /// The CSV text of the fine order's bounds ([`HEADER`] and one row per region).
     pub fn to_csv(&self) -> String {
-        let mut out = String::from(
-            "# Measured errors of young-laplace-table against the exact solver, per region.\n\
-             # Regenerate: cargo run --release -p cohesion-forces --example young_laplace_table_bounds > crates/forces/data/young_laplace_table_bounds.csv\n",
+        self.to_csv_for(Order::Fine)
+    }
+
+    /// The CSV text of one order's bounds: how to regenerate it, [`HEADER`] and one row per
+    /// region.
+    pub fn to_csv_for(&self, order: Order) -> String {
+        let mut out = format!(
+            "# Measured errors of young-laplace-table read at {} points per axis ({}) against the exact solver, per region.\n\
+             # Regenerate: cargo run --release -p cohesion-forces --example young_laplace_table_bounds -- 2000 1 {} > crates/forces/data/{}\n",
+            order.points(),
+            order.name(),
+            order.name(),
+            file_name(order)
         );
         out.push_str(HEADER);
         out.push('\n');
@@ -259,13 +295,28 @@ impl Bounds {
         Some(Self::from_measured(regions))
     }
 
-    /// The committed bounds (empty, so that nothing is served, if the file does not parse).
+    /// The committed bounds of the fine order.
     pub fn committed() -> &'static Self {
-        static BOUNDS: OnceLock<Bounds> = OnceLock::new();
-        BOUNDS.get_or_init(|| {
-            Self::parse(include_str!("../../../data/young_laplace_table_bounds.csv"))
+        Self::committed_for(Order::Fine)
+    }
+
+    /// The committed bounds of an order (empty, so that nothing is served, if its file does not
+    /// parse).
+    pub fn committed_for(order: Order) -> &'static Self {
+        static FINE: OnceLock<Bounds> = OnceLock::new();
+        static COARSE: OnceLock<Bounds> = OnceLock::new();
+        match order {
+            Order::Fine => FINE.get_or_init(|| {
+                Self::parse(include_str!("../../../data/young_laplace_table_bounds.csv"))
+                    .unwrap_or_default()
+            }),
+            Order::Coarse => COARSE.get_or_init(|| {
+                Self::parse(include_str!(
+                    "../../../data/young_laplace_table_bounds_coarse.csv"
+                ))
                 .unwrap_or_default()
-        })
+            }),
+        }
     }
 }
 

@@ -1,9 +1,9 @@
 //! Interpolating the table at one bridge and gap.
 //!
 //! # Formula
-//! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and 6-point Lagrange weights
+//! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and P-point Lagrange weights
 //! a_i(ω), b_j(x), c_k(σ): h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁. A gap H ≤ H_rup has
-//! ζ(H/H_rup) ([`super::coords::GapMap`]); with 6-point node weights A_i, B_j, C_k and 6-point
+//! ζ(H/H_rup) ([`super::coords::GapMap`]); with P-point node weights A_i, B_j, C_k and G-point
 //! weights d_l(ζ), the curve is first collapsed over the nodes at each ζ node l,
 //! q_l = Σ_ijk A_i B_j C_k (asinh(C/s), β₁V^(−1/4))_ijkl, and then C = s sinh(Σ_l d_l q_l,0)
 //! (s = c_F V^(1/3), [`super::coords::ForceMap`]),
@@ -11,16 +11,11 @@
 //! (`prepared.rs`): each q_l is the same sum in the same order either way, so a kept and a
 //! fresh evaluation agree bit for bit. A zero weight (a query on a node of an axis) skips its
 //! nodes, so equal spheres (ω = 0) and the plane (ω = 1) read their own slab only. A query
-//! whose non-zero weights touch a node that did not trace declines.
+//! whose non-zero weights touch a node that did not trace declines. The table is read at two
+//! orders ([`super::order::Order`]): P = G = 6 and P = G = 4, each with its own measured bounds.
 
 use super::coords::{AngleMap, ForceMap, GapMap, THETA_MAX_RAD};
 use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXIS, node_index};
-
-/// Points per node axis (ω, x, σ) of the curve's interpolant (4 points served 275 of the 640
-/// measured regions, 6 points 394; a fresh evaluation costs 1.7 and 3.8 µs).
-const POINTS: usize = 6;
-/// Points on the gap axis.
-pub const GAP_POINTS: usize = 6;
 
 /// A table query in the table's own variables.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,17 +49,17 @@ pub enum TableAnswer {
 /// The non-zero weights of one axis's stencil, in order: their offsets from the stencil's first
 /// node and their values (a query on a node has one).
 #[derive(Debug, Clone, Copy)]
-struct Taps {
-    offset: [usize; POINTS],
-    weight: [f64; POINTS],
+struct Taps<const P: usize> {
+    offset: [usize; P],
+    weight: [f64; P],
     len: usize,
 }
 
-impl Taps {
-    fn new(weights: &[f64; POINTS]) -> Self {
+impl<const P: usize> Taps<P> {
+    fn new(weights: &[f64; P]) -> Self {
         let mut taps = Self {
-            offset: [0; POINTS],
-            weight: [0.0; POINTS],
+            offset: [0; P],
+            weight: [0.0; P],
             len: 0,
         };
         for (k, &w) in weights.iter().enumerate().filter(|(_, w)| **w != 0.0) {
@@ -84,10 +79,11 @@ impl Taps {
     }
 }
 
-/// The weights of the three node axes, with the nodes they start at.
-pub struct Stencil {
+/// The weights of the three node axes (P points each, G on the gap axis), with the nodes they
+/// start at.
+pub struct Stencil<const P: usize, const G: usize> {
     start: [usize; 3],
-    taps: [Taps; 3],
+    taps: [Taps<P>; 3],
     volume: f64,
     /// V^(1/3), computed once for the rupture gap and the force map.
     cbrt_volume: f64,
@@ -104,16 +100,16 @@ impl Query {
             && self.theta_rad <= THETA_MAX_RAD
     }
 
-    /// The node stencil; `None` off the grid.
-    pub fn stencil(&self) -> Option<Stencil> {
+    /// The node stencil of P points per node axis and G on the gap axis; `None` off the grid.
+    pub fn stencil<const P: usize, const G: usize>(&self) -> Option<Stencil<P, G>> {
         if !self.on_grid() {
             return None;
         }
-        let (sw, ww) = W_AXIS.stencil::<POINTS>(self.omega);
-        let (sx, wx) = X_AXIS.stencil::<POINTS>(self.log_v);
+        let (sw, ww) = W_AXIS.stencil::<P>(self.omega);
+        let (sx, wx) = X_AXIS.stencil::<P>(self.log_v);
         let volume = self.volume;
         let sigma = AngleMap::new(volume).sigma(self.theta_rad);
-        let (st, wt) = THETA_AXIS.stencil::<POINTS>(sigma);
+        let (st, wt) = THETA_AXIS.stencil::<P>(sigma);
         let cbrt_volume = volume.cbrt();
         Some(Stencil {
             start: [sw, sx, st],
@@ -130,7 +126,10 @@ impl Query {
 /// fixed order: `first` is the flat index of the pair's first angle node (its angle nodes follow
 /// it contiguously).
 #[inline]
-fn each_pair(stencil: &Stencil, mut f: impl FnMut(usize, f64)) {
+fn each_pair<const P: usize, const G: usize>(
+    stencil: &Stencil<P, G>,
+    mut f: impl FnMut(usize, f64),
+) {
     let [sw, sx, st] = stencil.start;
     let [tw, tx, _] = &stencil.taps;
     for (a, wa) in tw.iter() {
@@ -140,11 +139,11 @@ fn each_pair(stencil: &Stencil, mut f: impl FnMut(usize, f64)) {
     }
 }
 
-/// The curve collapsed over the node stencil at the [`GAP_POINTS`] ζ nodes from `first`:
+/// The curve collapsed over the node stencil at the G ζ nodes from `first`:
 /// (Σ w asinh(C/s), Σ w β₁V^(−1/4)) per ζ node.
-pub type Collapsed = [[f64; PER_U]; GAP_POINTS];
+pub type Collapsed<const G: usize> = [[f64; PER_U]; G];
 
-impl Stencil {
+impl<const P: usize, const G: usize> Stencil<P, G> {
     /// H_rup/R₁ from the node stencil; `None` if one of its nodes did not trace (stored with a
     /// rupture gap of 0: [`TableData::from_bytes`] refuses a table where that and the node's
     /// kind disagree). A stencil whose rupture gap is known has only traced nodes, which
@@ -167,28 +166,31 @@ impl Stencil {
 
     /// The ζ coordinate of a gap below rupture, its first ζ node and weights.
     #[inline]
-    pub fn gap_stencil(&self, rupture_gap: f64, gap: f64) -> (f64, usize, [f64; GAP_POINTS]) {
+    pub fn gap_stencil(&self, rupture_gap: f64, gap: f64) -> (f64, usize, [f64; G]) {
         let zeta = self.gaps.zeta(gap / rupture_gap);
-        let (su, wu) = U_AXIS.stencil::<GAP_POINTS>(zeta);
+        let (su, wu) = U_AXIS.stencil::<G>(zeta);
         (zeta, su, wu)
     }
 
-    /// The curve collapsed over the node stencil at ζ nodes `first` … `first` + 5, on a stencil
-    /// whose nodes all traced ([`Self::rupture_gap`] returned a gap; `Located` holds only such
-    /// stencils): over the angle nodes of each (ω, x) pair first, then over the pairs (a sum of
-    /// 36 terms of 6 each instead of one of 216: the additions of the six angle nodes of
-    /// different pairs do not wait for each other).
-    pub(super) fn collapse(&self, data: &TableData, first: usize) -> Collapsed {
-        const LEN: usize = PER_U * GAP_POINTS;
+    /// The curve collapsed over the node stencil at ζ nodes `first` … `first` + G − 1, on a
+    /// stencil whose nodes all traced ([`Self::rupture_gap`] returned a gap; `Located` holds only
+    /// such stencils): over the angle nodes of each (ω, x) pair first, then over the pairs (for
+    /// P = 6 a sum of 36 terms of 6 each instead of one of 216: the additions of the angle nodes
+    /// of different pairs do not wait for each other).
+    // Not inlined (measured, one fresh 6-point bridge on 10⁵ random points: 1.5 µs as a
+    // function of its own, 2.6 µs inlined into its caller, where the partial sums went to the
+    // stack).
+    #[inline(never)]
+    pub(super) fn collapse(&self, data: &TableData, first: usize) -> Collapsed<G> {
         let taps = &self.taps[2];
-        let mut q: Collapsed = [[0.0; PER_U]; GAP_POINTS];
+        let mut q: Collapsed<G> = [[0.0; PER_U]; G];
         each_pair(self, |pair, wab| {
-            let mut along: Collapsed = [[0.0; PER_U]; GAP_POINTS];
+            let mut along: Collapsed<G> = [[0.0; PER_U]; G];
             for (c, wc) in taps.iter() {
                 let base = (pair + c) * CURVE_LEN + PER_U * first;
-                let values = &data.curve[base..base + LEN];
-                for (ai, v) in along.as_flattened_mut().iter_mut().zip(values) {
-                    *ai += wc * v;
+                let nodes = &data.curve[base..base + PER_U * G];
+                for (a, v) in along.as_flattened_mut().iter_mut().zip(nodes) {
+                    *a += wc * v;
                 }
             }
             for (qi, ai) in q.as_flattened_mut().iter_mut().zip(along.as_flattened()) {
@@ -200,7 +202,7 @@ impl Stencil {
 
     /// The answer from the collapsed curve and the ζ weights.
     #[inline]
-    pub fn finish(&self, q: &Collapsed, zeta: f64, wu: &[f64; GAP_POINTS]) -> TableAnswer {
+    pub fn finish(&self, q: &Collapsed<G>, zeta: f64, wu: &[f64; G]) -> TableAnswer {
         let (mut c, mut b) = (0.0, 0.0);
         for (ql, &wl) in q.iter().zip(wu) {
             c += wl * ql[0];

@@ -1,9 +1,10 @@
 //! Measuring the table against the exact solver: the points of a region and their errors
 //! (what the committed bounds are made of, and what the tests check them with).
 
-use super::Located;
 use super::bounds::{GAP_BANDS, Measured, Region, VOLUME_BANDS};
 use super::coords::size_ratio_coordinate;
+use super::order::Order;
+use super::{CoarseLocated, Located, LocatedAt};
 use crate::angle::ContactAngle;
 use crate::capillary::young_laplace::YoungLaplace;
 use crate::capillary::{Bridge, CapillaryModel};
@@ -46,9 +47,20 @@ pub fn bridge_at(omega: f64, log_v: f64, theta_deg: f64) -> Option<Bridge> {
     Bridge::new(geometry, 10f64.powf(log_v), theta, 1.0).ok()
 }
 
-/// One measured point: the relative force and rupture errors, `None` where the table declined.
-pub fn measure_point(bridge: &Bridge, gap_fraction: f64) -> Option<(f64, f64)> {
-    let located = Located::at(bridge)?;
+/// One measured point of an order: the relative force and rupture errors, `None` where the
+/// table declined. `gap_fraction` is H over that order's own rupture gap.
+pub fn measure_point(bridge: &Bridge, gap_fraction: f64, order: Order) -> Option<(f64, f64)> {
+    match order {
+        Order::Coarse => measure_located(&CoarseLocated::at(bridge)?, bridge, gap_fraction),
+        Order::Fine => measure_located(&Located::at(bridge)?, bridge, gap_fraction),
+    }
+}
+
+fn measure_located<const P: usize, const G: usize>(
+    located: &LocatedAt<P, G>,
+    bridge: &Bridge,
+    gap_fraction: f64,
+) -> Option<(f64, f64)> {
     let table_rupture = located.rupture_distance_m();
     let h = gap_fraction * table_rupture;
     let table = located.force(bridge, h)?;
@@ -100,8 +112,8 @@ pub fn point_in(region: Region, rng: &mut SplitMix, k: usize) -> (f64, f64, f64,
     (omega, log_v, theta, g)
 }
 
-/// The errors over `count` points of a region.
-pub fn measure_region(region: Region, count: usize, seed: u64) -> Measured {
+/// The errors of an order over `count` points of a region (the same points for both orders).
+pub fn measure_region(region: Region, count: usize, seed: u64, order: Order) -> Measured {
     let key = (u64::from(region.geometry) << 24)
         | (u64::from(region.angle_band) << 16)
         | (u64::from(region.volume_band) << 8)
@@ -119,7 +131,7 @@ pub fn measure_region(region: Region, count: usize, seed: u64) -> Measured {
             continue;
         };
         m.points += 1;
-        match measure_point(&bridge, g) {
+        match measure_point(&bridge, g, order) {
             Some((f, r)) => {
                 m.force = m.force.max(f);
                 m.rupture = m.rupture.max(r);

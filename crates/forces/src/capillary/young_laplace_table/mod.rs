@@ -57,6 +57,7 @@ pub mod coords;
 pub mod grid;
 pub mod lookup;
 pub mod measure;
+pub mod order;
 mod prepared;
 
 use super::young_laplace::YoungLaplace;
@@ -66,7 +67,8 @@ use bounds::{Bounds, Region, SERVED_TOLERANCE};
 use core::f64::consts::PI;
 use grid::TableData;
 use lookup::{Query, TableAnswer};
-use prepared::with_prepared;
+use order::{COARSE, FINE, Order};
+use prepared::{Slot, with_prepared};
 use std::sync::OnceLock;
 
 /// The committed table, read at first use; `None` if the committed file is not this build's.
@@ -109,23 +111,28 @@ pub struct Interpolated {
     pub gap_fraction: f64,
 }
 
-/// The table located at one bridge: its variables, stencil and rupture gap (what every
-/// question about the bridge needs first).
-pub struct Located {
+/// The table located at one bridge with P-point stencils (G on the gap axis): its variables,
+/// stencil and rupture gap (what every question about the bridge needs first).
+pub struct LocatedAt<const P: usize, const G: usize> {
     query: Query,
     r1_m: f64,
-    stencil: lookup::Stencil,
+    stencil: lookup::Stencil<P, G>,
     /// H_rup/R₁ from the table.
     rupture_gap: f64,
 }
 
-impl Located {
+/// The table located at one bridge, read at [`Order::Fine`].
+pub type Located = LocatedAt<FINE, FINE>;
+/// The table located at one bridge, read at [`Order::Coarse`].
+pub type CoarseLocated = LocatedAt<COARSE, COARSE>;
+
+impl<const P: usize, const G: usize> LocatedAt<P, G> {
     /// The table at `bridge`; `None` off the grid, for two contact angles, or where a node of
     /// its stencil did not trace.
     pub fn at(bridge: &Bridge) -> Option<Self> {
         let data = committed()?;
         let (query, r1_m) = query_of(bridge)?;
-        let stencil = query.stencil()?;
+        let stencil = query.stencil::<P, G>()?;
         let rupture_gap = stencil.rupture_gap(data)?;
         Some(Self {
             query,
@@ -182,16 +189,17 @@ impl Located {
     }
 }
 
-/// The interpolant at one point; `None` where [`Located::at`] is. No bound is applied (see
-/// [`serve`]).
+/// The fine interpolant at one point; `None` where [`Located::at`] is. No bound is applied
+/// (see [`serve`]).
 pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
     with_prepared(bridge, |p| {
-        let located = p.located()?;
+        let slot = p.fine();
+        let located = slot.located()?;
         let g = located.gap_fraction(separation_m);
         let (region, rupture_distance_m) = (located.region(g), located.rupture_distance_m());
         Some(Interpolated {
             region,
-            force: p.force(bridge, separation_m)?,
+            force: slot.force(bridge, separation_m)?,
             rupture_distance_m,
             gap_fraction: g,
         })
@@ -199,28 +207,46 @@ pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
 }
 
 /// The table's force where its promised error (SAFETY_FACTOR × the region's measured error)
-/// is within `tolerance`, with that promise; `None` where it declines. Beyond the table's
-/// rupture distance it answers "ruptured" (promise 0: it is exact) only past the region's
-/// promised rupture error ([`Bounds::certain_rupture_margin`]). The force is interpolated only once the
-/// region is known to be served.
+/// is within `tolerance`, with that promise; `None` where it declines. The coarse order answers
+/// where its own promise is within the tolerance, else the fine order where its promise is
+/// ([`order`]); the coarse order is tried only on a bridge where it serves every gap band the
+/// fine order serves within the tolerance (else the fine order answers). Beyond the table's rupture distance it answers "ruptured" (promise 0: it is exact)
+/// only past the region's promised rupture error ([`Bounds::certain_rupture_margin`]) of the
+/// order tried. The force is interpolated only once the region is known to be served.
 pub fn serve(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Option<(CapillaryForce, f64)> {
     with_prepared(bridge, |p| {
-        let located = p.located()?;
-        let g = located.gap_fraction(separation_m);
-        let region = located.region(g);
-        let bounds = Bounds::committed();
-        if g > 1.0 {
-            return bounds
-                .certain_rupture_margin(region)
-                .filter(|margin| g > 1.0 + margin)
-                .map(|_| (CapillaryForce::RUPTURED, 0.0));
-        }
-        let promised = bounds.promised_force_error(region)?;
-        if promised > tolerance {
-            return None;
-        }
-        Some((p.force(bridge, separation_m)?, promised))
+        let coarse = if p.coarse_suffices(tolerance) {
+            serve_from(p.coarse(), Order::Coarse, bridge, separation_m, tolerance)
+        } else {
+            None
+        };
+        coarse.or_else(|| serve_from(p.fine(), Order::Fine, bridge, separation_m, tolerance))
     })
+}
+
+/// [`serve`] by one order.
+fn serve_from<const P: usize, const G: usize>(
+    slot: &mut Slot<P, G>,
+    order: Order,
+    bridge: &Bridge,
+    separation_m: f64,
+    tolerance: f64,
+) -> Option<(CapillaryForce, f64)> {
+    let located = slot.located()?;
+    let g = located.gap_fraction(separation_m);
+    let region = located.region(g);
+    let bounds = Bounds::committed_for(order);
+    if g > 1.0 {
+        return bounds
+            .certain_rupture_margin(region)
+            .filter(|margin| g > 1.0 + margin)
+            .map(|_| (CapillaryForce::RUPTURED, 0.0));
+    }
+    let promised = bounds.promised_force_error(region)?;
+    if promised > tolerance {
+        return None;
+    }
+    Some((slot.force(bridge, separation_m)?, promised))
 }
 
 /// The table's rupture distance (m) where the region's measured rupture error (× the safety
@@ -230,12 +256,20 @@ pub fn serve_rupture_distance_m(bridge: &Bridge) -> Option<f64> {
 }
 
 /// The table's rupture distance (m) where the region's measured rupture error (× the safety
-/// factor) is within `tolerance` and [`bounds::MAX_PROMISE`]; `None` elsewhere.
+/// factor) is within `tolerance` and [`bounds::MAX_PROMISE`], by the coarse order where its
+/// promise is, else by the fine; `None` elsewhere.
 pub fn serve_rupture_distance_within(bridge: &Bridge, tolerance: f64) -> Option<f64> {
-    with_prepared(bridge, |p| {
-        let located = p.located()?;
-        let promised = Bounds::committed().promised_rupture_error(located.region(1.0))?;
+    fn by<const P: usize, const G: usize>(
+        slot: &mut Slot<P, G>,
+        order: Order,
+        tolerance: f64,
+    ) -> Option<f64> {
+        let located = slot.located()?;
+        let promised = Bounds::committed_for(order).promised_rupture_error(located.region(1.0))?;
         (promised <= tolerance).then_some(located.rupture_distance_m())
+    }
+    with_prepared(bridge, |p| {
+        by(p.coarse(), Order::Coarse, tolerance).or_else(|| by(p.fine(), Order::Fine, tolerance))
     })
 }
 

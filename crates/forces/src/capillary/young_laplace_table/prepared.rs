@@ -1,43 +1,45 @@
-//! A bridge asked again: located once, its collapsed curve kept per ζ node.
+//! A bridge asked again: located once per order, its collapsed curve kept per ζ node.
 //!
 //! A DEM contact, a force profile or a batch of rows on one bridge asks the table at many gaps
-//! of the same bridge. The first question locates the bridge (its stencil and rupture gap,
-//! [`Located`]); each ζ node's collapsed curve q_l ([`lookup`](super::lookup)) is kept once
-//! computed, so a later gap costs the ζ stencil and six terms instead of the 64-node sum. Each
-//! q_l is the same sum in the same order whether kept or fresh, so the answer does not depend on
-//! what was asked before (tested bit for bit). One slot per caller thread (the forces crate has
-//! no threads of its own), replaced when another bridge is asked.
+//! of the same bridge. The first question at an order locates the bridge (its stencil and
+//! rupture gap, [`LocatedAt`]); each ζ node's collapsed curve q_l ([`lookup`](super::lookup))
+//! is kept once computed, so a later gap costs the ζ stencil and a few terms instead of the
+//! node sum. Each q_l is the same sum in the same order whether kept or fresh, so the answer
+//! does not depend on what was asked before (tested bit for bit). An order is located only when
+//! a question needs it (the fine one where the coarse one's promise does not meet the
+//! tolerance). One slot per caller thread (the forces crate has no threads of its own),
+//! replaced when another bridge is asked.
 
+use super::bounds::{Bounds, Region};
 use super::grid::{PER_U, U_AXIS};
-use super::lookup::{Collapsed, GAP_POINTS, TableAnswer};
-use super::{Located, committed};
+use super::lookup::{Collapsed, TableAnswer};
+use super::order::{COARSE, FINE, Order};
+use super::{LocatedAt, committed, query_of};
 use crate::capillary::{Bridge, CapillaryForce};
 use std::cell::RefCell;
 
-/// One bridge, located (or not: off the grid, untraced nodes), with the ζ nodes' collapsed
-/// curves computed so far.
-pub struct Prepared {
-    bridge: Bridge,
-    located: Option<Located>,
+/// One bridge at one order, located (or not: off the grid, untraced nodes), with the ζ nodes'
+/// collapsed curves computed so far.
+pub struct Slot<const P: usize, const G: usize> {
+    located: Option<LocatedAt<P, G>>,
     collapsed: Vec<Option<[f64; PER_U]>>,
 }
 
-impl Prepared {
+impl<const P: usize, const G: usize> Slot<P, G> {
     fn new(bridge: &Bridge) -> Self {
         Self {
-            bridge: *bridge,
-            located: Located::at(bridge),
+            located: LocatedAt::at(bridge),
             collapsed: vec![None; U_AXIS.count],
         }
     }
 
     /// The located bridge; `None` where the table declines it.
-    pub fn located(&self) -> Option<&Located> {
+    pub fn located(&self) -> Option<&LocatedAt<P, G>> {
         self.located.as_ref()
     }
 
     /// The interpolated force at a separation (m), no bound applied: bit for bit
-    /// [`Located::force`].
+    /// [`LocatedAt::force`].
     pub fn force(&mut self, bridge: &Bridge, separation_m: f64) -> Option<CapillaryForce> {
         let located = self.located.as_ref()?;
         let gap = separation_m / located.r1_m;
@@ -46,8 +48,8 @@ impl Prepared {
         }
         let (zeta, su, wu) = located.stencil.gap_stencil(located.rupture_gap, gap);
         let kept = &mut self.collapsed[su..su + wu.len()];
-        let q: Collapsed = if kept.iter().all(Option::is_some) {
-            let mut q = [[0.0; PER_U]; GAP_POINTS];
+        let q: Collapsed<G> = if kept.iter().all(Option::is_some) {
+            let mut q = [[0.0; PER_U]; G];
             for (ql, k) in q.iter_mut().zip(kept.iter()) {
                 *ql = k.unwrap_or_default();
             }
@@ -60,6 +62,55 @@ impl Prepared {
             q
         };
         located.to_force(bridge, located.stencil.finish(&q, zeta, &wu))
+    }
+}
+
+/// One bridge, at the orders asked so far.
+pub struct Prepared {
+    bridge: Bridge,
+    /// The bridge's region at contact (its geometry, angle and volume bands); `None` off the
+    /// table's domain.
+    cell: Option<Region>,
+    coarse: Option<Slot<COARSE, COARSE>>,
+    fine: Option<Slot<FINE, FINE>>,
+}
+
+impl Prepared {
+    fn new(bridge: &Bridge) -> Self {
+        let cell = query_of(bridge)
+            .filter(|(q, _)| q.on_grid())
+            .map(|(q, _)| Region::of(q.omega, q.log_v, q.theta_rad.to_degrees(), 0.0));
+        Self {
+            bridge: *bridge,
+            cell,
+            coarse: None,
+            fine: None,
+        }
+    }
+
+    /// Whether the coarse order is tried on this bridge at `tolerance`: where, in its geometry,
+    /// angle and volume, it serves within the tolerance every gap band the fine order serves
+    /// (elsewhere the fine order answers the whole bridge, located once).
+    pub fn coarse_suffices(&self, tolerance: f64) -> bool {
+        self.cell.is_some_and(|cell| {
+            Bounds::committed_for(Order::Coarse).serves_every_gap_of(
+                Bounds::committed_for(Order::Fine),
+                cell,
+                tolerance,
+            )
+        })
+    }
+
+    /// The bridge at the coarse order (located now if not yet).
+    pub fn coarse(&mut self) -> &mut Slot<COARSE, COARSE> {
+        let bridge = self.bridge;
+        self.coarse.get_or_insert_with(|| Slot::new(&bridge))
+    }
+
+    /// The bridge at the fine order (located now if not yet).
+    pub fn fine(&mut self) -> &mut Slot<FINE, FINE> {
+        let bridge = self.bridge;
+        self.fine.get_or_insert_with(|| Slot::new(&bridge))
     }
 }
 
