@@ -174,7 +174,7 @@ fn capillary_row(
     let (model, force) = choice.evaluate(&bridge, h).map_err(ctx)?;
     let rupture = choice.rupture_distance_m(&bridge, model).map_err(ctx)?;
     let mut values = vec![
-        Value::Str(name.into()),
+        Value::Name(name),
         num(row.number("r1_m")?),
         opt_num(r2),
         num(volume),
@@ -184,7 +184,7 @@ fn capillary_row(
         num(force.force_n),
         num(force.half_filling_angle_rad),
         num(rupture),
-        Value::Str(CapillaryModel::name(&model).into()),
+        Value::Name(CapillaryModel::name(&model)),
     ];
     if row.has_column(SECOND_ANGLE) {
         values.insert(SECOND_ANGLE_AT, opt_num(second_deg));

@@ -177,7 +177,7 @@ fn vdw_row(
     };
     let mut values = vec![
         Value::Str(name.into()),
-        Value::Str(form_name.into()),
+        Value::Name(form_name),
         opt_num(r1),
         opt_num(r2),
         num(a),

@@ -77,7 +77,7 @@ fn viscous_row(row: &Row<'_>, warn: &WarnOnce) -> Result<Vec<Value>, CliError> {
     let f = cohesion_forces::viscous::viscous_force_n(geometry, eta, v, h)
         .map_err(|e| row.context(e))?;
     Ok(vec![
-        Value::Str(name.into()),
+        Value::Name(name),
         num(row.number("r1_m")?),
         opt_num(r2),
         num(eta),

@@ -29,6 +29,8 @@ pub enum Value {
     Int(i64),
     /// A string.
     Str(String),
+    /// A fixed name (a geometry, a model): a batch row's names without an allocation each.
+    Name(&'static str),
     /// An absent optional value (empty in CSV, `null` in JSON).
     Missing,
 }
@@ -59,6 +61,7 @@ fn plain_into(out: &mut String, v: &Value) {
             let _ = write!(out, "{i}");
         }
         Value::Str(s) => out.push_str(s),
+        Value::Name(s) => out.push_str(s),
         Value::Missing => {}
     }
 }
@@ -70,6 +73,7 @@ fn json(v: &Value) -> serde_json::Value {
             .unwrap_or(serde_json::Value::Null),
         Value::Int(i) => serde_json::Value::Number((*i).into()),
         Value::Str(s) => serde_json::Value::String(s.clone()),
+        Value::Name(s) => serde_json::Value::String((*s).to_owned()),
         Value::Missing => serde_json::Value::Null,
     }
 }
