@@ -84,9 +84,10 @@ impl<const P: usize> Taps<P> {
 pub struct Stencil<const P: usize, const G: usize> {
     start: [usize; 3],
     taps: [Taps<P>; 3],
-    volume: f64,
     /// V^(1/3), computed once for the rupture gap and the force map.
     cbrt_volume: f64,
+    /// V^(1/4), computed once for β₁ at every gap (a bridge asked again pays no power).
+    quarter_power_volume: f64,
     forces: ForceMap,
     gaps: GapMap,
 }
@@ -114,8 +115,8 @@ impl Query {
         Some(Stencil {
             start: [sw, sx, st],
             taps: [Taps::new(&ww), Taps::new(&wx), Taps::new(&wt)],
-            volume,
             cbrt_volume,
+            quarter_power_volume: volume.powf(0.25),
             forces: ForceMap::from_cube_root(cbrt_volume),
             gaps: GapMap::new(volume),
         })
@@ -210,7 +211,7 @@ impl<const P: usize, const G: usize> Stencil<P, G> {
         }
         TableAnswer::Stable {
             first_integral: self.forces.first_integral(c),
-            beta1_rad: b * self.volume.powf(0.25),
+            beta1_rad: b * self.quarter_power_volume,
             zeta,
         }
     }

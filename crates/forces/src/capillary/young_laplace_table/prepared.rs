@@ -71,6 +71,9 @@ pub struct Prepared {
     /// The bridge's region at contact (its geometry, angle and volume bands); `None` off the
     /// table's domain.
     cell: Option<Region>,
+    /// The last tolerance asked with whether the coarse order suffices at it (a kept bridge
+    /// is asked at one tolerance, gap after gap).
+    coarse_suffices_at: Option<(f64, bool)>,
     coarse: Option<Slot<COARSE, COARSE>>,
     fine: Option<Slot<FINE, FINE>>,
 }
@@ -83,6 +86,7 @@ impl Prepared {
         Self {
             bridge: *bridge,
             cell,
+            coarse_suffices_at: None,
             coarse: None,
             fine: None,
         }
@@ -91,14 +95,21 @@ impl Prepared {
     /// Whether the coarse order is tried on this bridge at `tolerance`: where, in its geometry,
     /// angle and volume, it serves within the tolerance every gap band the fine order serves
     /// (elsewhere the fine order answers the whole bridge, located once).
-    pub fn coarse_suffices(&self, tolerance: f64) -> bool {
-        self.cell.is_some_and(|cell| {
+    pub fn coarse_suffices(&mut self, tolerance: f64) -> bool {
+        if let Some((t, answer)) = self.coarse_suffices_at
+            && t == tolerance
+        {
+            return answer;
+        }
+        let answer = self.cell.is_some_and(|cell| {
             Bounds::committed_for(Order::Coarse).serves_every_gap_of(
                 Bounds::committed_for(Order::Fine),
                 cell,
                 tolerance,
             )
-        })
+        });
+        self.coarse_suffices_at = Some((tolerance, answer));
+        answer
     }
 
     /// The bridge at the coarse order (located now if not yet).
