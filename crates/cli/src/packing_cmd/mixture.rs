@@ -159,7 +159,7 @@ pub fn mixture(a: MixtureArgs) -> Result<(), CliError> {
     write_value(&mut sink, a.format, &v, |w| {
         writeln!(
             w,
-            "Mixture of {} classes: packing fraction {phi}, mean coordination {:.4}",
+            "Mixture of {} classes: packing fraction {phi}, mean coordination {:.4} over all its spheres (rattlers included)",
             classes.len(),
             m.mean_coordination
         )?;

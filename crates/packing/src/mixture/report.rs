@@ -200,7 +200,7 @@ fn mean_coordination(
                 valid: "in (0, 100]",
             });
         }
-        models.push("mean coordination: given".into());
+        models.push(format!("mean coordination: given, {z}"));
         return Ok(z);
     }
     let c = MonosizeCoordination::Rumpf;
