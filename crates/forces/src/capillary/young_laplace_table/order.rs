@@ -5,8 +5,8 @@
 //! (`Coarse`: 256 and 64). Each order has its own measured bounds per region
 //! ([`super::bounds`]), and a query is answered by the coarse order wherever its promise meets
 //! the tolerance, by the fine order where only that one does: `auto` at 1e-3 reads about a fifth
-//! of the table's bytes per new bridge (measured on a 10⁶-row random batch, 5.0 → 3.6 µs per row
-//! on one thread, docs/forces.md).
+//! of the table's bytes per new bridge (measured on a 10⁶-row random batch on one thread:
+//! 4.4–5.6 s before, 3.8–4.6 s with the two orders, docs/forces.md).
 
 /// Points per axis of the table's interpolant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
