@@ -212,9 +212,10 @@ pub fn interpolate(bridge: &Bridge, separation_m: f64) -> Option<Interpolated> {
 /// is within `tolerance`, with that promise; `None` where it declines. The coarse order answers
 /// where its own promise is within the tolerance, else the fine order where its promise is
 /// ([`order`]); the coarse order is tried only on a bridge where it serves every gap band the
-/// fine order serves within the tolerance (else the fine order answers). Beyond the table's rupture distance it answers "ruptured" (promise 0: it is exact)
-/// only past the region's promised rupture error ([`Bounds::certain_rupture_margin`]) of the
-/// order tried. The force is interpolated only once the region is known to be served.
+/// fine order serves within the tolerance (else the fine order answers). Beyond the table's
+/// rupture distance it answers "ruptured" (promise 0: it is exact) only past the region's
+/// promised rupture error ([`Bounds::certain_rupture_margin`]) of the order tried. The force is
+/// interpolated only once the region is known to be served.
 pub fn serve(bridge: &Bridge, separation_m: f64, tolerance: f64) -> Option<(CapillaryForce, f64)> {
     with_prepared(bridge, |p| {
         let coarse = if p.coarse_suffices(tolerance) {
@@ -259,7 +260,8 @@ pub fn serve_rupture_distance_m(bridge: &Bridge) -> Option<f64> {
 
 /// The table's rupture distance (m) where the region's measured rupture error (× the safety
 /// factor) is within `tolerance` and [`bounds::MAX_PROMISE`], by the coarse order where its
-/// promise is, else by the fine; `None` elsewhere.
+/// promise is and [`serve`] would try it (so that a row's force and rupture distance come from
+/// one order where both can), else by the fine; `None` elsewhere.
 pub fn serve_rupture_distance_within(bridge: &Bridge, tolerance: f64) -> Option<f64> {
     fn by<const P: usize, const G: usize>(
         slot: &mut Slot<P, G>,
@@ -271,7 +273,12 @@ pub fn serve_rupture_distance_within(bridge: &Bridge, tolerance: f64) -> Option<
         (promised <= tolerance).then_some(located.rupture_distance_m())
     }
     with_prepared(bridge, |p| {
-        by(p.coarse(), Order::Coarse, tolerance).or_else(|| by(p.fine(), Order::Fine, tolerance))
+        let coarse = if p.coarse_suffices(tolerance) {
+            by(p.coarse(), Order::Coarse, tolerance)
+        } else {
+            None
+        };
+        coarse.or_else(|| by(p.fine(), Order::Fine, tolerance))
     })
 }
 
