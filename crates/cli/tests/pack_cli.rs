@@ -423,3 +423,51 @@ fn contacts_reports_the_load_bearing_backbone_per_class() {
     );
     assert!(run("text").contains("class 0: 0.0000 of its particles"));
 }
+
+/// A packing whose spheres touch without overlapping (a hard-sphere packing: a simple cubic
+/// lattice) has contacts but no backbone; `contacts` says so on stderr instead of leaving zeros
+/// unexplained, and says nothing for a jammed soft-sphere packing.
+#[test]
+fn contacts_explains_an_empty_backbone() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("lattice.txt");
+    let mut body = String::from("# box 0 4 0 4 0 4 periodic\n");
+    for i in 0..4 {
+        for j in 0..4 {
+            for k in 0..4 {
+                body += &format!("{}.5 {}.5 {}.5 0.5\n", i, j, k);
+            }
+        }
+    }
+    std::fs::write(&file, body).unwrap();
+    let o = cohesion(&["contacts", file.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["mean_coordination"], serde_json::json!(6.0));
+    assert_eq!(v["backbone_coordination"], serde_json::json!(0.0));
+    assert!(
+        text(&o.stderr).contains("the backbone is empty: 192 contacts"),
+        "{}",
+        text(&o.stderr)
+    );
+    let jammed = dir.path().join("jammed.txt");
+    let o = cohesion(&[
+        "pack",
+        "--n",
+        "200",
+        "--diameter",
+        "1e-4",
+        "--seed",
+        "2",
+        "--output",
+        jammed.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = cohesion(&["contacts", jammed.to_str().unwrap()]);
+    assert!(o.status.success());
+    assert!(
+        !text(&o.stderr).contains("backbone is empty"),
+        "{}",
+        text(&o.stderr)
+    );
+}

@@ -56,6 +56,25 @@ fn report_json(r: &ContactReport) -> Result<Value, CliError> {
     serde_json::to_value(r).map_err(|e| CliError::Failure(format!("contacts report: {e}")))
 }
 
+/// Whether a packing has contacts but no backbone (no sphere held by 4 overlapping contacts).
+fn backbone_is_empty(r: &ContactReport) -> bool {
+    r.stats.contacts > 0 && r.backbone.coordination == 0.0
+}
+
+/// Says (on stderr) why the load-bearing statistics of a packing with contacts are all zero:
+/// they are a soft-sphere packing's, and this one has no sphere held by four overlaps.
+fn warn_empty_backbone(name: &str, timestep: Option<u64>, r: &ContactReport) {
+    if backbone_is_empty(r) {
+        let at = timestep.map_or(String::new(), |t| {
+            format!(" (timestep {t}, the first such frame)")
+        });
+        eprintln!(
+            "cohesion: warning: {name}{at}: the backbone is empty: {} contacts within the gap tolerance, but no sphere has 4 or more overlapping ones; the backbone_* statistics are those of a jammed soft-sphere packing (a hard-sphere packing, whose spheres only touch, or an unjammed one has none); read the contacts within the gap tolerance instead",
+            r.stats.contacts
+        );
+    }
+}
+
 /// The text lines of the backbone.
 fn write_backbone_lines(w: &mut dyn Write, b: &BackboneStats) -> std::io::Result<()> {
     writeln!(
@@ -153,9 +172,14 @@ fn write_frames(
     opts: &ContactOptions,
 ) -> Result<(), CliError> {
     let mut reports = Vec::with_capacity(frames.len());
+    let mut warned = false;
     for (t, p) in frames {
         let r = contact_report(p, opts)
             .map_err(|e| CliError::input(format!("{name}: timestep {}: {e}", t.unwrap_or(0))))?;
+        if !warned && backbone_is_empty(&r) {
+            warn_empty_backbone(name, *t, &r);
+            warned = true;
+        }
         reports.push((*t, r));
     }
     let values: Vec<(Option<u64>, Value)> = reports
@@ -279,6 +303,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
     let report =
         contact_report(&packing, &opts).map_err(|e| CliError::input(format!("{name}: {e}")))?;
     let s = &report.stats;
+    warn_empty_backbone(&name, None, &report);
     if let Some(path) = &a.pairs {
         let bridge = bridge_columns(&a)?;
         let (n, overlapping, deepest) = pairs::write_pairs(path, &packing, &opts, bridge)?;
