@@ -337,4 +337,30 @@ fn the_coarse_order_answers_where_its_bound_allows() {
     assert_ne!(served.force_n.to_bits(), fine_force.force_n.to_bits());
     let exact = YoungLaplace.force(&bridge, h).unwrap().force_n;
     assert!((served.force_n / exact - 1.0).abs() <= promised);
+    // Kept between calls, the coarse order's curve gives a fresh evaluation's bits, in either
+    // order of the gaps (all within the mid-gap band it serves).
+    let gaps: Vec<f64> = (0..12)
+        .map(|k| (0.05 + 0.035 * f64::from(k)) * rupture)
+        .collect();
+    for reverse in [false, true] {
+        serve(&another_bridge(), 0.0, 1e-3);
+        for k in 0..gaps.len() {
+            let h = gaps[if reverse { gaps.len() - 1 - k } else { k }];
+            let (kept, _) = serve(&bridge, h, 1e-3).unwrap();
+            let fresh = CoarseLocated::at(&bridge)
+                .unwrap()
+                .force(&bridge, h)
+                .unwrap();
+            assert_eq!(kept.force_n.to_bits(), fresh.force_n.to_bits(), "{h:e}");
+            assert_eq!(
+                kept.half_filling_angle_rad.to_bits(),
+                fresh.half_filling_angle_rad.to_bits()
+            );
+        }
+    }
+}
+
+/// Another bridge, asked between the rounds so that the prepared bridge is replaced.
+fn another_bridge() -> Bridge {
+    bridge_at(0.3, -3.5, 55.0).unwrap()
 }
