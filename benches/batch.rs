@@ -2,7 +2,8 @@
 //!
 //! `cargo bench --bench batch`. Two benches per thread count (1 and 2): a trivial compute loop
 //! (`scaling/compute_loop_*`: what 2 threads can give on this machine, shared and noisy) and a
-//! 10⁵-row random batch of capillary points at `auto --tolerance 1e-3`
+//! 10⁵-row random batch of capillary points at `auto --tolerance 1e-3`, drawn as the command
+//! line's batch of docs/forces.md is
 //! (`batch/auto_1e-3_100k_rows_*`, through `auto::evaluate` as `force capillary --input` does,
 //! by chunks of 4 096 rows). The speed-up to compare is batch(1)/batch(2) against
 //! loop(1)/loop(2).
@@ -19,13 +20,21 @@ use std::hint::black_box;
 const ROWS: usize = 100_000;
 const CHUNK: usize = 4096;
 
-/// 10⁵ seeded random bridges and gaps over the table's domain (gap up to the exact rupture).
+/// 10⁵ seeded random bridges and gaps drawn as `tools/random_capillary_batch.py` draws the
+/// command line's batch (docs/forces.md, "Speed"): a quarter sphere–plane, a quarter equal
+/// spheres, half R₂/R₁ log-uniform in [1, 10]; V/R₁³ log-uniform in [1e-8, 1e-2]; θ uniform in
+/// [0°, 80°]; the gap uniform up to Lian's rupture estimate.
 fn rows() -> Vec<(Bridge, f64)> {
     let mut rng = SplitMix::new(17);
     let mut out = Vec::with_capacity(ROWS);
     while out.len() < ROWS {
-        let omega = [0.0, 0.4 * rng.next_f64(), 0.5 + 0.5 * rng.next_f64(), 1.0][out.len() % 4];
-        let Some(bridge) = bridge_at(omega, -9.0 + 8.0 * rng.next_f64(), 80.0 * rng.next_f64())
+        let ratio = 10f64.powf(rng.next_f64());
+        let omega = match out.len() % 4 {
+            0 => 1.0,
+            1 => 0.0,
+            _ => (1.0 - 1.0 / ratio).cbrt(),
+        };
+        let Some(bridge) = bridge_at(omega, -8.0 + 6.0 * rng.next_f64(), 80.0 * rng.next_f64())
         else {
             continue;
         };
