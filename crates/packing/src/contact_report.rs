@@ -86,15 +86,7 @@ mod tests {
     /// fields first, in order, and appends the backbone's.
     #[test]
     fn a_touching_rattler_is_a_contact_but_not_load_bearing() {
-        let mut text = String::from("# box 0 3.96 0 3.96 0 3.96 periodic\n");
-        for i in 0..4 {
-            for j in 0..4 {
-                for k in 0..4 {
-                    let (x, y, z) = (0.99 * i as f64, 0.99 * j as f64, 0.99 * k as f64);
-                    text += &format!("{x} {y} {z} 0.5\n");
-                }
-            }
-        }
+        let mut text = crate::mechanics::backbone::tests::squeezed_lattice();
         let c = (0.5 + 0.1 - 1e-3) / 3f64.sqrt();
         text += &format!("{c} {c} {c} 0.1\n");
         let r = contact_report(

@@ -114,15 +114,14 @@ pub fn backbone_statistics(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::io::read_packing;
 
-    /// A squeezed simple cubic lattice of 64 large spheres with one small sphere in a cell's
-    /// centre: the small sphere touches nothing (a rattler); the lattice is all backbone.
-    #[test]
-    fn a_sphere_in_a_cage_is_a_rattler_and_the_cage_is_backbone() {
+    /// The packing text of a simple cubic lattice of 64 unit spheres in a periodic box, squeezed
+    /// by 1 % (six overlapping contacts each): the tests' backbone.
+    pub(crate) fn squeezed_lattice() -> String {
         let mut text = String::from("# box 0 3.96 0 3.96 0 3.96 periodic\n");
         for i in 0..4 {
             for j in 0..4 {
@@ -132,6 +131,14 @@ mod tests {
                 }
             }
         }
+        text
+    }
+
+    /// A squeezed simple cubic lattice of 64 large spheres with one small sphere in a cell's
+    /// centre: the small sphere touches nothing (a rattler); the lattice is all backbone.
+    #[test]
+    fn a_sphere_in_a_cage_is_a_rattler_and_the_cage_is_backbone() {
+        let mut text = squeezed_lattice();
         text += "0.495 0.495 0.495 0.1\n";
         let s = backbone_statistics(&read_packing(text.as_bytes()).unwrap(), None).unwrap();
         assert_eq!(s.counts, vec![1, 64]);

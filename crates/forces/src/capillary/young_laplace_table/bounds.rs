@@ -229,11 +229,6 @@ impl Bounds {
             .map(|p| (p / (1.0 - p)).max(RUPTURE_MARGIN))
     }
 
-    /// The CSV text of the fine order's bounds ([`HEADER`] and one row per region).
-    pub fn to_csv(&self) -> String {
-        self.to_csv_for(Order::Fine)
-    }
-
     /// The CSV text of one order's bounds: how to regenerate it, [`HEADER`] and one row per
     /// region.
     pub fn to_csv_for(&self, order: Order) -> String {
@@ -266,7 +261,7 @@ impl Bounds {
         out
     }
 
-    /// Parses [`Self::to_csv`]; `None` on any malformed row.
+    /// Parses [`Self::to_csv_for`]; `None` on any malformed row.
     pub fn parse(text: &str) -> Option<Self> {
         let mut regions = BTreeMap::new();
         for line in text.lines() {
@@ -379,7 +374,7 @@ mod tests {
             },
         );
         let b = Bounds::from_measured(m);
-        assert_eq!(Bounds::parse(&b.to_csv()), Some(b.clone()));
+        assert_eq!(Bounds::parse(&b.to_csv_for(Order::Fine)), Some(b.clone()));
         assert_eq!(b.promised_force_error(loose), None);
         assert_eq!(
             b.promised_force_error(near_contact),

@@ -132,8 +132,14 @@ impl<const P: usize, const G: usize> LocatedAt<P, G> {
     /// The table at `bridge`; `None` off the grid, for two contact angles, or where a node of
     /// its stencil did not trace.
     pub fn at(bridge: &Bridge) -> Option<Self> {
-        let data = committed()?;
         let (query, r1_m) = query_of(bridge)?;
+        Self::from_query(query, r1_m)
+    }
+
+    /// The table at a bridge's variables ([`query_of`]: the query and R₁ in m); `None` off the
+    /// grid or where a node of its stencil did not trace.
+    pub fn from_query(query: Query, r1_m: f64) -> Option<Self> {
+        let data = committed()?;
         let stencil = query.stencil::<P, G>()?;
         let rupture_gap = stencil.rupture_gap(data)?;
         Some(Self {

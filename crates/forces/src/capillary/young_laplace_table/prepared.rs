@@ -12,7 +12,7 @@
 
 use super::bounds::{Bounds, Region};
 use super::grid::{PER_U, U_AXIS};
-use super::lookup::{Collapsed, TableAnswer};
+use super::lookup::{Collapsed, Query, TableAnswer};
 use super::order::{COARSE, FINE, Order};
 use super::{LocatedAt, committed, query_of};
 use crate::capillary::{Bridge, CapillaryForce};
@@ -26,9 +26,9 @@ pub struct Slot<const P: usize, const G: usize> {
 }
 
 impl<const P: usize, const G: usize> Slot<P, G> {
-    fn new(bridge: &Bridge) -> Self {
+    fn new(query: Option<(Query, f64)>) -> Self {
         Self {
-            located: LocatedAt::at(bridge),
+            located: query.and_then(|(q, r1_m)| LocatedAt::from_query(q, r1_m)),
             collapsed: vec![None; U_AXIS.count],
         }
     }
@@ -68,25 +68,18 @@ impl<const P: usize, const G: usize> Slot<P, G> {
 /// One bridge, at the orders asked so far.
 pub struct Prepared {
     bridge: Bridge,
-    /// The bridge's region at contact (its geometry, angle and volume bands); `None` off the
-    /// table's domain.
-    cell: Option<Region>,
-    /// The last tolerance asked with whether the coarse order suffices at it (a kept bridge
-    /// is asked at one tolerance, gap after gap).
-    coarse_suffices_at: Option<(f64, bool)>,
+    /// The bridge's table variables and R₁ (m), computed once for both orders; `None` off the
+    /// table's grid or for two contact angles.
+    query: Option<(Query, f64)>,
     coarse: Option<Slot<COARSE, COARSE>>,
     fine: Option<Slot<FINE, FINE>>,
 }
 
 impl Prepared {
     fn new(bridge: &Bridge) -> Self {
-        let cell = query_of(bridge)
-            .filter(|(q, _)| q.on_grid())
-            .map(|(q, _)| Region::of(q.omega, q.log_v, q.theta_rad.to_degrees(), 0.0));
         Self {
             bridge: *bridge,
-            cell,
-            coarse_suffices_at: None,
+            query: query_of(bridge).filter(|(q, _)| q.on_grid()),
             coarse: None,
             fine: None,
         }
@@ -95,33 +88,28 @@ impl Prepared {
     /// Whether the coarse order is tried on this bridge at `tolerance`: where, in its geometry,
     /// angle and volume, it serves within the tolerance every gap band the fine order serves
     /// (elsewhere the fine order answers the whole bridge, located once).
-    pub fn coarse_suffices(&mut self, tolerance: f64) -> bool {
-        if let Some((t, answer)) = self.coarse_suffices_at
-            && t == tolerance
-        {
-            return answer;
-        }
-        let answer = self.cell.is_some_and(|cell| {
+    pub fn coarse_suffices(&self, tolerance: f64) -> bool {
+        self.query.is_some_and(|(q, _)| {
+            // The bridge's region at contact: its geometry, angle and volume bands.
+            let cell = Region::of(q.omega, q.log_v, q.theta_rad.to_degrees(), 0.0);
             Bounds::committed_for(Order::Coarse).serves_every_gap_of(
                 Bounds::committed_for(Order::Fine),
                 cell,
                 tolerance,
             )
-        });
-        self.coarse_suffices_at = Some((tolerance, answer));
-        answer
+        })
     }
 
     /// The bridge at the coarse order (located now if not yet).
     pub fn coarse(&mut self) -> &mut Slot<COARSE, COARSE> {
-        let bridge = self.bridge;
-        self.coarse.get_or_insert_with(|| Slot::new(&bridge))
+        let query = self.query;
+        self.coarse.get_or_insert_with(|| Slot::new(query))
     }
 
     /// The bridge at the fine order (located now if not yet).
     pub fn fine(&mut self) -> &mut Slot<FINE, FINE> {
-        let bridge = self.bridge;
-        self.fine.get_or_insert_with(|| Slot::new(&bridge))
+        let query = self.query;
+        self.fine.get_or_insert_with(|| Slot::new(query))
     }
 }
 
