@@ -7,13 +7,14 @@
 //! the warnings (and which line each names) do not depend on the thread count.
 
 use cohesion_forces::plausible::Quantity;
-use std::collections::HashSet;
 use std::sync::Mutex;
 
 /// The columns already warned about (or, collecting, the warnings of one row kept for replay).
 #[derive(Default)]
 pub struct WarnOnce {
-    said: Mutex<HashSet<&'static str>>,
+    /// A list, not a hash set: a command has a handful of columns, and a row's collector (made
+    /// for every row of a batch) then costs no hasher seed.
+    said: Mutex<Vec<&'static str>>,
     collected: Option<Mutex<Vec<Said>>>,
 }
 
@@ -69,7 +70,13 @@ impl WarnOnce {
         let first = self
             .said
             .lock()
-            .map(|mut said| said.insert(column))
+            .map(|mut said| {
+                let first = !said.contains(&column);
+                if first {
+                    said.push(column);
+                }
+                first
+            })
             .unwrap_or(true);
         if first {
             let at = line.map_or(String::new(), |l| format!("line {l}: "));

@@ -68,7 +68,7 @@ pub fn run(a: CapillaryArgs, warn: &WarnOnce) -> Result<(), CliError> {
         &CAPILLARY_IN,
         &capillary_columns,
         warn,
-        |row, w| capillary_row(row, model, w),
+        |row, w, values| capillary_row(row, model, w, values),
     )
 }
 
@@ -142,7 +142,8 @@ fn capillary_row(
     row: &Row<'_>,
     choice: ModelChoice,
     warn: &WarnOnce,
-) -> Result<Vec<Value>, CliError> {
+    values: &mut Vec<Value>,
+) -> Result<(), CliError> {
     let (geometry, name, r2) = sphere_geometry(row)?;
     let volume = row.number("volume_m3")?;
     let theta_deg = row.number("contact_angle_deg")?;
@@ -173,7 +174,8 @@ fn capillary_row(
     }
     let (model, force) = choice.evaluate(&bridge, h).map_err(ctx)?;
     let rupture = choice.rupture_distance_m(&bridge, model).map_err(ctx)?;
-    let mut values = vec![
+    let first = values.len();
+    values.extend([
         Value::Name(name),
         num(row.number("r1_m")?),
         opt_num(r2),
@@ -185,9 +187,9 @@ fn capillary_row(
         num(force.half_filling_angle_rad),
         num(rupture),
         Value::Name(CapillaryModel::name(&model)),
-    ];
+    ]);
     if row.has_column(SECOND_ANGLE) {
-        values.insert(SECOND_ANGLE_AT, opt_num(second_deg));
+        values.insert(first + SECOND_ANGLE_AT, opt_num(second_deg));
     }
-    Ok(values)
+    Ok(())
 }

@@ -14,7 +14,7 @@ pub(crate) use vdw::vdw_quantities;
 pub use viscous::ViscousArgs;
 
 use crate::error::CliError;
-use crate::input::{Fields, Header, Row, Schema, for_each_csv_chunk_with};
+use crate::input::{Chunk, Fields, Header, Row, Schema, for_each_csv_chunk_with};
 use crate::output::{CsvRenderer, Format, RecordWriter, Sink, Value};
 use crate::warn_once::WarnOnce;
 use clap::{Args, Subcommand};
@@ -121,7 +121,7 @@ fn drive(
     schema: &Schema<'_>,
     columns: &dyn Fn(&Header) -> Vec<&'static str>,
     warn: &WarnOnce,
-    eval: impl Fn(&Row<'_>, &WarnOnce) -> Result<Vec<Value>, CliError> + Sync,
+    eval: impl Fn(&Row<'_>, &WarnOnce, &mut Vec<Value>) -> Result<(), CliError> + Sync,
 ) -> Result<(), CliError> {
     // Every batch also takes the pair labels `i` and `j` (as `contacts --pairs` writes them),
     // echoed first.
@@ -144,14 +144,9 @@ fn drive(
         }
         c
     };
-    let eval = |row: &Row<'_>, warn: &WarnOnce| {
-        let mut values = labels(row)?;
-        if values.is_empty() {
-            // No labels: the row's values as they are (no second vector per row).
-            return eval(row, warn);
-        }
-        values.extend(eval(row, warn)?);
-        Ok(values)
+    let eval = |row: &Row<'_>, warn: &WarnOnce, values: &mut Vec<Value>| {
+        push_labels(row, values)?;
+        eval(row, warn, values)
     };
     if common.input.is_some()
         && let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some())
@@ -174,7 +169,9 @@ fn drive(
                 let mut out =
                     RecordWriter::new(sink.writer(), common.format, columns(&header), true)?;
                 let row = Row::new(&header, &fields, None);
-                out.write(&eval(&row, warn)?)?;
+                let mut values = Vec::new();
+                eval(&row, warn, &mut values)?;
+                out.write(&values)?;
                 out
             }
             Some(path) => {
@@ -194,10 +191,10 @@ fn drive(
                             columns: columns(header).len(),
                             error_column: record,
                         });
-                        let results = evaluate_chunk(&pool, header, rows, &eval, render);
+                        let blocks = evaluate_chunk(&pool, header, rows, &eval, render);
                         let names = if record { columns(header) } else { Vec::new() };
                         let failures = record.then_some((&mut failed, &names[..]));
-                        write_chunk(out, header, rows, results, warn, failures)?;
+                        write_chunk(out, header, rows, blocks, warn, failures)?;
                         if let Some(bar) = &progress {
                             bar.inc(rows.len() as u64);
                         }
@@ -219,39 +216,52 @@ fn drive(
 /// The optional pair-label columns of every batch: indices of the two spheres of a contact.
 const LABELS: [&str; 2] = ["i", "j"];
 
-/// Writes a chunk's evaluated rows in input order, replaying each row's warnings. A row's error
-/// ends the batch, or with `failures` (`--on-error record`: the tally and the output columns) is
-/// written as its record, every good row then getting an empty `error`.
+/// Writes a chunk's evaluated blocks in input order, replaying each row's warnings. A row's
+/// error ends the batch, or with `failures` (`--on-error record`: the tally and the output
+/// columns) is written as its record, every good row then getting an empty `error`.
 fn write_chunk(
     out: &mut RecordWriter<'_>,
     header: &Header,
-    rows: &[(Fields, u64)],
-    results: Vec<(Result<Evaluated, CliError>, WarnOnce)>,
+    rows: &Chunk,
+    blocks: Vec<Block>,
     warn: &WarnOnce,
     mut failures: Option<(&mut FailedRows, &[&'static str])>,
 ) -> Result<(), CliError> {
-    for ((values, row_warnings), (fields, line)) in results.into_iter().zip(rows) {
-        warn.replay(row_warnings);
-        match (values, failures.as_mut()) {
-            (Ok(Evaluated::Csv(bytes)), tally) => {
+    let mut rows = (0..rows.len()).filter_map(|k| rows.get(k));
+    for block in blocks {
+        // The rendered records of consecutive good rows go out in one write.
+        let mut pending = 0..0;
+        for (evaluated, row_warnings) in block.rows {
+            let (fields, line) = rows.next().ok_or_else(|| {
+                CliError::Failure("internal: more evaluated rows than read".into())
+            })?;
+            warn.replay(row_warnings);
+            if let (Ok(Evaluated::Csv(end)), tally) = (&evaluated, failures.as_mut()) {
                 if let Some((tally, _)) = tally {
                     tally.rows += 1;
                 }
-                out.write_rendered(&bytes)?;
+                pending.end = *end;
+                continue;
             }
-            (Ok(Evaluated::Values(v)), None) => out.write(&v)?,
-            (Err(e), None) => return Err(e),
-            (Ok(Evaluated::Values(mut v)), Some((tally, _))) => {
-                tally.rows += 1;
-                v.push(Value::Missing);
-                out.write(&v)?;
-            }
-            (Err(e), Some((tally, columns))) => {
-                tally.rows += 1;
-                let row = Row::new(header, fields, Some(*line));
-                out.write(&tally.record(&row, columns, &e))?;
+            out.write_rendered(&block.csv[pending.clone()])?;
+            pending = pending.end..pending.end;
+            match (evaluated, failures.as_mut()) {
+                (Ok(Evaluated::Csv(_)), _) => {}
+                (Ok(Evaluated::Values(v)), None) => out.write(&v)?,
+                (Err(e), None) => return Err(e),
+                (Ok(Evaluated::Values(mut v)), Some((tally, _))) => {
+                    tally.rows += 1;
+                    v.push(Value::Missing);
+                    out.write(&v)?;
+                }
+                (Err(e), Some((tally, columns))) => {
+                    tally.rows += 1;
+                    let row = Row::of(header, fields, Some(line));
+                    out.write(&tally.record(&row, columns, &e))?;
+                }
             }
         }
+        out.write_rendered(&block.csv[pending])?;
     }
     Ok(())
 }
@@ -316,29 +326,37 @@ fn echo(row: &Row<'_>, name: &str) -> Value {
     }
 }
 
-/// A row's pair labels, each a non-negative integer.
-fn labels(row: &Row<'_>) -> Result<Vec<Value>, CliError> {
-    LABELS
-        .into_iter()
-        .filter(|l| row.has_column(l))
-        .map(|l| {
-            let text = row.text(l).unwrap_or("");
-            text.parse::<u32>()
-                .map(|v| Value::Int(i64::from(v)))
-                .map_err(|_| {
-                    row.context(CliError::input(format!(
-                        "{l} = '{text}': a pair label must be a non-negative integer (a sphere's index)"
-                    )))
-                })
-        })
-        .collect()
+/// Appends a row's pair labels (each a non-negative integer) to `values`.
+fn push_labels(row: &Row<'_>, values: &mut Vec<Value>) -> Result<(), CliError> {
+    for l in LABELS.into_iter().filter(|l| row.has_column(l)) {
+        let text = row.text(l).unwrap_or("");
+        let label = text.parse::<u32>().map_err(|_| {
+            row.context(CliError::input(format!(
+                "{l} = '{text}': a pair label must be a non-negative integer (a sphere's index)"
+            )))
+        })?;
+        values.push(Value::Int(i64::from(label)));
+    }
+    Ok(())
 }
 
-/// A row's record as a worker leaves it: its values, or (a CSV table) the rendered record.
+/// A row as a worker leaves it: its values, or (a CSV table) where its rendered record ends in
+/// its block's bytes (it starts where the row before it ended).
 enum Evaluated {
     Values(Vec<Value>),
-    Csv(Vec<u8>),
+    Csv(usize),
 }
+
+/// Consecutive rows of a chunk as one worker evaluated them: a CSV table's records rendered
+/// into one buffer (no allocation per row), and each row's outcome with its own warnings.
+struct Block {
+    csv: Vec<u8>,
+    rows: Vec<(Result<Evaluated, CliError>, WarnOnce)>,
+}
+
+/// The rows of a [`Block`]: enough to share a chunk out over the workers (a chunk of
+/// [`CHUNK_ROWS`] is 64 blocks), few enough that the per-block allocations are negligible.
+const BLOCK_ROWS: usize = 64;
 
 /// How the workers render a CSV table's records: its column count, and whether a good row gets
 /// the empty `error` column of `--on-error record`.
@@ -348,33 +366,46 @@ struct Render {
     error_column: bool,
 }
 
-/// Every row of a chunk evaluated on the pool, in input order, each with its own warnings; a
-/// CSV table's records rendered there too (`render`).
+/// Every row of a chunk evaluated on the pool by blocks, in input order, each row with its own
+/// warnings; a CSV table's records rendered there too (`render`).
 fn evaluate_chunk(
     pool: &rayon::ThreadPool,
     header: &Header,
-    rows: &[(Fields, u64)],
-    eval: &(impl Fn(&Row<'_>, &WarnOnce) -> Result<Vec<Value>, CliError> + Sync),
+    rows: &Chunk,
+    eval: &(impl Fn(&Row<'_>, &WarnOnce, &mut Vec<Value>) -> Result<(), CliError> + Sync),
     render: Option<Render>,
-) -> Vec<(Result<Evaluated, CliError>, WarnOnce)> {
+) -> Vec<Block> {
     use rayon::prelude::*;
+    let starts: Vec<usize> = (0..rows.len()).step_by(BLOCK_ROWS).collect();
     pool.install(|| {
-        rows.par_iter()
+        starts
+            .par_iter()
             .map_init(
-                || render.map(|r| (CsvRenderer::new(r.columns), r.error_column)),
-                |renderer, (fields, line)| {
-                    let row_warnings = WarnOnce::collecting();
-                    let values = eval(&Row::new(header, fields, Some(*line)), &row_warnings);
-                    let record = values.and_then(|mut v| match renderer {
-                        Some((r, error_column)) => {
-                            if *error_column {
-                                v.push(Value::Missing);
-                            }
-                            r.render(&v).map(Evaluated::Csv)
-                        }
-                        None => Ok(Evaluated::Values(v)),
-                    });
-                    (record, row_warnings)
+                || (render.map(|r| CsvRenderer::new(r.columns)), Vec::new()),
+                |(renderer, values), &start| {
+                    let records = start..(start + BLOCK_ROWS).min(rows.len());
+                    let mut block = Block {
+                        csv: Vec::new(),
+                        rows: Vec::with_capacity(records.len()),
+                    };
+                    for (fields, line) in records.filter_map(|k| rows.get(k)) {
+                        let row_warnings = WarnOnce::collecting();
+                        values.clear();
+                        let evaluated =
+                            eval(&Row::of(header, fields, Some(line)), &row_warnings, values)
+                                .and_then(|()| match (renderer.as_mut(), render) {
+                                    (Some(r), Some(how)) => {
+                                        if how.error_column {
+                                            values.push(Value::Missing);
+                                        }
+                                        r.render_into(values, &mut block.csv)?;
+                                        Ok(Evaluated::Csv(block.csv.len()))
+                                    }
+                                    _ => Ok(Evaluated::Values(std::mem::take(values))),
+                                });
+                        block.rows.push((evaluated, row_warnings));
+                    }
+                    block
                 },
             )
             .collect()

@@ -69,14 +69,17 @@ pub fn run(a: VdwArgs, warn: &WarnOnce) -> Result<(), CliError> {
         &VDW_IN,
         &|_| wanted.clone(),
         warn,
-        |row, w| {
-            let values = vdw_row(row, form, defaults, w)?;
-            Ok(VDW_OUT
-                .iter()
-                .zip(values)
-                .filter(|(c, _)| wanted.contains(c))
-                .map(|(_, v)| v)
-                .collect())
+        |row, w, values| {
+            let first = values.len();
+            vdw_row(row, form, defaults, w, values)?;
+            // This row's values (after the labels) are VDW_OUT's; the unwanted are dropped.
+            let mut k = 0;
+            values.retain(|_| {
+                let keep = k < first || wanted.contains(&VDW_OUT[k - first]);
+                k += 1;
+                keep
+            });
+            Ok(())
         },
     )
 }
@@ -138,7 +141,8 @@ fn vdw_row(
     form: VdwForm,
     (rms_default, spacing_default): (Option<f64>, Option<f64>),
     warn: &WarnOnce,
-) -> Result<Vec<Value>, CliError> {
+    values: &mut Vec<Value>,
+) -> Result<(), CliError> {
     let name = row.required_text("geometry")?;
     let a = row.number("hamaker_j")?;
     let h = row.number("separation_m")?;
@@ -175,7 +179,7 @@ fn vdw_row(
         VdwGeometry::SpherePlane { .. } => (r1, None),
         _ => (r1, r2),
     };
-    let mut values = vec![
+    values.extend([
         Value::Str(name.into()),
         Value::Name(form_name),
         opt_num(r1),
@@ -184,7 +188,7 @@ fn vdw_row(
         num(h),
         opt_num(rms),
         opt_num(spacing),
-    ];
+    ]);
     let own = vdw_quantities(name);
     for column in &VDW_OUT[VDW_QUANTITIES_AT..] {
         values.push(if *column == own[0] {
@@ -195,5 +199,5 @@ fn vdw_row(
             Value::Missing
         });
     }
-    Ok(values)
+    Ok(())
 }

@@ -66,7 +66,7 @@ const VISCOUS_OUT: [&str; 7] = [
     "force_n",
 ];
 
-fn viscous_row(row: &Row<'_>, warn: &WarnOnce) -> Result<Vec<Value>, CliError> {
+fn viscous_row(row: &Row<'_>, warn: &WarnOnce, values: &mut Vec<Value>) -> Result<(), CliError> {
     let (geometry, name, r2) = sphere_geometry(row)?;
     let eta = row.number("viscosity_pa_s")?;
     let v = row.number("speed_m_s")?;
@@ -76,7 +76,7 @@ fn viscous_row(row: &Row<'_>, warn: &WarnOnce) -> Result<Vec<Value>, CliError> {
     warn.check(Quantity::separation("separation_m"), h, row.line());
     let f = cohesion_forces::viscous::viscous_force_n(geometry, eta, v, h)
         .map_err(|e| row.context(e))?;
-    Ok(vec![
+    values.extend([
         Value::Name(name),
         num(row.number("r1_m")?),
         opt_num(r2),
@@ -84,5 +84,6 @@ fn viscous_row(row: &Row<'_>, warn: &WarnOnce) -> Result<Vec<Value>, CliError> {
         num(v),
         num(h),
         num(f),
-    ])
+    ]);
+    Ok(())
 }

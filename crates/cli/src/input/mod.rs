@@ -9,10 +9,12 @@
 //! Blank lines and lines starting with `#` are skipped; a UTF-8 byte-order mark is dropped;
 //! fields are trimmed; every record has as many fields as the header.
 
+pub mod chunk;
 pub mod header;
 pub mod lines;
 pub mod row;
 
+pub use chunk::Chunk;
 pub use header::{Header, Schema};
 pub use row::{Fields, Row};
 
@@ -65,15 +67,15 @@ pub fn for_each_csv_chunk_with<S>(
     schema: &Schema<'_>,
     chunk: usize,
     start: impl FnOnce(&Header) -> Result<S, CliError>,
-    mut each: impl FnMut(&mut S, &Header, &[(Fields, u64)]) -> Result<(), CliError>,
+    mut each: impl FnMut(&mut S, &Header, &Chunk) -> Result<(), CliError>,
 ) -> Result<S, CliError> {
     use std::sync::mpsc::{channel, sync_channel};
     let chunk = chunk.max(1);
     std::thread::scope(|scope| {
         let (header_tx, header_rx) = sync_channel::<Result<Header, CliError>>(1);
         let (full_tx, full_rx) = sync_channel::<ReadChunk>(1);
-        // Chunks handed back, so that the rows' buffers are reused (no allocation per row).
-        let (spare_tx, spare_rx) = channel::<Vec<(Fields, u64)>>();
+        // Chunks handed back, so that their buffers are reused (no allocation per row).
+        let (spare_tx, spare_rx) = channel::<Chunk>();
         scope.spawn(move || {
             let file = path.display().to_string();
             let (mut records, header) = match open_records(path, &file, schema) {
@@ -88,18 +90,10 @@ pub fn for_each_csv_chunk_with<S>(
             }
             loop {
                 let mut rows = spare_rx.try_recv().unwrap_or_default();
-                let (filled, ended) = read_chunk(&mut records, &header, &mut rows, chunk);
+                let ended = read_chunk(&mut records, &header, &mut rows, chunk);
                 let last = !matches!(ended, Ok(true));
                 // A closed channel: the caller stopped (an error of its own); so does the reader.
-                if full_tx
-                    .send(ReadChunk {
-                        rows,
-                        filled,
-                        ended,
-                    })
-                    .is_err()
-                    || last
-                {
+                if full_tx.send(ReadChunk { rows, ended }).is_err() || last {
                     return;
                 }
             }
@@ -107,13 +101,9 @@ pub fn for_each_csv_chunk_with<S>(
         let header = header_rx.recv().map_err(|_| reader_gone())??;
         let mut state = start(&header)?;
         loop {
-            let ReadChunk {
-                rows,
-                filled,
-                ended,
-            } = full_rx.recv().map_err(|_| reader_gone())?;
-            if filled > 0 {
-                each(&mut state, &header, &rows[..filled])?;
+            let ReadChunk { rows, ended } = full_rx.recv().map_err(|_| reader_gone())?;
+            if !rows.is_empty() {
+                each(&mut state, &header, &rows)?;
             }
             if !ended? {
                 return Ok(state);
@@ -123,12 +113,10 @@ pub fn for_each_csv_chunk_with<S>(
     })
 }
 
-/// A chunk as the reader hands it on: its rows (the first `filled` are this chunk's; the rest
-/// are buffers kept for reuse) and whether the input goes on (`Ok(true)`), ended, or failed at
-/// the record after them.
+/// A chunk as the reader hands it on: its rows, and whether the input goes on (`Ok(true)`),
+/// ended, or failed at the record after them.
 struct ReadChunk {
-    rows: Vec<(Fields, u64)>,
-    filled: usize,
+    rows: Chunk,
     ended: Result<bool, CliError>,
 }
 
@@ -137,29 +125,27 @@ fn reader_gone() -> CliError {
     CliError::Failure("internal: the input reader stopped unexpectedly".into())
 }
 
-/// Reads up to `chunk` records into `rows` (reusing its rows' buffers), returning how many were
-/// read and whether the input goes on after them.
+/// Reads up to `chunk` records into `rows` (emptied first, its buffers reused), returning
+/// whether the input goes on after them; a record of the wrong field count is not kept.
 fn read_chunk<R: BufRead>(
     records: &mut Records<'_, R>,
     header: &Header,
-    rows: &mut Vec<(Fields, u64)>,
+    rows: &mut Chunk,
     chunk: usize,
-) -> (usize, Result<bool, CliError>) {
-    let mut filled = 0;
-    let mut ended = Ok(true);
-    while filled < chunk {
-        if filled == rows.len() {
-            rows.push((Fields::default(), 0));
+) -> Result<bool, CliError> {
+    rows.clear();
+    while rows.len() < chunk {
+        if !records.next_record()? {
+            return Ok(false);
         }
-        let (fields, line) = &mut rows[filled];
-        ended = records.next_checked(fields, header);
-        match ended {
-            Ok(true) => *line = records.line(),
-            _ => break,
+        let (text, ends) = records.record();
+        let count = rows.push(text, ends, records.line());
+        if count != header.len() {
+            rows.pop();
+            return Err(records.field_count_error(count, header));
         }
-        filled += 1;
     }
-    (filled, ended)
+    Ok(true)
 }
 
 /// The records of an input file or stdin.
@@ -196,6 +182,9 @@ struct Records<'f, R> {
     bytes: Vec<u8>,
     out: Vec<u8>,
     ends: Vec<usize>,
+    /// The last record's text (quotes dropped) and its field count in `ends`.
+    text: String,
+    nends: usize,
     parser: csv_core::Reader,
 }
 
@@ -207,6 +196,8 @@ impl<'f, R: BufRead> Records<'f, R> {
             bytes: Vec::new(),
             out: Vec::new(),
             ends: Vec::new(),
+            text: String::new(),
+            nends: 0,
             parser: csv_core::Reader::new(),
         }
     }
@@ -223,19 +214,39 @@ impl<'f, R: BufRead> Records<'f, R> {
             return Ok(false);
         }
         if fields.len() != header.len() {
-            return Err(CliError::input(format!(
-                "{}: line {}: {} fields where the header has {}",
-                self.file,
-                self.line(),
-                fields.len(),
-                header.len()
-            )));
+            return Err(self.field_count_error(fields.len(), header));
         }
         Ok(true)
     }
 
+    /// The error of the last record having `count` fields where `header` has another number.
+    fn field_count_error(&self, count: usize, header: &Header) -> CliError {
+        CliError::input(format!(
+            "{}: line {}: {count} fields where the header has {}",
+            self.file,
+            self.line(),
+            header.len()
+        ))
+    }
+
     /// Reads the next record into `fields`; `false` at the end of the input.
     fn next_into(&mut self, fields: &mut Fields) -> Result<bool, CliError> {
+        if !self.next_record()? {
+            return Ok(false);
+        }
+        let (text, ends) = self.record();
+        fields.set(text, ends);
+        Ok(true)
+    }
+
+    /// The last record read by [`Self::next_record`]: its text (quotes dropped) and the end of
+    /// each field in it, untrimmed.
+    fn record(&self) -> (&str, &[usize]) {
+        (&self.text, &self.ends[..self.nends])
+    }
+
+    /// Reads and splits the next record (see [`Self::record`]); `false` at the end of the input.
+    fn next_record(&mut self) -> Result<bool, CliError> {
         loop {
             if !self.lines.next_into(&mut self.bytes)? {
                 return Ok(false);
@@ -254,13 +265,13 @@ impl<'f, R: BufRead> Records<'f, R> {
             if trimmed.is_empty() || trimmed.starts_with('#') {
                 continue;
             }
-            self.parse(fields)?;
+            self.parse()?;
             return Ok(true);
         }
     }
 
     /// Splits the current line into fields (RFC 4180 quoting within the line).
-    fn parse(&mut self, fields: &mut Fields) -> Result<(), CliError> {
+    fn parse(&mut self) -> Result<(), CliError> {
         self.bytes.push(b'\n');
         self.out.resize(self.bytes.len(), 0);
         self.ends.resize(self.bytes.len() + 1, 0);
@@ -283,7 +294,9 @@ impl<'f, R: BufRead> Records<'f, R> {
                 self.line()
             ))
         })?;
-        fields.set(text, &self.ends[..nend]);
+        self.text.clear();
+        self.text.push_str(text);
+        self.nends = nend;
         Ok(())
     }
 }

@@ -29,12 +29,7 @@ impl Fields {
     pub(super) fn set(&mut self, text: &str, ends: &[usize]) {
         self.text.clear();
         self.ends.clear();
-        let mut start = 0;
-        for &end in ends {
-            self.text.push_str(text[start..end].trim());
-            self.ends.push(self.text.len());
-            start = end;
-        }
+        push_trimmed(&mut self.text, &mut self.ends, text, ends);
     }
 
     /// The number of fields.
@@ -44,8 +39,50 @@ impl Fields {
 
     /// Field `i`, if there is one.
     pub fn get(&self, i: usize) -> Option<&str> {
+        self.view().get(i)
+    }
+
+    /// The fields as a [`Row`] reads them.
+    pub fn view(&self) -> FieldsRef<'_> {
+        FieldsRef {
+            text: &self.text,
+            start: 0,
+            ends: &self.ends,
+        }
+    }
+}
+
+/// Appends the fields of `text` split at `ends`, each trimmed, to `out` and their ends (offsets
+/// in `out`) to `out_ends`.
+pub(super) fn push_trimmed(
+    out: &mut String,
+    out_ends: &mut Vec<usize>,
+    text: &str,
+    ends: &[usize],
+) {
+    let mut start = 0;
+    for &end in ends {
+        out.push_str(text[start..end].trim());
+        out_ends.push(out.len());
+        start = end;
+    }
+}
+
+/// The fields of one record, borrowed from where they are kept (a [`Fields`], or a chunk of
+/// records kept one after another): field `i` ends at `ends[i]` in `text`, the first starting
+/// at `start`.
+#[derive(Debug, Clone, Copy)]
+pub struct FieldsRef<'a> {
+    pub(super) text: &'a str,
+    pub(super) start: usize,
+    pub(super) ends: &'a [usize],
+}
+
+impl<'a> FieldsRef<'a> {
+    /// Field `i`, if there is one.
+    pub fn get(&self, i: usize) -> Option<&'a str> {
         let end = *self.ends.get(i)?;
-        let start = if i == 0 { 0 } else { self.ends[i - 1] };
+        let start = if i == 0 { self.start } else { self.ends[i - 1] };
         self.text.get(start..end)
     }
 }
@@ -53,13 +90,18 @@ impl Fields {
 /// One input record with named fields.
 pub struct Row<'a> {
     header: &'a Header,
-    fields: &'a Fields,
+    fields: FieldsRef<'a>,
     line: Option<u64>,
 }
 
 impl<'a> Row<'a> {
     /// A row of `fields` under `header`; `line` is the file line (None for flags).
     pub fn new(header: &'a Header, fields: &'a Fields, line: Option<u64>) -> Self {
+        Self::of(header, fields.view(), line)
+    }
+
+    /// A row of borrowed `fields` (a record of a chunk) under `header`.
+    pub fn of(header: &'a Header, fields: FieldsRef<'a>, line: Option<u64>) -> Self {
         Self {
             header,
             fields,

@@ -154,48 +154,42 @@ fn fields<'t>(text: &'t str, ends: &'t [usize]) -> impl Iterator<Item = &'t str>
     starts.zip(ends).map(|(a, &b)| &text[a..b])
 }
 
-/// The bytes a [`CsvRenderer`]'s csv writer wrote, taken out through its shared reference.
-#[derive(Default)]
-struct Collected(std::cell::Cell<Vec<u8>>);
-
-impl Write for Collected {
-    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        self.0.get_mut().extend_from_slice(buf);
-        Ok(buf.len())
-    }
-
-    fn flush(&mut self) -> std::io::Result<()> {
-        Ok(())
-    }
-}
-
 /// Renders CSV records where they are computed (a batch's workers), quoted and ended as a
 /// [`RecordWriter`]'s own, for [`RecordWriter::write_rendered`] to write in input order: the
 /// number formatting then runs on every worker instead of the writer's one thread.
+///
+/// The records are written here rather than through the csv crate's writer, into the caller's
+/// buffer: a number's text (digits, `.`, `-`, `e`) never needs quotes, so only a text field asks
+/// csv-core, with the table writer's own settings, whether it must be quoted. Why: the crate's
+/// writer scans every byte of every number through its state machine and hands each record back
+/// in a buffer of its own; perf put the two at about a tenth of a 10⁶-row `auto` batch. The
+/// bytes are the table writer's (tested, quoting included).
 pub struct CsvRenderer {
-    writer: csv::Writer<Collected>,
     columns: usize,
+    /// Asked which text fields need quotes (the table writer's settings).
+    quoting: csv_core::Writer,
+    /// A number's text, reused.
     text: String,
-    ends: Vec<usize>,
 }
 
 impl CsvRenderer {
     /// A renderer of records of `columns` fields.
     pub fn new(columns: usize) -> Self {
         Self {
-            writer: csv_builder().from_writer(Collected::default()),
             columns,
+            quoting: csv_core::WriterBuilder::new()
+                .terminator(csv_core::Terminator::Any(b'\n'))
+                .build(),
             text: String::new(),
-            ends: Vec::new(),
         }
     }
 
-    /// The bytes of one record, its line end included.
+    /// Appends the bytes of one record, its line end included, to `out`.
     ///
     /// # Errors
     /// An internal failure when `values` does not have the renderer's column count (a table is
-    /// never ragged).
-    pub fn render(&mut self, values: &[Value]) -> Result<Vec<u8>, CliError> {
+    /// never ragged); `out` is then unchanged.
+    pub fn render_into(&mut self, values: &[Value], out: &mut Vec<u8>) -> Result<(), CliError> {
         if values.len() != self.columns {
             return Err(CliError::Failure(format!(
                 "internal: a record of {} values under {} columns",
@@ -203,12 +197,43 @@ impl CsvRenderer {
                 self.columns
             )));
         }
-        fill_fields(&mut self.text, &mut self.ends, values);
-        self.writer
-            .write_record(fields(&self.text, &self.ends))
-            .map_err(csv_failure)?;
-        self.writer.flush().map_err(|e| CliError::io("output", e))?;
-        Ok(self.writer.get_ref().0.take())
+        let start = out.len();
+        for (k, v) in values.iter().enumerate() {
+            if k > 0 {
+                out.push(b',');
+            }
+            match v {
+                Value::Str(s) => self.text_field(s, out),
+                Value::Name(s) => self.text_field(s, out),
+                Value::Num(_) | Value::Int(_) | Value::Missing => {
+                    self.text.clear();
+                    plain_into(&mut self.text, v);
+                    out.extend_from_slice(self.text.as_bytes());
+                }
+            }
+        }
+        // A record of one empty field is `""`, as csv writes it (a bare empty line is no record).
+        if out.len() == start && values.len() == 1 {
+            out.extend_from_slice(b"\"\"");
+        }
+        out.push(b'\n');
+        Ok(())
+    }
+
+    /// Appends a text field, quoted (its quotes doubled) where csv would quote it.
+    fn text_field(&self, s: &str, out: &mut Vec<u8>) {
+        if !self.quoting.should_quote(s.as_bytes()) {
+            out.extend_from_slice(s.as_bytes());
+            return;
+        }
+        out.push(b'"');
+        for &b in s.as_bytes() {
+            if b == b'"' {
+                out.push(b'"');
+            }
+            out.push(b);
+        }
+        out.push(b'"');
     }
 }
 
@@ -349,12 +374,15 @@ impl<'a> RecordWriter<'a> {
         Ok(())
     }
 
-    /// Writes one CSV record a [`CsvRenderer`] of this table's column count rendered (after
-    /// whatever the table's own writer holds, so that the order is kept).
+    /// Writes CSV records a [`CsvRenderer`] of this table's column count rendered (after
+    /// whatever the table's own writer holds, so that the order is kept); nothing for none.
     ///
     /// # Errors
     /// An I/O failure of the output; an internal failure on a table that is not CSV.
-    pub fn write_rendered(&mut self, record: &[u8]) -> Result<(), CliError> {
+    pub fn write_rendered(&mut self, records: &[u8]) -> Result<(), CliError> {
+        if records.is_empty() {
+            return Ok(());
+        }
         match &mut self.out {
             Out::Csv(w) => {
                 // The csv writer's buffer goes first (Held passes no flush to the sink itself).
@@ -362,7 +390,7 @@ impl<'a> RecordWriter<'a> {
                 w.get_ref()
                     .sink
                     .borrow_mut()
-                    .write_all(record)
+                    .write_all(records)
                     .map_err(|e| CliError::io("output", e))?;
             }
             Out::Plain(_) => {
@@ -418,6 +446,7 @@ impl<'a> RecordWriter<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
 
     /// A table written value by value, and the same table with its records rendered apart and
     /// written whole (mixed, as a batch with `--on-error record` mixes them): the same bytes,
@@ -461,7 +490,9 @@ mod tests {
                 if k == 1 {
                     w.write(r).unwrap();
                 } else {
-                    w.write_rendered(&renderer.render(r).unwrap()).unwrap();
+                    let mut bytes = Vec::new();
+                    renderer.render_into(r, &mut bytes).unwrap();
+                    w.write_rendered(&bytes).unwrap();
                 }
             }
             w.finish().unwrap();
@@ -470,8 +501,73 @@ mod tests {
             String::from_utf8(mixed).unwrap(),
             String::from_utf8(direct).unwrap()
         );
-        // A record of another length is refused, not written ragged.
+        // A record of another length is refused, not written ragged, and nothing is appended.
         let mut renderer = CsvRenderer::new(3);
-        assert!(renderer.render(&records[0]).is_err());
+        let mut bytes = b"kept".to_vec();
+        assert!(renderer.render_into(&records[0], &mut bytes).is_err());
+        assert_eq!(bytes, b"kept");
+    }
+
+    /// The bytes of `records` written by the table's own csv writer, and rendered.
+    fn both_ways(records: &[Vec<Value>]) -> (String, String) {
+        let columns: Vec<String> = (0..records[0].len()).map(|k| format!("c{k}")).collect();
+        let mut direct = Vec::new();
+        let mut rendered = Vec::new();
+        {
+            let mut w = RecordWriter::new(&mut direct, Format::Csv, &columns, false).unwrap();
+            for r in records {
+                w.write(r).unwrap();
+            }
+            w.finish().unwrap();
+        }
+        {
+            let mut w = RecordWriter::new(&mut rendered, Format::Csv, &columns, false).unwrap();
+            let mut renderer = CsvRenderer::new(columns.len());
+            let mut bytes = Vec::new();
+            for r in records {
+                renderer.render_into(r, &mut bytes).unwrap();
+            }
+            w.write_rendered(&bytes).unwrap();
+            w.finish().unwrap();
+        }
+        (
+            String::from_utf8(rendered).unwrap(),
+            String::from_utf8(direct).unwrap(),
+        )
+    }
+
+    #[test]
+    fn a_record_of_one_empty_field_is_written_as_csv_writes_it() {
+        for v in [Value::Missing, Value::Str(String::new()), Value::Name("")] {
+            let (rendered, direct) = both_ways(&[vec![v.clone()], vec![Value::Int(1)]]);
+            assert_eq!(rendered, direct);
+            assert_eq!(direct, "c0\n\"\"\n1\n");
+        }
+    }
+
+    fn value() -> impl Strategy<Value = Value> {
+        prop_oneof![
+            any::<f64>()
+                .prop_filter("finite", |x| x.is_finite())
+                .prop_map(Value::Num),
+            any::<i64>().prop_map(Value::Int),
+            "[a-z,\"\r\n #;é\t-]{0,8}".prop_map(Value::Str),
+            Just(Value::Name("sphere-sphere")),
+            Just(Value::Missing),
+        ]
+    }
+
+    proptest! {
+        /// Any records, text with every byte csv quotes for among them: the renderer's bytes
+        /// are the csv writer's.
+        #[test]
+        fn rendered_bytes_are_the_csv_writers(
+            records in (1usize..5).prop_flat_map(|n| {
+                proptest::collection::vec(proptest::collection::vec(value(), n), 1..6)
+            })
+        ) {
+            let (rendered, direct) = both_ways(&records);
+            prop_assert_eq!(rendered, direct);
+        }
     }
 }
