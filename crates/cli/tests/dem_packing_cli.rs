@@ -303,6 +303,21 @@ fn a_cohesive_frictional_packing_on_two_ranks_gives_contacts_and_strength() {
     ]);
     let c: serde_json::Value = serde_json::from_slice(&c.stdout).unwrap();
     assert_eq!(c["mean_coordination"], r["mean_coordination"]);
+    // The deck is frictional: the report's backbone is the frictional one (2-core), the same
+    // as `contacts --backbone frictional` of its last frame.
+    let frictional = cohesion(&[
+        "contacts",
+        out.join("dump.final").to_str().unwrap(),
+        "--format-in",
+        "lammps-dump",
+        "--backbone",
+        "frictional",
+        "--format",
+        "json",
+    ]);
+    let frictional: serde_json::Value = serde_json::from_slice(&frictional.stdout).unwrap();
+    assert_eq!(r["contacts"], frictional);
+    assert_eq!(r["contacts"]["backbone_min_contacts"], 2);
     assert!(out.join("dump.packing").is_file() && out.join("log.liggghts").is_file());
 }
 
@@ -387,6 +402,8 @@ fn frictionless_liggghts_packings_meet_cohesion_pack() {
         "phi: LIGGGHTS {phi_l}, pack {phi_p}"
     );
     assert!((z_l - z_p).abs() < 0.3, "Z: LIGGGHTS {z_l}, pack {z_p}");
+    // Without friction the report's backbone is the frictionless one (4-core).
+    assert_eq!(r["contacts"]["backbone_min_contacts"], 4);
 }
 
 #[test]

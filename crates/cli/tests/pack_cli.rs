@@ -471,3 +471,52 @@ fn contacts_explains_an_empty_backbone() {
         text(&o.stderr)
     );
 }
+
+/// A squeezed ring of spheres (each overlapping two others) carries load only with friction:
+/// `contacts` finds no frictionless backbone (and says why, naming the 4 contacts it needs) and
+/// the whole ring with `--backbone frictional` (2 contacts), in the text and JSON reports.
+#[test]
+fn contacts_takes_the_frictional_backbone_rule() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("ring.txt");
+    let mut body = String::from("# box 0 3.96 0 10 0 10 periodic\n");
+    for i in 0..4 {
+        body += &format!("{} 5 5 0.5\n", 0.99 * f64::from(i));
+    }
+    std::fs::write(&file, body).unwrap();
+    let json = |extra: &[&str]| {
+        let mut args = vec!["contacts", file.to_str().unwrap(), "--format", "json"];
+        args.extend(extra);
+        let o = cohesion(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        (v, text(&o.stderr))
+    };
+    let (v, stderr) = json(&[]);
+    assert_eq!(v["backbone_min_contacts"], 4);
+    assert_eq!(v["backbone_fractions"], serde_json::json!([0.0]));
+    assert!(stderr.contains("no sphere has 4 or more"), "{stderr}");
+    let (v, stderr) = json(&["--backbone", "frictional"]);
+    assert_eq!(v["backbone_min_contacts"], 2);
+    assert_eq!(v["backbone_fractions"], serde_json::json!([1.0]));
+    assert_eq!(v["backbone_coordination"], serde_json::json!(2.0));
+    assert!(!stderr.contains("backbone is empty"), "{stderr}");
+    let o = cohesion(&[
+        "contacts",
+        file.to_str().unwrap(),
+        "--backbone",
+        "frictional",
+    ]);
+    let out = text(&o.stdout);
+    assert!(
+        out.contains("backbone (2-core of the overlapping contacts, the frictional criterion)"),
+        "{out}"
+    );
+    let o = cohesion(&["contacts", file.to_str().unwrap(), "--backbone", "sticky"]);
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).contains("frictionless, frictional"),
+        "{}",
+        text(&o.stderr)
+    );
+}

@@ -8,16 +8,18 @@ use crate::io::Packing;
 use crate::mechanics::{BackboneStats, backbone_statistics};
 
 /// A packing's contact report: every contact within the gap tolerance, and the backbone
-/// (the spheres that carry load by the frictionless criterion) by the same classes.
+/// (the spheres that carry load by the options' [`BackboneRule`](crate::mechanics::BackboneRule))
+/// by the same classes.
 ///
 /// Serialized as the fields of [`ContactStats`] in their order followed by
-/// `backbone_coordination`, `backbone_fractions` (per class), `backbone_partial_coordination`
-/// and `backbone_contact_fractions` (a map keyed "i-j").
+/// `backbone_min_contacts` (4 frictionless, 2 frictional), `backbone_coordination`,
+/// `backbone_fractions` (per class), `backbone_partial_coordination` and
+/// `backbone_contact_fractions` (a map keyed "i-j").
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactReport {
     /// The contacts within the gap tolerance.
     pub stats: ContactStats,
-    /// The 4-core of the overlapping contacts.
+    /// The k-core of the overlapping contacts (k = 4 frictionless, 2 frictional).
     pub backbone: BackboneStats,
 }
 
@@ -41,7 +43,7 @@ pub struct ContactReport {
 pub fn contact_report(p: &Packing, opts: &ContactOptions) -> Result<ContactReport, PackingError> {
     Ok(ContactReport {
         stats: contact_statistics(p, opts)?,
-        backbone: backbone_statistics(p, opts.class_edges_m.as_deref())?,
+        backbone: backbone_statistics(p, opts.class_edges_m.as_deref(), opts.backbone_rule)?,
     })
 }
 
@@ -49,6 +51,7 @@ impl serde::Serialize for ContactReport {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         #[derive(serde::Serialize)]
         struct Backbone<'a> {
+            backbone_min_contacts: usize,
             backbone_coordination: f64,
             backbone_fractions: &'a [f64],
             backbone_partial_coordination: &'a [Vec<f64>],
@@ -65,6 +68,7 @@ impl serde::Serialize for ContactReport {
         Flat {
             stats: &self.stats,
             backbone: Backbone {
+                backbone_min_contacts: b.min_contacts,
                 backbone_coordination: b.coordination,
                 backbone_fractions: &b.backbone_fractions,
                 backbone_partial_coordination: &b.partial_coordination,
@@ -109,6 +113,7 @@ mod tests {
         assert_eq!(
             keys[stat_keys.len()..],
             [
+                "backbone_min_contacts",
                 "backbone_coordination",
                 "backbone_fractions",
                 "backbone_partial_coordination",

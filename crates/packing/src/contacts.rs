@@ -14,6 +14,9 @@ pub struct ContactOptions {
     pub class_edges_m: Option<Vec<f64>>,
     /// Overlap (fraction of the smaller diameter) beyond which the packing is refused (0.1).
     pub max_overlap: f64,
+    /// The rule that tells the load-bearing spheres (the backbone of the contact report) from the
+    /// rattlers: frictionless (the default) or frictional.
+    pub backbone_rule: crate::mechanics::BackboneRule,
 }
 
 impl Default for ContactOptions {
@@ -22,6 +25,7 @@ impl Default for ContactOptions {
             gap_tolerance: 1e-3,
             class_edges_m: None,
             max_overlap: 0.1,
+            backbone_rule: crate::mechanics::BackboneRule::Frictionless,
         }
     }
 }

@@ -186,7 +186,7 @@ impl MeasuredPacking {
 mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
-    use cohesion_packing::mechanics::backbone_statistics;
+    use cohesion_packing::mechanics::{BackboneRule, backbone_statistics};
 
     /// A squeezed simple cubic lattice of 64 spheres with a small sphere touching one of them
     /// (two force-bearing contacts would not hold it): within the gap tolerance the small
@@ -209,7 +209,7 @@ mod tests {
         let stats = contact_statistics(&p, &ContactOptions::default()).unwrap();
         let all = MeasuredPacking::from_statistics("cage", &stats).unwrap();
         assert_eq!(all.partial_coordination[0][1], 1.0);
-        let b = backbone_statistics(&p, None).unwrap();
+        let b = backbone_statistics(&p, None, BackboneRule::Frictionless).unwrap();
         let lb = MeasuredPacking::load_bearing("cage", &stats, &b).unwrap();
         assert_eq!(
             lb.partial_coordination,

@@ -13,7 +13,7 @@ use crate::scene::Scene;
 use cohesion_packing::contacts::{ContactOptions, contact_statistics};
 use cohesion_packing::io::{read_packing, write_packing};
 use cohesion_packing::jamming::mixture_packing::{DEFAULT_MAX_SPHERES, pack_mixture};
-use cohesion_packing::mechanics::backbone_statistics;
+use cohesion_packing::mechanics::{BackboneRule, backbone_statistics};
 use cohesion_packing::mixture::measured_error::measured_contact_fraction_error;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -158,7 +158,8 @@ fn simulated_packing(
         let s = contact_statistics(p, &ContactOptions::default())
             .map_err(|e| failure(e.to_string()))?;
         // The load-bearing contacts, which the mixture model's measured error is measured on.
-        let b = backbone_statistics(p, None).map_err(|e| failure(e.to_string()))?;
+        let b = backbone_statistics(p, None, BackboneRule::Frictionless)
+            .map_err(|e| failure(e.to_string()))?;
         Ok(Arc::new(MeasuredPacking::load_bearing(&name, &s, &b)?))
     };
     let cached = file.as_ref().and_then(|f| {

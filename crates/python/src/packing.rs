@@ -6,6 +6,7 @@ use cohesion_packing::contact_report::contact_report;
 use cohesion_packing::contacts::ContactOptions;
 use cohesion_packing::io::{Frames, Packing, read_lammps_dump_frames};
 use cohesion_packing::jamming::{JammingOptions, generate_jammed_packing};
+use cohesion_packing::mechanics::BackboneRule;
 use cohesion_packing::mixture::MixtureModel;
 use cohesion_packing::mixture::report::{MixtureRequest, PackingFractionModel, mixture_report};
 use cohesion_packing::psd::SizeDistribution;
@@ -123,7 +124,7 @@ fn packing_of(
 /// The contact statistics of a packing given as arrays, as JSON text (`contacts --format
 /// json`'s report).
 #[pyfunction]
-#[pyo3(signature = (positions, radii, box_min, box_max, periodic, gap_tolerance, class_edges_m))]
+#[pyo3(signature = (positions, radii, box_min, box_max, periodic, gap_tolerance, class_edges_m, backbone))]
 #[allow(clippy::too_many_arguments)]
 pub fn contacts_json(
     py: Python<'_>,
@@ -134,8 +135,19 @@ pub fn contacts_json(
     periodic: [bool; 3],
     gap_tolerance: f64,
     class_edges_m: Option<Vec<f64>>,
+    backbone: &str,
 ) -> PyResult<String> {
     let f = "contacts";
+    let backbone_rule = match backbone {
+        "frictionless" => BackboneRule::Frictionless,
+        "frictional" => BackboneRule::Frictional,
+        other => {
+            return Err(value_error(
+                f,
+                format!("backbone = '{other}' is not a rule: 'frictionless' or 'frictional'"),
+            ));
+        }
+    };
     if !(gap_tolerance.is_finite() && gap_tolerance >= 0.0) {
         return Err(value_error(
             f,
@@ -146,6 +158,7 @@ pub fn contacts_json(
     let opts = ContactOptions {
         gap_tolerance,
         class_edges_m,
+        backbone_rule,
         ..Default::default()
     };
     let report = py

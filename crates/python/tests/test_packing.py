@@ -46,6 +46,11 @@ def test_contacts_is_the_cli_report(cli, tmp_path):
     assert cohesion.contacts(p["positions"], p["radii"], p["box"], classes=edges, gap_tolerance=1e-2) == cli.json(
         "contacts", path, "--classes", "30e-6", "--gap-tolerance", "1e-2"
     )
+    frictional = cohesion.contacts(p["positions"], p["radii"], p["box"], backbone="frictional")
+    assert frictional == cli.json("contacts", path, "--backbone", "frictional")
+    assert frictional["backbone_min_contacts"] == 2
+    with pytest.raises(ValueError, match="backbone = 'sticky'"):
+        cohesion.contacts(p["positions"], p["radii"], p["box"], backbone="sticky")
 
 
 def _write_dump(path, frames):

@@ -3,7 +3,7 @@
 
 use super::*;
 use cohesion_packing::contact_report::{ContactReport, contact_report};
-use cohesion_packing::mechanics::BackboneStats;
+use cohesion_packing::mechanics::{BackboneRule, BackboneStats};
 
 /// `cohesion contacts`.
 #[derive(Debug, Args)]
@@ -20,6 +20,11 @@ pub struct ContactsArgs {
     /// A gap below REL × the smaller diameter of a pair is a contact.
     #[arg(long, default_value_t = 1e-3)]
     pub gap_tolerance: f64,
+    /// Which spheres carry load (the backbone_* statistics): frictionless (at least 4
+    /// overlapping contacts, as `pack`'s packings) or frictional (at least 2: a DEM packing made
+    /// with sliding friction).
+    #[arg(long, value_enum, default_value_t = Backbone::Frictionless)]
+    pub backbone: Backbone,
     /// Class edges as comma-separated diameters (m), for continuous distributions.
     #[arg(long, value_delimiter = ',', conflicts_with = "psd")]
     pub classes: Option<Vec<f64>>,
@@ -51,36 +56,60 @@ pub struct ContactsArgs {
     pub output: Option<PathBuf>,
 }
 
+/// `contacts --backbone`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Backbone {
+    /// At least d + 1 = 4 overlapping contacts.
+    Frictionless,
+    /// At least 2 overlapping contacts.
+    Frictional,
+}
+
+impl From<Backbone> for BackboneRule {
+    fn from(b: Backbone) -> Self {
+        match b {
+            Backbone::Frictionless => Self::Frictionless,
+            Backbone::Frictional => Self::Frictional,
+        }
+    }
+}
+
 fn report_json(r: &ContactReport) -> Result<Value, CliError> {
     // The library's serialization is the report (field order and all), as the binding's.
     serde_json::to_value(r).map_err(|e| CliError::Failure(format!("contacts report: {e}")))
 }
 
-/// Whether a packing has contacts but no backbone (no sphere held by 4 overlapping contacts).
+/// Whether a packing has contacts but no backbone (no sphere held by enough overlapping
+/// contacts).
 fn backbone_is_empty(r: &ContactReport) -> bool {
     r.stats.contacts > 0 && r.backbone.coordination == 0.0
 }
 
 /// Says (on stderr) why the load-bearing statistics of a packing with contacts are all zero:
-/// they are a soft-sphere packing's, and this one has no sphere held by four overlaps.
+/// they are a soft-sphere packing's, and this one has no sphere held by enough overlaps.
 fn warn_empty_backbone(name: &str, timestep: Option<u64>, r: &ContactReport) {
     if backbone_is_empty(r) {
         let at = timestep.map_or(String::new(), |t| {
             format!(" (timestep {t}, the first such frame)")
         });
         eprintln!(
-            "cohesion: warning: {name}{at}: the backbone is empty: {} contacts within the gap tolerance, but no sphere has 4 or more overlapping ones; the backbone_* statistics are those of a jammed soft-sphere packing (a hard-sphere packing, whose spheres only touch, or an unjammed one has none); read the contacts within the gap tolerance instead",
-            r.stats.contacts
+            "cohesion: warning: {name}{at}: the backbone is empty: {} contacts within the gap tolerance, but no sphere has {} or more overlapping ones; the backbone_* statistics are those of a jammed soft-sphere packing (a hard-sphere packing, whose spheres only touch, or an unjammed one has none); read the contacts within the gap tolerance instead",
+            r.stats.contacts, r.backbone.min_contacts
         );
     }
 }
 
 /// The text lines of the backbone.
-fn write_backbone_lines(w: &mut dyn Write, b: &BackboneStats) -> std::io::Result<()> {
+pub(crate) fn write_backbone_lines(w: &mut dyn Write, b: &BackboneStats) -> std::io::Result<()> {
+    let rule = if b.min_contacts >= 4 {
+        "frictionless"
+    } else {
+        "frictional"
+    };
     writeln!(
         w,
-        "  backbone (4-core of the overlapping contacts, the frictionless criterion): coordination {:.4}",
-        b.coordination
+        "  backbone ({}-core of the overlapping contacts, the {rule} criterion): coordination {:.4}",
+        b.min_contacts, b.coordination
     )?;
     for (i, (f, z)) in b
         .backbone_fractions
@@ -289,6 +318,7 @@ pub fn contacts(a: ContactsArgs) -> Result<(), CliError> {
     let opts = ContactOptions {
         gap_tolerance: a.gap_tolerance,
         class_edges_m,
+        backbone_rule: a.backbone.into(),
         ..Default::default()
     };
     if which == Frames::All {

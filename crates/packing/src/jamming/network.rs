@@ -42,7 +42,11 @@ pub(crate) fn analyse(q: &Quench) -> Network {
             }
         }
     }
-    let alive = crate::mechanics::backbone(n, pairs.iter().copied());
+    let alive = crate::mechanics::backbone(
+        n,
+        pairs.iter().copied(),
+        crate::mechanics::BackboneRule::Frictionless.min_contacts(),
+    );
     Network {
         contacts: pairs.len(),
         backbone: alive.iter().filter(|&&a| a).count(),

@@ -15,7 +15,7 @@ pub mod backbone;
 pub mod stability;
 pub mod virial;
 
-pub use backbone::{BackboneStats, backbone_statistics};
+pub use backbone::{BackboneRule, BackboneStats, backbone_statistics};
 pub use stability::{Stability, mechanical_stability};
 pub use virial::{VirialStress, virial_stress};
 
@@ -73,10 +73,15 @@ pub(crate) fn harmonic_contacts(p: &Packing) -> Result<Vec<HarmonicContact>, Pac
         .collect())
 }
 
-/// The backbone: the spheres left after removing, repeatedly, those with fewer than 4 contacts
-/// (the rattlers, which carry no load in a frictionless packing). The 4-core of the contact graph,
-/// independent of the removal order.
-pub(crate) fn backbone(n: usize, pairs: impl Iterator<Item = (usize, usize)> + Clone) -> Vec<bool> {
+/// The backbone: the spheres left after removing, repeatedly, those with fewer than
+/// `min_contacts` contacts (the rattlers: 4 in a frictionless packing, 2 in a frictional one,
+/// [`BackboneRule`]). The `min_contacts`-core of the contact graph, independent of the removal
+/// order.
+pub(crate) fn backbone(
+    n: usize,
+    pairs: impl Iterator<Item = (usize, usize)> + Clone,
+    min_contacts: usize,
+) -> Vec<bool> {
     let mut incident: Vec<Vec<usize>> = vec![Vec::new(); n];
     for (i, j) in pairs.clone() {
         incident[i].push(j);
@@ -84,7 +89,7 @@ pub(crate) fn backbone(n: usize, pairs: impl Iterator<Item = (usize, usize)> + C
     }
     let mut degree: Vec<usize> = incident.iter().map(Vec::len).collect();
     let mut alive = vec![true; n];
-    let mut stack: Vec<usize> = (0..n).filter(|&i| degree[i] < 4).collect();
+    let mut stack: Vec<usize> = (0..n).filter(|&i| degree[i] < min_contacts).collect();
     while let Some(i) = stack.pop() {
         if !alive[i] {
             continue;
@@ -93,7 +98,7 @@ pub(crate) fn backbone(n: usize, pairs: impl Iterator<Item = (usize, usize)> + C
         for &other in &incident[i] {
             if alive[other] {
                 degree[other] -= 1;
-                if degree[other] < 4 {
+                if degree[other] < min_contacts {
                     stack.push(other);
                 }
             }

@@ -65,7 +65,12 @@ pub fn mechanical_stability(p: &Packing) -> Result<Stability, PackingError> {
         });
     }
     let contacts = harmonic_contacts(p)?;
-    let alive = backbone(p.radii.len(), contacts.iter().map(|c| (c.i, c.j)));
+    // The generator's law is frictionless: its backbone is the 4-core.
+    let alive = backbone(
+        p.radii.len(),
+        contacts.iter().map(|c| (c.i, c.j)),
+        super::BackboneRule::Frictionless.min_contacts(),
+    );
     let members: Vec<usize> = (0..alive.len()).filter(|&i| alive[i]).collect();
     let inner: Vec<&HarmonicContact> = contacts
         .iter()

@@ -139,6 +139,7 @@ def contacts(
     periodic: bool | Sequence[bool] | None = None,
     gap_tolerance: float = 1e-3,
     classes: Sequence[float] | None = None,
+    backbone: Literal["frictionless", "frictional"] = "frictionless",
 ) -> dict[str, Any]: ...
 @overload
 def read_dump(path: str | os.PathLike[str], frame: Literal["all"]) -> list[_DumpFrame]: ...

@@ -98,7 +98,7 @@ def _box(function, box, periodic):
     return [float(v) for v in lo], [float(v) for v in hi], p
 
 
-def contacts(positions, radii, box, periodic=None, gap_tolerance=1e-3, classes=None) -> dict:
+def contacts(positions, radii, box, periodic=None, gap_tolerance=1e-3, classes=None, backbone="frictionless") -> dict:
     """Contact statistics of a packing: exactly ``cohesion contacts --format json``'s report
     (packing fraction, mean and mechanical coordination, rattlers, per-class and partial
     coordination numbers, contact fractions, histograms, fabric).
@@ -106,7 +106,9 @@ def contacts(positions, radii, box, periodic=None, gap_tolerance=1e-3, classes=N
     ``positions`` (N, 3) and ``radii`` (N,) in m; ``box`` as :func:`pack` gives it, corners
     (2, 3) or edge lengths (3,); ``periodic`` a bool or three (default: the box's, else
     True); a gap below ``gap_tolerance`` x the smaller diameter is a contact; ``classes`` are
-    class edges (diameters, m) for a continuous distribution.
+    class edges (diameters, m) for a continuous distribution; ``backbone`` the rule of the
+    load-bearing spheres, "frictionless" (at least 4 overlapping contacts, the default) or
+    "frictional" (at least 2, a packing made with sliding friction).
     """
     f = "contacts"
     pos = np.ascontiguousarray(np.asarray(positions, dtype=np.float64))
@@ -115,7 +117,7 @@ def contacts(positions, radii, box, periodic=None, gap_tolerance=1e-3, classes=N
     r = np.ascontiguousarray(np.asarray(radii, dtype=np.float64).reshape(-1))
     lo, hi, p = _box(f, box, periodic)
     edges = None if classes is None else [float(c) for c in classes]
-    return json.loads(_cohesion.contacts_json(pos, r, lo, hi, p, float(gap_tolerance), edges))
+    return json.loads(_cohesion.contacts_json(pos, r, lo, hi, p, float(gap_tolerance), edges, str(backbone)))
 
 
 def read_dump(path, frame="last"):

@@ -79,6 +79,8 @@ pub struct PlanSummary {
 pub struct PlanSettings {
     /// Target pressure.
     pub pressure_pa: PlanValue,
+    /// Sliding friction coefficient (which spheres carry load: the backbone rule).
+    pub friction: PlanValue,
 }
 
 /// A resolved value of the plan.

@@ -7,8 +7,10 @@ use crate::dem::deck::{FINAL_DUMP, SCENE_FILE};
 use crate::error::CliError;
 use crate::output::{Sink, write_json_pretty};
 use crate::scene_file::{load_scene, scene_error};
-use cohesion_packing::contacts::{ContactOptions, ContactStats, contact_statistics};
+use cohesion_packing::contact_report::{ContactReport, contact_report};
+use cohesion_packing::contacts::ContactOptions;
 use cohesion_packing::io::read_lammps_dump;
+use cohesion_packing::mechanics::BackboneRule;
 use cohesion_perc::plan::{StrengthReport, evaluate_scene};
 use serde::Serialize;
 use std::io::Write;
@@ -40,8 +42,9 @@ pub struct DemRunReport {
     pub packing_fraction: f64,
     /// Mean coordination of the last frame (`cohesion contacts`, rattlers included).
     pub mean_coordination: f64,
-    /// The `contacts` report of the last frame.
-    pub contacts: ContactStats,
+    /// The `contacts` report of the last frame, its backbone by the deck's friction (the
+    /// frictional rule for any friction > 0, as `contacts --backbone frictional`).
+    pub contacts: ContactReport,
     /// With `--strength`: the scene's f_c (Pa) from the measured packing.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fc_pa: Option<f64>,
@@ -62,8 +65,13 @@ impl DemRunReport {
         let file = std::fs::File::open(&dump_path).map_err(|e| CliError::io(&name, e))?;
         let packing = read_lammps_dump(std::io::BufReader::new(file))
             .map_err(|e| CliError::Failure(format!("{name}: {e}")))?;
-        let contacts = contact_statistics(&packing, &ContactOptions::default())
+        let opts = ContactOptions {
+            backbone_rule: BackboneRule::for_friction(plan.settings.friction.value),
+            ..ContactOptions::default()
+        };
+        let report = contact_report(&packing, &opts)
             .map_err(|e| CliError::Failure(format!("{name}: {e}")))?;
+        let contacts = &report.stats;
         let target = plan.settings.pressure_pa.value;
         let mut warnings = Vec::new();
         if contacts.particles_total < plan.n {
@@ -104,7 +112,7 @@ impl DemRunReport {
             mean_coordination: contacts.mean_coordination,
             fc_pa: strength.as_ref().map(|s| s.fc_pa),
             strength,
-            contacts,
+            contacts: report,
             engine_messages: engine.messages.clone(),
             warnings,
         })
@@ -143,7 +151,8 @@ impl DemRunReport {
                 .map_or("-".into(), |p| format!("{p:.4e}")),
             self.target_pressure_pa
         )?;
-        crate::packing_cmd::contacts::write_contact_lines(w, &self.contacts)?;
+        crate::packing_cmd::contacts::write_contact_lines(w, &self.contacts.stats)?;
+        crate::packing_cmd::contacts::write_backbone_lines(w, &self.contacts.backbone)?;
         if let Some(s) = &self.strength {
             writeln!(
                 w,

@@ -4,7 +4,7 @@
 use crate::error::CliError;
 use cohesion_packing::contacts::{ContactOptions, contact_statistics};
 use cohesion_packing::jamming::mixture_packing::pack_mixture;
-use cohesion_packing::mechanics::backbone_statistics;
+use cohesion_packing::mechanics::{BackboneRule, backbone_statistics};
 use serde::{Deserialize, Serialize};
 
 /// The largest diameter of every simulated mixture (m); frictionless packings are scale-free.
@@ -113,7 +113,7 @@ pub(super) fn simulate(classes: &[(f64, f64)], n_max: usize) -> Result<Simulatio
     let spheres = packing.radii.len();
     let seconds = started.elapsed().as_secs_f64();
     let s = contact_statistics(&packing, &ContactOptions::default()).map_err(bad)?;
-    let backbone = backbone_statistics(&packing, None).map_err(bad)?;
+    let backbone = backbone_statistics(&packing, None, BackboneRule::Frictionless).map_err(bad)?;
     Ok(Simulation {
         classes: classes.to_vec(),
         spheres,
