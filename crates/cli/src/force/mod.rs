@@ -384,8 +384,9 @@ fn evaluate_chunk(
                 || (render.map(|r| CsvRenderer::new(r.columns)), Vec::new()),
                 |(renderer, values), &start| {
                     let records = start..(start + BLOCK_ROWS).min(rows.len());
+                    // A record is about 250 bytes: the buffer rarely grows.
                     let mut block = Block {
-                        csv: Vec::new(),
+                        csv: Vec::with_capacity(render.map_or(0, |_| 256 * records.len())),
                         rows: Vec::with_capacity(records.len()),
                     };
                     for (fields, line) in records.filter_map(|k| rows.get(k)) {

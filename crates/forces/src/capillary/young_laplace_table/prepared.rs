@@ -8,7 +8,9 @@
 //! does not depend on what was asked before (tested bit for bit). An order is located only when
 //! a question needs it (the fine one where the coarse one's promise does not meet the
 //! tolerance). One slot per caller thread (the forces crate has no threads of its own),
-//! replaced when another bridge is asked.
+//! emptied and reused when another bridge is asked: a batch of new bridges allocates nothing
+//! per bridge (a new slot for each took 1.6 % more instructions in a 20 000-row `auto` batch,
+//! callgrind: 22 672 a row against 22 315).
 
 use super::bounds::{Bounds, Region};
 use super::grid::{PER_U, U_AXIS};
@@ -21,27 +23,45 @@ use std::cell::RefCell;
 /// One bridge at one order, located (or not: off the grid, untraced nodes), with the ζ nodes'
 /// collapsed curves computed so far.
 pub struct Slot<const P: usize, const G: usize> {
-    located: Option<LocatedAt<P, G>>,
+    /// `None` until the bridge is asked at this order; then the located bridge, `None` inside
+    /// where the table declines it.
+    located: Option<Option<LocatedAt<P, G>>>,
     collapsed: Vec<Option<[f64; PER_U]>>,
 }
 
 impl<const P: usize, const G: usize> Slot<P, G> {
-    fn new(query: Option<(Query, f64)>) -> Self {
+    /// A slot of no bridge yet.
+    fn empty() -> Self {
         Self {
-            located: query.and_then(|(q, r1_m)| LocatedAt::from_query(q, r1_m)),
+            located: None,
             collapsed: vec![None; U_AXIS.count],
+        }
+    }
+
+    /// Locates the bridge of `query` at this order unless it is located already.
+    fn locate(&mut self, query: Option<(Query, f64)>) -> &mut Self {
+        if self.located.is_none() {
+            self.located = Some(query.and_then(|(q, r1_m)| LocatedAt::from_query(q, r1_m)));
+        }
+        self
+    }
+
+    /// Forgets the bridge (and its collapsed curves), keeping the buffer.
+    fn clear(&mut self) {
+        if self.located.take().is_some() {
+            self.collapsed.fill(None);
         }
     }
 
     /// The located bridge; `None` where the table declines it.
     pub fn located(&self) -> Option<&LocatedAt<P, G>> {
-        self.located.as_ref()
+        self.located.as_ref().and_then(Option::as_ref)
     }
 
     /// The interpolated force at a separation (m), no bound applied: bit for bit
     /// [`LocatedAt::force`].
     pub fn force(&mut self, bridge: &Bridge, separation_m: f64) -> Option<CapillaryForce> {
-        let located = self.located.as_ref()?;
+        let located = self.located.as_ref().and_then(Option::as_ref)?;
         let gap = separation_m / located.r1_m;
         if gap > located.rupture_gap {
             return located.to_force(bridge, TableAnswer::Ruptured);
@@ -71,8 +91,8 @@ pub struct Prepared {
     /// The bridge's table variables and R₁ (m), computed once for both orders; `None` off the
     /// table's grid or for two contact angles.
     query: Option<(Query, f64)>,
-    coarse: Option<Slot<COARSE, COARSE>>,
-    fine: Option<Slot<FINE, FINE>>,
+    coarse: Slot<COARSE, COARSE>,
+    fine: Slot<FINE, FINE>,
 }
 
 impl Prepared {
@@ -80,9 +100,17 @@ impl Prepared {
         Self {
             bridge: *bridge,
             query: query_of(bridge).filter(|(q, _)| q.on_grid()),
-            coarse: None,
-            fine: None,
+            coarse: Slot::empty(),
+            fine: Slot::empty(),
         }
+    }
+
+    /// Prepares `bridge` in place of the one before, reusing the slots' buffers.
+    fn reset(&mut self, bridge: &Bridge) {
+        self.bridge = *bridge;
+        self.query = query_of(bridge).filter(|(q, _)| q.on_grid());
+        self.coarse.clear();
+        self.fine.clear();
     }
 
     /// Whether the coarse order is tried on this bridge at `tolerance`: where, in its geometry,
@@ -102,14 +130,12 @@ impl Prepared {
 
     /// The bridge at the coarse order (located now if not yet).
     pub fn coarse(&mut self) -> &mut Slot<COARSE, COARSE> {
-        let query = self.query;
-        self.coarse.get_or_insert_with(|| Slot::new(query))
+        self.coarse.locate(self.query)
     }
 
     /// The bridge at the fine order (located now if not yet).
     pub fn fine(&mut self) -> &mut Slot<FINE, FINE> {
-        let query = self.query;
-        self.fine.get_or_insert_with(|| Slot::new(query))
+        self.fine.locate(self.query)
     }
 }
 
@@ -121,8 +147,10 @@ thread_local! {
 pub fn with_prepared<T>(bridge: &Bridge, f: impl FnOnce(&mut Prepared) -> T) -> T {
     LAST.with(|slot| {
         let mut slot = slot.borrow_mut();
-        if slot.as_ref().is_none_or(|p| p.bridge != *bridge) {
-            *slot = Some(Prepared::new(bridge));
+        match slot.as_mut() {
+            Some(p) if p.bridge == *bridge => {}
+            Some(p) => p.reset(bridge),
+            None => *slot = Some(Prepared::new(bridge)),
         }
         match slot.as_mut() {
             Some(p) => f(p),
