@@ -1,11 +1,14 @@
 //! How the CLI writes a number: the text of Rust's `{:?}` for an f64 (the shortest decimal that
 //! reads back to the same bits; plain decimals for 1e-4 ≤ |x| < 1e16, `d.ddde±n` outside),
-//! produced by ryu's digit generation into a reused buffer instead of `format!`.
+//! produced by Żmij's digit generation (the zmij crate) into a reused buffer instead of
+//! `format!`.
 //!
 //! Why not `format!("{x:?}")`: a batch row writes 11 numbers, and perf put the core formatter
-//! (Grisu with its allocation per value) at a quarter of a cheap model's batch time. The text is
-//! the same byte for byte (tested over random bit patterns and every decade's edges), so no
-//! output changes.
+//! (Grisu with its allocation per value) at a quarter of a cheap model's batch time. Why zmij and
+//! not ryu (used before): 13.3 ns against 24.6 ns a value over 10⁶ random batch-like numbers
+//! (1e-25 … 1e5), measured in one run; ryu's digit generation was then a sixth of an `auto`
+//! batch's time. The text is the same byte for byte (tested over random bit patterns and every
+//! decade's edges), so no output changes.
 
 use std::fmt::Write;
 
@@ -15,14 +18,15 @@ pub fn push_f64(out: &mut String, x: f64) {
         let _ = write!(out, "{x:?}");
         return;
     }
-    let mut buffer = ryu::Buffer::new();
+    let mut buffer = zmij::Buffer::new();
     let text = buffer.format_finite(x);
     let (sign, body) = match text.strip_prefix('-') {
         Some(body) => ("-", body),
         None => ("", text),
     };
-    // ryu writes 1e-5 ≤ |x| < 1e-4 as 0.0000ddd; `{:?}` turns exponential below 1e-4. The
-    // prefix "0.0000" occurs for that decade only (ryu's digits start with a non-zero one).
+    // zmij writes 1e-5 ≤ |x| < 1e-4 as 0.0000ddd; `{:?}` turns exponential below 1e-4. The
+    // prefix "0.0000" occurs for that decade only (the digits start with a non-zero one).
+    // (zmij's `e+n` for |x| ≥ 1e16 never comes here: those take the core formatter below.)
     match body.strip_prefix("0.0000") {
         Some(digits) => {
             out.push_str(sign);
@@ -38,7 +42,8 @@ pub fn push_f64(out: &mut String, x: f64) {
 }
 
 /// Whether the shortest digits of `x` may end in a tie, which `{:?}` rounds half up and ryu
-/// half to even (1692942725546902.25: `…902.3` against `…902.2`, found by the proptest below).
+/// half to even (1692942725546902.25: `…902.3` against `…902.2`, found by the proptest below;
+/// kept for zmij, whose tie rule is not documented).
 ///
 /// A tie at the 17th digit needs the exact value to have at most 18 significant digits. For
 /// x = m·2^e with m odd and e < 0 those digits are m·5^(−e), which is below 1e18 only for
