@@ -151,6 +151,23 @@ fn choose_model(scene: &Scene, classes: usize) -> Result<StrengthModel> {
     Ok(model)
 }
 
+/// What the mixture model's note adds for a scene whose contacts are frictional (a friction
+/// coefficient above 0 in `dem.friction`, `binder.friction_wet` or `particles.friction_dry`):
+/// the model's rattlers are frictionless jamming's, and how far that is from frictional packings
+/// was measured (docs/packing.md, LIGGGHTS at μ = 0.3–0.5). Nothing when the scene gives no
+/// friction.
+fn frictional_caveat(scene: &Scene) -> String {
+    use crate::scene::dem::Source;
+    let friction = scene.dem_settings().friction;
+    if friction.source == Source::Default || friction.value <= 0.0 {
+        return String::new();
+    }
+    format!(
+        " (the load-bearing structure of frictionless jamming; with frictional contacts, {} = {}, measured packings at friction 0.3-0.5 differ by up to 0.012 in f_ij at 75 % fines, 0.058 at 50 % and 0.156 at 25 %, where more fines rattle: docs/packing.md; a packing of this scene from `dem run` as packing.contacts_file measures them)",
+        friction.from, friction.value
+    )
+}
+
 /// Z_ij measured in `packing.contacts_file`, else from the default mixture model at the
 /// scene's mean coordination.
 fn partial_contacts(
@@ -176,8 +193,9 @@ fn partial_contacts(
         let mix = predict_mixture_contacts(&psd, model, coordination)?;
         notes.used(|| {
             format!(
-                "partial coordination numbers: {} mixture model at mean coordination {coordination:.3}",
-                model.name()
+                "partial coordination numbers: {} mixture model at mean coordination {coordination:.3}{}",
+                model.name(),
+                frictional_caveat(scene)
             )
         });
         return Ok(PartialContacts {
@@ -211,4 +229,44 @@ fn partial_contacts(
         z,
         class_coordination,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    /// The bimodal example's mixture with `friction` lines in its particles table.
+    fn mixture_scene(friction: &str) -> Scene {
+        Scene::from_toml_str(&format!(
+            "[particles]\ndensity_kg_m3 = 2500\nhamaker_j = 6.5e-20\n{friction}\n\
+             [[particles.classes]]\ndiameter_m = 45e-6\nmass_fraction = 0.3\n\
+             [[particles.classes]]\ndiameter_m = 130e-6\nmass_fraction = 0.7\n\
+             [packing]\npacking_fraction = 0.64\ncoordination = 6\nshear_layers = 3.3\n\
+             [stress]\nyield_locus_angle_deg = 30\n"
+        ))
+        .unwrap()
+    }
+
+    /// A frictional scene's mixture model says how far frictional packings were measured from
+    /// it, naming the key the friction came from; a scene without friction gets no caveat.
+    #[test]
+    fn the_mixture_models_note_names_a_frictional_scenes_measured_error() {
+        let caveat = frictional_caveat(&mixture_scene("friction_dry = 0.3"));
+        assert!(
+            caveat.contains("particles.friction_dry = 0.3") && caveat.contains("0.156 at 25 %"),
+            "{caveat}"
+        );
+        assert_eq!(frictional_caveat(&mixture_scene("")), "");
+        assert_eq!(frictional_caveat(&mixture_scene("friction_dry = 0")), "");
+        let report = crate::plan::evaluate_scene(&mixture_scene("friction_dry = 0.3")).unwrap();
+        assert!(
+            report
+                .models_used
+                .iter()
+                .any(|m| m.starts_with("partial coordination numbers") && m.contains(&caveat)),
+            "{:?}",
+            report.models_used
+        );
+    }
 }
