@@ -131,6 +131,11 @@ pub struct RegionMap {
     /// [`Region::index`]: what `auto` reads for every point (a BTreeMap lookup keyed by the
     /// model's name for each of the six candidates was 5 % of an `auto` batch, perf).
     candidates: Vec<[f64; CANDIDATES.len()]>,
+    /// The smallest error of any candidate in any region: below SAFETY_FACTOR × this, no closed
+    /// form qualifies anywhere, and `auto` goes to the table without locating the point's region
+    /// (decided once per map; locating it took 1.9 % of an `auto` batch's instructions at 1e-3,
+    /// callgrind: 20 481 a row against 20 098).
+    smallest: f64,
 }
 
 impl RegionMap {
@@ -172,10 +177,22 @@ impl RegionMap {
                 candidates[i][k] = err;
             }
         }
+        let smallest = candidates
+            .iter()
+            .flatten()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
         Self {
             entries,
             candidates,
+            smallest,
         }
+    }
+
+    /// Whether some closed form qualifies somewhere at `tolerance` (SAFETY_FACTOR × its
+    /// measured error within it).
+    pub fn any_candidate_within(&self, tolerance: f64) -> bool {
+        SAFETY_FACTOR * self.smallest <= tolerance
     }
 
     /// The measured errors of [`CANDIDATES`] (in their order) in `region`: infinite where
@@ -240,7 +257,11 @@ fn choose(
     tolerance: f64,
 ) -> (CapillaryModelKind, Option<CapillaryForce>) {
     let map = RegionMap::committed();
-    if let Some(region) = region_of(bridge, separation_m) {
+    if let Some(region) = map
+        .any_candidate_within(tolerance)
+        .then(|| region_of(bridge, separation_m))
+        .flatten()
+    {
         let errors = map.candidate_errors(region);
         if let Some(k) = errors.iter().position(|e| SAFETY_FACTOR * e <= tolerance) {
             return (CANDIDATES[k], None);
@@ -404,6 +425,25 @@ impl CapillaryModel for Auto {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The map's smallest candidate error is the smallest of its entries; below twice it no
+    /// closed form qualifies in any region, so skipping the region there changes no choice.
+    #[test]
+    fn no_closed_form_qualifies_below_twice_the_smallest_measured_error() {
+        let map = RegionMap::committed();
+        let smallest = map
+            .entries
+            .iter()
+            .filter(|((_, name), _)| CANDIDATES.iter().any(|m| m.name() == *name))
+            .map(|(_, &e)| e)
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(map.smallest.to_bits(), smallest.to_bits());
+        assert!(!map.any_candidate_within(1e-3) && map.any_candidate_within(1e-2));
+        let below = SAFETY_FACTOR * smallest * (1.0 - 1e-12);
+        for i in 0..REGIONS {
+            assert!(map.candidates[i].iter().all(|e| SAFETY_FACTOR * e > below));
+        }
+    }
 
     #[test]
     fn the_dense_index_holds_every_candidate_entry_of_the_map() {
