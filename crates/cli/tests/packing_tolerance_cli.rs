@@ -111,3 +111,30 @@ fn a_sweep_reuses_the_packing_of_its_scene() {
     let files: Vec<_> = std::fs::read_dir(cache.join("packings")).unwrap().collect();
     assert_eq!(files.len(), 1, "one packing for the four points");
 }
+
+/// With frictional contacts the tolerance's line says that its measured error (and any packing
+/// it simulates) is frictionless jamming's, naming the friction's key; without, it does not.
+#[test]
+fn a_frictional_scene_is_told_what_the_tolerance_was_measured_against() {
+    let dir = tempfile::tempdir().unwrap();
+    let cache = dir.path().join("cache");
+    let plain = scene(dir.path(), 0.02);
+    let (v, _) = strength(&plain, &cache);
+    assert!(!used(&v).contains("frictional contacts"), "{}", used(&v));
+    let text = std::fs::read_to_string(&plain).unwrap().replace(
+        "hamaker_j = 6.5e-20\n",
+        "hamaker_j = 6.5e-20\nfriction_dry = 0.3\n",
+    );
+    let frictional = dir.path().join("frictional.toml");
+    std::fs::write(&frictional, text).unwrap();
+    let (v, _) = strength(&frictional, &cache);
+    let u = used(&v);
+    assert!(
+        u.contains("meets it, no packing simulated (the measured error and the simulated packing are frictionless jamming's; with frictional contacts, particles.friction_dry = 0.3"),
+        "{u}"
+    );
+    assert!(
+        u.contains("shell-area-rattlers mixture model at mean coordination"),
+        "{u}"
+    );
+}

@@ -63,7 +63,12 @@ impl<'s> Plan<'s> {
             }
         }
         if let Some(d) = &scene.packing_decision {
-            notes.used(|| d.describe());
+            notes.used(|| {
+                let frictional = frictional_contacts(scene).map_or(String::new(), |(key, mu)| {
+                    format!(" (the measured error and the simulated packing are frictionless jamming's; with frictional contacts, {key} = {mu}, frictional packings were measured up to 0.156 from the mixture model in f_ij: docs/packing.md)")
+                });
+                format!("{}{frictional}", d.describe())
+            });
         }
         let model = choose_model(scene, classes.as_slice().len())?;
         let class_model = match model {
@@ -157,15 +162,20 @@ fn choose_model(scene: &Scene, classes: usize) -> Result<StrengthModel> {
 /// was measured (docs/packing.md, LIGGGHTS at μ = 0.3–0.5). Nothing when the scene gives no
 /// friction.
 fn frictional_caveat(scene: &Scene) -> String {
+    frictional_contacts(scene).map_or(String::new(), |(key, mu)| {
+        format!(
+            " (the load-bearing structure of frictionless jamming; with frictional contacts, {key} = {mu}, measured packings at friction 0.3-0.5 differ by up to 0.012 in f_ij at 75 % fines, 0.058 at 50 % and 0.156 at 25 %, where more fines rattle: docs/packing.md; a packing of this scene from `dem run` as packing.contacts_file measures them)"
+        )
+    })
+}
+
+/// The scene's contact friction where it gives one above 0 (the key it came from, the value),
+/// as `dem deck` resolves it.
+fn frictional_contacts(scene: &Scene) -> Option<(&'static str, f64)> {
     use crate::scene::dem::Source;
     let friction = scene.dem_settings().friction;
-    if friction.source == Source::Default || friction.value <= 0.0 {
-        return String::new();
-    }
-    format!(
-        " (the load-bearing structure of frictionless jamming; with frictional contacts, {} = {}, measured packings at friction 0.3-0.5 differ by up to 0.012 in f_ij at 75 % fines, 0.058 at 50 % and 0.156 at 25 %, where more fines rattle: docs/packing.md; a packing of this scene from `dem run` as packing.contacts_file measures them)",
-        friction.from, friction.value
-    )
+    (friction.source != Source::Default && friction.value > 0.0)
+        .then_some((friction.from, friction.value))
 }
 
 /// Z_ij measured in `packing.contacts_file`, else from the default mixture model at the
