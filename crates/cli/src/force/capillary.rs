@@ -1,8 +1,10 @@
 //! `cohesion force capillary`: the liquid-bridge force of one contact or of a batch.
 
-use super::{Common, PairArgs, check_radii, drive, num, number_field, opt_num, sphere_geometry};
+use super::{
+    Common, PairArgs, PairColumns, check_radii, drive, num, number_field, opt_num, sphere_geometry,
+};
 use crate::error::CliError;
-use crate::input::{Header, Row, Schema};
+use crate::input::{ColumnAt, Header, Row, Schema};
 use crate::output::Value;
 use crate::warn_once::WarnOnce;
 use clap::Args;
@@ -68,7 +70,8 @@ pub fn run(a: CapillaryArgs, warn: &WarnOnce) -> Result<(), CliError> {
         &CAPILLARY_IN,
         &capillary_columns,
         warn,
-        |row, w, values| capillary_row(row, model, w, values),
+        CapillaryColumns::of,
+        |at, row, w, values| capillary_row(row, at, model, w, values),
     )
 }
 
@@ -138,19 +141,43 @@ fn parse_choice(name: &str, tolerance: Option<f64>) -> Result<ModelChoice, CliEr
     }
 }
 
+/// Where a capillary row's columns are, found once per header.
+struct CapillaryColumns {
+    pair: PairColumns,
+    volume: Option<ColumnAt>,
+    theta: Option<ColumnAt>,
+    gamma: Option<ColumnAt>,
+    separation: Option<ColumnAt>,
+    second_angle: Option<ColumnAt>,
+}
+
+impl CapillaryColumns {
+    fn of(header: &Header) -> Self {
+        Self {
+            pair: PairColumns::of(header),
+            volume: header.column("volume_m3"),
+            theta: header.column("contact_angle_deg"),
+            gamma: header.column("surface_tension_n_m"),
+            separation: header.column("separation_m"),
+            second_angle: header.column(SECOND_ANGLE),
+        }
+    }
+}
+
 fn capillary_row(
     row: &Row<'_>,
+    at: &CapillaryColumns,
     choice: ModelChoice,
     warn: &WarnOnce,
     values: &mut Vec<Value>,
 ) -> Result<(), CliError> {
-    let (geometry, name, r2) = sphere_geometry(row)?;
-    let volume = row.number("volume_m3")?;
-    let theta_deg = row.number("contact_angle_deg")?;
-    let gamma = row.number("surface_tension_n_m")?;
-    let h = row.number("separation_m")?;
+    let (geometry, name, r1, r2) = sphere_geometry(row, &at.pair)?;
+    let volume = row.number_at(at.volume, "volume_m3")?;
+    let theta_deg = row.number_at(at.theta, "contact_angle_deg")?;
+    let gamma = row.number_at(at.gamma, "surface_tension_n_m")?;
+    let h = row.number_at(at.separation, "separation_m")?;
     let line = row.line();
-    check_radii(row, row.number("r1_m")?, r2, warn);
+    check_radii(row, r1, r2, warn);
     warn.check(
         Quantity::surface_tension("surface_tension_n_m"),
         gamma,
@@ -163,7 +190,7 @@ fn capillary_row(
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
     let theta = ContactAngle::from_degrees(theta_deg).map_err(ctx)?;
     let mut bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
-    let second_deg = row.optional_number(SECOND_ANGLE)?;
+    let second_deg = row.optional_number_at(at.second_angle, SECOND_ANGLE)?;
     if let Some(deg) = second_deg {
         let second = ContactAngle::from_degrees(deg).map_err(|_| {
             row.context(CliError::input(format!(
@@ -177,7 +204,7 @@ fn capillary_row(
     let first = values.len();
     values.extend([
         Value::Name(name),
-        num(row.number("r1_m")?),
+        num(r1),
         opt_num(r2),
         num(volume),
         num(theta_deg),
@@ -188,7 +215,7 @@ fn capillary_row(
         num(rupture),
         Value::Name(CapillaryModel::name(&model)),
     ]);
-    if row.has_column(SECOND_ANGLE) {
+    if at.second_angle.is_some() {
         values.insert(first + SECOND_ANGLE_AT, opt_num(second_deg));
     }
     Ok(())

@@ -14,7 +14,7 @@ pub(crate) use vdw::vdw_quantities;
 pub use viscous::ViscousArgs;
 
 use crate::error::CliError;
-use crate::input::{Chunk, Fields, Header, Row, Schema, for_each_csv_chunk_with};
+use crate::input::{Chunk, ColumnAt, Fields, Header, Row, Schema, for_each_csv_chunk_with};
 use crate::output::{CsvRenderer, Format, RecordWriter, Sink, Value};
 use crate::warn_once::WarnOnce;
 use clap::{Args, Subcommand};
@@ -115,13 +115,15 @@ const CHUNK_ROWS: usize = 4096;
 /// collected and said in input order with its record, and the first error in input order ends
 /// the batch (nothing is written), so the output and the warnings do not depend on the thread
 /// count.
-fn drive(
+#[allow(clippy::too_many_arguments)]
+fn drive<P: Sync>(
     common: &Common,
     flags: &[(&'static str, Option<String>)],
     schema: &Schema<'_>,
     columns: &dyn Fn(&Header) -> Vec<&'static str>,
     warn: &WarnOnce,
-    eval: impl Fn(&Row<'_>, &WarnOnce, &mut Vec<Value>) -> Result<(), CliError> + Sync,
+    prepare: impl Fn(&Header) -> P,
+    eval: impl Fn(&P, &Row<'_>, &WarnOnce, &mut Vec<Value>) -> Result<(), CliError> + Sync,
 ) -> Result<(), CliError> {
     // Every batch also takes the pair labels `i` and `j` (as `contacts --pairs` writes them),
     // echoed first.
@@ -144,9 +146,13 @@ fn drive(
         }
         c
     };
-    let eval = |row: &Row<'_>, warn: &WarnOnce, values: &mut Vec<Value>| {
-        push_labels(row, values)?;
-        eval(row, warn, values)
+    // Where each column is, found once per header and passed to every row (by name in every
+    // row, the lookups' string compares took 6.5 % of an `auto` batch's instructions,
+    // callgrind: 20 098 a row against 18 787).
+    let prepare = |header: &Header| (Labels::of(header), prepare(header));
+    let eval = |plan: &(Labels, P), row: &Row<'_>, warn: &WarnOnce, values: &mut Vec<Value>| {
+        plan.0.push(row, values)?;
+        eval(&plan.1, row, warn, values)
     };
     if common.input.is_some()
         && let Some((name, _)) = flags.iter().find(|(_, v)| v.is_some())
@@ -170,21 +176,30 @@ fn drive(
                     RecordWriter::new(sink.writer(), common.format, columns(&header), true)?;
                 let row = Row::new(&header, &fields, None);
                 let mut values = Vec::new();
-                eval(&row, warn, &mut values)?;
+                eval(&prepare(&header), &row, warn, &mut values)?;
                 out.write(&values)?;
                 out
             }
             Some(path) => {
                 let progress = batch_progress();
                 let mut failed = FailedRows::default();
-                let out = for_each_csv_chunk_with(
+                let (out, _) = for_each_csv_chunk_with(
                     path,
                     schema,
                     CHUNK_ROWS,
                     |header| {
-                        RecordWriter::new(sink.writer(), common.format, columns(header), false)
+                        let out = RecordWriter::new(
+                            sink.writer(),
+                            common.format,
+                            columns(header),
+                            false,
+                        )?;
+                        Ok((out, prepare(header)))
                     },
-                    |out, header, rows| {
+                    |(out, plan), header, rows| {
+                        let eval = |row: &Row<'_>, warn: &WarnOnce, values: &mut Vec<Value>| {
+                            eval(plan, row, warn, values)
+                        };
                         // CSV records are rendered by the workers, the error column (empty on
                         // a good row) included.
                         let render = (common.format == Format::Csv).then(|| Render {
@@ -326,18 +341,30 @@ fn echo(row: &Row<'_>, name: &str) -> Value {
     }
 }
 
-/// Appends a row's pair labels (each a non-negative integer) to `values`.
-fn push_labels(row: &Row<'_>, values: &mut Vec<Value>) -> Result<(), CliError> {
-    for l in LABELS.into_iter().filter(|l| row.has_column(l)) {
-        let text = row.text(l).unwrap_or("");
-        let label = text.parse::<u32>().map_err(|_| {
-            row.context(CliError::input(format!(
-                "{l} = '{text}': a pair label must be a non-negative integer (a sphere's index)"
-            )))
-        })?;
-        values.push(Value::Int(i64::from(label)));
+/// Where a batch's pair labels are ([`LABELS`]), found once per header.
+struct Labels([Option<ColumnAt>; 2]);
+
+impl Labels {
+    fn of(header: &Header) -> Self {
+        Self(LABELS.map(|l| header.column(l)))
     }
-    Ok(())
+
+    /// Appends a row's pair labels (each a non-negative integer) to `values`.
+    fn push(&self, row: &Row<'_>, values: &mut Vec<Value>) -> Result<(), CliError> {
+        for (l, at) in LABELS.iter().zip(self.0) {
+            if at.is_none() {
+                continue;
+            }
+            let text = row.text_at(at).unwrap_or("");
+            let label = text.parse::<u32>().map_err(|_| {
+                row.context(CliError::input(format!(
+                    "{l} = '{text}': a pair label must be a non-negative integer (a sphere's index)"
+                )))
+            })?;
+            values.push(Value::Int(i64::from(label)));
+        }
+        Ok(())
+    }
 }
 
 /// A row as a worker leaves it: its values, or (a CSV table) where its rendered record ends in
@@ -436,20 +463,42 @@ fn opt_num(x: Option<f64>) -> Value {
     x.map_or(Value::Missing, Value::Num)
 }
 
-fn sphere_geometry(row: &Row<'_>) -> Result<(Geometry, &'static str, Option<f64>), CliError> {
-    let name = row.required_text("geometry")?;
-    let r1 = row.number("r1_m")?;
+/// Where a pair's columns are (`geometry`, `r1_m`, `r2_m`), found once per header.
+#[derive(Debug, Clone, Copy)]
+struct PairColumns {
+    geometry: Option<ColumnAt>,
+    r1: Option<ColumnAt>,
+    r2: Option<ColumnAt>,
+}
+
+impl PairColumns {
+    fn of(header: &Header) -> Self {
+        Self {
+            geometry: header.column("geometry"),
+            r1: header.column("r1_m"),
+            r2: header.column("r2_m"),
+        }
+    }
+}
+
+/// A row's pair: its geometry, the geometry's name, R₁ and the R₂ echoed (m).
+fn sphere_geometry(
+    row: &Row<'_>,
+    at: &PairColumns,
+) -> Result<(Geometry, &'static str, f64, Option<f64>), CliError> {
+    let name = row.required_text_at(at.geometry, "geometry")?;
+    let r1 = row.number_at(at.r1, "r1_m")?;
     // A plane has no second radius: a value in the column is checked, not used, not echoed.
     let r2 = if name == "sphere-plane" {
-        row.optional_number("r2_m")?;
+        row.optional_number_at(at.r2, "r2_m")?;
         None
     } else if name == "sphere-sphere" {
-        Some(row.number("r2_m")?)
+        Some(row.number_at(at.r2, "r2_m")?)
     } else {
         None
     };
     let geometry = Geometry::from_name(name, r1, r2).map_err(|e| row.context(e))?;
-    Ok((geometry, geometry.name(), r2))
+    Ok((geometry, geometry.name(), r1, r2))
 }
 
 /// Warns (once per column) about radii that look like unit slips.

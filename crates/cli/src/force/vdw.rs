@@ -2,7 +2,7 @@
 
 use super::{Common, PairArgs, check_radii, drive, num, number_field, opt_num};
 use crate::error::CliError;
-use crate::input::{Row, Schema};
+use crate::input::{ColumnAt, Header, Row, Schema};
 use crate::output::Value;
 use crate::warn_once::WarnOnce;
 use clap::Args;
@@ -69,9 +69,10 @@ pub fn run(a: VdwArgs, warn: &WarnOnce) -> Result<(), CliError> {
         &VDW_IN,
         &|_| wanted.clone(),
         warn,
-        |row, w, values| {
+        VdwColumns::of,
+        |at, row, w, values| {
             let first = values.len();
-            vdw_row(row, form, defaults, w, values)?;
+            vdw_row(row, at, form, defaults, w, values)?;
             // This row's values (after the labels) are VDW_OUT's; the unwanted are dropped.
             let mut k = 0;
             values.retain(|_| {
@@ -136,18 +137,44 @@ fn vdw_columns(single: Option<&str>) -> Vec<&'static str> {
         }
     }
 }
+/// Where a van der Waals row's columns are, found once per header.
+struct VdwColumns {
+    geometry: Option<ColumnAt>,
+    hamaker: Option<ColumnAt>,
+    separation: Option<ColumnAt>,
+    r1: Option<ColumnAt>,
+    r2: Option<ColumnAt>,
+    roughness: Option<ColumnAt>,
+    spacing: Option<ColumnAt>,
+}
+
+impl VdwColumns {
+    fn of(header: &Header) -> Self {
+        Self {
+            geometry: header.column("geometry"),
+            hamaker: header.column("hamaker_j"),
+            separation: header.column("separation_m"),
+            r1: header.column("r1_m"),
+            r2: header.column("r2_m"),
+            roughness: header.column("roughness_rms_m"),
+            spacing: header.column("asperity_spacing_m"),
+        }
+    }
+}
+
 fn vdw_row(
     row: &Row<'_>,
+    at: &VdwColumns,
     form: VdwForm,
     (rms_default, spacing_default): (Option<f64>, Option<f64>),
     warn: &WarnOnce,
     values: &mut Vec<Value>,
 ) -> Result<(), CliError> {
-    let name = row.required_text("geometry")?;
-    let a = row.number("hamaker_j")?;
-    let h = row.number("separation_m")?;
-    let r1 = row.optional_number("r1_m")?;
-    let r2 = row.optional_number("r2_m")?;
+    let name = row.required_text_at(at.geometry, "geometry")?;
+    let a = row.number_at(at.hamaker, "hamaker_j")?;
+    let h = row.number_at(at.separation, "separation_m")?;
+    let r1 = row.optional_number_at(at.r1, "r1_m")?;
+    let r2 = row.optional_number_at(at.r2, "r2_m")?;
     warn.check(Quantity::hamaker("hamaker_j"), a, row.line());
     warn.check(Quantity::separation("separation_m"), h, row.line());
     if name != "plate-plate"
@@ -156,9 +183,11 @@ fn vdw_row(
         check_radii(row, r1, r2.filter(|_| name != "sphere-plane"), warn);
     }
     let geometry = VdwGeometry::from_name(name, r1, r2).map_err(|e| row.context(e))?;
-    let rms = row.optional_number("roughness_rms_m")?.or(rms_default);
+    let rms = row
+        .optional_number_at(at.roughness, "roughness_rms_m")?
+        .or(rms_default);
     let spacing = row
-        .optional_number("asperity_spacing_m")?
+        .optional_number_at(at.spacing, "asperity_spacing_m")?
         .or(spacing_default);
     if let Some(v) = rms {
         warn.check(Quantity::surface_length("roughness_rms_m"), v, row.line());

@@ -1,8 +1,10 @@
 //! `cohesion force viscous`: the Reynolds lubrication force of the bridge liquid.
 
-use super::{Common, PairArgs, check_radii, drive, num, number_field, opt_num, sphere_geometry};
+use super::{
+    Common, PairArgs, PairColumns, check_radii, drive, num, number_field, opt_num, sphere_geometry,
+};
 use crate::error::CliError;
-use crate::input::{Row, Schema};
+use crate::input::{ColumnAt, Header, Row, Schema};
 use crate::output::Value;
 use crate::warn_once::WarnOnce;
 use clap::Args;
@@ -40,6 +42,7 @@ pub fn run(a: ViscousArgs, warn: &WarnOnce) -> Result<(), CliError> {
         &VISCOUS_IN,
         &|_| VISCOUS_OUT.to_vec(),
         warn,
+        ViscousColumns::of,
         viscous_row,
     )
 }
@@ -66,19 +69,43 @@ const VISCOUS_OUT: [&str; 7] = [
     "force_n",
 ];
 
-fn viscous_row(row: &Row<'_>, warn: &WarnOnce, values: &mut Vec<Value>) -> Result<(), CliError> {
-    let (geometry, name, r2) = sphere_geometry(row)?;
-    let eta = row.number("viscosity_pa_s")?;
-    let v = row.number("speed_m_s")?;
-    let h = row.number("separation_m")?;
-    check_radii(row, row.number("r1_m")?, r2, warn);
+/// Where a viscous row's columns are, found once per header.
+struct ViscousColumns {
+    pair: PairColumns,
+    viscosity: Option<ColumnAt>,
+    speed: Option<ColumnAt>,
+    separation: Option<ColumnAt>,
+}
+
+impl ViscousColumns {
+    fn of(header: &Header) -> Self {
+        Self {
+            pair: PairColumns::of(header),
+            viscosity: header.column("viscosity_pa_s"),
+            speed: header.column("speed_m_s"),
+            separation: header.column("separation_m"),
+        }
+    }
+}
+
+fn viscous_row(
+    at: &ViscousColumns,
+    row: &Row<'_>,
+    warn: &WarnOnce,
+    values: &mut Vec<Value>,
+) -> Result<(), CliError> {
+    let (geometry, name, r1, r2) = sphere_geometry(row, &at.pair)?;
+    let eta = row.number_at(at.viscosity, "viscosity_pa_s")?;
+    let v = row.number_at(at.speed, "speed_m_s")?;
+    let h = row.number_at(at.separation, "separation_m")?;
+    check_radii(row, r1, r2, warn);
     warn.check(Quantity::viscosity("viscosity_pa_s"), eta, row.line());
     warn.check(Quantity::separation("separation_m"), h, row.line());
     let f = cohesion_forces::viscous::viscous_force_n(geometry, eta, v, h)
         .map_err(|e| row.context(e))?;
     values.extend([
         Value::Name(name),
-        num(row.number("r1_m")?),
+        num(r1),
         opt_num(r2),
         num(eta),
         num(v),

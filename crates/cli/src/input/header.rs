@@ -55,6 +55,14 @@ struct Column {
     factor: ToSi,
 }
 
+/// Where a canonical column is in the input: its field index and SI conversion, found once per
+/// header ([`Header::column`]) so that a batch row reads its fields without looking up names.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColumnAt {
+    pub(super) index: usize,
+    pub(super) factor: ToSi,
+}
+
 /// The resolved header: the canonical column of each input field, in file order.
 #[derive(Debug, Clone)]
 pub struct Header {
@@ -176,10 +184,18 @@ impl Header {
 
     /// The field index and SI conversion of the canonical column `name`.
     pub fn find(&self, name: &str) -> Option<(usize, ToSi)> {
+        self.column(name).map(|c| (c.index, c.factor))
+    }
+
+    /// Where the canonical column `name` is; `None` when the input does not have it.
+    pub fn column(&self, name: &str) -> Option<ColumnAt> {
         self.columns
             .iter()
             .position(|c| c.name == name)
-            .map(|i| (i, self.columns[i].factor))
+            .map(|index| ColumnAt {
+                index,
+                factor: self.columns[index].factor,
+            })
     }
 
     /// Whether the input has the column `name`.

@@ -15,7 +15,7 @@ pub mod lines;
 pub mod row;
 
 pub use chunk::Chunk;
-pub use header::{Header, Schema};
+pub use header::{ColumnAt, Header, Schema};
 pub use row::{Fields, Row};
 
 use crate::error::CliError;

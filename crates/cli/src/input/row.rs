@@ -4,7 +4,7 @@
 //! error names the field (and, for files, the line). Numbers come back in SI: a `…_kpa` or
 //! `…_um` column (the spelling rule of [`super::header`]) is converted on reading.
 
-use super::header::Header;
+use super::header::{ColumnAt, Header};
 use crate::error::CliError;
 
 /// The fields of one record: trimmed texts in one buffer.
@@ -139,8 +139,13 @@ impl<'a> Row<'a> {
 
     /// The trimmed text of `name`, or None if the column is absent or empty.
     pub fn text(&self, name: &str) -> Option<&'a str> {
-        let (i, _) = self.header.find(name)?;
-        let v = self.fields.get(i)?;
+        self.text_at(self.header.column(name))
+    }
+
+    /// The trimmed text of the column `at` (of this row's header), or None if the input has
+    /// no such column or the field is empty.
+    pub fn text_at(&self, at: Option<ColumnAt>) -> Option<&'a str> {
+        let v = self.fields.get(at?.index)?;
         if v.is_empty() { None } else { Some(v) }
     }
 
@@ -159,15 +164,35 @@ impl<'a> Row<'a> {
         self.text(name).ok_or_else(|| self.missing(name))
     }
 
+    /// A required text field of the column `at`, named `name` in errors.
+    pub fn required_text_at(&self, at: Option<ColumnAt>, name: &str) -> Result<&'a str, CliError> {
+        self.text_at(at).ok_or_else(|| self.missing(name))
+    }
+
     /// A required number, in SI.
     pub fn number(&self, name: &str) -> Result<f64, CliError> {
-        self.optional_number(name)?
+        self.number_at(self.header.column(name), name)
+    }
+
+    /// A required number of the column `at`, in SI, named `name` in errors.
+    pub fn number_at(&self, at: Option<ColumnAt>, name: &str) -> Result<f64, CliError> {
+        self.optional_number_at(at, name)?
             .ok_or_else(|| self.missing(name))
     }
 
     /// An optional number in SI: None when absent or empty, an error when not a number.
     pub fn optional_number(&self, name: &str) -> Result<Option<f64>, CliError> {
-        let Some((i, factor)) = self.header.find(name) else {
+        self.optional_number_at(self.header.column(name), name)
+    }
+
+    /// An optional number of the column `at` in SI (None when the input has no such column or
+    /// the field is empty), named `name` in errors.
+    pub fn optional_number_at(
+        &self,
+        at: Option<ColumnAt>,
+        name: &str,
+    ) -> Result<Option<f64>, CliError> {
+        let Some(ColumnAt { index: i, factor }) = at else {
             return Ok(None);
         };
         match self.fields.get(i).filter(|t| !t.is_empty()) {
