@@ -114,8 +114,8 @@ const CHUNK_ROWS: usize = 4096;
 /// evaluated by chunks of [`CHUNK_ROWS`] rows on `--threads` workers; each row's warnings are
 /// collected and said in input order with its record, and the first error in input order ends
 /// the batch (nothing is written), so the output and the warnings do not depend on the thread
-/// count.
-#[allow(clippy::too_many_arguments)]
+/// count. `prepare` reads the header once (where each column a row needs is) and `eval` gets
+/// what it made with every row.
 fn drive<P: Sync>(
     common: &Common,
     flags: &[(&'static str, Option<String>)],
