@@ -162,8 +162,9 @@ fn fields<'t>(text: &'t str, ends: &'t [usize]) -> impl Iterator<Item = &'t str>
 /// buffer: a number's text (digits, `.`, `-`, `e`) never needs quotes, so only a text field asks
 /// csv-core, with the table writer's own settings, whether it must be quoted. Why: the crate's
 /// writer scans every byte of every number through its state machine and hands each record back
-/// in a buffer of its own; perf put the two at about a tenth of a 10⁶-row `auto` batch. The
-/// bytes are the table writer's (tested, quoting included).
+/// in a buffer of its own; perf put the writer's pass and the renderer at 5.7 % of a 10⁶-row
+/// `auto` batch's samples, besides the allocation per record. The bytes are the table writer's
+/// (tested, quoting included).
 pub struct CsvRenderer {
     columns: usize,
     /// Asked which text fields need quotes (the table writer's settings).
