@@ -144,11 +144,11 @@ fn parse_choice(name: &str, tolerance: Option<f64>) -> Result<ModelChoice, CliEr
 /// Where a capillary row's columns are, found once per header.
 struct CapillaryColumns {
     pair: PairColumns,
-    volume: Option<ColumnAt>,
-    theta: Option<ColumnAt>,
-    gamma: Option<ColumnAt>,
-    separation: Option<ColumnAt>,
-    second_angle: Option<ColumnAt>,
+    volume: ColumnAt<'static>,
+    theta: ColumnAt<'static>,
+    gamma: ColumnAt<'static>,
+    separation: ColumnAt<'static>,
+    second_angle: ColumnAt<'static>,
 }
 
 impl CapillaryColumns {
@@ -172,10 +172,10 @@ fn capillary_row(
     values: &mut Vec<Value>,
 ) -> Result<(), CliError> {
     let (geometry, name, r1, r2) = sphere_geometry(row, &at.pair)?;
-    let volume = row.number_at(at.volume, "volume_m3")?;
-    let theta_deg = row.number_at(at.theta, "contact_angle_deg")?;
-    let gamma = row.number_at(at.gamma, "surface_tension_n_m")?;
-    let h = row.number_at(at.separation, "separation_m")?;
+    let volume = row.number_at(at.volume)?;
+    let theta_deg = row.number_at(at.theta)?;
+    let gamma = row.number_at(at.gamma)?;
+    let h = row.number_at(at.separation)?;
     let line = row.line();
     check_radii(row, r1, r2, warn);
     warn.check(
@@ -190,7 +190,7 @@ fn capillary_row(
     let ctx = |e: cohesion_forces::ForceError| row.context(e);
     let theta = ContactAngle::from_degrees(theta_deg).map_err(ctx)?;
     let mut bridge = Bridge::new(geometry, volume, theta, gamma).map_err(ctx)?;
-    let second_deg = row.optional_number_at(at.second_angle, SECOND_ANGLE)?;
+    let second_deg = row.optional_number_at(at.second_angle)?;
     if let Some(deg) = second_deg {
         let second = ContactAngle::from_degrees(deg).map_err(|_| {
             row.context(CliError::input(format!(
@@ -215,7 +215,7 @@ fn capillary_row(
         num(rupture),
         Value::Name(CapillaryModel::name(&model)),
     ]);
-    if at.second_angle.is_some() {
+    if at.second_angle.is_present() {
         values.insert(first + SECOND_ANGLE_AT, opt_num(second_deg));
     }
     Ok(())

@@ -242,7 +242,7 @@ fn write_chunk(
     warn: &WarnOnce,
     mut failures: Option<(&mut FailedRows, &[&'static str])>,
 ) -> Result<(), CliError> {
-    let mut rows = (0..rows.len()).filter_map(|k| rows.get(k));
+    let mut rows = rows.iter();
     for block in blocks {
         // The rendered records of consecutive good rows go out in one write.
         let mut pending = 0..0;
@@ -342,7 +342,7 @@ fn echo(row: &Row<'_>, name: &str) -> Value {
 }
 
 /// Where a batch's pair labels are ([`LABELS`]), found once per header.
-struct Labels([Option<ColumnAt>; 2]);
+struct Labels([ColumnAt<'static>; 2]);
 
 impl Labels {
     fn of(header: &Header) -> Self {
@@ -351,14 +351,12 @@ impl Labels {
 
     /// Appends a row's pair labels (each a non-negative integer) to `values`.
     fn push(&self, row: &Row<'_>, values: &mut Vec<Value>) -> Result<(), CliError> {
-        for (l, at) in LABELS.iter().zip(self.0) {
-            if at.is_none() {
-                continue;
-            }
-            let text = row.text_at(at).unwrap_or("");
+        for c in self.0.iter().filter(|c| c.is_present()) {
+            let text = row.text_at(*c).unwrap_or("");
             let label = text.parse::<u32>().map_err(|_| {
                 row.context(CliError::input(format!(
-                    "{l} = '{text}': a pair label must be a non-negative integer (a sphere's index)"
+                    "{} = '{text}': a pair label must be a non-negative integer (a sphere's index)",
+                    c.name()
                 )))
             })?;
             values.push(Value::Int(i64::from(label)));
@@ -466,9 +464,9 @@ fn opt_num(x: Option<f64>) -> Value {
 /// Where a pair's columns are (`geometry`, `r1_m`, `r2_m`), found once per header.
 #[derive(Debug, Clone, Copy)]
 struct PairColumns {
-    geometry: Option<ColumnAt>,
-    r1: Option<ColumnAt>,
-    r2: Option<ColumnAt>,
+    geometry: ColumnAt<'static>,
+    r1: ColumnAt<'static>,
+    r2: ColumnAt<'static>,
 }
 
 impl PairColumns {
@@ -486,14 +484,14 @@ fn sphere_geometry(
     row: &Row<'_>,
     at: &PairColumns,
 ) -> Result<(Geometry, &'static str, f64, Option<f64>), CliError> {
-    let name = row.required_text_at(at.geometry, "geometry")?;
-    let r1 = row.number_at(at.r1, "r1_m")?;
+    let name = row.required_text_at(at.geometry)?;
+    let r1 = row.number_at(at.r1)?;
     // A plane has no second radius: a value in the column is checked, not used, not echoed.
     let r2 = if name == "sphere-plane" {
-        row.optional_number_at(at.r2, "r2_m")?;
+        row.optional_number_at(at.r2)?;
         None
     } else if name == "sphere-sphere" {
-        Some(row.number_at(at.r2, "r2_m")?)
+        Some(row.number_at(at.r2)?)
     } else {
         None
     };

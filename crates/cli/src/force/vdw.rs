@@ -139,13 +139,13 @@ fn vdw_columns(single: Option<&str>) -> Vec<&'static str> {
 }
 /// Where a van der Waals row's columns are, found once per header.
 struct VdwColumns {
-    geometry: Option<ColumnAt>,
-    hamaker: Option<ColumnAt>,
-    separation: Option<ColumnAt>,
-    r1: Option<ColumnAt>,
-    r2: Option<ColumnAt>,
-    roughness: Option<ColumnAt>,
-    spacing: Option<ColumnAt>,
+    geometry: ColumnAt<'static>,
+    hamaker: ColumnAt<'static>,
+    separation: ColumnAt<'static>,
+    r1: ColumnAt<'static>,
+    r2: ColumnAt<'static>,
+    roughness: ColumnAt<'static>,
+    spacing: ColumnAt<'static>,
 }
 
 impl VdwColumns {
@@ -170,11 +170,11 @@ fn vdw_row(
     warn: &WarnOnce,
     values: &mut Vec<Value>,
 ) -> Result<(), CliError> {
-    let name = row.required_text_at(at.geometry, "geometry")?;
-    let a = row.number_at(at.hamaker, "hamaker_j")?;
-    let h = row.number_at(at.separation, "separation_m")?;
-    let r1 = row.optional_number_at(at.r1, "r1_m")?;
-    let r2 = row.optional_number_at(at.r2, "r2_m")?;
+    let name = row.required_text_at(at.geometry)?;
+    let a = row.number_at(at.hamaker)?;
+    let h = row.number_at(at.separation)?;
+    let r1 = row.optional_number_at(at.r1)?;
+    let r2 = row.optional_number_at(at.r2)?;
     warn.check(Quantity::hamaker("hamaker_j"), a, row.line());
     warn.check(Quantity::separation("separation_m"), h, row.line());
     if name != "plate-plate"
@@ -183,12 +183,8 @@ fn vdw_row(
         check_radii(row, r1, r2.filter(|_| name != "sphere-plane"), warn);
     }
     let geometry = VdwGeometry::from_name(name, r1, r2).map_err(|e| row.context(e))?;
-    let rms = row
-        .optional_number_at(at.roughness, "roughness_rms_m")?
-        .or(rms_default);
-    let spacing = row
-        .optional_number_at(at.spacing, "asperity_spacing_m")?
-        .or(spacing_default);
+    let rms = row.optional_number_at(at.roughness)?.or(rms_default);
+    let spacing = row.optional_number_at(at.spacing)?.or(spacing_default);
     if let Some(v) = rms {
         warn.check(Quantity::surface_length("roughness_rms_m"), v, row.line());
     }

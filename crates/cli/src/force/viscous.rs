@@ -72,9 +72,9 @@ const VISCOUS_OUT: [&str; 7] = [
 /// Where a viscous row's columns are, found once per header.
 struct ViscousColumns {
     pair: PairColumns,
-    viscosity: Option<ColumnAt>,
-    speed: Option<ColumnAt>,
-    separation: Option<ColumnAt>,
+    viscosity: ColumnAt<'static>,
+    speed: ColumnAt<'static>,
+    separation: ColumnAt<'static>,
 }
 
 impl ViscousColumns {
@@ -95,9 +95,9 @@ fn viscous_row(
     values: &mut Vec<Value>,
 ) -> Result<(), CliError> {
     let (geometry, name, r1, r2) = sphere_geometry(row, &at.pair)?;
-    let eta = row.number_at(at.viscosity, "viscosity_pa_s")?;
-    let v = row.number_at(at.speed, "speed_m_s")?;
-    let h = row.number_at(at.separation, "separation_m")?;
+    let eta = row.number_at(at.viscosity)?;
+    let v = row.number_at(at.speed)?;
+    let h = row.number_at(at.separation)?;
     check_radii(row, r1, r2, warn);
     warn.check(Quantity::viscosity("viscosity_pa_s"), eta, row.line());
     warn.check(Quantity::separation("separation_m"), h, row.line());

@@ -43,6 +43,11 @@ impl Chunk {
         Some((fields, line))
     }
 
+    /// Every record's fields and file line, in order.
+    pub fn iter(&self) -> impl Iterator<Item = (FieldsRef<'_>, u64)> {
+        (0..self.len()).filter_map(|k| self.get(k))
+    }
+
     /// Empties the chunk, keeping its buffers.
     pub(super) fn clear(&mut self) {
         self.text.clear();

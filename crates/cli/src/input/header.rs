@@ -55,12 +55,25 @@ struct Column {
     factor: ToSi,
 }
 
-/// Where a canonical column is in the input: its field index and SI conversion, found once per
-/// header ([`Header::column`]) so that a batch row reads its fields without looking up names.
+/// A canonical column as the input has it: its name and, where the input has the column, its
+/// field index and SI conversion; found once per header ([`Header::column`]) so that a batch
+/// row reads its fields without looking up names.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ColumnAt {
-    pub(super) index: usize,
-    pub(super) factor: ToSi,
+pub struct ColumnAt<'n> {
+    pub(super) name: &'n str,
+    pub(super) at: Option<(usize, ToSi)>,
+}
+
+impl<'n> ColumnAt<'n> {
+    /// The column's canonical name.
+    pub fn name(&self) -> &'n str {
+        self.name
+    }
+
+    /// Whether the input has the column (its values may still be empty).
+    pub fn is_present(&self) -> bool {
+        self.at.is_some()
+    }
 }
 
 /// The resolved header: the canonical column of each input field, in file order.
@@ -184,18 +197,19 @@ impl Header {
 
     /// The field index and SI conversion of the canonical column `name`.
     pub fn find(&self, name: &str) -> Option<(usize, ToSi)> {
-        self.column(name).map(|c| (c.index, c.factor))
+        self.column(name).at
     }
 
-    /// Where the canonical column `name` is; `None` when the input does not have it.
-    pub fn column(&self, name: &str) -> Option<ColumnAt> {
-        self.columns
-            .iter()
-            .position(|c| c.name == name)
-            .map(|index| ColumnAt {
-                index,
-                factor: self.columns[index].factor,
-            })
+    /// The canonical column `name` as the input has it (or does not).
+    pub fn column<'n>(&self, name: &'n str) -> ColumnAt<'n> {
+        ColumnAt {
+            name,
+            at: self
+                .columns
+                .iter()
+                .position(|c| c.name == name)
+                .map(|index| (index, self.columns[index].factor)),
+        }
     }
 
     /// Whether the input has the column `name`.

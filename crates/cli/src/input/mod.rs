@@ -135,11 +135,10 @@ fn read_chunk<R: BufRead>(
 ) -> Result<bool, CliError> {
     rows.clear();
     while rows.len() < chunk {
-        if !records.next_record()? {
+        let Some(r) = records.next_record()? else {
             return Ok(false);
-        }
-        let (text, ends) = records.record();
-        let count = rows.push(text, ends, records.line());
+        };
+        let count = rows.push(r.text, r.ends, r.line);
         if count != header.len() {
             rows.pop();
             return Err(records.field_count_error(count, header));
@@ -175,6 +174,14 @@ fn open_records<'f>(
     Ok((records, header))
 }
 
+/// One record as the parser leaves it, borrowed from its reader: its file line, its text
+/// (quotes dropped) and the end of each field in it, untrimmed.
+struct Record<'r> {
+    line: u64,
+    text: &'r str,
+    ends: &'r [usize],
+}
+
 /// CSV records, one per non-blank, non-comment physical line.
 struct Records<'f, R> {
     lines: lines::Lines<R>,
@@ -182,9 +189,6 @@ struct Records<'f, R> {
     bytes: Vec<u8>,
     out: Vec<u8>,
     ends: Vec<usize>,
-    /// The last record's text (quotes dropped) and its field count in `ends`.
-    text: String,
-    nends: usize,
     parser: csv_core::Reader,
 }
 
@@ -196,8 +200,6 @@ impl<'f, R: BufRead> Records<'f, R> {
             bytes: Vec::new(),
             out: Vec::new(),
             ends: Vec::new(),
-            text: String::new(),
-            nends: 0,
             parser: csv_core::Reader::new(),
         }
     }
@@ -231,25 +233,18 @@ impl<'f, R: BufRead> Records<'f, R> {
 
     /// Reads the next record into `fields`; `false` at the end of the input.
     fn next_into(&mut self, fields: &mut Fields) -> Result<bool, CliError> {
-        if !self.next_record()? {
+        let Some(r) = self.next_record()? else {
             return Ok(false);
-        }
-        let (text, ends) = self.record();
-        fields.set(text, ends);
+        };
+        fields.set(r.text, r.ends);
         Ok(true)
     }
 
-    /// The last record read by [`Self::next_record`]: its text (quotes dropped) and the end of
-    /// each field in it, untrimmed.
-    fn record(&self) -> (&str, &[usize]) {
-        (&self.text, &self.ends[..self.nends])
-    }
-
-    /// Reads and splits the next record (see [`Self::record`]); `false` at the end of the input.
-    fn next_record(&mut self) -> Result<bool, CliError> {
+    /// Reads and splits the next record; `None` at the end of the input.
+    fn next_record(&mut self) -> Result<Option<Record<'_>>, CliError> {
         loop {
             if !self.lines.next_into(&mut self.bytes)? {
-                return Ok(false);
+                return Ok(None);
             }
             if self.lines.number() == 1 && self.bytes.starts_with(b"\xEF\xBB\xBF") {
                 self.bytes.drain(..3);
@@ -265,13 +260,12 @@ impl<'f, R: BufRead> Records<'f, R> {
             if trimmed.is_empty() || trimmed.starts_with('#') {
                 continue;
             }
-            self.parse()?;
-            return Ok(true);
+            return self.parse().map(Some);
         }
     }
 
     /// Splits the current line into fields (RFC 4180 quoting within the line).
-    fn parse(&mut self) -> Result<(), CliError> {
+    fn parse(&mut self) -> Result<Record<'_>, CliError> {
         self.bytes.push(b'\n');
         self.out.resize(self.bytes.len(), 0);
         self.ends.resize(self.bytes.len() + 1, 0);
@@ -294,10 +288,11 @@ impl<'f, R: BufRead> Records<'f, R> {
                 self.line()
             ))
         })?;
-        self.text.clear();
-        self.text.push_str(text);
-        self.nends = nend;
-        Ok(())
+        Ok(Record {
+            line: self.lines.number(),
+            text,
+            ends: &self.ends[..nend],
+        })
     }
 }
 

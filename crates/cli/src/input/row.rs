@@ -142,10 +142,10 @@ impl<'a> Row<'a> {
         self.text_at(self.header.column(name))
     }
 
-    /// The trimmed text of the column `at` (of this row's header), or None if the input has
+    /// The trimmed text of the column `c` (of this row's header), or None if the input has
     /// no such column or the field is empty.
-    pub fn text_at(&self, at: Option<ColumnAt>) -> Option<&'a str> {
-        let v = self.fields.get(at?.index)?;
+    pub fn text_at(&self, c: ColumnAt<'_>) -> Option<&'a str> {
+        let v = self.fields.get(c.at?.0)?;
         if v.is_empty() { None } else { Some(v) }
     }
 
@@ -164,35 +164,32 @@ impl<'a> Row<'a> {
         self.text(name).ok_or_else(|| self.missing(name))
     }
 
-    /// A required text field of the column `at`, named `name` in errors.
-    pub fn required_text_at(&self, at: Option<ColumnAt>, name: &str) -> Result<&'a str, CliError> {
-        self.text_at(at).ok_or_else(|| self.missing(name))
+    /// A required text field of the column `c`.
+    pub fn required_text_at(&self, c: ColumnAt<'_>) -> Result<&'a str, CliError> {
+        self.text_at(c).ok_or_else(|| self.missing(c.name))
     }
 
     /// A required number, in SI.
     pub fn number(&self, name: &str) -> Result<f64, CliError> {
-        self.number_at(self.header.column(name), name)
+        self.number_at(self.header.column(name))
     }
 
-    /// A required number of the column `at`, in SI, named `name` in errors.
-    pub fn number_at(&self, at: Option<ColumnAt>, name: &str) -> Result<f64, CliError> {
-        self.optional_number_at(at, name)?
-            .ok_or_else(|| self.missing(name))
+    /// A required number of the column `c`, in SI.
+    pub fn number_at(&self, c: ColumnAt<'_>) -> Result<f64, CliError> {
+        self.optional_number_at(c)?
+            .ok_or_else(|| self.missing(c.name))
     }
 
     /// An optional number in SI: None when absent or empty, an error when not a number.
     pub fn optional_number(&self, name: &str) -> Result<Option<f64>, CliError> {
-        self.optional_number_at(self.header.column(name), name)
+        self.optional_number_at(self.header.column(name))
     }
 
-    /// An optional number of the column `at` in SI (None when the input has no such column or
-    /// the field is empty), named `name` in errors.
-    pub fn optional_number_at(
-        &self,
-        at: Option<ColumnAt>,
-        name: &str,
-    ) -> Result<Option<f64>, CliError> {
-        let Some(ColumnAt { index: i, factor }) = at else {
+    /// An optional number of the column `c` in SI (None when the input has no such column or
+    /// the field is empty).
+    pub fn optional_number_at(&self, c: ColumnAt<'_>) -> Result<Option<f64>, CliError> {
+        let name = c.name;
+        let Some((i, factor)) = c.at else {
             return Ok(None);
         };
         match self.fields.get(i).filter(|t| !t.is_empty()) {

@@ -221,19 +221,18 @@ impl CsvRenderer {
         Ok(())
     }
 
-    /// Appends a text field, quoted (its quotes doubled) where csv would quote it.
+    /// Appends a text field, quoted (its quotes doubled by csv-core) where csv would quote it.
     fn text_field(&self, s: &str, out: &mut Vec<u8>) {
         if !self.quoting.should_quote(s.as_bytes()) {
             out.extend_from_slice(s.as_bytes());
             return;
         }
         out.push(b'"');
-        for &b in s.as_bytes() {
-            if b == b'"' {
-                out.push(b'"');
-            }
-            out.push(b);
-        }
+        let start = out.len();
+        // Every byte doubled at most: room enough for one call.
+        out.resize(start + 2 * s.len(), 0);
+        let (_, _, written) = csv_core::quote(s.as_bytes(), &mut out[start..], b'"', b'\\', true);
+        out.truncate(start + written);
         out.push(b'"');
     }
 }

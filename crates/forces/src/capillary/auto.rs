@@ -426,8 +426,9 @@ impl CapillaryModel for Auto {
 mod tests {
     use super::*;
 
-    /// The map's smallest candidate error is the smallest of its entries; below twice it no
-    /// closed form qualifies in any region, so skipping the region there changes no choice.
+    /// The map's smallest candidate error is the smallest of its candidates' entries (so below
+    /// twice it no closed form qualifies in any region, and skipping the region changes no
+    /// choice); 1e-3 is below it, 1e-2 above.
     #[test]
     fn no_closed_form_qualifies_below_twice_the_smallest_measured_error() {
         let map = RegionMap::committed();
@@ -439,10 +440,14 @@ mod tests {
             .fold(f64::INFINITY, f64::min);
         assert_eq!(map.smallest.to_bits(), smallest.to_bits());
         assert!(!map.any_candidate_within(1e-3) && map.any_candidate_within(1e-2));
-        let below = SAFETY_FACTOR * smallest * (1.0 - 1e-12);
-        for i in 0..REGIONS {
-            assert!(map.candidates[i].iter().all(|e| SAFETY_FACTOR * e > below));
-        }
+        // A closed form that qualifies at 1e-2 exists (the skip does not hide the map there).
+        let qualifies = |t: f64| {
+            map.candidates
+                .iter()
+                .flatten()
+                .any(|e| SAFETY_FACTOR * e <= t)
+        };
+        assert!(qualifies(1e-2) && !qualifies(1e-3));
     }
 
     #[test]

@@ -65,7 +65,7 @@ impl<'s> Plan<'s> {
         if let Some(d) = &scene.packing_decision {
             notes.used(|| {
                 let frictional = frictional_contacts(scene).map_or(String::new(), |(key, mu)| {
-                    format!(" (the measured error and the simulated packing are frictionless jamming's; with frictional contacts, {key} = {mu}, frictional packings were measured up to 0.156 from the mixture model in f_ij: docs/packing.md)")
+                    format!(" (the measured error and the simulated packing are frictionless jamming's; with frictional contacts, {key} = {mu}, frictional packings were measured up to {:.3} from the mixture model in f_ij: docs/packing.md)", FRICTIONAL_ERRORS[2].1)
                 });
                 format!("{}{frictional}", d.describe())
             });
@@ -156,6 +156,12 @@ fn choose_model(scene: &Scene, classes: usize) -> Result<StrengthModel> {
     Ok(model)
 }
 
+/// The default mixture model's largest error in any f_ij against the frictional LIGGGHTS
+/// packings (friction 0.3 and 0.5, size ratios 2 and 3), by fines mass fraction, largest error
+/// last: `tools/liggghts_frictional_mixtures.sh`, docs/data/frictional_mixtures.csv (a test
+/// keeps them the file's).
+const FRICTIONAL_ERRORS: [(f64, f64); 3] = [(0.75, 0.0122), (0.5, 0.0582), (0.25, 0.1560)];
+
 /// What the mixture model's note adds for a scene whose contacts are frictional (a friction
 /// coefficient above 0 in `dem.friction`, `binder.friction_wet` or `particles.friction_dry`):
 /// the model's rattlers are frictionless jamming's, and how far that is from frictional packings
@@ -163,8 +169,9 @@ fn choose_model(scene: &Scene, classes: usize) -> Result<StrengthModel> {
 /// friction.
 fn frictional_caveat(scene: &Scene) -> String {
     frictional_contacts(scene).map_or(String::new(), |(key, mu)| {
+        let [(x0, e0), (x1, e1), (x2, e2)] = FRICTIONAL_ERRORS.map(|(x, e)| (100.0 * x, e));
         format!(
-            " (the load-bearing structure of frictionless jamming; with frictional contacts, {key} = {mu}, measured packings at friction 0.3-0.5 differ by up to 0.012 in f_ij at 75 % fines, 0.058 at 50 % and 0.156 at 25 %, where more fines rattle: docs/packing.md; a packing of this scene from `dem run` as packing.contacts_file measures them)"
+            " (the load-bearing structure of frictionless jamming; with frictional contacts, {key} = {mu}, measured packings at friction 0.3-0.5 differ by up to {e0:.3} in f_ij at {x0} % fines, {e1:.3} at {x1} % and {e2:.3} at {x2} %, where more fines rattle: docs/packing.md; a packing of this scene from `dem run` as packing.contacts_file measures them)"
         )
     })
 }
@@ -245,6 +252,40 @@ fn partial_contacts(
 mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
+
+    /// The errors the notes quote are the committed LIGGGHTS measurement's: per fines fraction,
+    /// the largest `max_abs_df` of its frictional rows.
+    #[test]
+    fn the_quoted_frictional_errors_are_the_committed_measurements() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../docs/data/frictional_mixtures.csv"
+        );
+        let mut reader = csv::Reader::from_path(path).unwrap();
+        let headers = reader.headers().unwrap().clone();
+        let col = |name: &str| headers.iter().position(|h| h == name).unwrap();
+        let (fines, friction, df) = (
+            col("fines_mass_fraction"),
+            col("friction"),
+            col("max_abs_df"),
+        );
+        let rows: Vec<(f64, f64, f64)> = reader
+            .records()
+            .map(|r| {
+                let r = r.unwrap();
+                let num = |i: usize| r[i].parse::<f64>().unwrap();
+                (num(fines), num(friction), num(df))
+            })
+            .collect();
+        for (x, quoted) in FRICTIONAL_ERRORS {
+            let measured = rows
+                .iter()
+                .filter(|(f, mu, _)| *f == x && *mu > 0.0)
+                .map(|r| r.2)
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert_eq!(measured, quoted, "fines {x}");
+        }
+    }
 
     /// The bimodal example's mixture with `friction` lines in its particles table.
     fn mixture_scene(friction: &str) -> Scene {

@@ -99,7 +99,7 @@ impl Prepared {
     fn new(bridge: &Bridge) -> Self {
         Self {
             bridge: *bridge,
-            query: query_of(bridge).filter(|(q, _)| q.on_grid()),
+            query: grid_query(bridge),
             coarse: Slot::empty(),
             fine: Slot::empty(),
         }
@@ -108,7 +108,7 @@ impl Prepared {
     /// Prepares `bridge` in place of the one before, reusing the slots' buffers.
     fn reset(&mut self, bridge: &Bridge) {
         self.bridge = *bridge;
-        self.query = query_of(bridge).filter(|(q, _)| q.on_grid());
+        self.query = grid_query(bridge);
         self.coarse.clear();
         self.fine.clear();
     }
@@ -139,6 +139,11 @@ impl Prepared {
     }
 }
 
+/// The bridge's table variables and R₁ where it lies on the table's grid.
+fn grid_query(bridge: &Bridge) -> Option<(Query, f64)> {
+    query_of(bridge).filter(|(q, _)| q.on_grid())
+}
+
 thread_local! {
     static LAST: RefCell<Option<Prepared>> = const { RefCell::new(None) };
 }
@@ -147,14 +152,10 @@ thread_local! {
 pub fn with_prepared<T>(bridge: &Bridge, f: impl FnOnce(&mut Prepared) -> T) -> T {
     LAST.with(|slot| {
         let mut slot = slot.borrow_mut();
-        match slot.as_mut() {
-            Some(p) if p.bridge == *bridge => {}
-            Some(p) => p.reset(bridge),
-            None => *slot = Some(Prepared::new(bridge)),
+        let p = slot.get_or_insert_with(|| Prepared::new(bridge));
+        if p.bridge != *bridge {
+            p.reset(bridge);
         }
-        match slot.as_mut() {
-            Some(p) => f(p),
-            None => f(&mut Prepared::new(bridge)),
-        }
+        f(p)
     })
 }
