@@ -57,6 +57,64 @@ fn the_committed_table_is_the_solvers_own() {
     assert!(checked >= 10);
 }
 
+/// Re-traced rupture-gap nodes equal the committed ones, and on every curve node the rupture
+/// gaps hold the curve table's own rupture gap bit for bit (the same bridge, traced the same
+/// way; the curve node that did not trace is stored as 0 there).
+#[test]
+fn the_committed_rupture_gaps_are_the_solvers_own() {
+    use cohesion_forces::capillary::young_laplace_table::grid::{THETA_AXIS, W_AXIS, X_AXIS};
+    use cohesion_forces::capillary::young_laplace_table::rupture_gaps::{
+        self, DENSITY, NODES as GAP_NODES,
+    };
+    let gaps = rupture_gaps::committed().expect("the committed rupture gaps are this build's");
+    let mut rng = SplitMix::new(13);
+    for _ in 0..24 {
+        let k = (rng.next_f64() * GAP_NODES as f64) as usize;
+        let (iw, ix, it) = rupture_gaps::node_of(k);
+        assert_eq!(rupture_gaps::node_index(iw, ix, it), k);
+        let traced = rupture_gaps::trace_gap(iw, ix, it).unwrap_or(0.0);
+        assert_eq!(traced.to_bits(), gaps.gap_v13[k].to_bits(), "node {k}");
+    }
+    let data = table();
+    let mut shared = 0;
+    for iw in 0..W_AXIS.count {
+        for ix in 0..X_AXIS.count {
+            for it in 0..THETA_AXIS.count {
+                let curve = data.rupture_v13[node_index(iw, ix, it)];
+                let dense = gaps.gap_v13[rupture_gaps::node_index(iw, ix, DENSITY * it)];
+                if curve > 0.0 {
+                    assert_eq!(curve.to_bits(), dense.to_bits(), "node {iw} {ix} {it}");
+                    shared += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(shared, NODES - 1);
+}
+
+/// Where the fold and the branch point cross (20–40°) the fine order's rupture distance is
+/// within 1e-6 of the exact solver's on a plane and unequal spheres at small and large bridges
+/// (it was off by up to 1e-5 there when the rupture gaps had the curves' angle spacing; equal
+/// spheres, whose crossover is a kink, are left to the measured bounds).
+#[test]
+fn the_rupture_distance_is_exact_to_1e_6_across_the_crossover() {
+    use cohesion_forces::capillary::young_laplace_table::Located;
+    let mut rng = SplitMix::new(17);
+    let mut worst: f64 = 0.0;
+    for omega in [1.0, 0.75] {
+        for log_v in [-8.5, -6.2, -3.7, -1.6] {
+            for _ in 0..6 {
+                let theta = 20.0 + 20.0 * rng.next_f64();
+                let bridge = bridge_at(omega, log_v, theta).unwrap();
+                let exact = YoungLaplace.rupture_distance_m(&bridge).unwrap();
+                let table = Located::at(&bridge).unwrap().rupture_distance_m();
+                worst = worst.max((table / exact - 1.0).abs());
+            }
+        }
+    }
+    assert!(worst < 1e-6, "{worst:e}");
+}
+
 /// On a node of every axis (contact, the node's own V and θ) the table returns the traced
 /// contact force: the Lagrange weights are exact there. (The last node of the grid lies beyond
 /// 80°, where queries are not served; the last one at 80° stands for it.)
@@ -304,6 +362,7 @@ fn the_committed_bounds_are_the_committed_tables() {
             Region::of(1.0, -6.0, 15.0, 0.3),
             Region::of(0.7, -2.0, 45.0, 0.95),
             Region::of(0.0, -8.0, 35.0, 0.6),
+            Region::of(1.0, -8.0, 25.0, 1.0),
         ] {
             let fresh = measure_region(region, 2000, 1, order);
             assert_eq!(Some(&fresh), bounds.get(region), "{order:?} {region:?}");

@@ -10,6 +10,12 @@ use crate::geometry::Geometry;
 
 /// The bridge of node (w, x, θ) at unit R₁ and unit surface tension.
 pub fn node_bridge(iw: usize, ix: usize, it: usize) -> Option<Bridge> {
+    node_bridge_at_sigma(iw, ix, THETA_AXIS.node(it))
+}
+
+/// The bridge of nodes iw, ix of the ω and x axes and angle coordinate σ, at unit R₁ and unit
+/// surface tension (the curves' nodes and the denser rupture gaps' share it).
+pub fn node_bridge_at_sigma(iw: usize, ix: usize, sigma: f64) -> Option<Bridge> {
     let omega = W_AXIS.node(iw);
     let geometry = if iw == W_AXIS.count - 1 {
         Geometry::sphere_plane(1.0)
@@ -20,8 +26,7 @@ pub fn node_bridge(iw: usize, ix: usize, it: usize) -> Option<Bridge> {
     }
     .ok()?;
     let volume = 10f64.powf(X_AXIS.node(ix));
-    let theta =
-        ContactAngle::from_radians(AngleMap::new(volume).theta_rad(THETA_AXIS.node(it))).ok()?;
+    let theta = ContactAngle::from_radians(AngleMap::new(volume).theta_rad(sigma)).ok()?;
     Bridge::new(geometry, volume, theta, 1.0).ok()
 }
 

@@ -2,8 +2,14 @@
 //!
 //! # Formula
 //! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and P-point Lagrange weights
-//! a_i(ω), b_j(x), c_k(σ): h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁. A gap H ≤ H_rup has
-//! ζ(H/H_rup) ([`super::coords::GapMap`]); with P-point node weights A_i, B_j, C_k and G-point
+//! a_i(ω), b_j(x), c_k(σ) (c on the rupture gaps' denser σ axis, [`super::rupture_gaps`]):
+//! h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁. The curves are read at ζ(H/H_c)
+//! ([`super::coords::GapMap`]) with H_c their own rupture gap, interpolated from the curve nodes'
+//! h with the curves' weights A_i, B_j, C_k (each node's curve runs to its own rupture, so a
+//! force at H is the curves' answer at H only against the gap their own weights give: measured,
+//! reading them against H_rup made the forces at 20–40° up to 10× worse, mid-gap included); a
+//! gap beyond H_rup is ruptured, one between H_c and H_rup reads the curves' end. With P-point
+//! node weights A_i, B_j, C_k and G-point
 //! weights d_l(ζ), the curve is first collapsed over the nodes at each ζ node l,
 //! q_l = Σ_ijk A_i B_j C_k (asinh(C/s), β₁V^(−1/4))_ijkl, and then C = s sinh(Σ_l d_l q_l,0)
 //! (s = c_F V^(1/3), [`super::coords::ForceMap`]),
@@ -16,6 +22,7 @@
 
 use super::coords::{AngleMap, ForceMap, GapMap, THETA_MAX_RAD};
 use super::grid::{CURVE_LEN, PER_U, THETA_AXIS, TableData, U_AXIS, W_AXIS, X_AXIS, node_index};
+use super::rupture_gaps::{self, RuptureGaps};
 
 /// A table query in the table's own variables.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,6 +35,16 @@ pub struct Query {
     pub volume: f64,
     /// Contact angle (rad).
     pub theta_rad: f64,
+}
+
+/// A bridge's rupture gaps over R₁.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RuptureGap {
+    /// H_rup/R₁ from the rupture gaps' dense angle axis: the rupture distance.
+    pub gap: f64,
+    /// H_c/R₁ from the curve nodes' own rupture gaps: the end of the interpolated curves, against
+    /// which they are read.
+    pub curves: f64,
 }
 
 /// The table's answer at one gap.
@@ -84,6 +101,9 @@ impl<const P: usize> Taps<P> {
 pub struct Stencil<const P: usize, const G: usize> {
     start: [usize; 3],
     taps: [Taps<P>; 3],
+    /// The first node and weights on the rupture gaps' σ axis.
+    rupture_start: usize,
+    rupture_taps: Taps<P>,
     /// V^(1/3), computed once for the rupture gap and the force map.
     cbrt_volume: f64,
     /// V^(1/4), computed once for β₁ at every gap (a bridge asked again pays no power).
@@ -111,10 +131,13 @@ impl Query {
         let volume = self.volume;
         let sigma = AngleMap::new(volume).sigma(self.theta_rad);
         let (st, wt) = THETA_AXIS.stencil::<P>(sigma);
+        let (sr, wr) = rupture_gaps::SIGMA_AXIS.stencil::<P>(sigma);
         let cbrt_volume = volume.cbrt();
         Some(Stencil {
             start: [sw, sx, st],
             taps: [Taps::new(&ww), Taps::new(&wx), Taps::new(&wt)],
+            rupture_start: sr,
+            rupture_taps: Taps::new(&wr),
             cbrt_volume,
             quarter_power_volume: volume.powf(0.25),
             forces: ForceMap::from_cube_root(cbrt_volume),
@@ -145,13 +168,14 @@ fn each_pair<const P: usize, const G: usize>(
 pub type Collapsed<const G: usize> = [[f64; PER_U]; G];
 
 impl<const P: usize, const G: usize> Stencil<P, G> {
-    /// H_rup/R₁ from the node stencil; `None` if one of its nodes did not trace (stored with a
-    /// rupture gap of 0: [`TableData::from_bytes`] refuses a table where that and the node's
-    /// kind disagree). A stencil whose rupture gap is known has only traced nodes, which
-    /// [`Self::collapse`] relies on.
-    pub fn rupture_gap(&self, data: &TableData) -> Option<f64> {
+    /// The rupture gap H_rup/R₁ from the rupture gaps' stencil and the curves' own H_c/R₁ from
+    /// the curve stencil; `None` if one of the curve stencil's nodes did not trace (stored with
+    /// a rupture gap of 0: [`TableData::from_bytes`] refuses a table where that and the node's
+    /// kind disagree) or one of the rupture gaps' nodes (stored as 0). A stencil whose rupture
+    /// gaps are known has only traced curve nodes, which [`Self::collapse`] relies on.
+    pub fn rupture_gaps(&self, data: &TableData, gaps: &RuptureGaps) -> Option<RuptureGap> {
         let taps = &self.taps[2];
-        let mut h = 0.0;
+        let mut curves = 0.0;
         let mut traced = true;
         each_pair(self, |first, wab| {
             let mut along = 0.0;
@@ -160,22 +184,41 @@ impl<const P: usize, const G: usize> Stencil<P, G> {
                 traced &= r > 0.0;
                 along += wc * r;
             }
-            h += wab * along;
+            curves += wab * along;
         });
-        traced.then_some(h * self.cbrt_volume)
+        let [sw, sx, _] = self.start;
+        let [tw, tx, _] = &self.taps;
+        let mut h = 0.0;
+        for (a, wa) in tw.iter() {
+            for (b, wb) in tx.iter() {
+                let first = rupture_gaps::node_index(sw + a, sx + b, self.rupture_start);
+                let mut along = 0.0;
+                for (c, wc) in self.rupture_taps.iter() {
+                    let r = gaps.gap_v13[first + c];
+                    traced &= r > 0.0;
+                    along += wc * r;
+                }
+                h += wa * wb * along;
+            }
+        }
+        traced.then_some(RuptureGap {
+            gap: h * self.cbrt_volume,
+            curves: curves * self.cbrt_volume,
+        })
     }
 
-    /// The ζ coordinate of a gap below rupture, its first ζ node and weights.
+    /// The ζ coordinate of a gap below rupture, its first ζ node and weights (ζ = 0, the
+    /// curves' end, from the curves' own rupture gap on).
     #[inline]
-    pub fn gap_stencil(&self, rupture_gap: f64, gap: f64) -> (f64, usize, [f64; G]) {
-        let zeta = self.gaps.zeta(gap / rupture_gap);
+    pub fn gap_stencil(&self, rupture: RuptureGap, gap: f64) -> (f64, usize, [f64; G]) {
+        let zeta = self.gaps.zeta(gap / rupture.curves);
         let (su, wu) = U_AXIS.stencil::<G>(zeta);
         (zeta, su, wu)
     }
 
     /// The curve collapsed over the node stencil at ζ nodes `first` … `first` + G − 1, on a
-    /// stencil whose nodes all traced ([`Self::rupture_gap`] returned a gap; `Located` holds only
-    /// such stencils): over the angle nodes of each (ω, x) pair first, then over the pairs (for
+    /// stencil whose nodes all traced ([`Self::rupture_gaps`] returned its gaps; `Located` holds
+    /// only such stencils): over the angle nodes of each (ω, x) pair first, then over the pairs (for
     /// P = 6 a sum of 36 terms of 6 each instead of one of 216: the additions of the angle nodes
     /// of different pairs do not wait for each other).
     // Not inlined (measured, one fresh 6-point bridge on 10⁵ random points: 1.5 µs as a
@@ -218,11 +261,11 @@ impl<const P: usize, const G: usize> Stencil<P, G> {
 
     /// The bridge at gap H/R₁ = `gap` given its rupture gap, on a stencil whose nodes all traced
     /// (as [`Self::collapse`]).
-    pub(super) fn at_gap(&self, data: &TableData, rupture_gap: f64, gap: f64) -> TableAnswer {
-        if gap > rupture_gap {
+    pub(super) fn at_gap(&self, data: &TableData, rupture: RuptureGap, gap: f64) -> TableAnswer {
+        if gap > rupture.gap {
             return TableAnswer::Ruptured;
         }
-        let (zeta, su, wu) = self.gap_stencil(rupture_gap, gap);
+        let (zeta, su, wu) = self.gap_stencil(rupture, gap);
         self.finish(&self.collapse(data, su), zeta, &wu)
     }
 }

@@ -63,10 +63,10 @@ impl<const P: usize, const G: usize> Slot<P, G> {
     pub fn force(&mut self, bridge: &Bridge, separation_m: f64) -> Option<CapillaryForce> {
         let located = self.located.as_ref().and_then(Option::as_ref)?;
         let gap = separation_m / located.r1_m;
-        if gap > located.rupture_gap {
+        if gap > located.rupture.gap {
             return located.to_force(bridge, TableAnswer::Ruptured);
         }
-        let (zeta, su, wu) = located.stencil.gap_stencil(located.rupture_gap, gap);
+        let (zeta, su, wu) = located.stencil.gap_stencil(located.rupture, gap);
         let kept = &mut self.collapsed[su..su + wu.len()];
         let q: Collapsed<G> = if kept.iter().all(Option::is_some) {
             let mut q = [[0.0; PER_U]; G];

@@ -1,0 +1,186 @@
+//! The rupture gaps on an angle axis eight times denser than the curves': where the fold and the
+//! symmetry-breaking branch point cross.
+//!
+//! # Formula
+//! h = H_rup V^(−1/3) on the curves' ω and x nodes and on σ nodes spaced 1/384 instead of 1/48
+//! ([`SIGMA_AXIS`]; every eighth node is a curve node, with the same bits), interpolated with
+//! P-point Lagrange stencils in (ω, x, σ) as the curves' rupture gap was ([`super::lookup`]).
+//!
+//! Why a denser axis: equal spheres rupture at the fold up to an angle θ*(V) near 28–31° and at
+//! a subcritical symmetry-breaking branch point beyond it, where the branch point leaves the
+//! fold; h(θ) has a kink there (a jump in its second derivative). Unequal spheres and a sphere
+//! on a plane are the imperfect version of that crossover (a small bridge between a sphere and
+//! a plane sees nearly parallel walls, which are symmetric): h is smooth but turns over within
+//! a few degrees, the more sharply the smaller V (at V/R₁³ = 1e-8 on a plane, h'' changes from
+//! +3e-7 to −6e-7 per degree² between 24° and 32°). At the curves' spacing the rupture gap was
+//! off there by up to 1e-5 (plane, unequal) and 9e-5 (equal spheres) and could not be promised
+//! to 1e-6: the exact solver located the rupture of every such bridge (21 % of a random batch's
+//! rows). Measured along σ alone with 200 random angles in 12–50° (6-point stencils; the
+//! curves' spacing, ×2, ×4, ×8): a plane at V/R₁³ = 1e-8: 6.3e-6, 3.9e-7, 1.2e-8, 1.8e-10;
+//! ω = 0.75: 1.8e-5, 1.1e-6, 3.9e-8, 9.0e-10; equal spheres (the kink): 6.8e-5, 1.3e-5, 3.2e-6,
+//! 1.4e-7; ω = 0.2 at V/R₁³ = 1e-6: 2.3e-5, 7.7e-6, 6.6e-7, 1.8e-8. Along ω and x at the
+//! curves' spacing the same gaps are within 6.4e-7 and 2.9e-7 near the crossover (the largest
+//! next to equal spheres at V/R₁³ = 1e-4), so those axes are kept.
+//!
+//! Every node is the exact solver's traced family ([`trace_gap`]), as the curves' are:
+//! `cargo run --release -p cohesion-forces --example young_laplace_rupture_gaps --
+//! crates/forces/data/young_laplace_rupture_gaps.bin` (283 437 families, about 4 minutes on
+//! 2 cores; 2.3 MB).
+//!
+//! # References
+//! Physics.md §2.7; the branch point: [`crate::capillary::young_laplace`] (its module docs).
+
+use super::axes::Axis;
+use super::builder::node_bridge_at_sigma;
+use super::grid::{THETA_AXIS, W_AXIS, X_AXIS};
+use crate::capillary::young_laplace::TracedFamily;
+use std::sync::OnceLock;
+
+/// Dense σ nodes per curve σ node.
+pub const DENSITY: usize = 8;
+
+/// σ for the rupture gaps: the curves' σ axis ([`THETA_AXIS`]) with [`DENSITY`] steps per step.
+pub const SIGMA_AXIS: Axis = Axis {
+    first: THETA_AXIS.first,
+    step: THETA_AXIS.step / DENSITY as f64,
+    count: (THETA_AXIS.count - 1) * DENSITY + 1,
+};
+
+/// Number of (ω, x, σ) nodes of the rupture gaps.
+pub const NODES: usize = W_AXIS.count * X_AXIS.count * SIGMA_AXIS.count;
+
+/// Flat index of node (ω, x, dense σ).
+#[inline]
+pub fn node_index(iw: usize, ix: usize, it: usize) -> usize {
+    (iw * X_AXIS.count + ix) * SIGMA_AXIS.count + it
+}
+
+/// (ω, x, dense σ) indices of flat node k.
+pub fn node_of(k: usize) -> (usize, usize, usize) {
+    let it = k % SIGMA_AXIS.count;
+    let ix = (k / SIGMA_AXIS.count) % X_AXIS.count;
+    (k / (SIGMA_AXIS.count * X_AXIS.count), ix, it)
+}
+
+/// h = H_rup V^(−1/3) of node (ω, x, dense σ) traced by the exact solver; `None` where the
+/// trace fails (the node is stored as 0 and queries touching it decline).
+pub fn trace_gap(iw: usize, ix: usize, it: usize) -> Option<f64> {
+    let bridge = node_bridge_at_sigma(iw, ix, SIGMA_AXIS.node(it))?;
+    let family = TracedFamily::new(&bridge).ok()?;
+    let h = family.family().rupture_gap() * bridge.volume_m3().powf(-1.0 / 3.0);
+    (h.is_finite() && h > 0.0).then_some(h)
+}
+
+/// The rupture gaps, h per node in node order (0 where the node did not trace).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RuptureGaps {
+    /// h = H_rup V^(−1/3) per node; 0 where it did not trace.
+    pub gap_v13: Vec<f64>,
+}
+
+/// The file's first bytes.
+const MAGIC: &[u8; 8] = b"COHYLR01";
+
+impl RuptureGaps {
+    /// From every node's gap (`None`: did not trace), in node order.
+    pub fn from_nodes(nodes: &[Option<f64>]) -> Self {
+        assert_eq!(nodes.len(), NODES, "one entry per node");
+        Self {
+            gap_v13: nodes.iter().map(|n| n.unwrap_or(0.0)).collect(),
+        }
+    }
+
+    /// The binary file: magic, the three axes (count as u32, first and step as f64), the gaps
+    /// (f64, little-endian).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(8 + 60 + 8 * NODES);
+        out.extend_from_slice(MAGIC);
+        for axis in [W_AXIS, X_AXIS, SIGMA_AXIS] {
+            out.extend_from_slice(&(axis.count as u32).to_le_bytes());
+            out.extend_from_slice(&axis.first.to_le_bytes());
+            out.extend_from_slice(&axis.step.to_le_bytes());
+        }
+        for v in &self.gap_v13 {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out
+    }
+
+    /// Reads [`Self::to_bytes`]; `None` unless the magic, the axes and the length are this
+    /// build's and every gap is finite and not negative.
+    pub fn from_bytes(bytes: &[u8]) -> Option<Self> {
+        let mut rest = bytes.strip_prefix(MAGIC)?;
+        for axis in [W_AXIS, X_AXIS, SIGMA_AXIS] {
+            let (head, tail) = rest.split_at_checked(20)?;
+            rest = tail;
+            let count = u32::from_le_bytes(head[..4].try_into().ok()?);
+            let first = f64::from_le_bytes(head[4..12].try_into().ok()?);
+            let step = f64::from_le_bytes(head[12..].try_into().ok()?);
+            if count as usize != axis.count || first != axis.first || step != axis.step {
+                return None;
+            }
+        }
+        if rest.len() != 8 * NODES {
+            return None;
+        }
+        let gap_v13: Vec<f64> = rest
+            .chunks_exact(8)
+            .map(|c| {
+                let mut b = [0u8; 8];
+                b.copy_from_slice(c);
+                f64::from_le_bytes(b)
+            })
+            .collect();
+        gap_v13
+            .iter()
+            .all(|h| h.is_finite() && *h >= 0.0)
+            .then_some(Self { gap_v13 })
+    }
+}
+
+/// The committed rupture gaps, read at first use; `None` if the committed file is not this
+/// build's.
+pub fn committed() -> Option<&'static RuptureGaps> {
+    static GAPS: OnceLock<Option<RuptureGaps>> = OnceLock::new();
+    GAPS.get_or_init(|| {
+        RuptureGaps::from_bytes(include_bytes!(
+            "../../../data/young_laplace_rupture_gaps.bin"
+        ))
+    })
+    .as_ref()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every eighth dense σ node is a curve node, bit for bit (so that the two tables' nodes are
+    /// the same bridges there), and the dense axis ends where the curves' does.
+    #[test]
+    fn every_eighth_node_is_a_curve_node() {
+        for k in 0..THETA_AXIS.count {
+            assert_eq!(SIGMA_AXIS.node(DENSITY * k), THETA_AXIS.node(k));
+        }
+        assert_eq!(SIGMA_AXIS.last(), THETA_AXIS.last());
+    }
+
+    #[test]
+    fn bytes_round_trip_and_other_grids_are_refused() {
+        let mut nodes = vec![None; NODES];
+        nodes[7] = Some(1.25);
+        nodes[NODES - 1] = Some(0.5);
+        let gaps = RuptureGaps::from_nodes(&nodes);
+        let bytes = gaps.to_bytes();
+        assert_eq!(RuptureGaps::from_bytes(&bytes).as_ref(), Some(&gaps));
+        assert!(RuptureGaps::from_bytes(&bytes[..bytes.len() - 8]).is_none());
+        let mut other = bytes.clone();
+        other[8 + 40] = 3; // another σ count
+        assert!(RuptureGaps::from_bytes(&other).is_none());
+        let mut negative = gaps.clone();
+        negative.gap_v13[3] = -1.0;
+        assert!(RuptureGaps::from_bytes(&negative.to_bytes()).is_none());
+        let mut nan = gaps;
+        nan.gap_v13[3] = f64::NAN;
+        assert!(RuptureGaps::from_bytes(&nan.to_bytes()).is_none());
+    }
+}
