@@ -4,7 +4,7 @@
 //! `cargo run --release -p cohesion-forces --example young_laplace_table_bounds -- 2000 1 fine > crates/forces/data/young_laplace_table_bounds.csv`
 //! `cargo run --release -p cohesion-forces --example young_laplace_table_bounds -- 2000 1 coarse > crates/forces/data/young_laplace_table_bounds_coarse.csv`
 //!
-//! The arguments: the points per region (default 2 000: 1 600 000 points in all), the seed
+//! The arguments: the points per region (default 2 000: 2 240 000 points in all), the seed
 //! (default 1; a run with another seed is the check that the committed bounds hold on points
 //! they were not measured on) and the order of the interpolant (`fine`, the default, or
 //! `coarse`).

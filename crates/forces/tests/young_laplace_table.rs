@@ -1,7 +1,7 @@
 //! The interpolated exact solver: its table is the solver's own, it keeps its measured promise,
 //! and where it declines the exact solver answers.
 //!
-//! The 512 000-point check on points the bounds were not measured on:
+//! The 896 000-point check on points the bounds were not measured on:
 //! `cargo test --release -p cohesion-forces --test young_laplace_table -- --ignored --nocapture`.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -234,12 +234,12 @@ fn served_points_keep_the_promise_and_auto_its_tolerance() {
     assert!(total > 200 && served > total / 4, "{served} of {total}");
 }
 
-/// 512 000 points per order (800 per region) with a seed the committed bounds were not measured
+/// 896 000 points per order (800 per region) with a seed the committed bounds were not measured
 /// with: every region's error is within its promise (SAFETY_FACTOR × the committed measurement)
 /// wherever the order serves, for `young-laplace-table` (promises up to 1e-4) and for `auto`
 /// (up to 1e-3); the same for the rupture distance.
 #[test]
-#[ignore = "1 024 000 exact solutions: about 4.5 min in release on 2 cores"]
+#[ignore = "1 792 000 exact solutions: about 3 min in release on 2 cores"]
 fn the_bounds_hold_on_fresh_points() {
     let mut broken = Vec::new();
     for order in Order::ALL {

@@ -69,9 +69,12 @@
 //! spheres passes through an exact cylinder at β = 90° − θ (neck and bulge on both contact
 //! lines at once; the height is ill-conditioned in (β₁, β₂, P) there), where the trace can
 //! stall — beyond the branch point, which is the rupture, so the family is kept with its fold
-//! unlocated. Unequal spheres and the plane trace through 80–100° (1 of 315 families of a scan
-//! over R₂/R₁ = 2, 4, plane × V/R³ = 1e-6 … 1e-2 refused with a typed error, none silently
-//! wrong).
+//! unlocated. A bridge asked at a gap inside a long traced step is accepted only at that gap
+//! (within 1e-10); where the corrector from the step's ends misses it (next to the cylinder
+//! near 80°, close to contact) the step is walked in short sub-steps, and a gap no sub-step
+//! reaches is a typed error ([`TracedFamily::at_gap`]). Unequal spheres and the plane trace
+//! through 80–100° (1 of 315 families of a scan over R₂/R₁ = 2, 4, plane × V/R³ = 1e-6 … 1e-2
+//! refused with a typed error, none silently wrong).
 //!
 //! An independent point needs no trace where the committed seed table covers it
 //! ([`solve_seeded_at_gap`], [`young_laplace_seeds`](super::young_laplace_seeds)): Newton at

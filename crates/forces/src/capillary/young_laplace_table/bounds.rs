@@ -3,7 +3,8 @@
 //! Regions: geometry (equal spheres ω = 0; near-equal 0 < ω ≤ 0.5, i.e. R₁/R₂ ≥ 0.875; unequal
 //! 0.5 < ω < 1; sphere–plane ω = 1) × 10° band of θ in [0°, 80°] × band of log₁₀(V/R₁³) in
 //! [−9, −7), [−7, −5), [−5, −3), [−3, −2), [−2, −1] × band of g = H/H_rup (the table's H_rup):
-//! [0, 0.5), [0.5, 0.9), [0.9, 0.99), [0.99, 0.9999), [0.9999, 1]. For every region the largest
+//! [0, 0.02), [0.02, 0.1), [0.1, 0.5), [0.5, 0.9), [0.9, 0.99), [0.99, 0.9999), [0.9999, 1]
+//! (1 120 regions). For every region the largest
 //! relative error of the force and of the rupture distance against the exact solver is measured
 //! over 2 000 stratified random points each, a tenth on each edge of the gap band, for each order
 //! of the interpolant (`cargo run --release -p cohesion-forces --example
@@ -52,7 +53,12 @@ pub const MIN_ANSWERED: usize = 100;
 /// Relative margin beyond the table's rupture gap inside which the exact solver decides.
 pub const RUPTURE_MARGIN: f64 = 1e-5;
 /// Upper edges of the gap bands (g = H/H_rup).
-pub const GAP_BANDS: [f64; 5] = [0.5, 0.9, 0.99, 0.9999, 1.0];
+///
+/// ([0, 0.5) is split at 0.02 and 0.1: measured, a sphere on a plane at V/R₁³ < 1e-7 and large
+/// bridges at 70–80° are within 4–5e-5 only near contact, g < 0.02, and within 2.5e-5 above it
+/// (6e-6 above 0.1), so one band over [0, 0.5) kept the whole of it from being served: 1.8 % of
+/// a random batch's rows.)
+pub const GAP_BANDS: [f64; 7] = [0.02, 0.1, 0.5, 0.9, 0.99, 0.9999, 1.0];
 /// Lower edges of the volume bands, log₁₀(V/R₁³).
 /// ([−3, −1] is split at −2: at 60–80° the nodes above V/R₁³ ≈ 0.03 do not all trace, and one
 /// band over both kept the traced part below from being served.)
@@ -326,11 +332,13 @@ mod tests {
         assert_eq!(Region::of(0.51, -9.0, 0.0, 0.0).geometry, 2);
         assert_eq!(Region::of(1.0, -9.0, 0.0, 0.0).geometry, 3);
         let r = Region::of(1.0, -1.0, 80.0, 1.0);
-        assert_eq!((r.angle_band, r.volume_band, r.gap_band), (7, 4, 4));
+        assert_eq!((r.angle_band, r.volume_band, r.gap_band), (7, 4, 6));
         assert_eq!(Region::of(1.0, -2.0 - 1e-12, 80.0, 1.0).volume_band, 3);
         assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).volume_band, 1);
-        assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).gap_band, 2);
-        assert_eq!(Region::all().count(), 4 * 8 * 5 * 5);
+        assert_eq!(Region::of(1.0, -7.0, 79.9, 0.9).gap_band, 4);
+        assert_eq!(Region::of(1.0, -7.0, 79.9, 0.0199).gap_band, 0);
+        assert_eq!(Region::of(1.0, -7.0, 79.9, 0.02).gap_band, 1);
+        assert_eq!(Region::all().count(), 4 * 8 * 5 * 7);
         let mut m = BTreeMap::new();
         let sparse = Region { gap_band: 1, ..r };
         m.insert(

@@ -22,13 +22,13 @@
 //!
 //! Validity: one contact angle on both solids, θ ≤ 80°, 1e-9 ≤ V/R₁³ ≤ 1e-1, any R₁/R₂ ≤ 1
 //! and the plane. Within that domain the table serves a point only where the error measured in
-//! its region ([`bounds`]: 800 regions, 2 000 stratified random points each, 1 600 000 in all,
+//! its region ([`bounds`]: 1 120 regions, 2 000 stratified random points each, 2 240 000 in all,
 //! for each order), times a safety factor 3, is within 1e-4 (and at least 100 of its points were
 //! answered); `auto` with a looser tolerance T also uses it where that promise is within
 //! min(T, 1e-3). Elsewhere (and within 1e-4 of the rupture gap, and beyond it until the region's
 //! promised rupture error) the exact solver answers. A check with another seed
-//! (`the_bounds_hold_on_fresh_points`, 512 000 points per order) found at most 0.62 of the
-//! promise.
+//! (`the_bounds_hold_on_fresh_points`, 800 points per served region and order) found at most
+//! 0.72 of the promise (fine order; coarse 0.68).
 //!
 //! # Errors
 //! As [`YoungLaplace`]: the table itself never fails (it declines).
