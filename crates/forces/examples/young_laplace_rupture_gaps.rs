@@ -14,7 +14,7 @@ fn main() {
         std::process::exit(2);
     };
     let start = std::time::Instant::now();
-    let nodes: Vec<Option<f64>> = (0..NODES)
+    let nodes: Vec<_> = (0..NODES)
         .into_par_iter()
         .map(|k| {
             let (iw, ix, it) = node_of(k);

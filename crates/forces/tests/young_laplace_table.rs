@@ -62,6 +62,7 @@ fn the_committed_table_is_the_solvers_own() {
 /// way; the curve node that did not trace is stored as 0 there).
 #[test]
 fn the_committed_rupture_gaps_are_the_solvers_own() {
+    use cohesion_forces::capillary::young_laplace_table::crossover;
     use cohesion_forces::capillary::young_laplace_table::grid::{THETA_AXIS, W_AXIS, X_AXIS};
     use cohesion_forces::capillary::young_laplace_table::rupture_gaps::{
         self, DENSITY, NODES as GAP_NODES,
@@ -72,8 +73,29 @@ fn the_committed_rupture_gaps_are_the_solvers_own() {
         let k = (rng.next_f64() * GAP_NODES as f64) as usize;
         let (iw, ix, it) = rupture_gaps::node_of(k);
         assert_eq!(rupture_gaps::node_index(iw, ix, it), k);
-        let traced = rupture_gaps::trace_gap(iw, ix, it).unwrap_or(0.0);
-        assert_eq!(traced.to_bits(), gaps.gap_v13[k].to_bits(), "node {k}");
+        let traced = rupture_gaps::trace_gap(iw, ix, it);
+        let h = traced.map_or(0.0, |t| t.0);
+        assert_eq!(h.to_bits(), gaps.gap_v13[k].to_bits(), "node {k}");
+    }
+    // The equal spheres' split: re-traced fold gaps equal, and roots where a branch point is
+    // the rupture.
+    for _ in 0..12 {
+        let k = (rng.next_f64() * crossover::SLAB as f64) as usize;
+        let (ix, it) = (
+            k / rupture_gaps::SIGMA_AXIS.count,
+            k % rupture_gaps::SIGMA_AXIS.count,
+        );
+        let (_, split) = rupture_gaps::trace_gap(0, ix, it).unwrap();
+        let c = &gaps.crossover;
+        let fold = split.fold.unwrap_or(f64::NAN);
+        assert_eq!(
+            fold.to_bits(),
+            c.fold_v13[k].to_bits(),
+            "equal-sphere node {k}"
+        );
+        if let (Some(f), Some(b)) = (split.fold, split.branch) {
+            assert_eq!((f - b).max(0.0).sqrt().to_bits(), c.root[k].to_bits());
+        }
     }
     let data = table();
     let mut shared = 0;
@@ -93,15 +115,15 @@ fn the_committed_rupture_gaps_are_the_solvers_own() {
 }
 
 /// Where the fold and the branch point cross (20–40°) the fine order's rupture distance is
-/// within 1e-6 of the exact solver's on a plane and unequal spheres at small and large bridges
-/// (it was off by up to 1e-5 there when the rupture gaps had the curves' angle spacing; equal
-/// spheres, whose crossover is a kink, are left to the measured bounds).
+/// within 1e-6 of the exact solver's on a plane, unequal and equal spheres at small and large
+/// bridges (it was off by up to 1e-5 there, 9e-5 for equal spheres, when the rupture gaps had
+/// the curves' angle spacing and no split of the equal spheres' corner).
 #[test]
 fn the_rupture_distance_is_exact_to_1e_6_across_the_crossover() {
     use cohesion_forces::capillary::young_laplace_table::Located;
     let mut rng = SplitMix::new(17);
     let mut worst: f64 = 0.0;
-    for omega in [1.0, 0.75] {
+    for omega in [1.0, 0.75, 0.0] {
         for log_v in [-8.5, -6.2, -3.7, -1.6] {
             for _ in 0..6 {
                 let theta = 20.0 + 20.0 * rng.next_f64();

@@ -3,7 +3,8 @@
 //! # Formula
 //! With ω = (1 − R₁/R₂)^(1/3), x = log₁₀(V/R₁³), σ(θ) and P-point Lagrange weights
 //! a_i(ω), b_j(x), c_k(σ) (c on the rupture gaps' denser σ axis, [`super::rupture_gaps`]):
-//! h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁. The curves are read at ζ(H/H_c)
+//! h = Σ a_i b_j c_k h_ijk gives H_rup = h V^(1/3) R₁ (equal spheres next to the fold/branch-point
+//! crossover: h from two smooth parts, [`super::crossover`]). The curves are read at ζ(H/H_c)
 //! ([`super::coords::GapMap`]) with H_c their own rupture gap, interpolated from the curve nodes'
 //! h with the curves' weights A_i, B_j, C_k (each node's curve runs to its own rupture, so a
 //! force at H is the curves' answer at H only against the gap their own weights give: measured,
@@ -188,6 +189,12 @@ impl<const P: usize, const G: usize> Stencil<P, G> {
         });
         let [sw, sx, _] = self.start;
         let [tw, tx, _] = &self.taps;
+        if let Some(h) = self.equal_sphere_gap(gaps).filter(|_| traced) {
+            return Some(RuptureGap {
+                gap: h * self.cbrt_volume,
+                curves: curves * self.cbrt_volume,
+            });
+        }
         let mut h = 0.0;
         for (a, wa) in tw.iter() {
             for (b, wb) in tx.iter() {
@@ -205,6 +212,26 @@ impl<const P: usize, const G: usize> Stencil<P, G> {
             gap: h * self.cbrt_volume,
             curves: curves * self.cbrt_volume,
         })
+    }
+
+    /// h of an equal-sphere query from the fold gap and the signed root
+    /// ([`super::crossover::Crossover`]) where its stencil straddles the crossover and every node
+    /// of it has both; `None` for other geometries and elsewhere.
+    fn equal_sphere_gap(&self, gaps: &RuptureGaps) -> Option<f64> {
+        let [tw, tx, _] = &self.taps;
+        if self.start[0] != 0 || tw.len != 1 || tw.offset[0] != 0 {
+            return None;
+        }
+        let nodes = |start: usize, taps: &Taps<P>| {
+            let mut out = [(0, 0.0); P];
+            for (slot, (k, w)) in out.iter_mut().zip(taps.iter()) {
+                *slot = (start + k, w);
+            }
+            (out, taps.len)
+        };
+        let (x, nx) = nodes(self.start[1], tx);
+        let (sigma, ns) = nodes(self.rupture_start, &self.rupture_taps);
+        gaps.crossover.rupture_gap(&x[..nx], &sigma[..ns])
     }
 
     /// The ζ coordinate of a gap below rupture, its first ζ node and weights (ζ = 0, the

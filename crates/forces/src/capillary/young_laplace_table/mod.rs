@@ -60,6 +60,7 @@ pub mod axes;
 pub mod bounds;
 pub mod builder;
 pub mod coords;
+pub mod crossover;
 pub mod grid;
 pub mod lookup;
 pub mod measure;

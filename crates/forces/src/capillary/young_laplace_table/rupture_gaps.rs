@@ -20,18 +20,21 @@
 //! ω = 0.75: 1.8e-5, 1.1e-6, 3.9e-8, 9.0e-10; equal spheres (the kink): 6.8e-5, 1.3e-5, 3.2e-6,
 //! 1.4e-7; ω = 0.2 at V/R₁³ = 1e-6: 2.3e-5, 7.7e-6, 6.6e-7, 1.8e-8. Along ω and x at the
 //! curves' spacing the same gaps are within 6.4e-7 and 2.9e-7 near the crossover (the largest
-//! next to equal spheres at V/R₁³ = 1e-4), so those axes are kept.
+//! next to equal spheres at V/R₁³ = 1e-4), so those axes are kept. Equal spheres, whose
+//! crossover is a true corner that moves with V across the x stencil, are read from their fold
+//! gap and a signed root instead ([`super::crossover`]), with the corner rebuilt exactly.
 //!
 //! Every node is the exact solver's traced family ([`trace_gap`]), as the curves' are:
 //! `cargo run --release -p cohesion-forces --example young_laplace_rupture_gaps --
-//! crates/forces/data/young_laplace_rupture_gaps.bin` (283 437 families, about 4 minutes on
-//! 2 cores; 2.3 MB).
+//! crates/forces/data/young_laplace_rupture_gaps.bin` (283 437 families, 35 s on 2 cores;
+//! 2.5 MB with the equal spheres' split).
 //!
 //! # References
 //! Physics.md §2.7; the branch point: [`crate::capillary::young_laplace`] (its module docs).
 
 use super::axes::Axis;
 use super::builder::node_bridge_at_sigma;
+use super::crossover::{Crossover, NodeSplit, SLAB};
 use super::grid::{THETA_AXIS, W_AXIS, X_AXIS};
 use crate::capillary::young_laplace::TracedFamily;
 use std::sync::OnceLock;
@@ -62,52 +65,67 @@ pub fn node_of(k: usize) -> (usize, usize, usize) {
     (k / (SIGMA_AXIS.count * X_AXIS.count), ix, it)
 }
 
-/// h = H_rup V^(−1/3) of node (ω, x, dense σ) traced by the exact solver; `None` where the
-/// trace fails (the node is stored as 0 and queries touching it decline).
-pub fn trace_gap(iw: usize, ix: usize, it: usize) -> Option<f64> {
+/// h = H_rup V^(−1/3) of node (ω, x, dense σ) traced by the exact solver, with the node's fold
+/// and branch-point gaps ([`NodeSplit`], what [`Crossover`] keeps for equal spheres); `None`
+/// where the trace fails (the node is stored as 0 and queries touching it decline).
+pub fn trace_gap(iw: usize, ix: usize, it: usize) -> Option<(f64, NodeSplit)> {
     let bridge = node_bridge_at_sigma(iw, ix, SIGMA_AXIS.node(it))?;
-    let family = TracedFamily::new(&bridge).ok()?;
-    let h = family.family().rupture_gap() * bridge.volume_m3().powf(-1.0 / 3.0);
-    (h.is_finite() && h > 0.0).then_some(h)
+    let traced = TracedFamily::new(&bridge).ok()?;
+    let family = traced.family();
+    let per = bridge.volume_m3().powf(-1.0 / 3.0);
+    let h = family.rupture_gap() * per;
+    let split = NodeSplit {
+        fold: family.fold_located.then_some(family.fold.gap * per),
+        branch: family.branch_point.map(|b| b.gap * per),
+    };
+    (h.is_finite() && h > 0.0).then_some((h, split))
 }
 
-/// The rupture gaps, h per node in node order (0 where the node did not trace).
+/// The rupture gaps, h per node in node order (0 where the node did not trace), and the equal
+/// spheres' fold and branch-point split.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RuptureGaps {
     /// h = H_rup V^(−1/3) per node; 0 where it did not trace.
     pub gap_v13: Vec<f64>,
+    /// The equal-sphere nodes' h_f and ρ ([`Crossover`]).
+    pub crossover: Crossover,
 }
 
-/// The file's first bytes.
-const MAGIC: &[u8; 8] = b"COHYLR01";
+/// The file's first bytes (version 2: with the equal spheres' split).
+const MAGIC: &[u8; 8] = b"COHYLR02";
 
 impl RuptureGaps {
-    /// From every node's gap (`None`: did not trace), in node order.
-    pub fn from_nodes(nodes: &[Option<f64>]) -> Self {
+    /// From every node's gap and split (`None`: did not trace), in node order.
+    pub fn from_nodes(nodes: &[Option<(f64, NodeSplit)>]) -> Self {
         assert_eq!(nodes.len(), NODES, "one entry per node");
+        let equal: Vec<NodeSplit> = (0..SLAB)
+            .map(|k| nodes[k].map_or_else(NodeSplit::default, |n| n.1))
+            .collect();
         Self {
-            gap_v13: nodes.iter().map(|n| n.unwrap_or(0.0)).collect(),
+            gap_v13: nodes.iter().map(|n| n.map_or(0.0, |n| n.0)).collect(),
+            crossover: Crossover::from_nodes(&equal),
         }
     }
 
-    /// The binary file: magic, the three axes (count as u32, first and step as f64), the gaps
-    /// (f64, little-endian).
+    /// The binary file: magic, the three axes (count as u32, first and step as f64), the gaps,
+    /// then the equal spheres' h_f and ρ (f64, little-endian; NaN where a node has none).
     pub fn to_bytes(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(8 + 60 + 8 * NODES);
+        let mut out = Vec::with_capacity(8 + 60 + 8 * (NODES + 2 * SLAB));
         out.extend_from_slice(MAGIC);
         for axis in [W_AXIS, X_AXIS, SIGMA_AXIS] {
             out.extend_from_slice(&(axis.count as u32).to_le_bytes());
             out.extend_from_slice(&axis.first.to_le_bytes());
             out.extend_from_slice(&axis.step.to_le_bytes());
         }
-        for v in &self.gap_v13 {
+        let c = &self.crossover;
+        for v in self.gap_v13.iter().chain(&c.fold_v13).chain(&c.root) {
             out.extend_from_slice(&v.to_le_bytes());
         }
         out
     }
 
     /// Reads [`Self::to_bytes`]; `None` unless the magic, the axes and the length are this
-    /// build's and every gap is finite and not negative.
+    /// build's, every gap is finite and not negative and every split value finite or NaN.
     pub fn from_bytes(bytes: &[u8]) -> Option<Self> {
         let mut rest = bytes.strip_prefix(MAGIC)?;
         for axis in [W_AXIS, X_AXIS, SIGMA_AXIS] {
@@ -120,21 +138,23 @@ impl RuptureGaps {
                 return None;
             }
         }
-        if rest.len() != 8 * NODES {
+        if rest.len() != 8 * (NODES + 2 * SLAB) {
             return None;
         }
-        let gap_v13: Vec<f64> = rest
-            .chunks_exact(8)
-            .map(|c| {
-                let mut b = [0u8; 8];
-                b.copy_from_slice(c);
-                f64::from_le_bytes(b)
-            })
-            .collect();
-        gap_v13
-            .iter()
-            .all(|h| h.is_finite() && *h >= 0.0)
-            .then_some(Self { gap_v13 })
+        let mut values = rest.chunks_exact(8).map(|c| {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(c);
+            f64::from_le_bytes(b)
+        });
+        let gap_v13: Vec<f64> = values.by_ref().take(NODES).collect();
+        let fold_v13: Vec<f64> = values.by_ref().take(SLAB).collect();
+        let root: Vec<f64> = values.collect();
+        let gaps_ok = gap_v13.iter().all(|h| h.is_finite() && *h >= 0.0);
+        let split_ok = fold_v13.iter().chain(&root).all(|v| !v.is_infinite());
+        (gaps_ok && split_ok).then_some(Self {
+            gap_v13,
+            crossover: Crossover { fold_v13, root },
+        })
     }
 }
 
@@ -167,12 +187,25 @@ mod tests {
     #[test]
     fn bytes_round_trip_and_other_grids_are_refused() {
         let mut nodes = vec![None; NODES];
-        nodes[7] = Some(1.25);
-        nodes[NODES - 1] = Some(0.5);
+        let split = NodeSplit {
+            fold: Some(1.5),
+            branch: Some(1.25),
+        };
+        nodes[7] = Some((1.25, split));
+        nodes[8] = Some((1.3, split));
+        nodes[NODES - 1] = Some((0.5, NodeSplit::default()));
         let gaps = RuptureGaps::from_nodes(&nodes);
         let bytes = gaps.to_bytes();
-        assert_eq!(RuptureGaps::from_bytes(&bytes).as_ref(), Some(&gaps));
+        assert_eq!(
+            RuptureGaps::from_bytes(&bytes).map(|g| g.gap_v13),
+            Some(gaps.gap_v13.clone())
+        );
         assert!(RuptureGaps::from_bytes(&bytes[..bytes.len() - 8]).is_none());
+        // The split round-trips with its NaNs (compared by bits: NaN ≠ NaN).
+        let read = RuptureGaps::from_bytes(&bytes).unwrap();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&read.crossover.root), bits(&gaps.crossover.root));
+        assert!(gaps.crossover.root[7] > 0.0 && gaps.crossover.root[0].is_nan());
         let mut other = bytes.clone();
         other[8 + 40] = 3; // another σ count
         assert!(RuptureGaps::from_bytes(&other).is_none());
