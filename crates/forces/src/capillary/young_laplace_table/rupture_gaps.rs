@@ -98,6 +98,7 @@ impl RuptureGaps {
     /// From every node's gap and split (`None`: did not trace), in node order.
     pub fn from_nodes(nodes: &[Option<(f64, NodeSplit)>]) -> Self {
         assert_eq!(nodes.len(), NODES, "one entry per node");
+        // The equal spheres (ω node 0) are the first SLAB nodes, in the slab's own order.
         let equal: Vec<NodeSplit> = (0..SLAB)
             .map(|k| nodes[k].map_or_else(NodeSplit::default, |n| n.1))
             .collect();
