@@ -3,41 +3,29 @@
 //!
 //! `cargo run --release -p cohesion-forces --example young_laplace_table -- crates/forces/data/young_laplace_table.bin`
 
-use cohesion_forces::capillary::young_laplace_table::builder::{node_of, trace_node};
+use cohesion_forces::capillary::young_laplace_table::builder::{
+    node_of, trace_all, trace_node, write_whole,
+};
 use cohesion_forces::capillary::young_laplace_table::grid::{NODES, TableData};
-use rayon::prelude::*;
 
 fn main() {
     let Some(path) = std::env::args().nth(1) else {
         eprintln!("usage: young_laplace_table OUTPUT.bin");
         std::process::exit(2);
     };
-    let start = std::time::Instant::now();
-    let nodes: Vec<_> = (0..NODES)
-        .into_par_iter()
-        .map(|k| {
-            let (iw, ix, it) = node_of(k);
-            trace_node(iw, ix, it)
-        })
-        .collect();
-    let failed: Vec<_> = (0..NODES)
-        .filter(|k| nodes[*k].is_none())
-        .map(node_of)
-        .collect();
+    let (nodes, failed, seconds) = trace_all(NODES, |k| {
+        let (iw, ix, it) = node_of(k);
+        trace_node(iw, ix, it)
+    });
+    let failed: Vec<_> = failed.into_iter().map(node_of).collect();
     eprintln!(
-        "{} nodes traced in {:.1} s; {} did not trace: {:?}",
-        NODES,
-        start.elapsed().as_secs_f64(),
-        failed.len(),
-        failed
+        "{NODES} nodes traced in {seconds:.1} s; {} did not trace: {failed:?}",
+        failed.len()
     );
     let bytes = TableData::from_nodes(nodes).to_bytes();
-    let tmp = format!("{path}.partial");
-    std::fs::write(&tmp, &bytes)
-        .and_then(|()| std::fs::rename(&tmp, &path))
-        .unwrap_or_else(|e| {
-            eprintln!("cannot write {path}: {e}");
-            std::process::exit(1);
-        });
+    write_whole(&path, &bytes).unwrap_or_else(|e| {
+        eprintln!("cannot write {path}: {e}");
+        std::process::exit(1);
+    });
     eprintln!("wrote {path} ({} bytes)", bytes.len());
 }

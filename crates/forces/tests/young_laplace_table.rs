@@ -111,7 +111,7 @@ fn the_committed_rupture_gaps_are_the_solvers_own() {
             }
         }
     }
-    assert_eq!(shared, NODES - 1);
+    assert_eq!(shared, data.kind.iter().filter(|k| **k != 0).count());
 }
 
 /// Where the fold and the branch point cross (20–40°) the fine order's rupture distance is

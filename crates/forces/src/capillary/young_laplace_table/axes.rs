@@ -49,6 +49,41 @@ impl Axis {
     }
 }
 
+/// Writes the axes as the table files head them: count as u32, first and step as f64
+/// (little-endian).
+pub fn write_axes(out: &mut Vec<u8>, axes: &[Axis]) {
+    for axis in axes {
+        out.extend_from_slice(&(axis.count as u32).to_le_bytes());
+        out.extend_from_slice(&axis.first.to_le_bytes());
+        out.extend_from_slice(&axis.step.to_le_bytes());
+    }
+}
+
+/// Reads [`write_axes`] from the front of `rest`, advancing it; `None` unless every axis is the
+/// one expected (a file of another grid is refused, never misread).
+pub fn read_axes(rest: &mut &[u8], axes: &[Axis]) -> Option<()> {
+    for axis in axes {
+        let (head, tail) = rest.split_at_checked(20)?;
+        *rest = tail;
+        let count = u32::from_le_bytes(head[..4].try_into().ok()?);
+        let first = f64::from_le_bytes(head[4..12].try_into().ok()?);
+        let step = f64::from_le_bytes(head[12..].try_into().ok()?);
+        if count as usize != axis.count || first != axis.first || step != axis.step {
+            return None;
+        }
+    }
+    Some(())
+}
+
+/// Little-endian f64 values of `bytes` (whole values only; the caller checks the length).
+pub fn read_f64s(bytes: &[u8]) -> impl Iterator<Item = f64> + '_ {
+    bytes.chunks_exact(8).map(|c| {
+        let mut b = [0u8; 8];
+        b.copy_from_slice(c);
+        f64::from_le_bytes(b)
+    })
+}
+
 /// The weights ℓ_j(s) of the N-point Lagrange interpolant on the nodes 0 … N − 1.
 ///
 /// Hand-written (not a library routine): the products are formed as prefix and suffix products

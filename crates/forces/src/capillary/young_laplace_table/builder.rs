@@ -64,3 +64,27 @@ pub fn node_of(k: usize) -> (usize, usize, usize) {
     let ix = (k / THETA_AXIS.count) % X_AXIS.count;
     (k / (THETA_AXIS.count * X_AXIS.count), ix, it)
 }
+
+/// Every node `0 … count − 1` traced by `trace` on every core (the result does not depend on
+/// the thread count), with the flat indices of the nodes that did not trace and the seconds it
+/// took: what both table-writing examples do.
+pub fn trace_all<T: Send>(
+    count: usize,
+    trace: impl Fn(usize) -> Option<T> + Sync,
+) -> (Vec<Option<T>>, Vec<usize>, f64) {
+    use rayon::prelude::*;
+    let start = std::time::Instant::now();
+    let nodes: Vec<Option<T>> = (0..count).into_par_iter().map(&trace).collect();
+    let failed = (0..count).filter(|k| nodes[*k].is_none()).collect();
+    (nodes, failed, start.elapsed().as_secs_f64())
+}
+
+/// Writes `bytes` to `path` through `path.partial` and a rename, so that no partly written
+/// table is ever left under the committed name.
+///
+/// # Errors
+/// The I/O error of the write or the rename.
+pub fn write_whole(path: &str, bytes: &[u8]) -> std::io::Result<()> {
+    let tmp = format!("{path}.partial");
+    std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path))
+}

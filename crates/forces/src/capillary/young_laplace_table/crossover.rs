@@ -97,21 +97,29 @@ impl Crossover {
     /// V/R₁³ ≥ 1e-2, where the branch point lies 26 % below the fold, the split read 1e-5 off
     /// against their 2e-7, measured).
     pub fn rupture_gap(&self, x: &[(usize, f64)], sigma: &[(usize, f64)]) -> Option<f64> {
+        // Whether the stencil straddles the crossover is decided from its roots first, so that
+        // the queries it does not concern (most equal-sphere bridges) read no fold gaps.
+        let straddles = x.iter().any(|&(ix, _)| {
+            sigma
+                .iter()
+                .any(|&(it, _)| self.root[slab_index(ix, it)] <= 0.0)
+        });
+        if !straddles {
+            return None;
+        }
         let (mut fold, mut root) = (0.0, 0.0);
-        let mut straddles = false;
         for &(ix, wx) in x {
             let (mut f, mut r) = (0.0, 0.0);
             for &(it, ws) in sigma {
                 let k = slab_index(ix, it);
                 f += ws * self.fold_v13[k];
                 r += ws * self.root[k];
-                straddles |= self.root[k] <= 0.0;
             }
             fold += wx * f;
             root += wx * r;
         }
         let h = fold - root.max(0.0).powi(2);
-        (straddles && h.is_finite()).then_some(h)
+        h.is_finite().then_some(h)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The table's grid and the data it holds: which nodes, and how a node's values are laid out
 //! and stored (the committed binary file).
 
-use super::axes::Axis;
+use super::axes::{Axis, read_axes, read_f64s, write_axes};
 
 /// ω = (1 − R₁/R₂)^(1/3) (R₁ the smaller radius): 0 (equal spheres) … 1 (sphere–plane) in steps
 /// of 0.05 (see [`super::coords::size_ratio_coordinate`]).
@@ -96,11 +96,7 @@ impl TableData {
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(8 + 80 + NODES * (9 + 8 * CURVE_LEN));
         out.extend_from_slice(MAGIC);
-        for axis in [W_AXIS, X_AXIS, THETA_AXIS, U_AXIS] {
-            out.extend_from_slice(&(axis.count as u32).to_le_bytes());
-            out.extend_from_slice(&axis.first.to_le_bytes());
-            out.extend_from_slice(&axis.step.to_le_bytes());
-        }
+        write_axes(&mut out, &[W_AXIS, X_AXIS, THETA_AXIS, U_AXIS]);
         out.extend_from_slice(&self.kind);
         for v in self.rupture_v13.iter().chain(&self.curve) {
             out.extend_from_slice(&v.to_le_bytes());
@@ -113,32 +109,15 @@ impl TableData {
     /// untraced exactly where its rupture gap is not positive.
     pub fn from_bytes(bytes: &[u8]) -> Option<Self> {
         let mut rest = bytes.strip_prefix(MAGIC)?;
+        read_axes(&mut rest, &[W_AXIS, X_AXIS, THETA_AXIS, U_AXIS])?;
         let mut take = |n: usize| -> Option<&[u8]> {
             let (head, tail) = rest.split_at_checked(n)?;
             rest = tail;
             Some(head)
         };
-        for axis in [W_AXIS, X_AXIS, THETA_AXIS, U_AXIS] {
-            let count = u32::from_le_bytes(take(4)?.try_into().ok()?);
-            let first = f64::from_le_bytes(take(8)?.try_into().ok()?);
-            let step = f64::from_le_bytes(take(8)?.try_into().ok()?);
-            if count as usize != axis.count || first != axis.first || step != axis.step {
-                return None;
-            }
-        }
         let kind = take(NODES)?.to_vec();
-        let floats = |bytes: &[u8]| -> Vec<f64> {
-            bytes
-                .chunks_exact(8)
-                .map(|c| {
-                    let mut b = [0u8; 8];
-                    b.copy_from_slice(c);
-                    f64::from_le_bytes(b)
-                })
-                .collect()
-        };
-        let rupture_v13 = floats(take(8 * NODES)?);
-        let curve = floats(take(8 * NODES * CURVE_LEN)?);
+        let rupture_v13: Vec<f64> = read_f64s(take(8 * NODES)?).collect();
+        let curve: Vec<f64> = read_f64s(take(8 * NODES * CURVE_LEN)?).collect();
         // A node is untraced exactly where its rupture gap is stored as 0 (the lookup reads
         // the rupture gaps only).
         let consistent = kind

@@ -32,7 +32,7 @@
 //! # References
 //! Physics.md §2.7; the branch point: [`crate::capillary::young_laplace`] (its module docs).
 
-use super::axes::Axis;
+use super::axes::{Axis, read_axes, read_f64s, write_axes};
 use super::builder::node_bridge_at_sigma;
 use super::crossover::{Crossover, NodeSplit, SLAB};
 use super::grid::{THETA_AXIS, W_AXIS, X_AXIS};
@@ -113,11 +113,7 @@ impl RuptureGaps {
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(8 + 60 + 8 * (NODES + 2 * SLAB));
         out.extend_from_slice(MAGIC);
-        for axis in [W_AXIS, X_AXIS, SIGMA_AXIS] {
-            out.extend_from_slice(&(axis.count as u32).to_le_bytes());
-            out.extend_from_slice(&axis.first.to_le_bytes());
-            out.extend_from_slice(&axis.step.to_le_bytes());
-        }
+        write_axes(&mut out, &[W_AXIS, X_AXIS, SIGMA_AXIS]);
         let c = &self.crossover;
         for v in self.gap_v13.iter().chain(&c.fold_v13).chain(&c.root) {
             out.extend_from_slice(&v.to_le_bytes());
@@ -129,24 +125,11 @@ impl RuptureGaps {
     /// build's, every gap is finite and not negative and every split value finite or NaN.
     pub fn from_bytes(bytes: &[u8]) -> Option<Self> {
         let mut rest = bytes.strip_prefix(MAGIC)?;
-        for axis in [W_AXIS, X_AXIS, SIGMA_AXIS] {
-            let (head, tail) = rest.split_at_checked(20)?;
-            rest = tail;
-            let count = u32::from_le_bytes(head[..4].try_into().ok()?);
-            let first = f64::from_le_bytes(head[4..12].try_into().ok()?);
-            let step = f64::from_le_bytes(head[12..].try_into().ok()?);
-            if count as usize != axis.count || first != axis.first || step != axis.step {
-                return None;
-            }
-        }
+        read_axes(&mut rest, &[W_AXIS, X_AXIS, SIGMA_AXIS])?;
         if rest.len() != 8 * (NODES + 2 * SLAB) {
             return None;
         }
-        let mut values = rest.chunks_exact(8).map(|c| {
-            let mut b = [0u8; 8];
-            b.copy_from_slice(c);
-            f64::from_le_bytes(b)
-        });
+        let mut values = read_f64s(rest);
         let gap_v13: Vec<f64> = values.by_ref().take(NODES).collect();
         let fold_v13: Vec<f64> = values.by_ref().take(SLAB).collect();
         let root: Vec<f64> = values.collect();
